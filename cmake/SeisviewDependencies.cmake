@@ -1,0 +1,21 @@
+# Every dependency comes from Debian 12; scripts/setup.sh installs them.
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of decoded samples in the tests
+endif()
+if(SEISVIEW_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+if(SEISVIEW_WITH_VTK)
+  # Debian's VTK package needs MPI's C component found first.
+  find_package(MPI COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel IOImage IOXML ImagingCore
+    InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingVolume
+    RenderingVolumeOpenGL2 RenderingAnnotation GUISupportQt)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
+  message(STATUS "seisview: VTK ${VTK_VERSION}, Qt ${Qt5_VERSION}")
+endif()

@@ -1,0 +1,17 @@
+#pragma once
+// The `seis` command: subcommands that users script and that the tests and benchmarks drive.
+// Output goes to the streams given; nothing here prints on its own.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace seisview::tools {
+
+/// Exit status: 0 success; 1 the input or the work could not be handled; 2 a wrong command line.
+enum ExitStatus { kSuccess = 0, kFailure = 1, kUsage = 2 };
+
+/// Runs `seis` with `args` (without the program name).
+int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace seisview::tools

@@ -1,0 +1,35 @@
+#pragma once
+// The subcommands of `seis`, each registered on the CLI11 application. Internal to src/tools.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "seisview/segy/Geometry.h"
+#include "seisview/segy/SegyFile.h"
+
+namespace seisview::tools {
+
+/// What a subcommand does once the command line is parsed; it returns the exit status.
+using Action = std::function<int(std::ostream& out, std::ostream& err)>;
+
+/// Scan options shared by `scan`, `headers` and (later) `convert`.
+struct ScanArguments {
+    int inlineByte = segy::tracebyte::kInline;
+    int crosslineByte = segy::tracebyte::kCrossline;
+    int offsetByte = segy::tracebyte::kOffset;
+    std::string endian = "auto";
+    std::string format = "auto";
+
+    void addTo(CLI::App& command);
+    segy::OpenOptions openOptions() const;
+    segy::KeyBytes keyBytes() const { return {inlineByte, crosslineByte, offsetByte}; }
+};
+
+void addSynthCommand(CLI::App& app, Action& action);
+void addScanCommand(CLI::App& app, Action& action);
+void addHeadersCommand(CLI::App& app, Action& action);
+
+}  // namespace seisview::tools

@@ -1,0 +1,43 @@
+#include "seisview/tools/Seis.h"
+
+#include <exception>
+
+#include "Commands.h"
+#include "seisview/segy/Error.h"
+
+namespace seisview::tools {
+
+int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    CLI::App app{"seis: seismic survey tools of seisview", "seis"};
+    app.require_subcommand(1);
+    Action action;
+    addSynthCommand(app, action);
+    addScanCommand(app, action);
+    addHeadersCommand(app, action);
+
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
+    try {
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        out << app.help();
+        return kSuccess;
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) {
+            out << app.help();
+            return kSuccess;
+        }
+        err << "seis: " << e.what() << "\n";
+        for (const CLI::App* command : app.get_subcommands()) {
+            err << "usage: seis " << command->get_name() << " --help\n";
+        }
+        return kUsage;
+    }
+    try {
+        return action(out, err);
+    } catch (const std::exception& e) {
+        err << "seis " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
+        return kFailure;
+    }
+}
+
+}  // namespace seisview::tools

@@ -1,0 +1,14 @@
+include(GoogleTest)
+
+# Where the shared real data lies (../shared/data beside the checkout); tests skip without it, and
+# fail without it when CI is set.
+set(SEISVIEW_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "shared test data")
+
+add_library(seisview_test_support STATIC support/TestSupport.cpp)
+target_include_directories(seisview_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(seisview_test_support PUBLIC GTest::gtest seisview_options
+                                            PRIVATE OpenSSL::Crypto)
+target_compile_definitions(seisview_test_support
+                           PRIVATE SEISVIEW_SHARED_DATA="${SEISVIEW_SHARED_DATA}")
+
+add_subdirectory(segy)
