@@ -12,3 +12,4 @@ target_compile_definitions(seisview_test_support
                            PRIVATE SEISVIEW_SHARED_DATA="${SEISVIEW_SHARED_DATA}")
 
 add_subdirectory(segy)
+add_subdirectory(tools)

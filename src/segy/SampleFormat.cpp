@@ -26,6 +26,15 @@ std::uint32_t floatToBits(float v) {
 // whose result is a normal float; a block that holds any other value is redone exactly, value by
 // value. The fraction (24 bits) converts to float without rounding, and the IBM exponent then
 // scales it by adding to the float's exponent field.
+// Baseline x86-64 has no byte shuffle, so the byte swap would stay scalar: an AVX2 clone,
+// chosen at run time, vectorises it.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SEISVIEW_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SEISVIEW_VECTOR_CLONES
+#endif
+
+SEISVIEW_VECTOR_CLONES
 DecodeStats decodeIbm(const std::uint8_t* src, std::size_t count, Endian endian, float* dst) {
     constexpr std::size_t kBlock = 256;
     DecodeStats stats;

@@ -26,9 +26,17 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             out << app.help();
             return kSuccess;
         }
-        err << "seis: " << e.what() << "\n";
-        for (const CLI::App* command : app.get_subcommands()) {
-            err << "usage: seis " << command->get_name() << " --help\n";
+        const auto parsed = app.get_subcommands();
+        if (parsed.empty() && !args.empty() && !args.front().empty() && args.front()[0] != '-') {
+            err << "seis: unknown subcommand '" << args.front() << "'\n";
+        } else {
+            err << "seis: " << e.what() << "\n";
+        }
+        if (parsed.empty()) {
+            err << "usage: seis <synth|scan|headers> ...; see seis --help\n";
+        }
+        for (const CLI::App* command : parsed) {
+            err << "usage: see seis " << command->get_name() << " --help\n";
         }
         return kUsage;
     }

@@ -50,10 +50,17 @@ void addSynthCommand(CLI::App& app, Action& action) {
         ->capture_default_str();
     command->add_option("--first-crossline", spec.firstCrossline, "first crossline number")
         ->capture_default_str();
+    const CLI::Validator nonZero(
+        [](const std::string& value) {
+            return std::atoll(value.c_str()) == 0 ? "a line step must not be 0" : std::string();
+        },
+        "NONZERO");
     command->add_option("--inline-step", spec.inlineStep, "inline number step (may be negative)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(nonZero);
     command->add_option("--crossline-step", spec.crosslineStep, "crossline number step")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(nonZero);
     command->add_option("--interval-us", spec.intervalUs, "sample interval in microseconds")
         ->capture_default_str()
         ->check(CLI::Range(1, 32767));
@@ -64,9 +71,6 @@ void addSynthCommand(CLI::App& app, Action& action) {
             s.format =
                 named ? *named : *segy::sampleFormatFromCode(std::atoi(options->format.c_str()));
             s.endian = options->endian == "little" ? segy::Endian::Little : segy::Endian::Big;
-            if (s.inlineStep == 0 || s.crosslineStep == 0) {
-                throw std::invalid_argument("line steps must not be 0");
-            }
             segy::writeSyntheticSurvey(options->path, s);
             out << options->path << ": " << s.inlines << " inlines x " << s.crosslines
                 << " crosslines x " << s.samples << " samples, format "

@@ -1,0 +1,6 @@
+add_executable(tools_tests SeisCliTest.cpp)
+target_link_libraries(tools_tests PRIVATE seisview_tools seisview_test_support GTest::gtest_main
+                                          nlohmann_json::nlohmann_json)
+target_compile_definitions(tools_tests PRIVATE SEIS_EXECUTABLE="$<TARGET_FILE:seis>")
+add_dependencies(tools_tests seis)
+gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60)
