@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Configures and builds seisview in build/ (Release), or in the folder given as $1 with the CMake
-# options that follow it.
+# options that follow it. SEISVIEW_TARGETS (space-separated) limits the build to those targets.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$root/build}
@@ -14,4 +14,8 @@ if [[ ! -f $build/CMakeCache.txt ]]; then
 else
   cmake -S "$root" -B "$build" "$@" >/dev/null
 fi
-cmake --build "$build" -j2
+targets=()
+for target in ${SEISVIEW_TARGETS:-}; do
+  targets+=(--target "$target")
+done
+cmake --build "$build" -j2 "${targets[@]}"

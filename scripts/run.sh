@@ -5,7 +5,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
-"$root/scripts/build.sh" "$root/build" >&2
+SEISVIEW_TARGETS=seis "$root/scripts/build.sh" "$root/build" >&2
 seis=$root/build/src/tools/seis
 survey=$root/data/default-survey.sgy
 if [[ ! -f $survey ]]; then
