@@ -18,6 +18,8 @@ include(cmake/SeisviewWarnings.cmake)
 include(cmake/SeisviewDependencies.cmake)
 
 add_subdirectory(src/segy)
+add_subdirectory(src/workarea)
+add_subdirectory(src/volume)
 add_subdirectory(src/tools)
 
 if(BUILD_TESTING)

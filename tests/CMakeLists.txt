@@ -12,4 +12,6 @@ target_compile_definitions(seisview_test_support
                            PRIVATE SEISVIEW_SHARED_DATA="${SEISVIEW_SHARED_DATA}")
 
 add_subdirectory(segy)
+add_subdirectory(volume)
+add_subdirectory(workarea)
 add_subdirectory(tools)

@@ -28,7 +28,14 @@ struct ScanArguments {
     segy::KeyBytes keyBytes() const { return {inlineByte, crosslineByte, offsetByte}; }
 };
 
+/// What the subcommands know of where their output goes.
+struct Console {
+    bool errIsTerminal = false;  // progress bars only on a terminal
+};
+
 void addSynthCommand(CLI::App& app, Action& action);
+void addConvertCommand(CLI::App& app, Action& action, const Console& console);
+void addWorkAreaCommands(CLI::App& app, Action& action);
 void addScanCommand(CLI::App& app, Action& action);
 void addHeadersCommand(CLI::App& app, Action& action);
 

@@ -7,13 +7,17 @@
 
 namespace seisview::tools {
 
-int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+            bool errIsTerminal) {
     CLI::App app{"seis: seismic survey tools of seisview", "seis"};
     app.require_subcommand(1);
     Action action;
     addSynthCommand(app, action);
     addScanCommand(app, action);
     addHeadersCommand(app, action);
+    const Console console{errIsTerminal};
+    addConvertCommand(app, action, console);
+    addWorkAreaCommands(app, action);
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
     try {
@@ -33,7 +37,8 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             err << "seis: " << e.what() << "\n";
         }
         if (parsed.empty()) {
-            err << "usage: seis <synth|scan|headers> ...; see seis --help\n";
+            err << "usage: seis <synth|scan|headers|convert|info|list|delete> ...; see seis "
+                   "--help\n";
         }
         for (const CLI::App* command : parsed) {
             err << "usage: see seis " << command->get_name() << " --help\n";

@@ -11,7 +11,9 @@ namespace seisview::tools {
 /// Exit status: 0 success; 1 the input or the work could not be handled; 2 a wrong command line.
 enum ExitStatus { kSuccess = 0, kFailure = 1, kUsage = 2 };
 
-/// Runs `seis` with `args` (without the program name).
-int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// Runs `seis` with `args` (without the program name). Progress bars go to `err` only when
+/// `errIsTerminal`.
+int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+            bool errIsTerminal = false);
 
 }  // namespace seisview::tools

@@ -1,0 +1,70 @@
+#pragma once
+// A seismic volume of float32 samples, samples fastest, then crosslines, then inlines: either a
+// read-only view over a memory-mapped work area (opening reads no samples) or samples held in
+// memory (tests, kriging output). Indices are 64-bit: volumes pass 2^31 samples.
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace seisview::volume {
+
+class VolumeError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Dimensions, fastest first.
+struct Dims {
+    std::int64_t samples = 0;
+    std::int64_t crosslines = 0;
+    std::int64_t inlines = 0;
+    std::uint64_t count() const {
+        return static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(crosslines) *
+               static_cast<std::uint64_t>(inlines);
+    }
+};
+
+class Volume {
+  public:
+    Volume() = default;
+    /// A volume over samples held in memory; `samples.size()` must be `dims.count()`.
+    static Volume fromSamples(const Dims& dims, std::vector<float> samples);
+    /// Maps `dims.count()` floats at byte `offset` of `path`, read-only. Reads no samples.
+    static Volume mapFile(const std::string& path, std::uint64_t offset, const Dims& dims);
+
+    const Dims& dims() const { return dims_; }
+    const float* data() const { return data_; }
+    bool isMapped() const { return mapping_ != nullptr; }
+    bool empty() const { return data_ == nullptr; }
+
+    std::uint64_t index(std::int64_t sample, std::int64_t crossline,
+                        std::int64_t inlineIndex) const {
+        return (static_cast<std::uint64_t>(inlineIndex) *
+                    static_cast<std::uint64_t>(dims_.crosslines) +
+                static_cast<std::uint64_t>(crossline)) *
+                   static_cast<std::uint64_t>(dims_.samples) +
+               static_cast<std::uint64_t>(sample);
+    }
+    float at(std::int64_t sample, std::int64_t crossline, std::int64_t inlineIndex) const {
+        return data_[index(sample, crossline, inlineIndex)];
+    }
+
+    /// An inline (by index) is contiguous: crosslines x samples, samples fastest. No copy.
+    const float* inlineSlice(std::int64_t inlineIndex) const;
+    /// A crossline (by index): inlines x samples, samples fastest. Copies only that slice.
+    std::vector<float> crosslineSlice(std::int64_t crosslineIndex) const;
+    /// A time slice (by sample index): inlines x crosslines, crosslines fastest.
+    std::vector<float> timeSlice(std::int64_t sampleIndex) const;
+
+  private:
+    struct Mapping;
+    Dims dims_;
+    const float* data_ = nullptr;
+    std::shared_ptr<const std::vector<float>> memory_;
+    std::shared_ptr<const Mapping> mapping_;
+};
+
+}  // namespace seisview::volume

@@ -1,0 +1,115 @@
+#pragma once
+// The work area manifest, workarea.json: everything a reader needs to place every sample of the
+// volume file, and what the volume was made from.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace seisview::workarea {
+
+constexpr int kManifestFormatVersion = 1;
+constexpr const char* kManifestName = "workarea.json";
+constexpr const char* kVolumeName = "volume.vti";
+constexpr const char* kTraceMaskName = "trace-mask.u8";
+
+/// A line axis in file order, as `seis scan --json` prints it.
+struct LineAxis {
+    std::int64_t first = 0;
+    std::int64_t last = 0;
+    std::int64_t step = 1;
+    std::int64_t count = 1;
+};
+
+struct SampleAxis {
+    std::int64_t count = 0;
+    double intervalUs = 0.0;
+    double firstMs = 0.0;
+    std::string unit = "ms";
+};
+
+struct Source {
+    std::string path;  // absolute
+    std::uint64_t size = 0;
+    std::int64_t modificationTimeNs = 0;
+    int inlineByte = 189;
+    int crosslineByte = 193;
+    int offsetByte = 37;
+    std::string endian;  // as read: "big" or "little"
+    int format = 1;      // sample format code used
+    std::string endianOption = "auto";
+    std::string formatOption = "auto";
+};
+
+struct VolumeFile {
+    std::string path = kVolumeName;  // relative to the work area
+    std::string array = "amplitude";
+    std::uint64_t offset = 0;  // byte offset of the first sample in the file
+    std::string dtype = "float32";
+    std::string byteOrder = "little";
+    /// Fastest first.
+    std::array<std::string, 3> axes = {"sample", "crossline", "inline"};
+};
+
+struct Corner {
+    std::int64_t inlineNumber;
+    std::int64_t crosslineNumber;
+    double x;
+    double y;
+};
+
+/// Survey coordinates from an affine fit of every trace's CDP X/Y to its line numbers.
+struct Coordinates {
+    std::array<Corner, 4>
+        corners{};  // (first il, first xl), (first il, last xl), (last, last), (last, first)
+    /// Azimuth (degrees clockwise from north, +Y) of the direction of increasing crossline
+    /// index along an inline.
+    double rotationDeg = 0.0;
+    double inlineSpacing = 0.0;     // distance between neighbouring inlines
+    double crosslineSpacing = 0.0;  // distance between neighbouring crosslines
+    double fitResidual = 0.0;       // RMS distance of the traces from the fitted grid
+};
+
+struct Statistics {
+    double min = 0.0;
+    double max = 0.0;
+    double mean = 0.0;
+    double rms = 0.0;
+    /// Percentile -> value, for 0.5, 1, 2, 98, 99, 99.5.
+    std::vector<std::pair<double, double>> percentiles;
+    std::uint64_t nonFinite = 0;   // NaN and infinities, left out of the statistics
+    std::uint64_t overflowed = 0;  // values beyond float's range, stored as +-FLT_MAX
+    std::uint64_t samples = 0;     // finite samples counted (missing traces excluded)
+};
+
+struct Manifest {
+    int formatVersion = kManifestFormatVersion;
+    std::string created;  // UTC, ISO 8601
+    Source source;
+    VolumeFile volume;
+    LineAxis inlines;
+    LineAxis crosslines;
+    SampleAxis samples;
+    std::optional<Coordinates> coordinates;
+    std::uint64_t missingTraces = 0;
+    std::string traceMaskPath = kTraceMaskName;  // uint8 per trace, crossline fastest: 1 present
+    Statistics statistics;
+
+    std::uint64_t sampleCount() const {
+        return static_cast<std::uint64_t>(samples.count) * crosslines.count * inlines.count;
+    }
+};
+
+std::string toJson(const Manifest& manifest);
+/// Parses a manifest; throws WorkAreaError naming `origin` on malformed content.
+Manifest manifestFromJson(const std::string& text, const std::string& origin);
+
+/// Reads FOLDER/workarea.json. Throws WorkAreaError when it is missing or malformed.
+Manifest readManifest(const std::string& folder);
+
+/// Percentiles the manifest records.
+inline const std::array<double, 6> kPercentiles = {0.5, 1.0, 2.0, 98.0, 99.0, 99.5};
+
+}  // namespace seisview::workarea

@@ -1,0 +1,149 @@
+#include <csignal>
+#include <iomanip>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "Commands.h"
+#include "ScanReport.h"
+#include "seisview/tools/Seis.h"
+#include "seisview/workarea/Converter.h"
+
+namespace seisview::tools {
+namespace {
+
+struct ConvertCommand {
+    std::string source;
+    std::string target;
+    ScanArguments scan;
+    bool force = false;
+    unsigned threads = 0;
+    bool json = false;
+};
+
+// Ctrl-C cancels the conversion cleanly: the converter removes its temporary files.
+volatile std::sig_atomic_t interrupted = 0;
+void onInterrupt(int) {
+    interrupted = 1;
+}
+
+class InterruptGuard {
+  public:
+    InterruptGuard() {
+        interrupted = 0;
+        struct sigaction action {};
+        action.sa_handler = onInterrupt;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &previousInt_);
+        sigaction(SIGTERM, &action, &previousTerm_);
+    }
+    ~InterruptGuard() {
+        sigaction(SIGINT, &previousInt_, nullptr);
+        sigaction(SIGTERM, &previousTerm_, nullptr);
+    }
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+  private:
+    struct sigaction previousInt_ {};
+    struct sigaction previousTerm_ {};
+};
+
+std::string progressLine(const workarea::ConvertProgress& p) {
+    std::ostringstream line;
+    const double megabytes = static_cast<double>(p.bytesRead) / 1e6;
+    const double rate = p.seconds > 0.0 ? megabytes / p.seconds : 0.0;
+    const double left = p.fraction > 0.0 ? p.seconds * (1.0 - p.fraction) / p.fraction : 0.0;
+    const int width = 30;
+    const int filled = static_cast<int>(p.fraction * width);
+    line << "\rconverting [" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
+         << std::setw(3) << static_cast<int>(p.fraction * 100.0) << "%  " << std::fixed
+         << std::setprecision(0) << std::setw(5) << rate << " MB/s  " << std::setw(4) << left
+         << " s left ";
+    return line.str();
+}
+
+}  // namespace
+
+void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
+    auto options = std::make_shared<ConvertCommand>();
+    CLI::App* command = app.add_subcommand(
+        "convert", "create a work area from a SEG-Y file (scan, decode, write, in one pass)");
+    command->add_option("file", options->source, "the SEG-Y file")->required();
+    command->add_option("workarea", options->target, "the work area folder to create")->required();
+    options->scan.addTo(*command);
+    command->add_flag("--force", options->force, "replace an existing work area");
+    command->add_option("--threads", options->threads, "decoding threads (0: one per core)")
+        ->capture_default_str();
+    command->add_flag("--json", options->json, "print one JSON object");
+    command->callback([options, &action, console] {
+        action = [options, console](std::ostream& out, std::ostream& err) {
+            workarea::ConvertOptions convert;
+            convert.open = options->scan.openOptions();
+            convert.keys = options->scan.keyBytes();
+            convert.endianOption = options->scan.endian;
+            convert.formatOption = options->scan.format;
+            convert.overwrite = options->force;
+            convert.threads = options->threads;
+            const InterruptGuard guard;
+            bool drew = false;
+            const auto progress = [&](const workarea::ConvertProgress& p) {
+                if (console.errIsTerminal) {
+                    err << progressLine(p) << std::flush;
+                    drew = true;
+                }
+                return interrupted == 0;
+            };
+            workarea::ConvertResult result;
+            try {
+                result = workarea::convertToWorkArea(options->source, options->target, convert,
+                                                     progress);
+            } catch (...) {
+                if (drew) {
+                    err << "\n";
+                }
+                throw;
+            }
+            if (drew) {
+                err << "\n";
+            }
+            const workarea::Manifest& m = result.manifest;
+            const double megabytes = static_cast<double>(m.source.size) / 1e6;
+            if (options->json) {
+                nlohmann::ordered_json report;
+                report["path"] = result.path;
+                report["seconds"] = result.seconds;
+                report["megabytes_per_second"] = megabytes / std::max(result.seconds, 1e-9);
+                report["inline"] = {{"first", m.inlines.first},
+                                    {"last", m.inlines.last},
+                                    {"step", m.inlines.step},
+                                    {"count", m.inlines.count}};
+                report["crossline"] = {{"first", m.crosslines.first},
+                                       {"last", m.crosslines.last},
+                                       {"step", m.crosslines.step},
+                                       {"count", m.crosslines.count}};
+                report["samples"] = {{"count", m.samples.count},
+                                     {"interval_us", m.samples.intervalUs},
+                                     {"first_ms", m.samples.firstMs}};
+                report["missing_traces"] = m.missingTraces;
+                report["warnings"] = result.warnings;
+                out << report.dump() << "\n";
+            } else {
+                out << result.path << ": " << m.inlines.count << " inlines x " << m.crosslines.count
+                    << " crosslines x " << m.samples.count << " samples";
+                if (m.missingTraces > 0) {
+                    out << ", " << m.missingTraces << " missing traces filled with 0";
+                }
+                out << "; " << std::fixed << std::setprecision(2) << result.seconds << " s, "
+                    << std::setprecision(0) << megabytes / std::max(result.seconds, 1e-9)
+                    << " MB/s\n";
+                for (const std::string& warning : result.warnings) {
+                    out << "  warning: " << warning << "\n";
+                }
+            }
+            return kSuccess;
+        };
+    });
+}
+
+}  // namespace seisview::tools

@@ -1,0 +1,133 @@
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "Commands.h"
+#include "seisview/tools/Seis.h"
+#include "seisview/workarea/WorkArea.h"
+
+namespace seisview::tools {
+namespace {
+
+struct InfoCommand {
+    std::string path;
+    bool json = false;
+};
+
+struct ListCommand {
+    std::string folder;
+    bool json = false;
+};
+
+std::string axisText(const workarea::LineAxis& a) {
+    return std::to_string(a.first) + " to " + std::to_string(a.last) + " step " +
+           std::to_string(a.step) + " (" + std::to_string(a.count) + ")";
+}
+
+std::string absolutePath(const std::string& path) {
+    std::error_code ignored;
+    return std::filesystem::absolute(path, ignored).lexically_normal().string();
+}
+
+}  // namespace
+
+void addWorkAreaCommands(CLI::App& app, Action& action) {
+    auto info = std::make_shared<InfoCommand>();
+    CLI::App* infoCommand =
+        app.add_subcommand("info", "what a work area holds and where it came from");
+    infoCommand->add_option("workarea", info->path, "the work area folder")->required();
+    infoCommand->add_flag("--json", info->json, "print one JSON object");
+    infoCommand->callback([info, &action] {
+        action = [info](std::ostream& out, std::ostream&) {
+            const workarea::Manifest m = workarea::readManifest(info->path);
+            const workarea::SourceStatus source = workarea::checkSource(m);
+            if (info->json) {
+                auto report = nlohmann::ordered_json::parse(workarea::toJson(m));
+                report["path"] = absolutePath(info->path);
+                report["source"]["changed"] = source.changed;
+                report["source"]["change"] = source.description;
+                report["bytes"] = workarea::workAreaBytes(info->path);
+                out << report.dump() << "\n";
+                return kSuccess;
+            }
+            const workarea::Statistics& s = m.statistics;
+            out << absolutePath(info->path) << "\n"
+                << "  source        " << m.source.path << " (" << m.source.size << " bytes, format "
+                << m.source.format << ", " << m.source.endian << "-endian)\n"
+                << "  inlines       " << axisText(m.inlines) << "\n"
+                << "  crosslines    " << axisText(m.crosslines) << "\n"
+                << "  samples       " << m.samples.count << " at " << m.samples.intervalUs
+                << " us from " << m.samples.firstMs << " ms\n"
+                << "  missing       " << m.missingTraces << " traces\n"
+                << "  amplitudes    min " << s.min << ", max " << s.max << ", mean " << s.mean
+                << ", rms " << s.rms << "\n";
+            for (const auto& [p, v] : s.percentiles) {
+                out << "                p" << p << " " << v << "\n";
+            }
+            if (m.coordinates) {
+                out << "  rotation      " << m.coordinates->rotationDeg << " deg, bins "
+                    << m.coordinates->inlineSpacing << " x " << m.coordinates->crosslineSpacing
+                    << "\n";
+            }
+            out << "  volume        " << m.volume.path << " at byte " << m.volume.offset << ", "
+                << m.volume.dtype << ", axes " << m.volume.axes[0] << ", " << m.volume.axes[1]
+                << ", " << m.volume.axes[2] << " (fastest first)\n";
+            if (source.changed) {
+                out << "  warning: " << source.description << "\n";
+            }
+            return kSuccess;
+        };
+    });
+
+    auto list = std::make_shared<ListCommand>();
+    CLI::App* listCommand = app.add_subcommand("list", "the work areas in a folder");
+    listCommand->add_option("folder", list->folder, "the folder")->required();
+    listCommand->add_flag("--json", list->json, "print one JSON object");
+    listCommand->callback([list, &action] {
+        action = [list](std::ostream& out, std::ostream&) {
+            const auto entries = workarea::listWorkAreas(list->folder);
+            nlohmann::ordered_json areas = nlohmann::ordered_json::array();
+            for (const workarea::WorkAreaEntry& entry : entries) {
+                const workarea::Manifest& m = entry.manifest;
+                const std::uint64_t bytes = workarea::workAreaBytes(entry.path);
+                const bool changed = workarea::checkSource(m).changed;
+                if (list->json) {
+                    areas.push_back({{"path", absolutePath(entry.path)},
+                                     {"inlines", m.inlines.count},
+                                     {"crosslines", m.crosslines.count},
+                                     {"samples", m.samples.count},
+                                     {"bytes", bytes},
+                                     {"source", m.source.path},
+                                     {"source_changed", changed}});
+                } else {
+                    out << std::left << std::setw(40) << entry.path << std::right << std::setw(7)
+                        << m.inlines.count << " x " << std::setw(6) << m.crosslines.count << " x "
+                        << std::setw(6) << m.samples.count << std::setw(10) << (bytes >> 20)
+                        << " MiB  " << m.source.path << (changed ? "  (source changed)" : "")
+                        << "\n";
+                }
+            }
+            if (list->json) {
+                out << nlohmann::ordered_json{{"folder", absolutePath(list->folder)},
+                                              {"work_areas", areas}}
+                           .dump()
+                    << "\n";
+            }
+            return kSuccess;
+        };
+    });
+
+    auto target = std::make_shared<std::string>();
+    CLI::App* deleteCommand = app.add_subcommand("delete", "remove a work area");
+    deleteCommand->add_option("workarea", *target, "the work area folder")->required();
+    deleteCommand->callback([target, &action] {
+        action = [target](std::ostream& out, std::ostream&) {
+            workarea::deleteWorkArea(*target);
+            out << "deleted " << absolutePath(*target) << "\n";
+            return kSuccess;
+        };
+    });
+}
+
+}  // namespace seisview::tools

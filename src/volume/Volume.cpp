@@ -1,0 +1,109 @@
+#include "seisview/volume/Volume.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace seisview::volume {
+
+struct Volume::Mapping {
+    void* address = nullptr;
+    std::size_t size = 0;
+    ~Mapping() {
+        if (address != nullptr) {
+            ::munmap(address, size);
+        }
+    }
+};
+
+Volume Volume::fromSamples(const Dims& dims, std::vector<float> samples) {
+    if (samples.size() != dims.count() || dims.count() == 0) {
+        throw VolumeError("a volume of " + std::to_string(dims.samples) + " x " +
+                          std::to_string(dims.crosslines) + " x " + std::to_string(dims.inlines) +
+                          " needs that many samples, not " + std::to_string(samples.size()));
+    }
+    Volume v;
+    v.dims_ = dims;
+    auto memory = std::make_shared<const std::vector<float>>(std::move(samples));
+    v.data_ = memory->data();
+    v.memory_ = std::move(memory);
+    return v;
+}
+
+Volume Volume::mapFile(const std::string& path, std::uint64_t offset, const Dims& dims) {
+    if (dims.count() == 0) {
+        throw VolumeError(path + ": the volume has no samples");
+    }
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        throw VolumeError(path + ": cannot open: " + std::strerror(errno));
+    }
+    struct stat info {};
+    ::fstat(fd, &info);
+    const std::uint64_t needed = offset + dims.count() * sizeof(float);
+    if (static_cast<std::uint64_t>(info.st_size) < needed || offset % alignof(float) != 0) {
+        ::close(fd);
+        throw VolumeError(path + ": is " + std::to_string(info.st_size) + " bytes, too short for " +
+                          std::to_string(dims.count()) + " samples at byte " +
+                          std::to_string(offset));
+    }
+    void* address = ::mmap(nullptr, needed, PROT_READ, MAP_SHARED, fd, 0);
+    const int error = errno;
+    ::close(fd);
+    if (address == MAP_FAILED) {
+        throw VolumeError(path + ": cannot map: " + std::strerror(error));
+    }
+    // Slices jump through the file: read what they touch, not the pages around it.
+    ::madvise(address, needed, MADV_RANDOM);
+    auto mapping = std::make_shared<Mapping>();
+    mapping->address = address;
+    mapping->size = needed;
+    Volume v;
+    v.dims_ = dims;
+    v.data_ = reinterpret_cast<const float*>(static_cast<const char*>(address) + offset);
+    v.mapping_ = std::move(mapping);
+    return v;
+}
+
+const float* Volume::inlineSlice(std::int64_t inlineIndex) const {
+    if (inlineIndex < 0 || inlineIndex >= dims_.inlines) {
+        throw VolumeError("inline index " + std::to_string(inlineIndex) + " outside 0.." +
+                          std::to_string(dims_.inlines - 1));
+    }
+    return data_ + index(0, 0, inlineIndex);
+}
+
+std::vector<float> Volume::crosslineSlice(std::int64_t crosslineIndex) const {
+    if (crosslineIndex < 0 || crosslineIndex >= dims_.crosslines) {
+        throw VolumeError("crossline index " + std::to_string(crosslineIndex) + " outside 0.." +
+                          std::to_string(dims_.crosslines - 1));
+    }
+    const auto ns = static_cast<std::size_t>(dims_.samples);
+    std::vector<float> slice(static_cast<std::size_t>(dims_.inlines) * ns);
+    for (std::int64_t il = 0; il < dims_.inlines; ++il) {
+        std::memcpy(slice.data() + static_cast<std::size_t>(il) * ns,
+                    data_ + index(0, crosslineIndex, il), ns * sizeof(float));
+    }
+    return slice;
+}
+
+std::vector<float> Volume::timeSlice(std::int64_t sampleIndex) const {
+    if (sampleIndex < 0 || sampleIndex >= dims_.samples) {
+        throw VolumeError("sample index " + std::to_string(sampleIndex) + " outside 0.." +
+                          std::to_string(dims_.samples - 1));
+    }
+    const auto traces = static_cast<std::size_t>(dims_.inlines * dims_.crosslines);
+    std::vector<float> slice(traces);
+    const auto ns = static_cast<std::size_t>(dims_.samples);
+    const float* first = data_ + sampleIndex;
+    for (std::size_t t = 0; t < traces; ++t) {
+        slice[t] = first[t * ns];
+    }
+    return slice;
+}
+
+}  // namespace seisview::volume

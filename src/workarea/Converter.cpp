@@ -1,0 +1,628 @@
+#include "seisview/workarea/Converter.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+#include "seisview/segy/Error.h"
+#include "seisview/workarea/Vti.h"
+#include "seisview/workarea/WorkArea.h"
+
+namespace seisview::workarea {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kPartialMarker = ".seisview-partial-";
+constexpr std::int64_t kCellsPerChunk = 64;
+constexpr int kHistogramBins = 1 << 16;
+
+std::string errnoText() {
+    return std::strerror(errno);
+}
+
+// A file descriptor closed at the end of its scope.
+class FileHandle {
+  public:
+    explicit FileHandle(int fd) : fd_(fd) {}
+    ~FileHandle() {
+        if (fd_ >= 0) {
+            ::close(fd_);
+        }
+    }
+    FileHandle(const FileHandle&) = delete;
+    FileHandle& operator=(const FileHandle&) = delete;
+    int get() const { return fd_; }
+
+  private:
+    int fd_;
+};
+
+void fsyncPath(const fs::path& path) {
+    FileHandle fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+    if (fd.get() < 0 || ::fsync(fd.get()) != 0) {
+        throw WorkAreaError(path.string(), "cannot flush to disk: " + errnoText());
+    }
+}
+
+void writeAll(int fd, const void* data, std::size_t size, std::uint64_t offset,
+              const fs::path& path) {
+    const auto* bytes = static_cast<const char*>(data);
+    while (size > 0) {
+        const ssize_t written = ::pwrite(fd, bytes, size, static_cast<off_t>(offset));
+        if (written < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            throw WorkAreaError(path.string(), "cannot write: " + errnoText());
+        }
+        bytes += written;
+        size -= static_cast<std::size_t>(written);
+        offset += static_cast<std::uint64_t>(written);
+    }
+}
+
+void writeFileDurably(const fs::path& path, const std::string& content) {
+    FileHandle fd(::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
+    if (fd.get() < 0) {
+        throw WorkAreaError(path.string(), "cannot create: " + errnoText());
+    }
+    writeAll(fd.get(), content.data(), content.size(), 0, path);
+    if (::fsync(fd.get()) != 0) {
+        throw WorkAreaError(path.string(), "cannot flush to disk: " + errnoText());
+    }
+}
+
+// Temporary folders of conversions of the same target whose process is gone (killed, crashed).
+void removeStaleTemporaries(const fs::path& parent, const std::string& name) {
+    const std::string prefix = "." + name + kPartialMarker;
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(parent, error)) {
+        const std::string file = entry.path().filename().string();
+        if (file.rfind(prefix, 0) != 0) {
+            continue;
+        }
+        const long pid = std::strtol(file.c_str() + prefix.size(), nullptr, 10);
+        if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+            fs::remove_all(entry.path(), error);
+        }
+    }
+}
+
+std::string utcNow() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    ::gmtime_r(&now, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    return text;
+}
+
+LineAxis toAxis(const segy::LineAxis& a) {
+    return {a.first, a.last, a.step, a.count};
+}
+
+// Per-thread sums, merged at the end.
+struct Tally {
+    double min = std::numeric_limits<double>::infinity();
+    double max = -std::numeric_limits<double>::infinity();
+    double sum = 0.0;
+    double sumOfSquares = 0.0;
+    std::uint64_t finite = 0;
+    std::uint64_t nonFinite = 0;
+    segy::DecodeStats decode;
+    // Least squares of CDP X and Y against (1, inline index, crossline index).
+    double normal[3][3] = {};
+    double rightX[3] = {};
+    double rightY[3] = {};
+    std::uint64_t located = 0;
+
+    void add(const Tally& o) {
+        min = std::min(min, o.min);
+        max = std::max(max, o.max);
+        sum += o.sum;
+        sumOfSquares += o.sumOfSquares;
+        finite += o.finite;
+        nonFinite += o.nonFinite;
+        decode += o.decode;
+        for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) {
+                normal[r][c] += o.normal[r][c];
+            }
+            rightX[r] += o.rightX[r];
+            rightY[r] += o.rightY[r];
+        }
+        located += o.located;
+    }
+};
+
+double applyScalar(std::int64_t value, std::int64_t scalar) {
+    if (scalar > 0) {
+        return static_cast<double>(value) * static_cast<double>(scalar);
+    }
+    if (scalar < 0) {
+        return static_cast<double>(value) / static_cast<double>(-scalar);
+    }
+    return static_cast<double>(value);
+}
+
+// Solves the 3x3 normal equations; an axis with a single line has no slope, so its row and column
+// drop out (the coefficient stays 0).
+std::array<double, 3> solveNormal(const double a[3][3], const double b[3]) {
+    std::array<bool, 3> use = {true,
+                               a[1][1] * a[0][0] - a[0][1] * a[0][1] > 1e-9 * a[0][0] * a[0][0],
+                               a[2][2] * a[0][0] - a[0][2] * a[0][2] > 1e-9 * a[0][0] * a[0][0]};
+    double m[3][4] = {};
+    int index[3];
+    int n = 0;
+    for (int i = 0; i < 3; ++i) {
+        if (use[i]) {
+            index[n++] = i;
+        }
+    }
+    for (int r = 0; r < n; ++r) {
+        for (int c = 0; c < n; ++c) {
+            m[r][c] = a[index[r]][index[c]];
+        }
+        m[r][n] = b[index[r]];
+    }
+    for (int col = 0; col < n; ++col) {  // Gauss-Jordan with partial pivoting
+        int pivot = col;
+        for (int r = col + 1; r < n; ++r) {
+            if (std::fabs(m[r][col]) > std::fabs(m[pivot][col])) {
+                pivot = r;
+            }
+        }
+        std::swap(m[col], m[pivot]);
+        for (int r = 0; r < n; ++r) {
+            if (r != col && m[col][col] != 0.0) {
+                const double f = m[r][col] / m[col][col];
+                for (int c = col; c <= n; ++c) {
+                    m[r][c] -= f * m[col][c];
+                }
+            }
+        }
+    }
+    std::array<double, 3> x = {0.0, 0.0, 0.0};
+    for (int r = 0; r < n; ++r) {
+        x[index[r]] = m[r][r] != 0.0 ? m[r][n] / m[r][r] : 0.0;
+    }
+    return x;
+}
+
+struct TraceCoordinates {
+    double x;
+    double y;
+};
+
+// CDP X/Y of a trace with the coordinate scalar applied, relative to `origin` (so that the
+// least-squares sums keep their precision).
+TraceCoordinates traceCoordinates(const segy::SegyFile& file, std::int64_t trace,
+                                  const TraceCoordinates& origin) {
+    const std::int64_t scalar = file.traceField(trace, segy::tracebyte::kCoordinateScalar, 2);
+    return {applyScalar(file.traceField(trace, segy::tracebyte::kCdpX, 4), scalar) - origin.x,
+            applyScalar(file.traceField(trace, segy::tracebyte::kCdpY, 4), scalar) - origin.y};
+}
+
+std::optional<Coordinates> fitCoordinates(const Tally& t, const segy::Geometry& g,
+                                          const segy::SegyFile& file,
+                                          const TraceCoordinates& origin) {
+    if (t.located == 0) {
+        return std::nullopt;
+    }
+    const auto cx = solveNormal(t.normal, t.rightX);
+    const auto cy = solveNormal(t.normal, t.rightY);
+    Coordinates c;
+    const std::int64_t lastI = g.inlines->count - 1;
+    const std::int64_t lastJ = g.crosslines->count - 1;
+    const std::array<std::pair<std::int64_t, std::int64_t>, 4> corners = {
+        std::pair{std::int64_t{0}, std::int64_t{0}}, {0, lastJ}, {lastI, lastJ}, {lastI, 0}};
+    const auto fitted = [&](double i, double j) {
+        return TraceCoordinates{cx[0] + cx[1] * i + cx[2] * j, cy[0] + cy[1] * i + cy[2] * j};
+    };
+    for (std::size_t k = 0; k < 4; ++k) {
+        const auto [i, j] = corners[k];
+        const TraceCoordinates p = fitted(static_cast<double>(i), static_cast<double>(j));
+        c.corners[k] = {g.inlines->lineAt(i), g.crosslines->lineAt(j), p.x + origin.x,
+                        p.y + origin.y};
+    }
+    c.inlineSpacing = std::hypot(cx[1], cy[1]);
+    c.crosslineSpacing = std::hypot(cx[2], cy[2]);
+    const double rotation = std::atan2(cx[2], cy[2]) * 180.0 / 3.14159265358979323846;
+    c.rotationDeg = rotation < 0.0 ? rotation + 360.0 : rotation;
+    // How far the traces lie from the fitted grid (headers only: no samples are read).
+    double squares = 0.0;
+    const auto nxl = g.crosslines->count;
+    for (std::size_t cell = 0; cell < g.traceIndexGrid.size(); ++cell) {
+        const std::int64_t trace = g.traceIndexGrid[cell];
+        if (trace < 0) {
+            continue;
+        }
+        const TraceCoordinates actual = traceCoordinates(file, trace, origin);
+        if (actual.x == -origin.x && actual.y == -origin.y) {
+            continue;  // no coordinates in this trace
+        }
+        const auto i = static_cast<double>(static_cast<std::int64_t>(cell) / nxl);
+        const auto j = static_cast<double>(static_cast<std::int64_t>(cell) % nxl);
+        const TraceCoordinates p = fitted(i, j);
+        squares += (actual.x - p.x) * (actual.x - p.x) + (actual.y - p.y) * (actual.y - p.y);
+    }
+    c.fitResidual = std::sqrt(squares / static_cast<double>(t.located));
+    return c;
+}
+
+// Runs `work(worker)` on `threads` threads while this thread reports progress every 100 ms.
+// Returns false when the callback cancelled.
+template <typename Work>
+bool runParallel(unsigned threads, Work work, const std::atomic<std::int64_t>& done,
+                 std::int64_t total, std::atomic<bool>& stop, const ConvertCallback& progress,
+                 std::uint64_t bytesPerUnit, std::chrono::steady_clock::time_point start) {
+    if (progress &&
+        !progress(
+            {0.0, 0,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()})) {
+        return false;  // cancelled before any work
+    }
+    std::vector<std::thread> pool;
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+    std::atomic<unsigned> running{threads};
+    for (unsigned w = 0; w < threads; ++w) {
+        pool.emplace_back([&, w] {
+            try {
+                work(w);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(failureMutex);
+                if (!failure) {
+                    failure = std::current_exception();
+                }
+                stop = true;
+            }
+            --running;
+        });
+    }
+    bool cancelled = false;
+    auto lastReport = std::chrono::steady_clock::time_point{};
+    while (running.load() > 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        const auto now = std::chrono::steady_clock::now();
+        if (progress && !cancelled && now - lastReport >= std::chrono::milliseconds(100)) {
+            lastReport = now;
+            const std::int64_t finished = done.load();
+            ConvertProgress report;
+            report.fraction = total > 0 ? static_cast<double>(finished) / total : 1.0;
+            report.bytesRead = static_cast<std::uint64_t>(finished) * bytesPerUnit;
+            report.seconds = std::chrono::duration<double>(now - start).count();
+            if (!progress(report)) {
+                cancelled = true;
+                stop = true;
+            }
+        }
+    }
+    for (auto& thread : pool) {
+        thread.join();
+    }
+    if (failure) {
+        std::rethrow_exception(failure);
+    }
+    return !cancelled;
+}
+
+}  // namespace
+
+ConvertResult convertToWorkArea(const std::string& source, const std::string& target,
+                                const ConvertOptions& options, const ConvertCallback& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    const segy::SegyFile file(source, options.open);
+    if (file.traceCount() == 0) {
+        throw segy::SegyError(file.path(), "holds no traces after its headers",
+                              file.firstTraceOffset());
+    }
+    const segy::Geometry geometry = segy::inferGeometry(file, options.keys);
+    if (!geometry.structured()) {
+        throw WorkAreaError(source, "is unstructured: " + geometry.unstructuredReason +
+                                        ". A work area holds a 3-D post-stack survey");
+    }
+    if (geometry.prestack()) {
+        throw WorkAreaError(source, "is pre-stack: " + std::to_string(geometry.offsets) +
+                                        " offsets per inline/crossline (offset at byte " +
+                                        std::to_string(options.keys.offsetByte) +
+                                        "). A work area holds a post-stack volume");
+    }
+
+    const fs::path targetPath = fs::absolute(target).lexically_normal();
+    const fs::path parent = targetPath.parent_path();
+    const std::string name = targetPath.filename().string();
+    if (name.empty() || name == "." || name == "..") {
+        throw WorkAreaError(target, "is not a name for a work area folder");
+    }
+    if (!fs::is_directory(parent)) {
+        throw WorkAreaError(parent.string(), "no such folder to create the work area in");
+    }
+    const bool replacing = fs::exists(targetPath);
+    if (replacing && !isWorkArea(targetPath.string())) {
+        throw WorkAreaError(targetPath.string(),
+                            "exists and is not a work area: choose another name");
+    }
+    if (replacing && !options.overwrite) {
+        throw WorkAreaError(targetPath.string(),
+                            "a work area exists here already: give --force to replace it");
+    }
+
+    const std::int64_t ns = file.samplesPerTrace();
+    const std::int64_t nxl = geometry.crosslines->count;
+    const std::int64_t nil = geometry.inlines->count;
+    const std::int64_t cells = nxl * nil;
+    const VtiLayout layout = vtiLayout(
+        {ns, nxl, nil},
+        {file.sampling().firstMs, static_cast<double>(geometry.crosslines->first),
+         static_cast<double>(geometry.inlines->first)},
+        {file.sampling().intervalUs / 1000.0, static_cast<double>(geometry.crosslines->step),
+         static_cast<double>(geometry.inlines->step)},
+        "amplitude");
+
+    struct statvfs space {};
+    if (::statvfs(parent.c_str(), &space) == 0) {
+        const std::uint64_t free = static_cast<std::uint64_t>(space.f_bavail) * space.f_frsize;
+        const std::uint64_t needed =
+            layout.fileSize() + static_cast<std::uint64_t>(cells) + (1u << 20);
+        if (free < needed) {
+            throw WorkAreaError(parent.string(), "not enough free space: the work area needs " +
+                                                     std::to_string(needed >> 20) + " MiB, " +
+                                                     std::to_string(free >> 20) + " MiB are free");
+        }
+    }
+
+    removeStaleTemporaries(parent, name);
+    const fs::path temporary = parent / ("." + name + kPartialMarker + std::to_string(::getpid()));
+    if (::mkdir(temporary.c_str(), 0755) != 0) {
+        throw WorkAreaError(parent.string(), "cannot create the work area here: " + errnoText());
+    }
+    struct Cleanup {
+        fs::path path;
+        bool keep = false;
+        ~Cleanup() {
+            if (!keep) {
+                std::error_code ignored;
+                fs::remove_all(path, ignored);
+            }
+        }
+    } cleanup{temporary};
+
+    // The volume file: header, space for the samples (fallocate, so a full disk fails now),
+    // trailer; the samples are written through a shared map.
+    const fs::path volumePath = temporary / kVolumeName;
+    FileHandle volume(::open(volumePath.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
+    if (volume.get() < 0) {
+        throw WorkAreaError(volumePath.string(), "cannot create: " + errnoText());
+    }
+    const int allocated = ::posix_fallocate(volume.get(), 0, static_cast<off_t>(layout.fileSize()));
+    if (allocated != 0) {
+        throw WorkAreaError(volumePath.string(), "cannot reserve " +
+                                                     std::to_string(layout.fileSize() >> 20) +
+                                                     " MiB: " + std::strerror(allocated));
+    }
+    writeAll(volume.get(), layout.header.data(), layout.header.size(), 0, volumePath);
+    writeAll(volume.get(), layout.trailer.data(), layout.trailer.size(),
+             layout.dataOffset + layout.dataBytes, volumePath);
+    const std::size_t mapBytes = layout.dataOffset + layout.dataBytes;
+    void* mapped = ::mmap(nullptr, mapBytes, PROT_READ | PROT_WRITE, MAP_SHARED, volume.get(), 0);
+    if (mapped == MAP_FAILED) {
+        throw WorkAreaError(volumePath.string(), "cannot map for writing: " + errnoText());
+    }
+    struct Unmap {
+        void* address;
+        std::size_t size;
+        ~Unmap() { ::munmap(address, size); }
+    } unmap{mapped, mapBytes};
+    float* samples = reinterpret_cast<float*>(static_cast<char*>(mapped) + layout.dataOffset);
+
+    // Decode: workers take chunks of grid positions (inline-major, crossline fastest) so that the
+    // volume is written front to back; missing positions stay zero.
+    std::vector<std::uint8_t> mask(static_cast<std::size_t>(cells), 0);
+    const unsigned threads =
+        std::max(1u, options.threads != 0 ? options.threads : std::thread::hardware_concurrency());
+    std::vector<Tally> tallies(threads);
+    std::atomic<std::int64_t> nextCell{0};
+    std::atomic<std::int64_t> doneCells{0};
+    std::atomic<bool> stop{false};
+    file.map().adviseSequential();
+    const TraceCoordinates origin = traceCoordinates(file, 0, {0.0, 0.0});
+    const auto decodeWork = [&](unsigned worker) {
+        Tally& t = tallies[worker];
+        while (!stop.load(std::memory_order_relaxed)) {
+            const std::int64_t first = nextCell.fetch_add(kCellsPerChunk);
+            if (first >= cells) {
+                break;
+            }
+            const std::int64_t last = std::min(cells, first + kCellsPerChunk);
+            for (std::int64_t cell = first; cell < last; ++cell) {
+                const std::int64_t trace = geometry.traceIndexGrid[cell];
+                if (trace < 0) {
+                    continue;
+                }
+                mask[cell] = 1;
+                float* out = samples + cell * ns;
+                t.decode += file.readTrace(trace, out);
+                for (std::int64_t s = 0; s < ns; ++s) {
+                    const float v = out[s];
+                    if (std::isfinite(v)) {
+                        t.min = std::min(t.min, static_cast<double>(v));
+                        t.max = std::max(t.max, static_cast<double>(v));
+                        t.sum += v;
+                        t.sumOfSquares += static_cast<double>(v) * v;
+                        ++t.finite;
+                    } else {
+                        ++t.nonFinite;
+                    }
+                }
+                const auto [x, y] = traceCoordinates(file, trace, origin);
+                if (x != -origin.x || y != -origin.y) {  // both 0: the trace has none
+                    const double basis[3] = {1.0, static_cast<double>(cell / nxl),
+                                             static_cast<double>(cell % nxl)};
+                    for (int r = 0; r < 3; ++r) {
+                        for (int c = 0; c < 3; ++c) {
+                            t.normal[r][c] += basis[r] * basis[c];
+                        }
+                        t.rightX[r] += basis[r] * x;
+                        t.rightY[r] += basis[r] * y;
+                    }
+                    ++t.located;
+                }
+            }
+            doneCells.fetch_add(last - first);
+        }
+    };
+    const std::uint64_t bytesPerCell = static_cast<std::uint64_t>(cells) > 0
+                                           ? file.fileSize() / static_cast<std::uint64_t>(cells)
+                                           : 0;
+    if (!runParallel(threads, decodeWork, doneCells, cells, stop, progress, bytesPerCell, start)) {
+        throw ConversionCancelled(targetPath.string(), "conversion cancelled");
+    }
+    Tally total;
+    for (const Tally& t : tallies) {
+        total.add(t);
+    }
+
+    // Percentiles from a histogram over [min, max] (bins of (max - min) / 65536).
+    Statistics statistics;
+    statistics.samples = total.finite;
+    statistics.nonFinite = total.nonFinite;
+    statistics.overflowed = total.decode.overflowed;
+    if (total.finite > 0) {
+        statistics.min = total.min;
+        statistics.max = total.max;
+        statistics.mean = total.sum / static_cast<double>(total.finite);
+        statistics.rms = std::sqrt(total.sumOfSquares / static_cast<double>(total.finite));
+        std::vector<std::vector<std::uint64_t>> histograms(
+            threads, std::vector<std::uint64_t>(kHistogramBins, 0));
+        const double width = (total.max - total.min) / kHistogramBins;
+        std::atomic<std::int64_t> nextBlock{0};
+        std::atomic<std::int64_t> doneBlocks{0};
+        const auto histogramWork = [&](unsigned worker) {
+            std::vector<std::uint64_t>& h = histograms[worker];
+            for (std::int64_t first; (first = nextBlock.fetch_add(kCellsPerChunk)) < cells;) {
+                const std::int64_t last = std::min(cells, first + kCellsPerChunk);
+                for (std::int64_t cell = first; cell < last; ++cell) {
+                    if (!mask[cell]) {
+                        continue;
+                    }
+                    const float* values = samples + cell * ns;
+                    for (std::int64_t s = 0; s < ns; ++s) {
+                        if (std::isfinite(values[s])) {
+                            const double position =
+                                width > 0.0 ? (values[s] - total.min) / width : 0.0;
+                            const auto bin =
+                                static_cast<int>(std::min<double>(position, kHistogramBins - 1));
+                            ++h[bin];
+                        }
+                    }
+                }
+            }
+        };
+        std::atomic<bool> noStop{false};
+        runParallel(threads, histogramWork, doneBlocks, cells, noStop, {}, 0, start);
+        std::vector<std::uint64_t> merged(kHistogramBins, 0);
+        for (const auto& h : histograms) {
+            for (int b = 0; b < kHistogramBins; ++b) {
+                merged[b] += h[b];
+            }
+        }
+        for (double p : kPercentiles) {
+            const double rank = p / 100.0 * static_cast<double>(total.finite);
+            double cumulative = 0.0;
+            double value = total.max;
+            for (int b = 0; b < kHistogramBins; ++b) {
+                const double count = static_cast<double>(merged[b]);
+                if (cumulative + count >= rank && count > 0) {
+                    value = total.min + width * (b + (rank - cumulative) / count);
+                    break;
+                }
+                cumulative += count;
+            }
+            statistics.percentiles.emplace_back(p, std::clamp(value, total.min, total.max));
+        }
+    }
+
+    if (::msync(mapped, mapBytes, MS_SYNC) != 0 || ::fsync(volume.get()) != 0) {
+        throw WorkAreaError(volumePath.string(), "cannot flush to disk: " + errnoText());
+    }
+
+    writeFileDurably(temporary / kTraceMaskName,
+                     std::string(reinterpret_cast<const char*>(mask.data()), mask.size()));
+
+    Manifest manifest;
+    manifest.created = utcNow();
+    std::error_code ignored;
+    manifest.source.path = fs::absolute(source, ignored).lexically_normal().string();
+    manifest.source.size = file.fileSize();
+    manifest.source.modificationTimeNs = file.map().modificationTimeNs();
+    manifest.source.inlineByte = options.keys.inlineByte;
+    manifest.source.crosslineByte = options.keys.crosslineByte;
+    manifest.source.offsetByte = options.keys.offsetByte;
+    manifest.source.endian = segy::endianName(file.endian());
+    manifest.source.format = static_cast<int>(file.format());
+    manifest.source.endianOption = options.endianOption;
+    manifest.source.formatOption = options.formatOption;
+    manifest.volume.offset = layout.dataOffset;
+    manifest.inlines = toAxis(*geometry.inlines);
+    manifest.crosslines = toAxis(*geometry.crosslines);
+    manifest.samples = {ns, file.sampling().intervalUs, file.sampling().firstMs, "ms"};
+    manifest.coordinates = fitCoordinates(total, geometry, file, origin);
+    manifest.missingTraces = geometry.missing.size();
+    manifest.statistics = statistics;
+    writeFileDurably(temporary / kManifestName, toJson(manifest));
+    fsyncPath(temporary);
+
+    // Into place: a new name appears whole; an old work area is swapped out in one step.
+    if (replacing) {
+        if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, targetPath.c_str(),
+                        RENAME_EXCHANGE) != 0) {
+            throw WorkAreaError(targetPath.string(), "cannot replace: " + errnoText());
+        }
+        // The old work area now sits under the temporary name, which Cleanup removes.
+    } else {
+        if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, targetPath.c_str(),
+                        RENAME_NOREPLACE) != 0) {
+            throw WorkAreaError(targetPath.string(), "cannot move into place: " + errnoText());
+        }
+        cleanup.keep = true;
+    }
+    fsyncPath(parent);
+
+    ConvertResult result;
+    result.path = targetPath.string();
+    result.manifest = manifest;
+    result.warnings = file.warnings();
+    if (total.decode.overflowed > 0) {
+        result.warnings.push_back(std::to_string(total.decode.overflowed) +
+                                  " samples were beyond float's range and are stored as "
+                                  "+-3.4e38");
+    }
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (progress) {
+        progress({1.0, file.fileSize(), result.seconds});
+    }
+    return result;
+}
+
+}  // namespace seisview::workarea

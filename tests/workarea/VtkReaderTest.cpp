@@ -1,0 +1,71 @@
+// The work area's volume file as ParaView reads it, through vtkXMLImageDataReader: the same
+// dimensions, placement and samples as seisview's own map.
+
+#include <gtest/gtest.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkXMLImageDataReader.h>
+
+#include <cstring>
+
+#include "TestSupport.h"
+#include "TestSurveys.h"
+#include "seisview/volume/WorkAreaVolume.h"
+#include "seisview/workarea/Converter.h"
+
+namespace seisview::workarea {
+namespace {
+
+void expectVtkReadsWhatSeisviewMaps(const std::string& workArea) {
+    const volume::OpenWorkArea area = volume::openWorkArea(workArea);
+    const Manifest& m = area.manifest;
+    vtkNew<vtkXMLImageDataReader> reader;
+    const std::string file = workArea + "/" + m.volume.path;
+    ASSERT_TRUE(reader->CanReadFile(file.c_str()));
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkImageData* image = reader->GetOutput();
+    int dims[3];
+    image->GetDimensions(dims);
+    EXPECT_EQ(dims[0], m.samples.count);
+    EXPECT_EQ(dims[1], m.crosslines.count);
+    EXPECT_EQ(dims[2], m.inlines.count);
+    double origin[3];
+    double spacing[3];
+    image->GetOrigin(origin);
+    image->GetSpacing(spacing);
+    EXPECT_DOUBLE_EQ(origin[0], m.samples.firstMs);
+    EXPECT_DOUBLE_EQ(origin[1], static_cast<double>(m.crosslines.first));
+    EXPECT_DOUBLE_EQ(origin[2], static_cast<double>(m.inlines.first));
+    EXPECT_DOUBLE_EQ(spacing[0], m.samples.intervalUs / 1000.0);
+    EXPECT_DOUBLE_EQ(spacing[1], static_cast<double>(m.crosslines.step));
+    EXPECT_DOUBLE_EQ(spacing[2], static_cast<double>(m.inlines.step));
+    auto* values =
+        vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray(m.volume.array.c_str()));
+    ASSERT_NE(values, nullptr);
+    ASSERT_EQ(static_cast<std::uint64_t>(values->GetNumberOfTuples()), area.volume.dims().count());
+    EXPECT_EQ(
+        std::memcmp(values->GetPointer(0), area.volume.data(), area.volume.dims().count() * 4), 0);
+}
+
+TEST(VtkReader, ReadsASyntheticWorkAreaWithHolesAndDecreasingLines) {
+    test::TempDir dir;
+    auto keys = test::gridKeys(50, -1, 6, 10, 2, 5);
+    keys.erase(keys.begin() + 12);
+    test::writeSurvey(dir / "s.sgy", keys, 33);
+    convertToWorkArea((dir / "s.sgy").string(), (dir / "wa").string());
+    expectVtkReadsWhatSeisviewMaps((dir / "wa").string());
+}
+
+TEST(VtkReader, ReadsTheF3WorkArea) {
+    const auto f3 = test::sharedData() / "segy/segyio/f3.sgy";
+    SEISVIEW_REQUIRE_SHARED(f3);
+    test::TempDir dir;
+    convertToWorkArea(f3.string(), (dir / "f3").string());
+    expectVtkReadsWhatSeisviewMaps((dir / "f3").string());
+}
+
+}  // namespace
+}  // namespace seisview::workarea
