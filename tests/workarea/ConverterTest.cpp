@@ -1,6 +1,7 @@
 #include "seisview/workarea/Converter.h"
 
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -307,6 +308,36 @@ TEST(Convert, UnstructuredAndPrestackSourcesAreRefused) {
     EXPECT_THROW(convertToWorkArea((dir / "broken.sgy").string(), (dir / "wa").string()),
                  segy::SegyError);
     EXPECT_FALSE(fs::exists(dir / "wa"));
+}
+
+// A small tmpfs stands for a full disk: the free-space check refuses the conversion before
+// anything is written, and nothing is left on the file system.
+TEST(Convert, AFullDiskIsAClearErrorAndLeavesNothing) {
+    TempDir dir;
+    segy::SyntheticSpec spec = smallSpec();
+    spec.inlines = 40;
+    spec.crosslines = 40;
+    spec.samples = 400;  // a 2.5 MB volume
+    segy::writeSyntheticSurvey((dir / "s.sgy").string(), spec);
+    const fs::path small = dir / "small-disk";
+    fs::create_directory(small);
+    if (::mount("tmpfs", small.c_str(), "tmpfs", 0, "size=1m") != 0) {
+        GTEST_SKIP() << "cannot mount a tmpfs here (" << std::strerror(errno)
+                     << "); the full-disk case needs it";
+    }
+    struct Unmount {
+        std::string path;
+        ~Unmount() { ::umount(path.c_str()); }
+    } unmount{small.string()};
+    try {
+        convertToWorkArea((dir / "s.sgy").string(), (small / "wa").string());
+        ADD_FAILURE() << "converted onto a full disk";
+    } catch (const WorkAreaError& e) {
+        EXPECT_NE(std::string(e.what()).find("not enough free space"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find(small.string()), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::is_empty(small));
 }
 
 TEST(WorkArea, ChangedSourceIsNoticed) {

@@ -9,6 +9,8 @@
 #include <vtkXMLImageDataReader.h>
 
 #include <cstring>
+#include <filesystem>
+#include <stdexcept>
 
 #include "TestSupport.h"
 #include "TestSurveys.h"
@@ -65,6 +67,30 @@ TEST(VtkReader, ReadsTheF3WorkArea) {
     test::TempDir dir;
     convertToWorkArea(f3.string(), (dir / "f3").string());
     expectVtkReadsWhatSeisviewMaps((dir / "f3").string());
+}
+
+// Every shared file that converts (structured, post-stack) reads back the same through VTK.
+// ConverterTest shows the map holds segyio's cube, so VTK reads segyio's cube too.
+TEST(VtkReader, ReadsEveryConvertibleSharedFile) {
+    const auto data = test::sharedData() / "segy";
+    SEISVIEW_REQUIRE_SHARED(data);
+    test::TempDir dir;
+    int converted = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(data)) {
+        if (!entry.is_regular_file()) {
+            continue;
+        }
+        const auto target = dir / ("wa" + std::to_string(converted));
+        try {
+            convertToWorkArea(entry.path().string(), target.string());
+        } catch (const std::runtime_error&) {
+            continue;  // not SEG-Y, broken, unstructured or pre-stack: SegyioReferenceTest
+        }
+        SCOPED_TRACE(entry.path().string());
+        expectVtkReadsWhatSeisviewMaps(target.string());
+        ++converted;
+    }
+    EXPECT_GT(converted, 80);
 }
 
 }  // namespace
