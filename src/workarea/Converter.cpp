@@ -348,7 +348,10 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
                                         "). A work area holds a post-stack volume");
     }
 
-    const fs::path targetPath = fs::absolute(target).lexically_normal();
+    fs::path targetPath = fs::absolute(target).lexically_normal();
+    if (!targetPath.has_filename()) {  // "area/" or "area/.": the folder itself
+        targetPath = targetPath.parent_path();
+    }
     const fs::path parent = targetPath.parent_path();
     const std::string name = targetPath.filename().string();
     if (name.empty() || name == "." || name == "..") {
@@ -497,6 +500,16 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
     if (!runParallel(threads, decodeWork, doneCells, cells, stop, progress, bytesPerCell, start)) {
         throw ConversionCancelled(targetPath.string(), "conversion cancelled");
     }
+    // After the decoding, the remaining steps (statistics, flushing, the manifest) still take
+    // seconds on a large survey: a cancel is honoured until the work area is renamed into place.
+    const auto cancelIfAsked = [&] {
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (progress && !progress({1.0, file.fileSize(), seconds})) {
+            throw ConversionCancelled(targetPath.string(), "conversion cancelled");
+        }
+    };
+    cancelIfAsked();
     Tally total;
     for (const Tally& t : tallies) {
         total.add(t);
@@ -517,9 +530,11 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
         const double width = (total.max - total.min) / kHistogramBins;
         std::atomic<std::int64_t> nextBlock{0};
         std::atomic<std::int64_t> doneBlocks{0};
+        std::atomic<bool> stopHistogram{false};
         const auto histogramWork = [&](unsigned worker) {
             std::vector<std::uint64_t>& h = histograms[worker];
-            for (std::int64_t first; (first = nextBlock.fetch_add(kCellsPerChunk)) < cells;) {
+            for (std::int64_t first; !stopHistogram.load(std::memory_order_relaxed) &&
+                                     (first = nextBlock.fetch_add(kCellsPerChunk)) < cells;) {
                 const std::int64_t last = std::min(cells, first + kCellsPerChunk);
                 for (std::int64_t cell = first; cell < last; ++cell) {
                     if (!mask[cell]) {
@@ -538,8 +553,13 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
                 }
             }
         };
-        std::atomic<bool> noStop{false};
-        runParallel(threads, histogramWork, doneBlocks, cells, noStop, {}, 0, start);
+        const auto stillWanted = [&](const ConvertProgress& p) {
+            return !progress || progress({1.0, file.fileSize(), p.seconds});
+        };
+        if (!runParallel(threads, histogramWork, doneBlocks, cells, stopHistogram, stillWanted, 0,
+                         start)) {
+            throw ConversionCancelled(targetPath.string(), "conversion cancelled");
+        }
         std::vector<std::uint64_t> merged(kHistogramBins, 0);
         for (const auto& h : histograms) {
             for (int b = 0; b < kHistogramBins; ++b) {
@@ -562,6 +582,7 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
         }
     }
 
+    cancelIfAsked();
     if (::msync(mapped, mapBytes, MS_SYNC) != 0 || ::fsync(volume.get()) != 0) {
         throw WorkAreaError(volumePath.string(), "cannot flush to disk: " + errnoText());
     }
@@ -592,6 +613,7 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
     writeFileDurably(temporary / kManifestName, toJson(manifest));
     fsyncPath(temporary);
 
+    cancelIfAsked();
     // Into place: a new name appears whole; an old work area is swapped out in one step.
     if (replacing) {
         if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, targetPath.c_str(),
