@@ -1,5 +1,6 @@
 # workarea: the work area folder, its manifest and the SEG-Y converter. No VTK, no Qt.
 add_library(seisview_workarea
+  AmplitudeTally.cpp
   Converter.cpp
   Manifest.cpp
   Vti.cpp

@@ -24,6 +24,7 @@
 #include <utility>
 
 #include "seisview/segy/Error.h"
+#include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Vti.h"
 #include "seisview/workarea/WorkArea.h"
 
@@ -33,7 +34,6 @@ namespace {
 
 constexpr const char* kPartialMarker = ".seisview-partial-";
 constexpr std::int64_t kCellsPerChunk = 64;
-constexpr int kHistogramBins = 1 << 16;
 
 std::string errnoText() {
     return std::strerror(errno);
@@ -122,12 +122,7 @@ LineAxis toAxis(const segy::LineAxis& a) {
 
 // Per-thread sums, merged at the end.
 struct Tally {
-    double min = std::numeric_limits<double>::infinity();
-    double max = -std::numeric_limits<double>::infinity();
-    double sum = 0.0;
-    double sumOfSquares = 0.0;
-    std::uint64_t finite = 0;
-    std::uint64_t nonFinite = 0;
+    AmplitudeTally amplitudes;
     segy::DecodeStats decode;
     // Least squares of CDP X and Y against (1, inline index, crossline index).
     double normal[3][3] = {};
@@ -136,12 +131,7 @@ struct Tally {
     std::uint64_t located = 0;
 
     void add(const Tally& o) {
-        min = std::min(min, o.min);
-        max = std::max(max, o.max);
-        sum += o.sum;
-        sumOfSquares += o.sumOfSquares;
-        finite += o.finite;
-        nonFinite += o.nonFinite;
+        amplitudes.merge(o.amplitudes);
         decode += o.decode;
         for (int r = 0; r < 3; ++r) {
             for (int c = 0; c < 3; ++c) {
@@ -411,7 +401,7 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
     } cleanup{temporary};
 
     // The volume file: header, space for the samples (fallocate, so a full disk fails now),
-    // trailer; the samples are written through a shared map.
+    // trailer.
     const fs::path volumePath = temporary / kVolumeName;
     FileHandle volume(::open(volumePath.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
     if (volume.get() < 0) {
@@ -426,17 +416,7 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
     writeAll(volume.get(), layout.header.data(), layout.header.size(), 0, volumePath);
     writeAll(volume.get(), layout.trailer.data(), layout.trailer.size(),
              layout.dataOffset + layout.dataBytes, volumePath);
-    const std::size_t mapBytes = layout.dataOffset + layout.dataBytes;
-    void* mapped = ::mmap(nullptr, mapBytes, PROT_READ | PROT_WRITE, MAP_SHARED, volume.get(), 0);
-    if (mapped == MAP_FAILED) {
-        throw WorkAreaError(volumePath.string(), "cannot map for writing: " + errnoText());
-    }
-    struct Unmap {
-        void* address;
-        std::size_t size;
-        ~Unmap() { ::munmap(address, size); }
-    } unmap{mapped, mapBytes};
-    float* samples = reinterpret_cast<float*>(static_cast<char*>(mapped) + layout.dataOffset);
+    // Workers decode chunks of traces into their own buffers and write each with one pwrite.
 
     // Decode: workers take chunks of grid positions (inline-major, crossline fastest) so that the
     // volume is written front to back; missing positions stay zero.
@@ -451,6 +431,7 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
     const TraceCoordinates origin = traceCoordinates(file, 0, {0.0, 0.0});
     const auto decodeWork = [&](unsigned worker) {
         Tally& t = tallies[worker];
+        std::vector<float> chunk(static_cast<std::size_t>(kCellsPerChunk * ns));
         while (!stop.load(std::memory_order_relaxed)) {
             const std::int64_t first = nextCell.fetch_add(kCellsPerChunk);
             if (first >= cells) {
@@ -458,25 +439,15 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
             }
             const std::int64_t last = std::min(cells, first + kCellsPerChunk);
             for (std::int64_t cell = first; cell < last; ++cell) {
+                float* out = chunk.data() + (cell - first) * ns;
                 const std::int64_t trace = geometry.traceIndexGrid[cell];
                 if (trace < 0) {
+                    std::fill(out, out + ns, 0.0f);
                     continue;
                 }
                 mask[cell] = 1;
-                float* out = samples + cell * ns;
                 t.decode += file.readTrace(trace, out);
-                for (std::int64_t s = 0; s < ns; ++s) {
-                    const float v = out[s];
-                    if (std::isfinite(v)) {
-                        t.min = std::min(t.min, static_cast<double>(v));
-                        t.max = std::max(t.max, static_cast<double>(v));
-                        t.sum += v;
-                        t.sumOfSquares += static_cast<double>(v) * v;
-                        ++t.finite;
-                    } else {
-                        ++t.nonFinite;
-                    }
-                }
+                t.amplitudes.add(out, static_cast<std::size_t>(ns));
                 const auto [x, y] = traceCoordinates(file, trace, origin);
                 if (x != -origin.x || y != -origin.y) {  // both 0: the trace has none
                     const double basis[3] = {1.0, static_cast<double>(cell / nxl),
@@ -491,6 +462,10 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
                     ++t.located;
                 }
             }
+            writeAll(volume.get(), chunk.data(),
+                     static_cast<std::size_t>((last - first) * ns) * sizeof(float),
+                     layout.dataOffset + static_cast<std::uint64_t>(first * ns) * sizeof(float),
+                     volumePath);
             doneCells.fetch_add(last - first);
         }
     };
@@ -515,75 +490,11 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
         total.add(t);
     }
 
-    // Percentiles from a histogram over [min, max] (bins of (max - min) / 65536).
-    Statistics statistics;
-    statistics.samples = total.finite;
-    statistics.nonFinite = total.nonFinite;
+    Statistics statistics = total.amplitudes.statistics();
     statistics.overflowed = total.decode.overflowed;
-    if (total.finite > 0) {
-        statistics.min = total.min;
-        statistics.max = total.max;
-        statistics.mean = total.sum / static_cast<double>(total.finite);
-        statistics.rms = std::sqrt(total.sumOfSquares / static_cast<double>(total.finite));
-        std::vector<std::vector<std::uint64_t>> histograms(
-            threads, std::vector<std::uint64_t>(kHistogramBins, 0));
-        const double width = (total.max - total.min) / kHistogramBins;
-        std::atomic<std::int64_t> nextBlock{0};
-        std::atomic<std::int64_t> doneBlocks{0};
-        std::atomic<bool> stopHistogram{false};
-        const auto histogramWork = [&](unsigned worker) {
-            std::vector<std::uint64_t>& h = histograms[worker];
-            for (std::int64_t first; !stopHistogram.load(std::memory_order_relaxed) &&
-                                     (first = nextBlock.fetch_add(kCellsPerChunk)) < cells;) {
-                const std::int64_t last = std::min(cells, first + kCellsPerChunk);
-                for (std::int64_t cell = first; cell < last; ++cell) {
-                    if (!mask[cell]) {
-                        continue;
-                    }
-                    const float* values = samples + cell * ns;
-                    for (std::int64_t s = 0; s < ns; ++s) {
-                        if (std::isfinite(values[s])) {
-                            const double position =
-                                width > 0.0 ? (values[s] - total.min) / width : 0.0;
-                            const auto bin =
-                                static_cast<int>(std::min<double>(position, kHistogramBins - 1));
-                            ++h[bin];
-                        }
-                    }
-                }
-            }
-        };
-        const auto stillWanted = [&](const ConvertProgress& p) {
-            return !progress || progress({1.0, file.fileSize(), p.seconds});
-        };
-        if (!runParallel(threads, histogramWork, doneBlocks, cells, stopHistogram, stillWanted, 0,
-                         start)) {
-            throw ConversionCancelled(targetPath.string(), "conversion cancelled");
-        }
-        std::vector<std::uint64_t> merged(kHistogramBins, 0);
-        for (const auto& h : histograms) {
-            for (int b = 0; b < kHistogramBins; ++b) {
-                merged[b] += h[b];
-            }
-        }
-        for (double p : kPercentiles) {
-            const double rank = p / 100.0 * static_cast<double>(total.finite);
-            double cumulative = 0.0;
-            double value = total.max;
-            for (int b = 0; b < kHistogramBins; ++b) {
-                const double count = static_cast<double>(merged[b]);
-                if (cumulative + count >= rank && count > 0) {
-                    value = total.min + width * (b + (rank - cumulative) / count);
-                    break;
-                }
-                cumulative += count;
-            }
-            statistics.percentiles.emplace_back(p, std::clamp(value, total.min, total.max));
-        }
-    }
 
     cancelIfAsked();
-    if (::msync(mapped, mapBytes, MS_SYNC) != 0 || ::fsync(volume.get()) != 0) {
+    if (::fsync(volume.get()) != 0) {
         throw WorkAreaError(volumePath.string(), "cannot flush to disk: " + errnoText());
     }
 

@@ -1,4 +1,5 @@
 add_executable(workarea_tests
+  AmplitudeTallyTest.cpp
   ConverterTest.cpp
   ManifestTest.cpp
   ../segy/SegyioReference.cpp

@@ -168,11 +168,12 @@ TEST(Convert, StatisticsDescribeTheSamples) {
     EXPECT_NEAR(s.mean, sum / values.size(), 1e-9 * std::fabs(s.rms));
     EXPECT_NEAR(s.rms, std::sqrt(sumSq / values.size()), 1e-9 * s.rms);
     ASSERT_EQ(s.percentiles.size(), 6u);
-    const double binWidth = (s.max - s.min) / 65536.0;
     double previous = s.min;
     for (const auto& [p, v] : s.percentiles) {
+        // Within 1/128 of the value (AmplitudeTally's bins), or between neighbouring samples.
         const auto rank = static_cast<std::size_t>(p / 100.0 * (values.size() - 1));
-        EXPECT_NEAR(v, values[rank], 2 * binWidth + std::fabs(values[rank + 1] - values[rank]))
+        EXPECT_NEAR(v, values[rank],
+                    std::fabs(values[rank]) / 128.0 + std::fabs(values[rank + 1] - values[rank]))
             << "p" << p;
         EXPECT_GE(v, previous);
         previous = v;
