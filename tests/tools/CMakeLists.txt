@@ -1,4 +1,4 @@
-add_executable(tools_tests SeisCliTest.cpp WorkAreaCliTest.cpp)
+add_executable(tools_tests SeisCliTest.cpp WorkAreaCliTest.cpp SeisProcess.cpp)
 target_link_libraries(tools_tests PRIVATE seisview_tools seisview_test_support GTest::gtest_main
                                           nlohmann_json::nlohmann_json)
 target_compile_definitions(tools_tests PRIVATE SEIS_EXECUTABLE="$<TARGET_FILE:seis>")

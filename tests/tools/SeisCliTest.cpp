@@ -1,30 +1,22 @@
 // Tests of the `seis` command as a user meets it: the real binary runs as a child process, and the
 // tests look at what it prints on standard output and standard error and at its exit status.
 
-#include <fcntl.h>
-#include <grp.h>
-#include <poll.h>
 #include <signal.h>
-#include <sys/stat.h>
 #include <sys/types.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
-#include <chrono>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <ostream>
 #include <regex>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "SeisProcess.h"
 #include "TestSupport.h"
 #include "seisview/segy/Writer.h"
 
@@ -32,171 +24,28 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using seisview::test::containsInsensitive;
+using seisview::test::exitedWith;
+using seisview::test::expectAxis;
+using seisview::test::expectSameState;
+using seisview::test::FileState;
+using seisview::test::fileState;
+using seisview::test::FormatCase;
+using seisview::test::formatCaseName;
+using seisview::test::kFormats;
+using seisview::test::parseJson;
 using seisview::test::readFile;
+using seisview::test::run;
+using seisview::test::RunOptions;
+using seisview::test::RunResult;
 using seisview::test::sha256Hex;
 using seisview::test::sharedData;
+using seisview::test::synth;
 using seisview::test::TempDir;
 using seisview::test::writeFile;
 
 // ---------------------------------------------------------------------------------------------
-// Running the binary
-
-struct RunResult {
-    bool exited = false;  // ended by exit(), not by a signal
-    int status = -1;      // exit status when exited
-    int signal = 0;       // the signal that ended it otherwise
-    bool timedOut = false;
-    std::string out;
-    std::string err;
-};
-
-std::ostream& operator<<(std::ostream& os, const RunResult& r) {
-    if (r.timedOut) {
-        os << "timed out; ";
-    }
-    if (r.exited) {
-        os << "exit status " << r.status;
-    } else {
-        os << "killed by signal " << r.signal << " (" << ::strsignal(r.signal) << ")";
-    }
-    return os << "\n--- stdout ---\n" << r.out << "\n--- stderr ---\n" << r.err << "\n---";
-}
-
-struct RunOptions {
-    std::string executable = SEIS_EXECUTABLE;
-    /// Run the child as this user and group (needs root): to test permissions as root.
-    std::optional<uid_t> user;
-    std::optional<gid_t> group;
-    std::chrono::seconds timeout{60};
-};
-
-constexpr int kCannotDropPrivileges = 125;
-constexpr int kCannotExec = 127;
-
-void writeAll(int fd, const char* text) {
-    std::size_t left = std::strlen(text);
-    while (left > 0) {
-        const ssize_t n = ::write(fd, text, left);
-        if (n <= 0) {
-            return;
-        }
-        text += n;
-        left -= static_cast<std::size_t>(n);
-    }
-}
-
-/// Runs `executable args...` with standard input from /dev/null, capturing standard output and
-/// standard error, and waits for it to end.
-RunResult run(const std::vector<std::string>& args, const RunOptions& options = {}) {
-    std::vector<std::string> words;
-    words.push_back(options.executable);
-    words.insert(words.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& word : words) {
-        argv.push_back(word.data());
-    }
-    argv.push_back(nullptr);
-
-    RunResult result;
-    int outPipe[2];
-    int errPipe[2];
-    if (::pipe2(outPipe, O_CLOEXEC) != 0 || ::pipe2(errPipe, O_CLOEXEC) != 0) {
-        ADD_FAILURE() << "pipe: " << std::strerror(errno);
-        return result;
-    }
-    const int devNull = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-        ADD_FAILURE() << "fork: " << std::strerror(errno);
-        return result;
-    }
-    if (pid == 0) {
-        // The child: only async-signal-safe calls from here to exec.
-        ::dup2(devNull, STDIN_FILENO);
-        ::dup2(outPipe[1], STDOUT_FILENO);
-        ::dup2(errPipe[1], STDERR_FILENO);
-        if (options.group && (::setgroups(0, nullptr) != 0 || ::setgid(*options.group) != 0)) {
-            writeAll(STDERR_FILENO, "test child: cannot drop group privileges\n");
-            ::_exit(kCannotDropPrivileges);
-        }
-        if (options.user && ::setuid(*options.user) != 0) {
-            writeAll(STDERR_FILENO, "test child: cannot drop user privileges\n");
-            ::_exit(kCannotDropPrivileges);
-        }
-        ::execv(argv[0], argv.data());
-        writeAll(STDERR_FILENO, "test child: cannot execute ");
-        writeAll(STDERR_FILENO, argv[0]);
-        writeAll(STDERR_FILENO, "\n");
-        ::_exit(kCannotExec);
-    }
-    ::close(devNull);
-    ::close(outPipe[1]);
-    ::close(errPipe[1]);
-
-    const auto deadline = std::chrono::steady_clock::now() + options.timeout;
-    pollfd fds[2] = {{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}};
-    std::string* sinks[2] = {&result.out, &result.err};
-    int openPipes = 2;
-    while (openPipes > 0) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-            deadline - std::chrono::steady_clock::now());
-        if (left.count() <= 0) {
-            result.timedOut = true;
-            ::kill(pid, SIGKILL);
-            break;
-        }
-        const int ready =
-            ::poll(fds, 2, static_cast<int>(std::min<std::int64_t>(left.count(), 1000)));
-        if (ready < 0 && errno != EINTR) {
-            ADD_FAILURE() << "poll: " << std::strerror(errno);
-            ::kill(pid, SIGKILL);
-            break;
-        }
-        for (int i = 0; i < 2; ++i) {
-            if (fds[i].fd < 0 || (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) == 0) {
-                continue;
-            }
-            char buffer[65536];
-            const ssize_t n = ::read(fds[i].fd, buffer, sizeof buffer);
-            if (n > 0) {
-                sinks[i]->append(buffer, static_cast<std::size_t>(n));
-            } else if (n == 0 || errno != EINTR) {
-                ::close(fds[i].fd);
-                fds[i].fd = -1;
-                --openPipes;
-            }
-        }
-    }
-    for (pollfd& fd : fds) {
-        if (fd.fd >= 0) {
-            ::close(fd.fd);
-        }
-    }
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (WIFEXITED(status)) {
-        result.exited = true;
-        result.status = WEXITSTATUS(status);
-    } else if (WIFSIGNALED(status)) {
-        result.signal = WTERMSIG(status);
-    }
-    return result;
-}
-
-bool exitedWith(const RunResult& r, int status) {
-    return r.exited && !r.timedOut && r.status == status;
-}
-
-std::string lower(std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return text;
-}
-
-bool containsInsensitive(const std::string& text, const std::string& part) {
-    return lower(text).find(lower(part)) != std::string::npos;
-}
+// Reading what it prints
 
 std::vector<std::string> splitLines(const std::string& text) {
     std::vector<std::string> lines;
@@ -231,64 +80,6 @@ std::vector<std::int64_t> tracesIn(const std::string& message) {
         traces.push_back(std::stoll((*it)[1].str()));
     }
     return traces;
-}
-
-bool parseJson(const std::string& text, json& out) {
-    out = json::parse(text, nullptr, /*allow_exceptions=*/false);
-    return !out.is_discarded();
-}
-
-// ---------------------------------------------------------------------------------------------
-// Files
-
-/// What a user would compare to see that a file was left alone.
-struct FileState {
-    bool exists = false;
-    bool regular = false;
-    bool directory = false;
-    std::uint64_t size = 0;
-    mode_t mode = 0;
-    std::int64_t mtimeNs = 0;
-    std::string sha256;
-};
-
-FileState fileState(const fs::path& path) {
-    FileState state;
-    struct stat info {};
-    if (::lstat(path.c_str(), &info) != 0) {
-        return state;
-    }
-    state.exists = true;
-    state.regular = S_ISREG(info.st_mode);
-    state.directory = S_ISDIR(info.st_mode);
-    state.size = static_cast<std::uint64_t>(info.st_size);
-    state.mode = info.st_mode;
-    state.mtimeNs =
-        static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec;
-    if (state.regular && ::access(path.c_str(), R_OK) == 0) {
-        const std::vector<std::uint8_t> bytes = readFile(path);
-        state.sha256 = sha256Hex(bytes.data(), bytes.size());
-    }
-    return state;
-}
-
-void expectSameState(const FileState& before, const FileState& after, const fs::path& path) {
-    EXPECT_EQ(before.exists, after.exists) << path;
-    EXPECT_EQ(before.regular, after.regular) << path;
-    EXPECT_EQ(before.directory, after.directory) << path;
-    EXPECT_EQ(before.size, after.size) << path;
-    EXPECT_EQ(before.mode, after.mode) << path;
-    EXPECT_EQ(before.mtimeNs, after.mtimeNs) << path;
-    EXPECT_EQ(before.sha256, after.sha256) << path;
-}
-
-/// Writes a synthetic survey with `seis synth`.
-void synth(const fs::path& out, const std::vector<std::string>& options) {
-    std::vector<std::string> args = {"synth", out.string()};
-    args.insert(args.end(), options.begin(), options.end());
-    const RunResult r = run(args);
-    ASSERT_TRUE(exitedWith(r, 0)) << r;
-    ASSERT_TRUE(fs::is_regular_file(out)) << out;
 }
 
 /// Runs `seis scan FILE --json [extra...]` and parses its one JSON object.
@@ -636,15 +427,6 @@ TEST_F(CommandLineTest, FileIsUntouchedByCommandLineErrors) {
 // ---------------------------------------------------------------------------------------------
 // 3. `seis scan --json` on synthetic surveys.
 
-void expectAxis(const json& axis, std::int64_t first, std::int64_t last, std::int64_t step,
-                std::int64_t count) {
-    ASSERT_TRUE(axis.is_object()) << axis;
-    EXPECT_EQ(axis.at("first"), first) << axis;
-    EXPECT_EQ(axis.at("last"), last) << axis;
-    EXPECT_EQ(axis.at("step"), step) << axis;
-    EXPECT_EQ(axis.at("count"), count) << axis;
-}
-
 TEST(ScanJson, SyntheticSurveyWithDefaults) {
     TempDir dir;
     const fs::path file = dir / "survey.sgy";
@@ -794,35 +576,6 @@ TEST(Synth, AnotherSeedChangesTheSamplesOnly) {
     EXPECT_TRUE(samplesDiffer) << "seeds 42 and 43 gave the same samples";
 }
 
-struct FormatCase {
-    const char* name;
-    int code;
-    bool isSigned;
-    bool isInteger;
-    double lowest;  // the format's range, for integers
-    double highest;
-};
-
-const FormatCase kFormats[] = {
-    {"ibm", 1, true, false, 0, 0},
-    {"int32", 2, true, true, -2147483648.0, 2147483647.0},
-    {"int16", 3, true, true, -32768, 32767},
-    {"ieee", 5, true, false, 0, 0},
-    {"ieee64", 6, true, false, 0, 0},
-    {"int24", 7, true, true, -8388608, 8388607},
-    {"int8", 8, true, true, -128, 127},
-    {"int64", 9, true, true, -9.3e18, 9.3e18},
-    {"uint32", 10, false, true, 0, 4294967295.0},
-    {"uint16", 11, false, true, 0, 65535},
-    {"uint64", 12, false, true, 0, 1.85e19},
-    {"uint24", 15, false, true, 0, 16777215},
-    {"uint8", 16, false, true, 0, 255},
-};
-
-void PrintTo(const FormatCase& format, std::ostream* os) {
-    *os << format.name;
-}
-
 class SynthFormatTest : public ::testing::TestWithParam<std::tuple<FormatCase, std::string>> {};
 
 TEST_P(SynthFormatTest, ScanReadsTheFormatAndByteOrderBack) {
@@ -860,10 +613,6 @@ TEST_P(SynthFormatTest, ScanReadsTheFormatAndByteOrderBack) {
         EXPECT_GE(hi - lo, 4.0) << "an integer survey with hardly any amplitude levels: "
                                 << decoded;
     }
-}
-
-std::string formatCaseName(const ::testing::TestParamInfo<SynthFormatTest::ParamType>& param) {
-    return std::string(std::get<0>(param.param).name) + "_" + std::get<1>(param.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryFormat, SynthFormatTest,

@@ -4,8 +4,6 @@
 // (SIGTERM, SIGINT) while they write.
 
 #include <fcntl.h>
-#include <grp.h>
-#include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/types.h>
@@ -13,7 +11,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -26,12 +23,12 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <ostream>
 #include <string>
 #include <thread>
 #include <tuple>
 #include <vector>
 
+#include "SeisProcess.h"
 #include "TestSupport.h"
 #include "seisview/segy/HeaderFields.h"
 #include "seisview/segy/SegyFile.h"
@@ -40,9 +37,26 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using seisview::test::Child;
+using seisview::test::containsInsensitive;
+using seisview::test::exitedWith;
+using seisview::test::expectAxis;
+using seisview::test::expectSameState;
+using seisview::test::FileState;
+using seisview::test::fileState;
+using seisview::test::finish;
+using seisview::test::FormatCase;
+using seisview::test::formatCaseName;
+using seisview::test::kFormats;
+using seisview::test::parseJson;
 using seisview::test::readFile;
+using seisview::test::run;
+using seisview::test::RunOptions;
+using seisview::test::RunResult;
 using seisview::test::sha256Hex;
 using seisview::test::sharedData;
+using seisview::test::spawn;
+using seisview::test::synth;
 using seisview::test::TempDir;
 using seisview::test::writeFile;
 
@@ -50,120 +64,8 @@ using seisview::test::writeFile;
 constexpr const char* kPartialMarker = ".seisview-partial-";
 
 // ---------------------------------------------------------------------------------------------
-// Running the binary (as in SeisCliTest.cpp, split in two so that a test can act on a running
+// Running the binary (spawn() and finish() in SeisProcess.h let a test act on a running
 // conversion).
-
-struct RunResult {
-    bool exited = false;  // ended by exit(), not by a signal
-    int status = -1;      // exit status when exited
-    int signal = 0;       // the signal that ended it otherwise
-    bool timedOut = false;
-    std::string out;
-    std::string err;
-};
-
-std::ostream& operator<<(std::ostream& os, const RunResult& r) {
-    if (r.timedOut) {
-        os << "timed out; ";
-    }
-    if (r.exited) {
-        os << "exit status " << r.status;
-    } else {
-        os << "killed by signal " << r.signal << " (" << ::strsignal(r.signal) << ")";
-    }
-    return os << "\n--- stdout ---\n" << r.out << "\n--- stderr ---\n" << r.err << "\n---";
-}
-
-struct RunOptions {
-    std::string executable = SEIS_EXECUTABLE;
-    /// Run the child as this user and group (needs root): to test permissions as root.
-    std::optional<uid_t> user;
-    std::optional<gid_t> group;
-    /// Run the child in this folder.
-    std::optional<fs::path> workingDirectory;
-    std::chrono::seconds timeout{60};
-};
-
-constexpr int kCannotDropPrivileges = 125;
-constexpr int kCannotChangeDirectory = 126;
-constexpr int kCannotExec = 127;
-
-void writeAll(int fd, const char* text) {
-    std::size_t left = std::strlen(text);
-    while (left > 0) {
-        const ssize_t n = ::write(fd, text, left);
-        if (n <= 0) {
-            return;
-        }
-        text += n;
-        left -= static_cast<std::size_t>(n);
-    }
-}
-
-/// A child process started by spawn(); finish() collects its output and reaps it.
-struct Child {
-    pid_t pid = -1;
-    int out = -1;
-    int err = -1;
-};
-
-/// Starts `executable args...` with standard input from /dev/null and both output streams piped.
-Child spawn(const std::vector<std::string>& args, const RunOptions& options = {}) {
-    std::vector<std::string> words;
-    words.push_back(options.executable);
-    words.insert(words.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& word : words) {
-        argv.push_back(word.data());
-    }
-    argv.push_back(nullptr);
-    const std::string directory =
-        options.workingDirectory ? options.workingDirectory->string() : std::string();
-
-    Child child;
-    int outPipe[2];
-    int errPipe[2];
-    if (::pipe2(outPipe, O_CLOEXEC) != 0 || ::pipe2(errPipe, O_CLOEXEC) != 0) {
-        ADD_FAILURE() << "pipe: " << std::strerror(errno);
-        return child;
-    }
-    const int devNull = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-        ADD_FAILURE() << "fork: " << std::strerror(errno);
-        return child;
-    }
-    if (pid == 0) {
-        // The child: only async-signal-safe calls from here to exec.
-        ::dup2(devNull, STDIN_FILENO);
-        ::dup2(outPipe[1], STDOUT_FILENO);
-        ::dup2(errPipe[1], STDERR_FILENO);
-        if (options.group && (::setgroups(0, nullptr) != 0 || ::setgid(*options.group) != 0)) {
-            writeAll(STDERR_FILENO, "test child: cannot drop group privileges\n");
-            ::_exit(kCannotDropPrivileges);
-        }
-        if (options.user && ::setuid(*options.user) != 0) {
-            writeAll(STDERR_FILENO, "test child: cannot drop user privileges\n");
-            ::_exit(kCannotDropPrivileges);
-        }
-        if (!directory.empty() && ::chdir(directory.c_str()) != 0) {
-            writeAll(STDERR_FILENO, "test child: cannot change directory\n");
-            ::_exit(kCannotChangeDirectory);
-        }
-        ::execv(argv[0], argv.data());
-        writeAll(STDERR_FILENO, "test child: cannot execute ");
-        writeAll(STDERR_FILENO, argv[0]);
-        writeAll(STDERR_FILENO, "\n");
-        ::_exit(kCannotExec);
-    }
-    ::close(devNull);
-    ::close(outPipe[1]);
-    ::close(errPipe[1]);
-    child.pid = pid;
-    child.out = outPipe[0];
-    child.err = errPipe[0];
-    return child;
-}
 
 /// True while the child runs. Does not reap it, so its process id stays taken.
 bool stillRunning(const Child& child) {
@@ -174,134 +76,8 @@ bool stillRunning(const Child& child) {
     return info.si_pid == 0;
 }
 
-/// Reads the child's output until it closes both streams (killing it after `timeout`) and reaps it.
-RunResult finish(Child& child, std::chrono::seconds timeout = std::chrono::seconds(60)) {
-    RunResult result;
-    if (child.pid < 0) {
-        return result;
-    }
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    pollfd fds[2] = {{child.out, POLLIN, 0}, {child.err, POLLIN, 0}};
-    std::string* sinks[2] = {&result.out, &result.err};
-    int openPipes = 2;
-    while (openPipes > 0) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-            deadline - std::chrono::steady_clock::now());
-        if (left.count() <= 0) {
-            result.timedOut = true;
-            ::kill(child.pid, SIGKILL);
-            break;
-        }
-        const int ready =
-            ::poll(fds, 2, static_cast<int>(std::min<std::int64_t>(left.count(), 1000)));
-        if (ready < 0 && errno != EINTR) {
-            ADD_FAILURE() << "poll: " << std::strerror(errno);
-            ::kill(child.pid, SIGKILL);
-            break;
-        }
-        for (int i = 0; i < 2; ++i) {
-            if (fds[i].fd < 0 || (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) == 0) {
-                continue;
-            }
-            char buffer[65536];
-            const ssize_t n = ::read(fds[i].fd, buffer, sizeof buffer);
-            if (n > 0) {
-                sinks[i]->append(buffer, static_cast<std::size_t>(n));
-            } else if (n == 0 || errno != EINTR) {
-                ::close(fds[i].fd);
-                fds[i].fd = -1;
-                --openPipes;
-            }
-        }
-    }
-    for (pollfd& fd : fds) {
-        if (fd.fd >= 0) {
-            ::close(fd.fd);
-        }
-    }
-    int status = 0;
-    while (::waitpid(child.pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (WIFEXITED(status)) {
-        result.exited = true;
-        result.status = WEXITSTATUS(status);
-    } else if (WIFSIGNALED(status)) {
-        result.signal = WTERMSIG(status);
-    }
-    child = Child{};
-    return result;
-}
-
-RunResult run(const std::vector<std::string>& args, const RunOptions& options = {}) {
-    Child child = spawn(args, options);
-    return finish(child, options.timeout);
-}
-
-bool exitedWith(const RunResult& r, int status) {
-    return r.exited && !r.timedOut && r.status == status;
-}
-
-std::string lower(std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return text;
-}
-
-bool containsInsensitive(const std::string& text, const std::string& part) {
-    return lower(text).find(lower(part)) != std::string::npos;
-}
-
-bool parseJson(const std::string& text, json& out) {
-    out = json::parse(text, nullptr, /*allow_exceptions=*/false);
-    return !out.is_discarded();
-}
-
 // ---------------------------------------------------------------------------------------------
 // Files
-
-/// What a user would compare to see that a file or folder was left alone.
-struct FileState {
-    bool exists = false;
-    bool regular = false;
-    bool directory = false;
-    std::uint64_t size = 0;
-    mode_t mode = 0;
-    uid_t owner = 0;
-    std::int64_t mtimeNs = 0;
-    std::string sha256;
-};
-
-FileState fileState(const fs::path& path) {
-    FileState state;
-    struct stat info {};
-    if (::lstat(path.c_str(), &info) != 0) {
-        return state;
-    }
-    state.exists = true;
-    state.regular = S_ISREG(info.st_mode);
-    state.directory = S_ISDIR(info.st_mode);
-    state.size = static_cast<std::uint64_t>(info.st_size);
-    state.mode = info.st_mode;
-    state.owner = info.st_uid;
-    state.mtimeNs =
-        static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec;
-    if (state.regular && ::access(path.c_str(), R_OK) == 0) {
-        const std::vector<std::uint8_t> bytes = readFile(path);
-        state.sha256 = sha256Hex(bytes.data(), bytes.size());
-    }
-    return state;
-}
-
-void expectSameState(const FileState& before, const FileState& after, const fs::path& path) {
-    EXPECT_EQ(before.exists, after.exists) << path;
-    EXPECT_EQ(before.regular, after.regular) << path;
-    EXPECT_EQ(before.directory, after.directory) << path;
-    EXPECT_EQ(before.size, after.size) << path;
-    EXPECT_EQ(before.mode, after.mode) << path;
-    EXPECT_EQ(before.owner, after.owner) << path;
-    EXPECT_EQ(before.mtimeNs, after.mtimeNs) << path;
-    EXPECT_EQ(before.sha256, after.sha256) << path;
-}
 
 /// A file, or a folder and everything under it, by path relative to `root` ("" is `root`).
 using TreeState = std::map<std::string, FileState>;
@@ -380,15 +156,6 @@ constexpr fs::perms kMode644 =
 // ---------------------------------------------------------------------------------------------
 // The subcommands
 
-/// Writes a synthetic survey with `seis synth`.
-void synth(const fs::path& out, const std::vector<std::string>& options) {
-    std::vector<std::string> args = {"synth", out.string()};
-    args.insert(args.end(), options.begin(), options.end());
-    const RunResult r = run(args);
-    ASSERT_TRUE(exitedWith(r, 0)) << r;
-    ASSERT_TRUE(fs::is_regular_file(out)) << out;
-}
-
 /// A small survey: 6 inlines x 4 crosslines x 50 samples unless told otherwise.
 void smallSurvey(const fs::path& out, const std::vector<std::string>& extra = {}) {
     std::vector<std::string> options = {"--inlines", "6", "--crosslines", "4", "--samples", "50"};
@@ -441,15 +208,6 @@ void expectRefusal(const RunResult& r, const fs::path& path,
         EXPECT_TRUE(containsInsensitive(r.err, word))
             << "the message does not say '" << word << "': " << r;
     }
-}
-
-void expectAxis(const json& axis, std::int64_t first, std::int64_t last, std::int64_t step,
-                std::int64_t count) {
-    ASSERT_TRUE(axis.is_object()) << axis;
-    EXPECT_EQ(axis.at("first"), first) << axis;
-    EXPECT_EQ(axis.at("last"), last) << axis;
-    EXPECT_EQ(axis.at("step"), step) << axis;
-    EXPECT_EQ(axis.at("count"), count) << axis;
 }
 
 std::uint64_t littleEndian64(const std::vector<std::uint8_t>& bytes, std::uint64_t at) {
@@ -678,20 +436,6 @@ TEST(Convert, DecreasingInlinesKeepTheirGridOrder) {
 }
 
 // The round trip of `seis synth` files in every format it writes, in both byte orders.
-struct FormatCase {
-    const char* name;
-    int code;
-};
-
-void PrintTo(const FormatCase& format, std::ostream* os) {
-    *os << format.name;
-}
-
-const FormatCase kFormats[] = {{"ibm", 1},     {"int32", 2},   {"int16", 3},   {"ieee", 5},
-                               {"ieee64", 6},  {"int24", 7},   {"int8", 8},    {"int64", 9},
-                               {"uint32", 10}, {"uint16", 11}, {"uint64", 12}, {"uint24", 15},
-                               {"uint8", 16}};
-
 class ConvertFormatTest : public ::testing::TestWithParam<std::tuple<FormatCase, std::string>> {};
 
 TEST_P(ConvertFormatTest, HoldsWhatTheFileDecodesTo) {
@@ -708,10 +452,6 @@ TEST_P(ConvertFormatTest, HoldsWhatTheFileDecodesTo) {
     EXPECT_EQ(info["source"].at("format"), format.code);
     EXPECT_EQ(info["source"].at("endian"), endian);
     ASSERT_NO_FATAL_FAILURE(expectVolumeHoldsSource(workArea, info, source, 0));
-}
-
-std::string formatCaseName(const ::testing::TestParamInfo<ConvertFormatTest::ParamType>& param) {
-    return std::string(std::get<0>(param.param).name) + "_" + std::get<1>(param.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryFormat, ConvertFormatTest,
