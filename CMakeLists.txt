@@ -20,6 +20,7 @@ include(cmake/SeisviewDependencies.cmake)
 add_subdirectory(src/segy)
 add_subdirectory(src/workarea)
 add_subdirectory(src/volume)
+add_subdirectory(src/render)
 add_subdirectory(src/tools)
 
 if(BUILD_TESTING)

@@ -13,5 +13,6 @@ target_compile_definitions(seisview_test_support
 
 add_subdirectory(segy)
 add_subdirectory(volume)
+add_subdirectory(render)
 add_subdirectory(workarea)
 add_subdirectory(tools)

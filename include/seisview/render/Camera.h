@@ -1,0 +1,43 @@
+#pragma once
+// A camera with VTK's conventions (position, focal point, view up, vertical view angle or
+// parallel scale), and the ray through each pixel. Pixel rows count from the bottom, as in
+// OpenGL and VTK images.
+
+#include "seisview/render/Geometry3.h"
+
+namespace seisview::render {
+
+struct Camera {
+    Vec3 position{0.0, 0.0, 1.0};
+    Vec3 focalPoint{0.0, 0.0, 0.0};
+    Vec3 viewUp{0.0, 1.0, 0.0};
+    double viewAngleDeg = 30.0;  // vertical, perspective projection
+    bool parallel = false;
+    double parallelScale = 1.0;  // half the height of the view, parallel projection
+};
+
+struct Ray {
+    Vec3 origin;
+    Vec3 direction;  // unit length: ray parameters are world distances
+};
+
+/// Makes the ray through pixel centres of a width x height image.
+class RayGenerator {
+  public:
+    RayGenerator(const Camera& camera, int width, int height);
+    /// The ray through the centre of pixel (column, row), row 0 at the bottom. Sub-pixel
+    /// positions are allowed (column + 0.5 is the pixel's right edge).
+    Ray ray(double column, double row) const;
+
+  private:
+    Camera camera_;
+    Vec3 forward_;
+    Vec3 right_;
+    Vec3 up_;
+    double halfWidth_;  // of the image plane at distance 1 (perspective) or in world units
+    double halfHeight_;
+    int width_;
+    int height_;
+};
+
+}  // namespace seisview::render

@@ -1,0 +1,53 @@
+#pragma once
+// The ground truth: a ray caster in double precision with exact trilinear interpolation of the
+// float volume, a tiny step, no early termination and no empty-space skipping. Every speed
+// setting of the fast renderer is measured against it.
+
+#include <cstdint>
+
+#include "seisview/render/Camera.h"
+#include "seisview/render/Image.h"
+#include "seisview/render/TransferFunction.h"
+#include "seisview/volume/Volume.h"
+
+namespace seisview::render {
+
+/// Where the volume sits: the point of voxel (i, j, k) is origin + (i sx, j sy, k sz), with i the
+/// fastest axis (the sample axis of a work area).
+struct Placement {
+    Vec3 origin;
+    Vec3 spacing{1.0, 1.0, 1.0};
+};
+
+struct ReferenceOptions {
+    double stepVoxels = 1.0 / 16.0;  // in units of the smallest spacing
+    unsigned threads = 0;            // 0: one per core
+};
+
+/// What a render did, so that a benchmark shows where the time goes.
+struct RenderReport {
+    std::uint64_t rays = 0;
+    std::uint64_t raysHit = 0;           // rays that crossed the volume
+    std::uint64_t samples = 0;           // interpolated samples classified
+    std::uint64_t nonFiniteSamples = 0;  // samples touching NaN or infinity: transparent
+    std::uint64_t raysEndedEarly = 0;    // by the termination opacity
+    std::uint64_t blocksLeapt = 0;       // transparent blocks skipped whole
+    std::vector<double> threadSeconds;   // busy time of each worker
+};
+
+/// The ray parameters where a ray is inside the volume's box (voxel points 0 .. n-1 on each
+/// axis); false when it misses. `exit` may equal `entry` for a box of zero thickness.
+bool intersectVolume(const Ray& ray, const Placement& placement, const volume::Dims& dims,
+                     double& entry, double& exit);
+
+/// Renders width x height pixels. A depth image (same size) ends each ray at its distance.
+Image renderReference(const volume::Volume& volume, const Placement& placement,
+                      const Camera& camera, const TransferFunction& transfer, int width, int height,
+                      const ReferenceOptions& options = {}, const DepthImage* depth = nullptr,
+                      RenderReport* report = nullptr);
+
+/// The exact trilinear value at index-space point p (clamped to the volume), NaN when a
+/// neighbour is not finite.
+double trilinear(const volume::Volume& volume, const Vec3& p);
+
+}  // namespace seisview::render
