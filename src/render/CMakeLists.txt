@@ -1,6 +1,9 @@
 # render: the ray casters (reference and improved) and image metrics. No VTK, no Qt.
 add_library(seisview_render
   Camera.cpp
+  QuantizedVolume.cpp
+  RayCaster.cpp
+  ThreadPool.cpp
   Image.cpp
   Reference.cpp
   TransferFunction.cpp)

@@ -1,0 +1,50 @@
+#pragma once
+// The copy of a volume the fast ray caster reads: 8- or 16-bit codes with the mapping recorded
+// (value = offset + code * scale), code 0 kept for samples that are not finite. Made once per
+// volume and quantisation, and kept by the ray caster.
+
+#include <cstdint>
+#include <vector>
+
+#include "seisview/volume/Volume.h"
+
+namespace seisview::render {
+
+enum class Quantization { Bits8, Bits16, Float };
+
+const char* quantizationName(Quantization q);
+
+class QuantizedVolume {
+  public:
+    /// `bits` is 8 or 16. Finite samples map linearly onto codes 1 .. 2^bits - 1 over their
+    /// range (a constant volume maps to code 1); NaN and infinities to code 0.
+    QuantizedVolume(const volume::Volume& volume, int bits);
+
+    const volume::Dims& dims() const { return dims_; }
+    int bits() const { return bits_; }
+    std::uint32_t maxCode() const { return (1u << bits_) - 1u; }
+    /// The value a code (with fraction) stands for.
+    double valueOf(double code) const { return offset_ + (code - 1.0) * scale_; }
+    /// The code (with fraction) of a value, clamped to the codes of finite samples.
+    double codeOf(double value) const;
+    double minimum() const { return offset_; }
+    double maximum() const { return offset_ + (maxCode() - 1.0) * scale_; }
+    std::uint64_t nonFiniteCount() const { return nonFinite_; }
+
+    std::uint16_t code(std::uint64_t index) const {
+        return bits_ == 8 ? codes8_[index] : codes16_[index];
+    }
+    const std::uint8_t* codes8() const { return codes8_.data(); }
+    const std::uint16_t* codes16() const { return codes16_.data(); }
+
+  private:
+    volume::Dims dims_;
+    int bits_;
+    double offset_ = 0.0;  // value of code 1
+    double scale_ = 0.0;   // value step between codes
+    std::uint64_t nonFinite_ = 0;
+    std::vector<std::uint8_t> codes8_;
+    std::vector<std::uint16_t> codes16_;
+};
+
+}  // namespace seisview::render

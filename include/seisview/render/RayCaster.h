@@ -1,0 +1,68 @@
+#pragma once
+// seisview's improved CPU ray caster (DESIGN.md, "The improved ray caster"): no shading;
+// interpolate, then classify; fixed-point trilinear interpolation of a quantised copy; front-to-
+// back compositing with early ray termination; rays that leap over blocks of a min-max grid whose
+// values are all transparent. Image tiles are scheduled dynamically on a persistent thread pool.
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "seisview/render/QuantizedVolume.h"
+#include "seisview/render/Reference.h"
+#include "seisview/render/ThreadPool.h"
+
+namespace seisview::render {
+
+struct RenderOptions {
+    double sampleDistance = 0.0;       // world units along the ray; 0: half the smallest spacing
+    double imageSampleDistance = 1.0;  // >= 1: one ray per this many pixels, filled in between
+    double terminationOpacity = 0.99;  // a ray ends when its opacity reaches this
+    int blockSize = 8;                 // of the min-max grid: 8 or 16 voxels
+    Quantization quantization = Quantization::Bits16;
+    bool emptySpaceSkipping = true;
+};
+
+/// Fixed-point trilinear weights: 16 fraction bits, w0 + w1 = 2^16 exactly.
+constexpr int kFractionBits = 16;
+constexpr std::int64_t kOne = std::int64_t{1} << kFractionBits;
+
+/// The fixed-point position of index coordinate `p` on an axis of `n` voxels: the voxel below and
+/// the weight of the one above, rounded to nearest. Positions are computed from the ray's start
+/// for every sample, so they do not drift along the ray.
+struct AxisPosition {
+    std::int64_t index;
+    std::int64_t weight;  // 0 .. 2^16
+};
+AxisPosition fixedPosition(double p, std::int64_t n);
+
+class RayCaster {
+  public:
+    RayCaster(volume::Volume volume, Placement placement, unsigned threads = 0);
+    ~RayCaster();
+    RayCaster(const RayCaster&) = delete;
+    RayCaster& operator=(const RayCaster&) = delete;
+
+    const volume::Volume& volume() const { return volume_; }
+    const Placement& placement() const { return placement_; }
+
+    Image render(const Camera& camera, const TransferFunction& transfer, int width, int height,
+                 const RenderOptions& options = {}, const DepthImage* depth = nullptr,
+                 RenderReport* report = nullptr);
+
+    /// The quantised copy, made on first use and kept.
+    const QuantizedVolume& quantized(int bits);
+
+  private:
+    struct Grid;
+    const Grid& grid(Quantization quantization, int blockSize);
+
+    volume::Volume volume_;
+    Placement placement_;
+    ThreadPool pool_;
+    std::mutex cacheMutex_;
+    std::map<int, std::unique_ptr<QuantizedVolume>> quantized_;
+    std::map<std::pair<int, int>, std::unique_ptr<Grid>> grids_;
+};
+
+}  // namespace seisview::render

@@ -1,0 +1,466 @@
+#include "seisview/render/RayCaster.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace seisview::render {
+namespace {
+
+constexpr int kTile = 16;
+
+// How table coordinates ("codes", 1 .. maxCode, with fractions) map to values.
+struct CodeMapping {
+    double offset = 0.0;  // value of code 1
+    double scale = 0.0;   // value step per code
+    std::uint32_t maxCode = 65535;
+    double valueOf(double code) const { return offset + (code - 1.0) * scale; }
+    double codeOf(double value) const {
+        return scale > 0.0
+                   ? std::clamp(1.0 + (value - offset) / scale, 1.0, static_cast<double>(maxCode))
+                   : 1.0;
+    }
+};
+
+// Premultiplied, opacity-corrected classification of every code, with one guard entry.
+struct Classification {
+    std::vector<std::array<float, 4>> entries;
+    std::vector<std::uint32_t> opaqueBefore;  // entries with alpha > 0 below each index
+};
+
+Classification classify(const TransferFunction& transfer, const CodeMapping& mapping,
+                        double sampleDistance) {
+    Classification c;
+    c.entries.assign(mapping.maxCode + 2, {0.0f, 0.0f, 0.0f, 0.0f});
+    for (std::uint32_t code = 1; code <= mapping.maxCode; ++code) {
+        const double value = mapping.valueOf(code);
+        const double a = correctedOpacity(transfer.opacity.evaluate(value), sampleDistance,
+                                          transfer.unitDistance);
+        const Rgb rgb = transfer.color.evaluate(value);
+        c.entries[code] = {static_cast<float>(rgb.r * a), static_cast<float>(rgb.g * a),
+                           static_cast<float>(rgb.b * a), static_cast<float>(a)};
+    }
+    c.entries[mapping.maxCode + 1] = c.entries[mapping.maxCode];
+    c.opaqueBefore.assign(c.entries.size() + 1, 0);
+    for (std::size_t i = 0; i < c.entries.size(); ++i) {
+        c.opaqueBefore[i + 1] = c.opaqueBefore[i] + (c.entries[i][3] > 0.0f);
+    }
+    return c;
+}
+
+}  // namespace
+
+AxisPosition fixedPosition(double p, std::int64_t n) {
+    if (n <= 1) {
+        return {0, 0};
+    }
+    const double clamped = std::clamp(p, 0.0, static_cast<double>(n - 1));
+    const auto fixed = static_cast<std::int64_t>(clamped * static_cast<double>(kOne) + 0.5);
+    std::int64_t index = fixed >> kFractionBits;
+    std::int64_t weight = fixed & (kOne - 1);
+    if (index >= n - 1) {  // the last voxel: interpolate towards it from the one before
+        index = n - 2;
+        weight = kOne;
+    }
+    return {index, weight};
+}
+
+// The min-max grid: blocks of `block` voxels on each axis that share their border voxels, so the
+// values a sample inside a block interpolates from all lie in that block's range.
+struct RayCaster::Grid {
+    int block = 8;
+    std::int64_t blocks[3] = {1, 1, 1};
+    CodeMapping mapping;
+    std::vector<float> low;               // lowest code of each block
+    std::vector<float> high;              // highest code
+    std::vector<std::uint8_t> nonFinite;  // a block touching NaN or infinity
+
+    std::int64_t blockIndex(std::int64_t bx, std::int64_t by, std::int64_t bz) const {
+        return (bz * blocks[1] + by) * blocks[0] + bx;
+    }
+};
+
+RayCaster::RayCaster(volume::Volume volume, Placement placement, unsigned threads)
+    : volume_(std::move(volume)), placement_(placement), pool_(threads) {
+    if (volume_.empty()) {
+        throw std::invalid_argument("nothing to render: the volume is empty");
+    }
+    for (int a = 0; a < 3; ++a) {
+        if (!(placement_.spacing[a] > 0.0)) {
+            throw std::invalid_argument("voxel spacing must be positive");
+        }
+    }
+}
+
+RayCaster::~RayCaster() = default;
+
+const QuantizedVolume& RayCaster::quantized(int bits) {
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    auto& slot = quantized_[bits];
+    if (!slot) {
+        slot = std::make_unique<QuantizedVolume>(volume_, bits);
+    }
+    return *slot;
+}
+
+const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize) {
+    const int bits = quantization == Quantization::Bits8 ? 8 : 16;
+    const QuantizedVolume* codes = quantization == Quantization::Float ? nullptr : &quantized(bits);
+    std::lock_guard<std::mutex> lock(cacheMutex_);
+    auto& slot = grids_[{static_cast<int>(quantization), blockSize}];
+    if (slot) {
+        return *slot;
+    }
+    auto g = std::make_unique<Grid>();
+    g->block = blockSize;
+    const volume::Dims& d = volume_.dims();
+    const std::int64_t n[3] = {d.samples, d.crosslines, d.inlines};
+    if (codes != nullptr) {
+        g->mapping = {codes->minimum(),
+                      codes->maxCode() > 1 && codes->maximum() > codes->minimum()
+                          ? (codes->maximum() - codes->minimum()) / (codes->maxCode() - 1.0)
+                          : 0.0,
+                      codes->maxCode()};
+    } else {
+        double lo = std::numeric_limits<double>::infinity();
+        double hi = -lo;
+        for (std::uint64_t i = 0; i < d.count(); ++i) {
+            const float v = volume_.data()[i];
+            if (std::isfinite(v)) {
+                lo = std::min(lo, static_cast<double>(v));
+                hi = std::max(hi, static_cast<double>(v));
+            }
+        }
+        if (!std::isfinite(lo)) {
+            lo = hi = 0.0;
+        }
+        g->mapping = {lo, hi > lo ? (hi - lo) / 65534.0 : 0.0, 65535};
+    }
+    for (int a = 0; a < 3; ++a) {
+        g->blocks[a] = std::max<std::int64_t>(1, (n[a] - 1 + blockSize - 1) / blockSize);
+    }
+    const std::int64_t count = g->blocks[0] * g->blocks[1] * g->blocks[2];
+    g->low.assign(static_cast<std::size_t>(count), std::numeric_limits<float>::infinity());
+    g->high.assign(static_cast<std::size_t>(count), -std::numeric_limits<float>::infinity());
+    g->nonFinite.assign(static_cast<std::size_t>(count), 0);
+    for (std::int64_t bz = 0; bz < g->blocks[2]; ++bz) {
+        for (std::int64_t by = 0; by < g->blocks[1]; ++by) {
+            for (std::int64_t bx = 0; bx < g->blocks[0]; ++bx) {
+                const std::int64_t b = g->blockIndex(bx, by, bz);
+                float lo = std::numeric_limits<float>::infinity();
+                float hi = -lo;
+                std::uint8_t bad = 0;
+                const std::int64_t k1 = std::min(n[2] - 1, (bz + 1) * blockSize);
+                const std::int64_t j1 = std::min(n[1] - 1, (by + 1) * blockSize);
+                const std::int64_t i1 = std::min(n[0] - 1, (bx + 1) * blockSize);
+                for (std::int64_t k = bz * blockSize; k <= k1; ++k) {
+                    for (std::int64_t j = by * blockSize; j <= j1; ++j) {
+                        const std::uint64_t row = volume_.index(0, j, k);
+                        for (std::int64_t i = bx * blockSize; i <= i1; ++i) {
+                            float c;
+                            if (codes != nullptr) {
+                                const std::uint16_t code = codes->code(row + i);
+                                bad |= code == 0;
+                                c = static_cast<float>(code);
+                                if (code == 0) {
+                                    continue;
+                                }
+                            } else {
+                                const float v = volume_.data()[row + i];
+                                if (!std::isfinite(v)) {
+                                    bad = 1;
+                                    continue;
+                                }
+                                c = static_cast<float>(g->mapping.codeOf(v));
+                            }
+                            lo = std::min(lo, c);
+                            hi = std::max(hi, c);
+                        }
+                    }
+                }
+                g->low[b] = lo;
+                g->high[b] = hi;
+                g->nonFinite[b] = bad;
+            }
+        }
+    }
+    slot = std::move(g);
+    return *slot;
+}
+
+Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, int width,
+                        int height, const RenderOptions& options, const DepthImage* depth,
+                        RenderReport* report) {
+    if (width <= 0 || height <= 0) {
+        throw std::invalid_argument("an image needs a positive size");
+    }
+    if (depth != nullptr && (depth->width != width || depth->height != height)) {
+        throw std::invalid_argument("the depth image's size differs from the image's");
+    }
+    if (options.blockSize < 2) {
+        throw std::invalid_argument("min-max blocks need at least 2 voxels");
+    }
+    const volume::Dims& dims = volume_.dims();
+    const double smallest =
+        std::min({placement_.spacing.x, placement_.spacing.y, placement_.spacing.z});
+    const double dt = options.sampleDistance > 0.0 ? options.sampleDistance : 0.5 * smallest;
+    const Quantization q = options.quantization;
+    const Grid& g = grid(q, options.blockSize);
+    const QuantizedVolume* codes =
+        q == Quantization::Float ? nullptr : &quantized(q == Quantization::Bits8 ? 8 : 16);
+    const Classification table = classify(transfer, g.mapping, dt);
+
+    // Transparent blocks for this opacity function: O(blocks) with the prefix counts.
+    const std::size_t blockCount = g.low.size();
+    std::vector<std::uint8_t> transparent(blockCount, 0);
+    if (options.emptySpaceSkipping) {
+        for (std::size_t b = 0; b < blockCount; ++b) {
+            if (!(g.low[b] <= g.high[b])) {
+                transparent[b] = 1;  // only non-finite samples
+                continue;
+            }
+            const auto lo = static_cast<std::size_t>(std::floor(g.low[b]));
+            const auto hi =
+                std::min(static_cast<std::size_t>(std::floor(g.high[b])) + 2, table.entries.size());
+            transparent[b] = table.opaqueBefore[hi] == table.opaqueBefore[lo];
+        }
+    }
+
+    const double isd = std::max(1.0, options.imageSampleDistance);
+    const int rayWidth = std::max(1, static_cast<int>(std::ceil(width / isd)));
+    const int rayHeight = std::max(1, static_cast<int>(std::ceil(height / isd)));
+    Image coarse(rayWidth, rayHeight);
+    const RayGenerator rays(camera, width, height);
+    const int tilesX = (rayWidth + kTile - 1) / kTile;
+    const int tilesY = (rayHeight + kTile - 1) / kTile;
+    std::vector<RenderReport> reports(pool_.size());
+    for (auto& r : reports) {
+        r.threadSeconds.assign(1, 0.0);
+    }
+
+    const std::int64_t n[3] = {dims.samples, dims.crosslines, dims.inlines};
+    const std::uint64_t strideY = static_cast<std::uint64_t>(dims.samples);
+    const std::uint64_t strideZ = strideY * static_cast<std::uint64_t>(dims.crosslines);
+    const std::uint64_t step[3] = {n[0] > 1 ? 1u : 0u, n[1] > 1 ? strideY : 0u,
+                                   n[2] > 1 ? strideZ : 0u};
+    const float threshold = static_cast<float>(options.terminationOpacity);
+    const int blockSize = g.block;
+
+    const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {
+        ++r.rays;
+        double entry;
+        double exit;
+        if (!intersectVolume(ray, placement_, dims, entry, exit)) {
+            return;
+        }
+        entry = std::max(entry, 0.0);
+        exit = std::min(exit, limit);
+        if (!(exit > entry)) {
+            return;
+        }
+        ++r.raysHit;
+        double o[3];
+        double d[3];
+        for (int a = 0; a < 3; ++a) {
+            o[a] = (ray.origin[a] - placement_.origin[a]) / placement_.spacing[a];
+            d[a] = ray.direction[a] / placement_.spacing[a];
+        }
+        // Segments of dt from the entry, each sampled at its middle; the last one may be shorter.
+        const double span = exit - entry;
+        const auto whole = static_cast<std::int64_t>(std::floor(span / dt));
+        const double rest = span - static_cast<double>(whole) * dt;
+        const std::int64_t total = whole + (rest > 1e-9 * dt ? 1 : 0);
+        float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        const auto sampleAt = [&](std::int64_t k) {
+            return k < whole ? entry + (static_cast<double>(k) + 0.5) * dt
+                             : entry + static_cast<double>(whole) * dt + 0.5 * rest;
+        };
+        std::int64_t k = 0;
+        while (k < total && color[3] < threshold) {
+            const double t = sampleAt(k);
+            std::int64_t block[3];
+            double blockExit = exit;
+            for (int a = 0; a < 3; ++a) {
+                const double p = std::clamp(o[a] + d[a] * t, 0.0, static_cast<double>(n[a] - 1));
+                block[a] = std::min(static_cast<std::int64_t>(p) / blockSize, g.blocks[a] - 1);
+                if (d[a] != 0.0) {
+                    const double boundary =
+                        static_cast<double>((d[a] > 0.0 ? block[a] + 1 : block[a]) * blockSize);
+                    blockExit = std::min(blockExit, (boundary - o[a]) / d[a]);
+                }
+            }
+            const std::int64_t b = g.blockIndex(block[0], block[1], block[2]);
+            // The first sample at or past the block's exit.
+            std::int64_t end = static_cast<std::int64_t>(std::ceil((blockExit - entry) / dt - 0.5));
+            end = std::clamp<std::int64_t>(end, k + 1, total);
+            if (transparent[b]) {
+                ++r.blocksLeapt;
+                k = end;
+                continue;
+            }
+            const bool checkFinite = g.nonFinite[b] != 0;
+            for (; k < end && color[3] < threshold; ++k) {
+                const double ts = sampleAt(k);
+                const AxisPosition px = fixedPosition(o[0] + d[0] * ts, n[0]);
+                const AxisPosition py = fixedPosition(o[1] + d[1] * ts, n[1]);
+                const AxisPosition pz = fixedPosition(o[2] + d[2] * ts, n[2]);
+                const std::uint64_t base = static_cast<std::uint64_t>(pz.index) * strideZ +
+                                           static_cast<std::uint64_t>(py.index) * strideY +
+                                           static_cast<std::uint64_t>(px.index);
+                ++r.samples;
+                double code;
+                if (codes != nullptr) {
+                    std::uint32_t v[8];
+                    const std::uint64_t offsets[8] = {
+                        0,       step[0],           step[1],           step[0] + step[1],
+                        step[2], step[0] + step[2], step[1] + step[2], step[0] + step[1] + step[2]};
+                    if (codes->bits() == 8) {
+                        const std::uint8_t* c = codes->codes8() + base;
+                        for (int i = 0; i < 8; ++i) {
+                            v[i] = c[offsets[i]];
+                        }
+                    } else {
+                        const std::uint16_t* c = codes->codes16() + base;
+                        for (int i = 0; i < 8; ++i) {
+                            v[i] = c[offsets[i]];
+                        }
+                    }
+                    if (checkFinite && (v[0] == 0 || v[1] == 0 || v[2] == 0 || v[3] == 0 ||
+                                        v[4] == 0 || v[5] == 0 || v[6] == 0 || v[7] == 0)) {
+                        ++r.nonFiniteSamples;
+                        continue;
+                    }
+                    // Integer trilinear: 16.16 fixed point, weights summing to 2^16 exactly,
+                    // rounded to nearest at each stage.
+                    const auto wx1 = static_cast<std::uint32_t>(px.weight);
+                    const auto wx0 = static_cast<std::uint32_t>(kOne) - wx1;
+                    const std::uint64_t wy1 = static_cast<std::uint64_t>(py.weight);
+                    const std::uint64_t wy0 = static_cast<std::uint64_t>(kOne) - wy1;
+                    const std::uint64_t wz1 = static_cast<std::uint64_t>(pz.weight);
+                    const std::uint64_t wz0 = static_cast<std::uint64_t>(kOne) - wz1;
+                    const std::uint64_t x00 = v[0] * wx0 + v[1] * wx1;
+                    const std::uint64_t x10 = v[2] * wx0 + v[3] * wx1;
+                    const std::uint64_t x01 = v[4] * wx0 + v[5] * wx1;
+                    const std::uint64_t x11 = v[6] * wx0 + v[7] * wx1;
+                    const std::uint64_t y0 = (x00 * wy0 + x10 * wy1 + (kOne >> 1)) >> kFractionBits;
+                    const std::uint64_t y1 = (x01 * wy0 + x11 * wy1 + (kOne >> 1)) >> kFractionBits;
+                    const std::uint64_t s = (y0 * wz0 + y1 * wz1 + (kOne >> 1)) >> kFractionBits;
+                    code = static_cast<double>(s) / static_cast<double>(kOne);
+                } else {
+                    const float* f = volume_.data() + base;
+                    const double wx = static_cast<double>(px.weight) / kOne;
+                    const double wy = static_cast<double>(py.weight) / kOne;
+                    const double wz = static_cast<double>(pz.weight) / kOne;
+                    const double x00 = f[0] + (f[step[0]] - f[0]) * wx;
+                    const double x10 = f[step[1]] + (f[step[0] + step[1]] - f[step[1]]) * wx;
+                    const double x01 = f[step[2]] + (f[step[0] + step[2]] - f[step[2]]) * wx;
+                    const double x11 = f[step[1] + step[2]] +
+                                       (f[step[0] + step[1] + step[2]] - f[step[1] + step[2]]) * wx;
+                    const double y0 = x00 + (x10 - x00) * wy;
+                    const double y1 = x01 + (x11 - x01) * wy;
+                    const double value = y0 + (y1 - y0) * wz;
+                    if (!std::isfinite(value)) {
+                        ++r.nonFiniteSamples;
+                        continue;
+                    }
+                    code = g.mapping.codeOf(value);
+                }
+                const auto index = static_cast<std::size_t>(code);
+                const auto w = static_cast<float>(code - static_cast<double>(index));
+                const auto& e0 = table.entries[index];
+                const auto& e1 = table.entries[index + 1];
+                float sample[4];
+                for (int c = 0; c < 4; ++c) {
+                    sample[c] = e0[c] + (e1[c] - e0[c]) * w;
+                }
+                if (k == whole && rest > 0.0 && sample[3] > 0.0f) {
+                    // The shorter last segment: its own opacity correction.
+                    const float a =
+                        sample[3] >= 1.0f
+                            ? 1.0f
+                            : static_cast<float>(1.0 - std::pow(1.0 - sample[3], rest / dt));
+                    const float ratio = a / sample[3];
+                    for (int c = 0; c < 4; ++c) {
+                        sample[c] *= ratio;
+                    }
+                }
+                const float remaining = 1.0f - color[3];
+                for (int c = 0; c < 4; ++c) {
+                    color[c] += remaining * sample[c];
+                }
+            }
+        }
+        if (color[3] >= threshold && k < total) {
+            ++r.raysEndedEarly;
+        }
+        for (int c = 0; c < 4; ++c) {
+            out[c] = color[c];
+        }
+    };
+
+    pool_.run(static_cast<std::int64_t>(tilesX) * tilesY, [&](std::int64_t tile, unsigned worker) {
+        const auto started = std::chrono::steady_clock::now();
+        RenderReport& r = reports[worker];
+        const int x0 = static_cast<int>(tile % tilesX) * kTile;
+        const int y0 = static_cast<int>(tile / tilesX) * kTile;
+        for (int y = y0; y < std::min(y0 + kTile, rayHeight); ++y) {
+            for (int x = x0; x < std::min(x0 + kTile, rayWidth); ++x) {
+                // The ray's position in full-resolution pixels.
+                const double column = (x + 0.5) * isd - 0.5;
+                const double row = (y + 0.5) * isd - 0.5;
+                double limit = std::numeric_limits<double>::infinity();
+                if (depth != nullptr) {
+                    const int dx = std::clamp(static_cast<int>(std::lround(column)), 0, width - 1);
+                    const int dy = std::clamp(static_cast<int>(std::lround(row)), 0, height - 1);
+                    limit = depth->distance[static_cast<std::size_t>(dy) * width + dx];
+                }
+                castRay(rays.ray(column, row), limit, r, coarse.pixel(x, y));
+            }
+        }
+        r.threadSeconds[0] +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    });
+
+    if (report != nullptr) {
+        *report = {};
+        for (const RenderReport& r : reports) {
+            report->rays += r.rays;
+            report->raysHit += r.raysHit;
+            report->samples += r.samples;
+            report->nonFiniteSamples += r.nonFiniteSamples;
+            report->raysEndedEarly += r.raysEndedEarly;
+            report->blocksLeapt += r.blocksLeapt;
+            report->threadSeconds.push_back(r.threadSeconds[0]);
+        }
+    }
+    if (rayWidth == width && rayHeight == height) {
+        return coarse;
+    }
+    // Fewer rays than pixels: fill in bilinearly between the rays.
+    Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        const double fy = std::clamp((y + 0.5) / isd - 0.5, 0.0, rayHeight - 1.0);
+        const int y0 = static_cast<int>(fy);
+        const int y1 = std::min(y0 + 1, rayHeight - 1);
+        const float wy = static_cast<float>(fy - y0);
+        for (int x = 0; x < width; ++x) {
+            const double fx = std::clamp((x + 0.5) / isd - 0.5, 0.0, rayWidth - 1.0);
+            const int x0 = static_cast<int>(fx);
+            const int x1 = std::min(x0 + 1, rayWidth - 1);
+            const float wx = static_cast<float>(fx - x0);
+            float* out = image.pixel(x, y);
+            for (int c = 0; c < 4; ++c) {
+                const float top = coarse.pixel(x0, y0)[c] * (1 - wx) + coarse.pixel(x1, y0)[c] * wx;
+                const float bottom =
+                    coarse.pixel(x0, y1)[c] * (1 - wx) + coarse.pixel(x1, y1)[c] * wx;
+                out[c] = top * (1 - wy) + bottom * wy;
+            }
+        }
+    }
+    return image;
+}
+
+}  // namespace seisview::render

@@ -1,0 +1,391 @@
+// The improved ray caster against the reference, and at the extremes.
+
+#include "seisview/render/RayCaster.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace seisview::render {
+namespace {
+
+// A small seismic-like volume: dipping layers, a fault, noise; amplitudes around zero.
+volume::Volume seismicVolume(const volume::Dims& dims, float scale = 1.0f) {
+    std::vector<float> samples(dims.count());
+    std::mt19937 random(9);
+    std::normal_distribution<float> noise(0.0f, 0.05f);
+    for (std::int64_t k = 0; k < dims.inlines; ++k) {
+        for (std::int64_t j = 0; j < dims.crosslines; ++j) {
+            const double shift = 0.15 * j + 0.1 * k + (j > dims.crosslines / 2 ? 4.0 : 0.0);
+            for (std::int64_t i = 0; i < dims.samples; ++i) {
+                const double t = i + shift;
+                const double v = std::sin(t * 0.45) * std::exp(-0.002 * t * t * 0.01) +
+                                 0.5 * std::sin(t * 1.3 + 0.2 * j);
+                samples[(k * dims.crosslines + j) * dims.samples + i] =
+                    scale * (static_cast<float>(v) + noise(random));
+            }
+        }
+    }
+    return volume::Volume::fromSamples(dims, std::move(samples));
+}
+
+// Transparent near zero, red-white-blue, more opaque with amplitude.
+TransferFunction seismicTransfer(double amplitude = 1.0) {
+    TransferFunction t;
+    t.color.addPoint(-1.5 * amplitude, 0.0, 0.0, 1.0);
+    t.color.addPoint(0.0, 1.0, 1.0, 1.0);
+    t.color.addPoint(1.5 * amplitude, 1.0, 0.0, 0.0);
+    t.opacity.addPoint(-1.5 * amplitude, 0.6);
+    t.opacity.addPoint(-0.6 * amplitude, 0.0);
+    t.opacity.addPoint(0.6 * amplitude, 0.0);
+    t.opacity.addPoint(1.5 * amplitude, 0.6);
+    t.unitDistance = 1.0;
+    return t;
+}
+
+Camera obliqueCamera(const volume::Dims& dims, double distance = 2.5) {
+    const Vec3 centre{0.5 * (dims.samples - 1), 0.5 * (dims.crosslines - 1),
+                      0.5 * (dims.inlines - 1)};
+    const double radius = 0.5 * std::sqrt(static_cast<double>(dims.samples * dims.samples +
+                                                              dims.crosslines * dims.crosslines +
+                                                              dims.inlines * dims.inlines));
+    Camera c;
+    c.focalPoint = centre;
+    c.position = centre + normalized(Vec3{-0.6, -1.0, 0.7}) * (distance * radius);
+    c.viewUp = {0.0, 0.0, 1.0};
+    return c;
+}
+
+TEST(RayCaster, AgreesWithTheReference) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    const Camera camera = obliqueCamera(dims);
+    ReferenceOptions exact;
+    const Image reference = renderReference(volume, {}, camera, transfer, 64, 64, exact);
+    RayCaster caster(volume, {});
+    for (Quantization q : {Quantization::Float, Quantization::Bits16, Quantization::Bits8}) {
+        RenderOptions options;
+        options.quantization = q;
+        options.sampleDistance = 0.25;
+        RenderReport report;
+        const Image image = caster.render(camera, transfer, 64, 64, options, nullptr, &report);
+        const ImageError error = compareImages(image, reference);
+        SCOPED_TRACE(quantizationName(q));
+        EXPECT_LT(error.rmse, q == Quantization::Bits8 ? 2.0 : 1.0);
+        EXPECT_LT(error.maxDifference, q == Quantization::Bits8 ? 16.0 : 8.0);
+        EXPECT_GT(report.samples, 0u);
+        EXPECT_GT(report.raysHit, 0u);
+    }
+}
+
+// The seismic volume, faded out away from one bright region: most blocks are near zero.
+volume::Volume brightSpotVolume(const volume::Dims& dims) {
+    const volume::Volume base = seismicVolume(dims);
+    std::vector<float> samples(base.data(), base.data() + dims.count());
+    for (std::int64_t k = 0; k < dims.inlines; ++k) {
+        for (std::int64_t j = 0; j < dims.crosslines; ++j) {
+            for (std::int64_t i = 0; i < dims.samples; ++i) {
+                const double r2 = std::pow((i - 0.6 * dims.samples) / 8.0, 2) +
+                                  std::pow((j - 0.4 * dims.crosslines) / 8.0, 2) +
+                                  std::pow((k - 0.5 * dims.inlines) / 8.0, 2);
+                samples[(k * dims.crosslines + j) * dims.samples + i] *=
+                    static_cast<float>(std::exp(-r2));
+            }
+        }
+    }
+    return volume::Volume::fromSamples(dims, std::move(samples));
+}
+
+TEST(RayCaster, EmptySpaceSkippingChangesNothingButTheWork) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = brightSpotVolume(dims);
+    TransferFunction sparse = seismicTransfer();
+    sparse.opacity = {};
+    sparse.opacity.addPoint(1.2, 0.0);
+    sparse.opacity.addPoint(1.6, 0.8);  // only the strongest peaks show
+    RayCaster caster(volume, {});
+    for (int block : {8, 16}) {
+        RenderOptions skip;
+        skip.blockSize = block;
+        RenderOptions every = skip;
+        every.emptySpaceSkipping = false;
+        RenderReport skipped;
+        RenderReport full;
+        const Image a = caster.render(obliqueCamera(dims), sparse, 48, 48, skip, nullptr, &skipped);
+        const Image b = caster.render(obliqueCamera(dims), sparse, 48, 48, every, nullptr, &full);
+        EXPECT_EQ(a.rgba, b.rgba) << "block " << block;
+        EXPECT_GT(skipped.blocksLeapt, 0u);
+        EXPECT_EQ(full.blocksLeapt, 0u);
+        EXPECT_LT(skipped.samples, full.samples / 2) << "block " << block;
+    }
+}
+
+TEST(RayCaster, ConstantSlabMatchesTheClosedFormAtAnySampleDistance) {
+    const volume::Dims dims{41, 5, 5};
+    const auto volume = volume::Volume::fromSamples(dims, std::vector<float>(dims.count(), 2.0f));
+    TransferFunction transfer;
+    transfer.color.addPoint(0.0, 0.2, 0.6, 1.0);
+    transfer.opacity.addPoint(0.0, 0.05);
+    transfer.unitDistance = 2.0;
+    Camera camera;
+    camera.position = {-10.0, 2.0, 2.0};
+    camera.focalPoint = {0.0, 2.0, 2.0};
+    camera.viewUp = {0.0, 0.0, 1.0};
+    camera.parallel = true;
+    camera.parallelScale = 0.25;
+    RayCaster caster(volume, {});
+    const double expected = 1.0 - std::pow(0.95, 40.0 / 2.0);
+    for (double distance : {1.0 / 64.0, 0.3, 1.0, 7.3, 16.0}) {
+        RenderOptions options;
+        options.sampleDistance = distance;
+        options.terminationOpacity = 1.0;
+        const Image image = caster.render(camera, transfer, 1, 1, options);
+        // Float compositing of up to 2560 samples: within 1e-4 of the closed form.
+        EXPECT_NEAR(image.pixel(0, 0)[3], expected, 1e-4) << distance;
+        EXPECT_NEAR(image.pixel(0, 0)[2], expected, 1e-4) << distance;
+    }
+}
+
+TEST(RayCaster, EarlyTerminationStopsRaysAtTheThreshold) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    TransferFunction dense = seismicTransfer();
+    dense.opacity = {};
+    dense.opacity.addPoint(-2.0, 0.9);
+    dense.opacity.addPoint(2.0, 0.9);
+    RayCaster caster(volume, {});
+    RenderOptions early;
+    RenderOptions never;
+    never.terminationOpacity = 2.0;
+    RenderReport stopped;
+    RenderReport all;
+    const Image a = caster.render(obliqueCamera(dims), dense, 32, 32, early, nullptr, &stopped);
+    const Image b = caster.render(obliqueCamera(dims), dense, 32, 32, never, nullptr, &all);
+    EXPECT_GT(stopped.raysEndedEarly, 0u);
+    EXPECT_LT(stopped.samples, all.samples / 4);
+    EXPECT_LT(compareImages(a, b).maxDifference, 0.01 * 255 + 1e-3);
+}
+
+TEST(RayCaster, FixedPointPositionsAreExactFarFromTheOrigin) {
+    for (std::int64_t k : {0, 1, 12345, 32768, 65535}) {
+        const double p = 4000.0 + static_cast<double>(k) / 65536.0;
+        const AxisPosition a = fixedPosition(p, 8000);
+        EXPECT_EQ(a.index, 4000);
+        EXPECT_EQ(a.weight, k);
+    }
+    // Rounding to nearest, and the last voxel interpolated towards from the one before.
+    EXPECT_EQ(fixedPosition(4000.0 + 0.7 / 65536.0, 8000).weight, 1);
+    EXPECT_EQ(fixedPosition(7999.0, 8000).index, 7998);
+    EXPECT_EQ(fixedPosition(7999.0, 8000).weight, kOne);
+    EXPECT_EQ(fixedPosition(-3.0, 10).index, 0);
+    EXPECT_EQ(fixedPosition(5.5, 1).index, 0);
+}
+
+TEST(RayCaster, ExtremesStayFiniteAndDefined) {
+    RenderOptions options;
+    // Constant, one voxel thick along each axis, and a 1x1x1 volume.
+    for (const volume::Dims& dims :
+         {volume::Dims{8, 8, 8}, volume::Dims{1, 8, 8}, volume::Dims{8, 1, 8},
+          volume::Dims{8, 8, 1}, volume::Dims{1, 1, 1}}) {
+        const auto volume =
+            volume::Volume::fromSamples(dims, std::vector<float>(dims.count(), 0.7f));
+        TransferFunction transfer = seismicTransfer();
+        transfer.opacity.addPoint(0.7, 0.5);
+        RayCaster caster(volume, {});
+        for (Quantization q : {Quantization::Float, Quantization::Bits16, Quantization::Bits8}) {
+            options.quantization = q;
+            const Image image = caster.render(obliqueCamera(dims), transfer, 16, 16, options);
+            const Image reference =
+                renderReference(volume, {}, obliqueCamera(dims), transfer, 16, 16);
+            for (float v : image.rgba) {
+                ASSERT_TRUE(std::isfinite(v));
+            }
+            EXPECT_LT(compareImages(image, reference).maxDifference, 3.0);
+        }
+    }
+}
+
+TEST(RayCaster, NonFiniteDataIsTransparentAndCounted) {
+    const volume::Dims dims{24, 24, 24};
+    std::vector<float> samples(dims.count(), 1.0f);
+    samples[12 + 24 * (12 + 24 * 12)] = std::numeric_limits<float>::quiet_NaN();
+    samples[5 + 24 * (5 + 24 * 5)] = std::numeric_limits<float>::infinity();
+    samples[6 + 24 * (18 + 24 * 7)] = -std::numeric_limits<float>::infinity();
+    const auto volume = volume::Volume::fromSamples(dims, samples);
+    TransferFunction transfer;
+    transfer.color.addPoint(0.0, 1.0, 1.0, 1.0);
+    transfer.opacity.addPoint(0.0, 0.02);
+    RayCaster caster(volume, {});
+    const Image reference = renderReference(volume, {}, obliqueCamera(dims), transfer, 40, 40);
+    for (Quantization q : {Quantization::Float, Quantization::Bits16, Quantization::Bits8}) {
+        RenderOptions options;
+        options.quantization = q;
+        RenderReport report;
+        const Image image =
+            caster.render(obliqueCamera(dims), transfer, 40, 40, options, nullptr, &report);
+        EXPECT_GT(report.nonFiniteSamples, 0u) << quantizationName(q);
+        for (float v : image.rgba) {
+            ASSERT_TRUE(std::isfinite(v));
+        }
+        EXPECT_LT(compareImages(image, reference).maxDifference, 3.0) << quantizationName(q);
+    }
+    EXPECT_EQ(caster.quantized(16).nonFiniteCount(), 3u);
+}
+
+TEST(RayCaster, HugeAndTinyAmplitudes) {
+    const volume::Dims dims{32, 24, 20};
+    for (float scale : {1e30f, 1e-30f}) {
+        const auto volume = seismicVolume(dims, scale);
+        const TransferFunction transfer = seismicTransfer(scale);
+        RayCaster caster(volume, {});
+        const Image reference = renderReference(volume, {}, obliqueCamera(dims), transfer, 32, 32);
+        const Image image = caster.render(obliqueCamera(dims), transfer, 32, 32);
+        EXPECT_LT(compareImages(image, reference).rmse, 1.5) << scale;
+        double alpha = 0.0;
+        for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
+            alpha += image.rgba[i];
+        }
+        EXPECT_GT(alpha, 1.0) << scale;  // something is drawn
+    }
+}
+
+TEST(RayCaster, OpacityAllZeroAllOneAndAStep) {
+    const volume::Dims dims{32, 24, 20};
+    const auto volume = seismicVolume(dims);
+    RayCaster caster(volume, {});
+    TransferFunction none = seismicTransfer();
+    none.opacity = {};
+    none.opacity.addPoint(0.0, 0.0);
+    RenderReport report;
+    const Image empty = caster.render(obliqueCamera(dims), none, 24, 24, {}, nullptr, &report);
+    for (float v : empty.rgba) {
+        ASSERT_EQ(v, 0.0f);
+    }
+    EXPECT_EQ(report.samples, 0u);  // every block leapt
+    EXPECT_GT(report.blocksLeapt, 0u);
+
+    // With opaque samples the first sample decides the pixel, so the caster samples where the
+    // reference does (segments of 1/16 voxel, sampled in their middle).
+    RenderOptions fine;
+    fine.sampleDistance = 1.0 / 16.0;
+    TransferFunction solid = seismicTransfer();
+    solid.opacity = {};
+    solid.opacity.addPoint(0.0, 1.0);
+    const Image full = caster.render(obliqueCamera(dims), solid, 24, 24, fine);
+    const Image fullReference = renderReference(volume, {}, obliqueCamera(dims), solid, 24, 24);
+    EXPECT_LT(compareImages(full, fullReference).maxDifference, 3.0);
+
+    TransferFunction step = seismicTransfer();
+    step.opacity = {};
+    step.opacity.addPoint(0.5, 0.0);
+    step.opacity.addPoint(0.5001, 0.7);
+    const Image stepped = caster.render(obliqueCamera(dims), step, 32, 32, fine);
+    const Image steppedReference = renderReference(volume, {}, obliqueCamera(dims), step, 32, 32);
+    EXPECT_LT(compareImages(stepped, steppedReference).rmse, 3.0);
+}
+
+TEST(RayCaster, CamerasInsideAlignedGrazingAndFar) {
+    const volume::Dims dims{32, 24, 20};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    RayCaster caster(volume, {});
+    std::vector<Camera> cameras;
+    Camera inside;
+    inside.position = {16.0, 12.0, 10.0};
+    inside.focalPoint = {30.0, 12.0, 10.0};
+    inside.viewUp = {0.0, 0.0, 1.0};
+    inside.viewAngleDeg = 60.0;
+    cameras.push_back(inside);
+    Camera aligned;  // exactly down the inline axis
+    aligned.position = {15.5, 11.5, -50.0};
+    aligned.focalPoint = {15.5, 11.5, 9.5};
+    aligned.viewUp = {0.0, 1.0, 0.0};
+    cameras.push_back(aligned);
+    Camera grazing;  // along the face x = 0
+    grazing.position = {0.0, -40.0, 9.5};
+    grazing.focalPoint = {0.0, 11.5, 9.5};
+    grazing.viewUp = {0.0, 0.0, 1.0};
+    grazing.parallel = true;
+    grazing.parallelScale = 12.0;
+    cameras.push_back(grazing);
+    cameras.push_back(obliqueCamera(dims, 200.0));  // far away
+    for (const Camera& camera : cameras) {
+        const Image image = caster.render(camera, transfer, 32, 32);
+        const Image reference = renderReference(volume, {}, camera, transfer, 32, 32);
+        for (float v : image.rgba) {
+            ASSERT_TRUE(std::isfinite(v));
+        }
+        EXPECT_LT(compareImages(image, reference).rmse, 2.0);
+    }
+}
+
+TEST(RayCaster, DepthImageEndsRaysLikeTheReference) {
+    const volume::Dims dims{32, 24, 20};
+    const auto volume = seismicVolume(dims);
+    TransferFunction transfer = seismicTransfer();
+    transfer.opacity.addPoint(0.0, 0.05);
+    const Camera camera = obliqueCamera(dims);
+    DepthImage depth{24, 24, std::vector<double>(24 * 24)};
+    const double toCentre = length(camera.focalPoint - camera.position);
+    for (int i = 0; i < 24 * 24; ++i) {
+        depth.distance[i] = i % 3 == 0 ? std::numeric_limits<double>::infinity() : toCentre;
+    }
+    RayCaster caster(volume, {});
+    const Image image = caster.render(camera, transfer, 24, 24, {}, &depth);
+    const Image reference = renderReference(volume, {}, camera, transfer, 24, 24, {}, &depth);
+    EXPECT_LT(compareImages(image, reference).rmse, 1.0);
+}
+
+TEST(RayCaster, ImageSampleDistanceCastsFewerRays) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    RayCaster caster(volume, {});
+    RenderOptions coarse;
+    coarse.imageSampleDistance = 2.0;
+    RenderReport fewer;
+    const Image full = caster.render(obliqueCamera(dims), transfer, 64, 64);
+    const Image image =
+        caster.render(obliqueCamera(dims), transfer, 64, 64, coarse, nullptr, &fewer);
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(fewer.rays, 32u * 32u);
+    EXPECT_LT(compareImages(image, full).rmse, 12.0);
+}
+
+TEST(RayCaster, OnePixelAndLargeImages) {
+    const volume::Dims dims{16, 16, 16};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    RayCaster caster(volume, {});
+    const Image one = caster.render(obliqueCamera(dims), transfer, 1, 1);
+    EXPECT_EQ(one.rgba.size(), 4u);
+    RenderReport report;
+    const Image large =
+        caster.render(obliqueCamera(dims, 1.2), transfer, 4096, 4096, {}, nullptr, &report);
+    EXPECT_EQ(report.rays, 4096u * 4096u);
+    EXPECT_EQ(large.rgba.size(), 4096u * 4096u * 4u);
+}
+
+TEST(ThreadPool, RunsEveryTaskOnceAndPassesOnFailures) {
+    ThreadPool pool(3);
+    std::vector<int> seen(1000, 0);
+    pool.run(1000, [&](std::int64_t i, unsigned worker) {
+        ASSERT_LT(worker, pool.size());
+        ++seen[i];
+    });
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 1000);
+    EXPECT_THROW(pool.run(10,
+                          [](std::int64_t i, unsigned) {
+                              if (i == 7) {
+                                  throw std::runtime_error("tile 7");
+                              }
+                          }),
+                 std::runtime_error);
+    pool.run(0, [](std::int64_t, unsigned) {});
+}
+
+}  // namespace
+}  // namespace seisview::render
