@@ -249,7 +249,7 @@ Geometry inferGeometry(const SegyFile& file, const KeyBytes& keys) {
     for (const auto& [name, byte] :
          {std::pair{"inline", keys.inlineByte}, std::pair{"crossline", keys.crosslineByte},
           std::pair{"offset", keys.offsetByte}}) {
-        if (byte < 1 || byte + 3 > headerBytes) {
+        if (byte < 1 || static_cast<std::int64_t>(byte) + 3 > headerBytes) {
             throw SegyError(file.path(),
                             std::string("the ") + name + " key at byte " + std::to_string(byte) +
                                 " does not fit a 4-byte integer in the " +

@@ -36,6 +36,17 @@ std::string formatList() {
     return "1-12, 15 or 16";
 }
 
+// Whether most bytes of a block read as printable characters in either encoding.
+bool isMostlyText(const std::uint8_t* block, std::size_t size) {
+    const std::string decoded = decodeText(block, size, detectTextEncoding(block, size));
+    std::size_t printable = 0;
+    for (std::size_t i = 0; i < size; ++i) {
+        // decodeText turns what is not printable into spaces; raw spaces count as text too.
+        printable += decoded[i] != ' ' || block[i] == 0x20 || block[i] == 0x40;
+    }
+    return printable * 4 >= size * 3;
+}
+
 // Seismic Unix files are SEG-Y traces (4-byte floats) without the file headers: the first trace
 // header's sample count then divides the file into whole traces.
 bool looksLikeSeismicUnix(const MappedFile& map) {
@@ -90,6 +101,15 @@ SegyFile::SegyFile(const std::string& path, const OpenOptions& options) : map_(p
     const std::uint8_t* bin = map_.data() + kBinaryHeaderOffset;
     revisionMajor_ = bin[300];
     revisionMinor_ = bin[301];
+    if (options.headersOnly) {
+        declaredFormatCode_ = static_cast<std::int16_t>(loadU16(map_.data() + 3224, endian_));
+        try {
+            readTextHeaders();
+        } catch (const SegyError& e) {
+            warnings_.push_back(e.message());
+        }
+        return;
+    }
     settleFormat(options);
     readTextHeaders();
     settleLayout();
@@ -147,12 +167,16 @@ void SegyFile::readTextHeaders() {
             readBlock(i);
         }
     } else if (declaredExtendedText_ == -1) {
+        // Read up to the end stanza, but stop at the first block that is not text: the traces
+        // begin there, and a file without the stanza is not read whole into strings.
         for (int i = 0; extendedText_.empty() || !isEndTextStanza(extendedText_.back()); ++i) {
-            if (offset + kTextHeaderBytes > map_.size()) {
+            const bool text = offset + kTextHeaderBytes <= map_.size() &&
+                              isMostlyText(map_.data() + offset, kTextHeaderBytes);
+            if (!text) {
                 throw SegyError(path(),
                                 "byte 3505 declares a variable number of extended textual "
-                                "headers (-1), but no ((SEG: EndText)) stanza ends them before "
-                                "the end of the file",
+                                "headers (-1), but no ((SEG: EndText)) stanza ends them: block " +
+                                    std::to_string(i + 1) + " is not text",
                                 offset);
             }
             readBlock(i);
@@ -342,7 +366,7 @@ void SegyFile::settleSampling() {
         const double delay = static_cast<double>(traceField(0, tracebyte::kDelay, 2));
         const std::int64_t scalar = traceField(0, tracebyte::kTimeScalar, 2);
         const std::int64_t magnitude = scalar < 0 ? -scalar : scalar;
-        if (scalar == 0 || scalar == 1) {
+        if (scalar == 0 || magnitude == 1) {
             sampling_.firstMs = delay;
         } else if (magnitude == 10 || magnitude == 100 || magnitude == 1000 || magnitude == 10000) {
             sampling_.firstMs = scalar > 0 ? delay * static_cast<double>(magnitude)
@@ -369,7 +393,7 @@ std::int64_t SegyFile::traceField(std::int64_t trace, int byte, int width) const
         throw SegyError(path(), "no trace " + std::to_string(trace) + "; the file holds " +
                                     std::to_string(traceCount_));
     }
-    if (byte < 1 || byte + width - 1 > headerBytes ||
+    if (byte < 1 || static_cast<std::int64_t>(byte) + width - 1 > headerBytes ||
         (width != 1 && width != 2 && width != 4 && width != 8)) {
         throw SegyError(path(), "trace header field at byte " + std::to_string(byte) +
                                     " of width " + std::to_string(width) + " lies outside the " +

@@ -43,9 +43,6 @@ constexpr std::array<char, 256> makeEbcdicTable() {
     t[0xC0] = '{';
     t[0xD0] = '}';
     t[0xE0] = '\\';
-    // Code page 500 places the brackets here; files from either page decode.
-    t[0x4A] = '[';
-    t[0x5F] = '^';
     const char* lower1 = "abcdefghi";
     const char* lower2 = "jklmnopqr";
     const char* lower3 = "stuvwxyz";

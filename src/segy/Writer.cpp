@@ -49,14 +49,29 @@ SegyWriter::SegyWriter(std::string path, WriterOptions options)
     temporaryPath_ = path_ + ".partial-" + std::to_string(::getpid());
     file_ = std::fopen(temporaryPath_.c_str(), "wb");
     if (file_ == nullptr) {
-        throw ioError("cannot create", temporaryPath_);
+        throw ioError("cannot create", path_);
     }
+    try {
+        writeHeaders();
+    } catch (...) {
+        std::fclose(file_);
+        file_ = nullptr;
+        std::remove(temporaryPath_.c_str());
+        throw;
+    }
+}
+
+void SegyWriter::writeHeaders() {
     const Endian e = options_.endian;
     const auto text = encodeText(options_.textHeader, kTextHeaderBytes, options_.textEncoding);
     write(text.data(), text.size());
 
     std::array<std::uint8_t, 400> binary{};
     const auto field = [&](int byte, int width, std::int64_t value) {
+        if (byte < 3201 || byte + width - 1 > 3600) {
+            throw std::out_of_range("binary header byte " + std::to_string(byte) +
+                                    " is outside bytes 3201-3600");
+        }
         setInteger(binary.data() + byte - 3201, width, value, e);
     };
     field(3213, 2, 1);
@@ -124,8 +139,9 @@ void SegyWriter::finish() {
     const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
     const bool closed = std::fclose(file) == 0;
     if (!flushed || !closed) {
+        const auto error = ioError("cannot write", path_);
         std::remove(temporaryPath_.c_str());
-        throw ioError("cannot write", path_);
+        throw error;
     }
     if (std::rename(temporaryPath_.c_str(), path_.c_str()) != 0) {
         const auto error = ioError("cannot rename into place", path_);
@@ -136,7 +152,7 @@ void SegyWriter::finish() {
 
 void SegyWriter::write(const void* bytes, std::size_t count) {
     if (std::fwrite(bytes, 1, count, file_) != count) {
-        throw ioError("cannot write", temporaryPath_);
+        throw ioError("cannot write", path_);
     }
 }
 

@@ -74,7 +74,8 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
     options->scan.addTo(*command);
     command->add_flag("--force", options->force, "replace an existing work area");
     command->add_option("--threads", options->threads, "decoding threads (0: one per core)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(CLI::Range(0u, 256u));
     command->add_flag("--json", options->json, "print one JSON object");
     command->callback([options, &action, console] {
         action = [options, console](std::ostream& out, std::ostream& err) {

@@ -74,7 +74,9 @@ void addHeadersCommand(CLI::App& app, Action& action) {
     options->scan.addTo(*command);
     command->callback([options, &action] {
         action = [options](std::ostream& out, std::ostream&) {
-            const segy::SegyFile file(options->path, options->scan.openOptions());
+            segy::OpenOptions open = options->scan.openOptions();
+            open.headersOnly = !options->trace.has_value();  // a broken layout hides no header
+            const segy::SegyFile file(options->path, open);
             if (options->binary) {
                 const auto read = [&file](const segy::HeaderField& f) {
                     return file.binaryField(f);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 
 namespace seisview::volume {
@@ -20,8 +21,21 @@ struct Volume::Mapping {
     }
 };
 
+bool Dims::valid() const {
+    if (samples <= 0 || crosslines <= 0 || inlines <= 0) {
+        return false;
+    }
+    std::uint64_t product = 0;
+    std::uint64_t bytes = 0;
+    return !__builtin_mul_overflow(static_cast<std::uint64_t>(samples),
+                                   static_cast<std::uint64_t>(crosslines), &product) &&
+           !__builtin_mul_overflow(product, static_cast<std::uint64_t>(inlines), &product) &&
+           !__builtin_mul_overflow(product, std::uint64_t{4}, &bytes) &&
+           bytes < (std::uint64_t{1} << 62);
+}
+
 Volume Volume::fromSamples(const Dims& dims, std::vector<float> samples) {
-    if (samples.size() != dims.count() || dims.count() == 0) {
+    if (!dims.valid() || samples.size() != dims.count()) {
         throw VolumeError("a volume of " + std::to_string(dims.samples) + " x " +
                           std::to_string(dims.crosslines) + " x " + std::to_string(dims.inlines) +
                           " needs that many samples, not " + std::to_string(samples.size()));
@@ -35,8 +49,10 @@ Volume Volume::fromSamples(const Dims& dims, std::vector<float> samples) {
 }
 
 Volume Volume::mapFile(const std::string& path, std::uint64_t offset, const Dims& dims) {
-    if (dims.count() == 0) {
-        throw VolumeError(path + ": the volume has no samples");
+    if (!dims.valid()) {
+        throw VolumeError(path + ": a volume of " + std::to_string(dims.samples) + " x " +
+                          std::to_string(dims.crosslines) + " x " + std::to_string(dims.inlines) +
+                          " samples cannot be");
     }
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
@@ -44,8 +60,10 @@ Volume Volume::mapFile(const std::string& path, std::uint64_t offset, const Dims
     }
     struct stat info {};
     ::fstat(fd, &info);
-    const std::uint64_t needed = offset + dims.count() * sizeof(float);
-    if (static_cast<std::uint64_t>(info.st_size) < needed || offset % alignof(float) != 0) {
+    const std::uint64_t bytes = dims.count() * sizeof(float);
+    const std::uint64_t size = static_cast<std::uint64_t>(info.st_size);
+    const std::uint64_t needed = offset + bytes;
+    if (offset > size || bytes > size - offset || offset % alignof(float) != 0) {
         ::close(fd);
         throw VolumeError(path + ": is " + std::to_string(info.st_size) + " bytes, too short for " +
                           std::to_string(dims.count()) + " samples at byte " +
@@ -74,7 +92,16 @@ const float* Volume::inlineSlice(std::int64_t inlineIndex) const {
         throw VolumeError("inline index " + std::to_string(inlineIndex) + " outside 0.." +
                           std::to_string(dims_.inlines - 1));
     }
-    return data_ + index(0, 0, inlineIndex);
+    const float* slice = data_ + index(0, 0, inlineIndex);
+    if (mapping_ != nullptr) {
+        // The map reads at random (time slices); an inline is one contiguous run: read it ahead.
+        const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+        const auto start = reinterpret_cast<std::uintptr_t>(slice) & ~(page - 1);
+        const auto end = reinterpret_cast<std::uintptr_t>(
+            slice + static_cast<std::uint64_t>(dims_.samples) * dims_.crosslines);
+        ::madvise(reinterpret_cast<void*>(start), end - start, MADV_WILLNEED);
+    }
+    return slice;
 }
 
 std::vector<float> Volume::crosslineSlice(std::int64_t crosslineIndex) const {

@@ -33,7 +33,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kPartialMarker = ".seisview-partial-";
-constexpr std::int64_t kCellsPerChunk = 64;
 
 std::string errnoText() {
     return std::strerror(errno);
@@ -128,6 +127,8 @@ struct Tally {
     double normal[3][3] = {};
     double rightX[3] = {};
     double rightY[3] = {};
+    double sumXX = 0.0;
+    double sumYY = 0.0;
     std::uint64_t located = 0;
 
     void add(const Tally& o) {
@@ -140,6 +141,8 @@ struct Tally {
             rightX[r] += o.rightX[r];
             rightY[r] += o.rightY[r];
         }
+        sumXX += o.sumXX;
+        sumYY += o.sumYY;
         located += o.located;
     }
 };
@@ -213,7 +216,6 @@ TraceCoordinates traceCoordinates(const segy::SegyFile& file, std::int64_t trace
 }
 
 std::optional<Coordinates> fitCoordinates(const Tally& t, const segy::Geometry& g,
-                                          const segy::SegyFile& file,
                                           const TraceCoordinates& origin) {
     if (t.located == 0) {
         return std::nullopt;
@@ -238,23 +240,21 @@ std::optional<Coordinates> fitCoordinates(const Tally& t, const segy::Geometry& 
     c.crosslineSpacing = std::hypot(cx[2], cy[2]);
     const double rotation = std::atan2(cx[2], cy[2]) * 180.0 / 3.14159265358979323846;
     c.rotationDeg = rotation < 0.0 ? rotation + 360.0 : rotation;
-    // How far the traces lie from the fitted grid (headers only: no samples are read).
-    double squares = 0.0;
-    const auto nxl = g.crosslines->count;
-    for (std::size_t cell = 0; cell < g.traceIndexGrid.size(); ++cell) {
-        const std::int64_t trace = g.traceIndexGrid[cell];
-        if (trace < 0) {
-            continue;
+    // How far the traces lie from the fitted grid: sum |r|^2 = sum x^2 - 2 c.b + c.N.c (the sums
+    // are of coordinates relative to the first trace, so nothing cancels catastrophically).
+    const auto residual = [&](const std::array<double, 3>& coef, const double* right,
+                              double sumSq) {
+        double fit = 0.0;
+        for (int r = 0; r < 3; ++r) {
+            fit -= 2.0 * coef[r] * right[r];
+            for (int col = 0; col < 3; ++col) {
+                fit += coef[r] * t.normal[r][col] * coef[col];
+            }
         }
-        const TraceCoordinates actual = traceCoordinates(file, trace, origin);
-        if (actual.x == -origin.x && actual.y == -origin.y) {
-            continue;  // no coordinates in this trace
-        }
-        const auto i = static_cast<double>(static_cast<std::int64_t>(cell) / nxl);
-        const auto j = static_cast<double>(static_cast<std::int64_t>(cell) % nxl);
-        const TraceCoordinates p = fitted(i, j);
-        squares += (actual.x - p.x) * (actual.x - p.x) + (actual.y - p.y) * (actual.y - p.y);
-    }
+        return sumSq + fit;
+    };
+    const double squares =
+        std::max(0.0, residual(cx, t.rightX, t.sumXX) + residual(cy, t.rightY, t.sumYY));
     c.fitResidual = std::sqrt(squares / static_cast<double>(t.located));
     return c;
 }
@@ -274,38 +274,54 @@ bool runParallel(unsigned threads, Work work, const std::atomic<std::int64_t>& d
     std::vector<std::thread> pool;
     std::exception_ptr failure;
     std::mutex failureMutex;
-    std::atomic<unsigned> running{threads};
-    for (unsigned w = 0; w < threads; ++w) {
-        pool.emplace_back([&, w] {
-            try {
-                work(w);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(failureMutex);
-                if (!failure) {
-                    failure = std::current_exception();
-                }
-                stop = true;
-            }
-            --running;
-        });
-    }
+    std::atomic<unsigned> running{0};
     bool cancelled = false;
-    auto lastReport = std::chrono::steady_clock::time_point{};
-    while (running.load() > 0) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        const auto now = std::chrono::steady_clock::now();
-        if (progress && !cancelled && now - lastReport >= std::chrono::milliseconds(100)) {
-            lastReport = now;
-            const std::int64_t finished = done.load();
-            ConvertProgress report;
-            report.fraction = total > 0 ? static_cast<double>(finished) / total : 1.0;
-            report.bytesRead = static_cast<std::uint64_t>(finished) * bytesPerUnit;
-            report.seconds = std::chrono::duration<double>(now - start).count();
-            if (!progress(report)) {
-                cancelled = true;
-                stop = true;
+    try {
+        for (unsigned w = 0; w < threads; ++w) {
+            ++running;
+            try {
+                pool.emplace_back([&, w] {
+                    try {
+                        work(w);
+                    } catch (...) {
+                        std::lock_guard<std::mutex> lock(failureMutex);
+                        if (!failure) {
+                            failure = std::current_exception();
+                        }
+                        stop = true;
+                    }
+                    --running;
+                });
+            } catch (...) {
+                --running;
+                throw;
             }
         }
+        auto lastReport = std::chrono::steady_clock::time_point{};
+        while (running.load() > 0) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            const auto now = std::chrono::steady_clock::now();
+            if (progress && !cancelled && now - lastReport >= std::chrono::milliseconds(100)) {
+                lastReport = now;
+                const std::int64_t finished = done.load();
+                ConvertProgress report;
+                report.fraction = total > 0 ? static_cast<double>(finished) / total : 1.0;
+                report.bytesRead = static_cast<std::uint64_t>(finished) * bytesPerUnit;
+                report.seconds = std::chrono::duration<double>(now - start).count();
+                if (!progress(report)) {
+                    cancelled = true;
+                    stop = true;
+                }
+            }
+        }
+    } catch (...) {
+        // A thread that cannot start, or a progress callback that throws: stop the workers that
+        // run, then pass the exception on (no thread may outlive this frame).
+        stop = true;
+        for (auto& thread : pool) {
+            thread.join();
+        }
+        throw;
     }
     for (auto& thread : pool) {
         thread.join();
@@ -318,8 +334,8 @@ bool runParallel(unsigned threads, Work work, const std::atomic<std::int64_t>& d
 
 }  // namespace
 
-ConvertResult convertToWorkArea(const std::string& source, const std::string& target,
-                                const ConvertOptions& options, const ConvertCallback& progress) {
+static ConvertResult convert(const std::string& source, const std::string& target,
+                             const ConvertOptions& options, const ConvertCallback& progress) {
     const auto start = std::chrono::steady_clock::now();
     const segy::SegyFile file(source, options.open);
     if (file.traceCount() == 0) {
@@ -416,35 +432,60 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
     writeAll(volume.get(), layout.header.data(), layout.header.size(), 0, volumePath);
     writeAll(volume.get(), layout.trailer.data(), layout.trailer.size(),
              layout.dataOffset + layout.dataBytes, volumePath);
-    // Workers decode chunks of traces into their own buffers and write each with one pwrite.
-
-    // Decode: workers take chunks of grid positions (inline-major, crossline fastest) so that the
-    // volume is written front to back; missing positions stay zero.
+    // Decode: workers take chunks of traces in file order (the source is read front to back,
+    // whatever its sorting), decode them into their own buffer and write each run of traces that
+    // are neighbours in the volume with one pwrite. Missing positions stay zero (fallocate).
+    std::vector<std::int64_t> cellOfTrace(static_cast<std::size_t>(file.traceCount()), -1);
+    for (std::int64_t cell = 0; cell < cells; ++cell) {
+        if (geometry.traceIndexGrid[cell] >= 0) {
+            cellOfTrace[geometry.traceIndexGrid[cell]] = cell;  // duplicates stay -1: dropped
+        }
+    }
+    const std::int64_t traces = file.traceCount();
+    const std::int64_t tracesPerChunk =
+        std::clamp<std::int64_t>((std::int64_t{4} << 20) / (ns * 4), 1, 64);
+    const std::int64_t chunks = (traces + tracesPerChunk - 1) / tracesPerChunk;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned threads = static_cast<unsigned>(
+        std::clamp<std::int64_t>(options.threads != 0 ? options.threads : cores, 1,
+                                 std::min<std::int64_t>(4 * cores, chunks)));
     std::vector<std::uint8_t> mask(static_cast<std::size_t>(cells), 0);
-    const unsigned threads =
-        std::max(1u, options.threads != 0 ? options.threads : std::thread::hardware_concurrency());
     std::vector<Tally> tallies(threads);
-    std::atomic<std::int64_t> nextCell{0};
-    std::atomic<std::int64_t> doneCells{0};
+    std::atomic<std::int64_t> nextTrace{0};
+    std::atomic<std::int64_t> doneTraces{0};
     std::atomic<bool> stop{false};
     file.map().adviseSequential();
     const TraceCoordinates origin = traceCoordinates(file, 0, {0.0, 0.0});
     const auto decodeWork = [&](unsigned worker) {
         Tally& t = tallies[worker];
-        std::vector<float> chunk(static_cast<std::size_t>(kCellsPerChunk * ns));
+        std::vector<float> chunk(static_cast<std::size_t>(tracesPerChunk * ns));
+        const auto writeRun = [&](std::int64_t firstSlot, std::int64_t slots, std::int64_t cell) {
+            writeAll(volume.get(), chunk.data() + firstSlot * ns,
+                     static_cast<std::size_t>(slots * ns) * sizeof(float),
+                     layout.dataOffset + static_cast<std::uint64_t>(cell * ns) * sizeof(float),
+                     volumePath);
+        };
         while (!stop.load(std::memory_order_relaxed)) {
-            const std::int64_t first = nextCell.fetch_add(kCellsPerChunk);
-            if (first >= cells) {
+            const std::int64_t first = nextTrace.fetch_add(tracesPerChunk);
+            if (first >= traces) {
                 break;
             }
-            const std::int64_t last = std::min(cells, first + kCellsPerChunk);
-            for (std::int64_t cell = first; cell < last; ++cell) {
-                float* out = chunk.data() + (cell - first) * ns;
-                const std::int64_t trace = geometry.traceIndexGrid[cell];
-                if (trace < 0) {
-                    std::fill(out, out + ns, 0.0f);
+            const std::int64_t last = std::min(traces, first + tracesPerChunk);
+            std::int64_t runStart = -1;  // slot where the current run of neighbours starts
+            for (std::int64_t trace = first; trace < last; ++trace) {
+                const std::int64_t slot = trace - first;
+                const std::int64_t cell = cellOfTrace[trace];
+                if (runStart >= 0 && (cell < 0 || cell != cellOfTrace[first + slot - 1] + 1)) {
+                    writeRun(runStart, slot - runStart, cellOfTrace[first + runStart]);
+                    runStart = -1;
+                }
+                if (cell < 0) {
                     continue;
                 }
+                if (runStart < 0) {
+                    runStart = slot;
+                }
+                float* out = chunk.data() + slot * ns;
                 mask[cell] = 1;
                 t.decode += file.readTrace(trace, out);
                 t.amplitudes.add(out, static_cast<std::size_t>(ns));
@@ -459,20 +500,19 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
                         t.rightX[r] += basis[r] * x;
                         t.rightY[r] += basis[r] * y;
                     }
+                    t.sumXX += x * x;
+                    t.sumYY += y * y;
                     ++t.located;
                 }
             }
-            writeAll(volume.get(), chunk.data(),
-                     static_cast<std::size_t>((last - first) * ns) * sizeof(float),
-                     layout.dataOffset + static_cast<std::uint64_t>(first * ns) * sizeof(float),
-                     volumePath);
-            doneCells.fetch_add(last - first);
+            if (runStart >= 0) {
+                writeRun(runStart, last - first - runStart, cellOfTrace[first + runStart]);
+            }
+            doneTraces.fetch_add(last - first);
         }
     };
-    const std::uint64_t bytesPerCell = static_cast<std::uint64_t>(cells) > 0
-                                           ? file.fileSize() / static_cast<std::uint64_t>(cells)
-                                           : 0;
-    if (!runParallel(threads, decodeWork, doneCells, cells, stop, progress, bytesPerCell, start)) {
+    if (!runParallel(threads, decodeWork, doneTraces, traces, stop, progress, file.traceStride(),
+                     start)) {
         throw ConversionCancelled(targetPath.string(), "conversion cancelled");
     }
     // After the decoding, the remaining steps (statistics, flushing, the manifest) still take
@@ -518,33 +558,70 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
     manifest.inlines = toAxis(*geometry.inlines);
     manifest.crosslines = toAxis(*geometry.crosslines);
     manifest.samples = {ns, file.sampling().intervalUs, file.sampling().firstMs, "ms"};
-    manifest.coordinates = fitCoordinates(total, geometry, file, origin);
+    manifest.coordinates = fitCoordinates(total, geometry, origin);
     manifest.missingTraces = geometry.missing.size();
+    manifest.duplicateTraces = geometry.duplicates.size();
     manifest.statistics = statistics;
     writeFileDurably(temporary / kManifestName, toJson(manifest));
     fsyncPath(temporary);
 
     cancelIfAsked();
     // Into place: a new name appears whole; an old work area is swapped out in one step.
+    // File systems without renameat2's flags (some network ones) get plain renames: the old work
+    // area moves aside first, so a crash between the two leaves it under the hidden name.
     if (replacing) {
         if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, targetPath.c_str(),
                         RENAME_EXCHANGE) != 0) {
-            throw WorkAreaError(targetPath.string(), "cannot replace: " + errnoText());
+            if (errno != EINVAL && errno != ENOSYS) {
+                throw WorkAreaError(targetPath.string(), "cannot replace: " + errnoText());
+            }
+            const fs::path aside =
+                parent / ("." + name + ".seisview-old-" + std::to_string(::getpid()));
+            if (::rename(targetPath.c_str(), aside.c_str()) != 0 ||
+                ::rename(temporary.c_str(), targetPath.c_str()) != 0) {
+                throw WorkAreaError(targetPath.string(), "cannot replace: " + errnoText());
+            }
+            cleanup.path = aside;
         }
-        // The old work area now sits under the temporary name, which Cleanup removes.
+        // The old work area now sits under a hidden name, which Cleanup removes.
     } else {
         if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, targetPath.c_str(),
                         RENAME_NOREPLACE) != 0) {
-            throw WorkAreaError(targetPath.string(), "cannot move into place: " + errnoText());
+            if (errno != EINVAL && errno != ENOSYS) {
+                throw WorkAreaError(targetPath.string(), "cannot move into place: " + errnoText());
+            }
+            if (fs::exists(targetPath) || ::rename(temporary.c_str(), targetPath.c_str()) != 0) {
+                throw WorkAreaError(targetPath.string(),
+                                    "cannot move into place: " +
+                                        std::string(fs::exists(targetPath) ? "it appeared meanwhile"
+                                                                           : errnoText()));
+            }
         }
         cleanup.keep = true;
     }
-    fsyncPath(parent);
+    std::vector<std::string> lateWarnings;
+    try {
+        fsyncPath(parent);
+    } catch (const WorkAreaError& e) {  // the work area is in place; say what is not certain
+        lateWarnings.push_back(std::string(e.what()) +
+                               ": the work area is complete but its folder entry may not be on "
+                               "disk yet");
+    }
 
     ConvertResult result;
     result.path = targetPath.string();
     result.manifest = manifest;
     result.warnings = file.warnings();
+    result.warnings.insert(result.warnings.end(), lateWarnings.begin(), lateWarnings.end());
+    if (!geometry.duplicates.empty()) {
+        const segy::DuplicateTrace& d = geometry.duplicates.front();
+        result.warnings.push_back(std::to_string(geometry.duplicates.size()) +
+                                  " duplicate traces were left out, the first trace at each "
+                                  "position kept (the first duplicate: trace " +
+                                  std::to_string(d.trace) + ", inline " +
+                                  std::to_string(d.inlineNumber) + ", crossline " +
+                                  std::to_string(d.crosslineNumber) + ")");
+    }
     if (total.decode.overflowed > 0) {
         result.warnings.push_back(std::to_string(total.decode.overflowed) +
                                   " samples were beyond float's range and are stored as "
@@ -556,6 +633,15 @@ ConvertResult convertToWorkArea(const std::string& source, const std::string& ta
         progress({1.0, file.fileSize(), result.seconds});
     }
     return result;
+}
+
+ConvertResult convertToWorkArea(const std::string& source, const std::string& target,
+                                const ConvertOptions& options, const ConvertCallback& progress) {
+    try {
+        return convert(source, target, options, progress);
+    } catch (const std::bad_alloc&) {
+        throw WorkAreaError(source, "not enough memory to convert this survey");
+    }
 }
 
 }  // namespace seisview::workarea

@@ -68,6 +68,7 @@ std::string toJson(const Manifest& m) {
         j["coordinates"] = nullptr;
     }
     j["missing_traces"] = m.missingTraces;
+    j["duplicate_traces"] = m.duplicateTraces;
     j["trace_mask"] = {{"path", m.traceMaskPath},
                        {"dtype", "uint8"},
                        {"axes", {"crossline", "inline"}},
@@ -141,6 +142,7 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
             m.coordinates = coordinates;
         }
         m.missingTraces = j.at("missing_traces").get<std::uint64_t>();
+        m.duplicateTraces = j.value("duplicate_traces", std::uint64_t{0});
         m.traceMaskPath = j.at("trace_mask").at("path").get<std::string>();
         const auto& st = j.at("statistics");
         m.statistics.min = st.at("min").get<double>();
@@ -167,11 +169,22 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
             m.source.endianOption = o.value("endian", "auto");
             m.source.formatOption = o.value("format", "auto");
         }
-        if (m.samples.count <= 0 || m.crosslines.count <= 0 || m.inlines.count <= 0) {
-            throw WorkAreaError(origin, "the manifest's axes have no samples");
+        std::uint64_t traces = 0;
+        std::uint64_t samples = 0;
+        if (m.samples.count <= 0 || m.crosslines.count <= 0 || m.inlines.count <= 0 ||
+            __builtin_mul_overflow(static_cast<std::uint64_t>(m.crosslines.count),
+                                   static_cast<std::uint64_t>(m.inlines.count), &traces) ||
+            __builtin_mul_overflow(traces, static_cast<std::uint64_t>(m.samples.count), &samples) ||
+            samples > (std::uint64_t{1} << 60)) {
+            throw WorkAreaError(origin, "the manifest's axes (" + std::to_string(m.samples.count) +
+                                            " x " + std::to_string(m.crosslines.count) + " x " +
+                                            std::to_string(m.inlines.count) +
+                                            ") do not describe a volume");
         }
         return m;
-    } catch (const nlohmann::json::exception& e) {
+    } catch (const WorkAreaError&) {
+        throw;
+    } catch (const std::exception& e) {  // json errors, and numbers that do not parse
         throw WorkAreaError(origin, std::string("malformed manifest: ") + e.what());
     }
 }

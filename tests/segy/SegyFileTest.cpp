@@ -244,6 +244,39 @@ TEST(SegyFile, IbmOverflowIsCountedWhenReading) {
     EXPECT_EQ(stats.underflowed, 1u);
 }
 
+TEST(SegyFile, VariableTextHeaderCountWithoutEndStanzaStopsAtTheTraces) {
+    TempDir dir;
+    writeSurvey(dir / "s.sgy", gridKeys(1, 1, 4, 1, 1, 4), 800);  // traces of 3440 bytes
+    std::vector<std::uint8_t> bytes = readFile(dir / "s.sgy");
+    storeU16(bytes.data() + 3504, static_cast<std::uint16_t>(-1), Endian::Big);
+    writeFile(dir / "nostanza.sgy", bytes);
+    expectOpenError(dir / "nostanza.sgy", "is not text", 3600);
+}
+
+TEST(SegyFile, HeadersOnlyOpensAFileWhoseLayoutIsBroken) {
+    TempDir dir;
+    writeSurvey(dir / "s.sgy", gridKeys(1, 1, 2, 1, 1, 2), 10);
+    std::vector<std::uint8_t> bytes = readFile(dir / "s.sgy");
+    storeU16(bytes.data() + 3224, 0, Endian::Big);  // no format
+    writeFile(dir / "noformat.sgy", bytes);
+    EXPECT_THROW(SegyFile((dir / "noformat.sgy").string()), SegyError);
+    OpenOptions headers;
+    headers.headersOnly = true;
+    const SegyFile file((dir / "noformat.sgy").string(), headers);
+    EXPECT_EQ(file.declaredFormatCode(), 0);
+    EXPECT_EQ(file.traceCount(), 0);
+    EXPECT_EQ(file.binaryField({"samples", 3221, FieldType::UInt16, ""}).u, 10u);
+}
+
+TEST(SegyFile, WriterRefusesFieldsOutsideTheBinaryHeaderAndLeavesNothing) {
+    TempDir dir;
+    WriterOptions options;
+    options.samples = 4;
+    options.binaryFields = {{3599, 4, 1}};
+    EXPECT_THROW(SegyWriter((dir / "w.sgy").string(), options), std::out_of_range);
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
 TEST(SegyFile, BrokenFilesGiveClearErrorsBeforeAllocating) {
     TempDir dir;
     const auto keys = gridKeys(1, 1, 3, 1, 1, 3);

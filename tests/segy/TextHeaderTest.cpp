@@ -30,6 +30,15 @@ TEST(TextHeader, NulAndControlBytesBecomeSpaces) {
     EXPECT_EQ(decodeText(bytes.data(), 80, TextEncoding::Ascii).substr(0, 6), "C 1   ");
 }
 
+TEST(TextHeader, EbcdicIsCodePage037) {
+    // As segyio reads it: brackets at 0xBA/0xBB; 0x4A is the cent sign, which has no ASCII form.
+    const auto bytes = encodeText("[A]", 3, TextEncoding::Ebcdic);
+    EXPECT_EQ(bytes[0], 0xBA);
+    EXPECT_EQ(bytes[2], 0xBB);
+    const std::uint8_t cent[] = {0x4A, 0x5A, 0x4F};
+    EXPECT_EQ(decodeText(cent, 3, TextEncoding::Ebcdic), " !|");
+}
+
 TEST(TextHeader, FortyLinesOfEighty) {
     std::string text;
     for (int i = 1; i <= 40; ++i) {

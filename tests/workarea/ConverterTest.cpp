@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/mount.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -339,6 +340,79 @@ TEST(Convert, AFullDiskIsAClearErrorAndLeavesNothing) {
         EXPECT_NE(std::string(e.what()).find(small.string()), std::string::npos) << e.what();
     }
     EXPECT_TRUE(fs::is_empty(small));
+}
+
+TEST(Convert, DuplicateTracesAreLeftOutAndReported) {
+    TempDir dir;
+    auto keys = test::gridKeys(1, 1, 3, 1, 1, 3);
+    keys.insert(keys.begin() + 4, keys[4]);
+    test::writeSurvey(dir / "dup.sgy", keys, 8);
+    const ConvertResult result =
+        convertToWorkArea((dir / "dup.sgy").string(), (dir / "wa").string());
+    EXPECT_EQ(result.manifest.duplicateTraces, 1u);
+    ASSERT_FALSE(result.warnings.empty());
+    EXPECT_NE(result.warnings.back().find("duplicate"), std::string::npos);
+    EXPECT_EQ(readManifest((dir / "wa").string()).duplicateTraces, 1u);
+}
+
+TEST(Convert, AThrowingProgressCallbackLeavesNothingAndDoesNotTerminate) {
+    TempDir dir;
+    segy::writeSyntheticSurvey((dir / "s.sgy").string(), smallSpec());
+    int calls = 0;
+    EXPECT_THROW(convertToWorkArea((dir / "s.sgy").string(), (dir / "wa").string(), {},
+                                   [&](const ConvertProgress&) -> bool {
+                                       if (++calls == 2) {
+                                           throw std::runtime_error("window closed");
+                                       }
+                                       return true;
+                                   }),
+                 std::runtime_error);
+    EXPECT_FALSE(fs::exists(dir / "wa"));
+    EXPECT_TRUE(partialFolders(dir.path()).empty());
+}
+
+// A trace of millions of samples: the workers' buffers stay a few MiB, not 64 traces each.
+TEST(Convert, LongTracesNeedLittleMemory) {
+    TempDir dir;
+    segy::WriterOptions options;
+    options.format = segy::SampleFormat::Int8;
+    options.samples = 6000000;  // a 6 MB file; 64 such traces as float would be 1.5 GB
+    test::writeSurvey(dir / "long.sgy", test::gridKeys(1, 1, 1, 1, 1, 2), options);
+    int pipeFds[2];
+    ASSERT_EQ(::pipe(pipeFds), 0);
+    const pid_t child = ::fork();
+    if (child == 0) {
+        long peak = -1;
+        try {
+            convertToWorkArea((dir / "long.sgy").string(), (dir / "wa").string());
+            rusage usage{};
+            ::getrusage(RUSAGE_SELF, &usage);
+            peak = usage.ru_maxrss;  // KiB
+        } catch (...) {
+        }
+        const ssize_t written = ::write(pipeFds[1], &peak, sizeof peak);
+        ::_exit(written == sizeof peak ? 0 : 1);
+    }
+    long peak = 0;
+    ASSERT_EQ(::read(pipeFds[0], &peak, sizeof peak), static_cast<ssize_t>(sizeof peak));
+    ::waitpid(child, nullptr, 0);
+    ::close(pipeFds[0]);
+    ::close(pipeFds[1]);
+    ASSERT_GT(peak, 0) << "the conversion failed";
+    EXPECT_LT(peak, 400 * 1024) << "peak resident memory " << peak / 1024 << " MiB";
+    expectVolumeHoldsSource((dir / "wa").string(), (dir / "long.sgy").string());
+}
+
+TEST(WorkArea, AManifestThatDisagreesWithItsVolumeIsRefused) {
+    TempDir dir;
+    segy::writeSyntheticSurvey((dir / "s.sgy").string(), smallSpec());
+    convertToWorkArea((dir / "s.sgy").string(), (dir / "wa").string());
+    const auto path = dir / "wa" / kManifestName;
+    const auto bytes = test::readFile(path);
+    std::string text(bytes.begin(), bytes.end());
+    text.replace(text.find("\"count\": 60"), 12, "\"count\": 59");  // fewer samples per trace
+    test::writeFile(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+    EXPECT_THROW(volume::openWorkArea((dir / "wa").string()), WorkAreaError);
 }
 
 TEST(WorkArea, ChangedSourceIsNoticed) {

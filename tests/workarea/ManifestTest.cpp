@@ -69,6 +69,18 @@ TEST(Manifest, MalformedManifestsNameTheFile) {
     EXPECT_THROW(manifestFromJson(future, "x"), WorkAreaError);
 }
 
+TEST(Manifest, BadNumbersAndImpossibleSizesAreRefused) {
+    std::string badKey = toJson(sample());
+    badKey.replace(badKey.find("\"99.5\""), 6, "\"p99\"");
+    EXPECT_THROW(manifestFromJson(badKey, "x"), WorkAreaError);
+    std::string huge = toJson(sample());
+    huge.replace(huge.find("\"count\": 75"), 11, "\"count\": 1152921504606846986");
+    EXPECT_THROW(manifestFromJson(huge, "x"), WorkAreaError);
+    std::string negative = toJson(sample());
+    negative.replace(negative.find("\"count\": 75"), 11, "\"count\": -75");
+    EXPECT_THROW(manifestFromJson(negative, "x"), WorkAreaError);
+}
+
 TEST(Manifest, MissingWorkAreaIsAClearError) {
     test::TempDir dir;
     EXPECT_THROW(readManifest(dir.path().string()), WorkAreaError);

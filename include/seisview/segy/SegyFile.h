@@ -30,6 +30,10 @@ enum class IntervalSource { BinaryHeader, TraceHeader, ExtendedBinaryHeader, Def
 struct OpenOptions {
     std::optional<Endian> endian;        // nothing: the marker, else detected
     std::optional<SampleFormat> format;  // nothing: the binary header's code
+    /// Read only the textual and binary headers, without checking the format, sample count or
+    /// trace layout: for looking at the headers of a file that does not open as a whole. Such a
+    /// file has no traces.
+    bool headersOnly = false;
 };
 
 struct Sampling {

@@ -67,6 +67,7 @@ class SegyWriter {
     const WriterOptions& options() const { return options_; }
 
   private:
+    void writeHeaders();
     void write(const void* bytes, std::size_t count);
 
     std::string path_;

@@ -25,6 +25,9 @@ struct Dims {
         return static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(crosslines) *
                static_cast<std::uint64_t>(inlines);
     }
+    /// Whether every size is positive and the bytes of float32 samples fit 63 bits (so that
+    /// count() and its byte size do not wrap, whatever a manifest claims).
+    bool valid() const;
 };
 
 class Volume {

@@ -94,6 +94,7 @@ struct Manifest {
     SampleAxis samples;
     std::optional<Coordinates> coordinates;
     std::uint64_t missingTraces = 0;
+    std::uint64_t duplicateTraces = 0;           // left out: the first trace at a position is kept
     std::string traceMaskPath = kTraceMaskName;  // uint8 per trace, crossline fastest: 1 present
     Statistics statistics;
 
