@@ -125,6 +125,23 @@ std::vector<float> Volume::timeSlice(std::int64_t sampleIndex) const {
     }
     const auto traces = static_cast<std::size_t>(dims_.inlines * dims_.crosslines);
     std::vector<float> slice(traces);
+    // One value per trace touches every page when a trace is shorter than a page: let the
+    // kernel read ahead for the sweep (the map is otherwise random), then restore the advice.
+    struct Sweep {
+        const Mapping* mapping;
+        explicit Sweep(const Mapping* m) : mapping(m) {
+            if (mapping != nullptr) {
+                ::madvise(mapping->address, mapping->size, MADV_SEQUENTIAL);
+            }
+        }
+        ~Sweep() {
+            if (mapping != nullptr) {
+                ::madvise(mapping->address, mapping->size, MADV_RANDOM);
+            }
+        }
+        Sweep(const Sweep&) = delete;
+        Sweep& operator=(const Sweep&) = delete;
+    } sweep(mapping_.get());
     const auto ns = static_cast<std::size_t>(dims_.samples);
     const float* first = data_ + sampleIndex;
     for (std::size_t t = 0; t < traces; ++t) {

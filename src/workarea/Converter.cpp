@@ -460,10 +460,14 @@ static ConvertResult convert(const std::string& source, const std::string& targe
         Tally& t = tallies[worker];
         std::vector<float> chunk(static_cast<std::size_t>(tracesPerChunk * ns));
         const auto writeRun = [&](std::int64_t firstSlot, std::int64_t slots, std::int64_t cell) {
-            writeAll(volume.get(), chunk.data() + firstSlot * ns,
-                     static_cast<std::size_t>(slots * ns) * sizeof(float),
-                     layout.dataOffset + static_cast<std::uint64_t>(cell * ns) * sizeof(float),
-                     volumePath);
+            const std::size_t bytes = static_cast<std::size_t>(slots * ns) * sizeof(float);
+            const std::uint64_t at =
+                layout.dataOffset + static_cast<std::uint64_t>(cell * ns) * sizeof(float);
+            writeAll(volume.get(), chunk.data() + firstSlot * ns, bytes, at, volumePath);
+            // Start writing it to disk now, while decoding goes on, rather than all in the
+            // final fsync (the kernel would otherwise wait for gigabytes of dirty pages).
+            ::sync_file_range(volume.get(), static_cast<off_t>(at), static_cast<off_t>(bytes),
+                              SYNC_FILE_RANGE_WRITE);
         };
         while (!stop.load(std::memory_order_relaxed)) {
             const std::int64_t first = nextTrace.fetch_add(tracesPerChunk);
