@@ -279,28 +279,57 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                              : entry + static_cast<double>(whole) * dt + 0.5 * rest;
         };
         std::int64_t k = 0;
+        double inverse[3];
+        double blockDelta[3];
+        for (int a = 0; a < 3; ++a) {
+            inverse[a] = d[a] != 0.0 ? 1.0 / d[a] : std::numeric_limits<double>::infinity();
+            blockDelta[a] = static_cast<double>(blockSize) * std::fabs(inverse[a]);
+        }
+        const double perSample = 1.0 / dt;
+        // The index of the first sample at or past ray parameter t.
+        const auto firstSampleFrom = [&](double t) {
+            return static_cast<std::int64_t>(std::ceil((t - entry) * perSample - 0.5));
+        };
         while (k < total && color[3] < threshold) {
             const double t = sampleAt(k);
             std::int64_t block[3];
-            double blockExit = exit;
+            double blockEnd[3];  // ray parameter where it leaves the block along each axis
             for (int a = 0; a < 3; ++a) {
                 const double p = std::clamp(o[a] + d[a] * t, 0.0, static_cast<double>(n[a] - 1));
                 block[a] = std::min(static_cast<std::int64_t>(p) / blockSize, g.blocks[a] - 1);
-                if (d[a] != 0.0) {
-                    const double boundary =
-                        static_cast<double>((d[a] > 0.0 ? block[a] + 1 : block[a]) * blockSize);
-                    blockExit = std::min(blockExit, (boundary - o[a]) / d[a]);
-                }
+                blockEnd[a] =
+                    d[a] == 0.0
+                        ? std::numeric_limits<double>::infinity()
+                        : (static_cast<double>((d[a] > 0.0 ? block[a] + 1 : block[a]) * blockSize) -
+                           o[a]) *
+                              inverse[a];
             }
-            const std::int64_t b = g.blockIndex(block[0], block[1], block[2]);
-            // The first sample at or past the block's exit.
-            std::int64_t end = static_cast<std::int64_t>(std::ceil((blockExit - entry) / dt - 0.5));
-            end = std::clamp<std::int64_t>(end, k + 1, total);
+            std::int64_t b = g.blockIndex(block[0], block[1], block[2]);
             if (transparent[b]) {
-                ++r.blocksLeapt;
-                k = end;
+                // Leap block after block through the grid (a 3-D DDA) to the first one that is
+                // not transparent, then resume at the first sample past where the ray enters it.
+                double leaveAt = t;
+                bool inside = true;
+                while (transparent[b]) {
+                    ++r.blocksLeapt;
+                    const int a = blockEnd[0] <= blockEnd[1] ? (blockEnd[0] <= blockEnd[2] ? 0 : 2)
+                                                             : (blockEnd[1] <= blockEnd[2] ? 1 : 2);
+                    leaveAt = blockEnd[a];
+                    block[a] += d[a] > 0.0 ? 1 : -1;
+                    if (leaveAt >= exit || block[a] < 0 || block[a] >= g.blocks[a]) {
+                        inside = false;
+                        break;
+                    }
+                    blockEnd[a] += blockDelta[a];
+                    b = g.blockIndex(block[0], block[1], block[2]);
+                }
+                k = inside ? std::clamp<std::int64_t>(firstSampleFrom(leaveAt), k + 1, total)
+                           : total;
                 continue;
             }
+            const double blockExit = std::min({exit, blockEnd[0], blockEnd[1], blockEnd[2]});
+            const std::int64_t end =
+                std::clamp<std::int64_t>(firstSampleFrom(blockExit), k + 1, total);
             const bool checkFinite = g.nonFinite[b] != 0;
             for (; k < end && color[3] < threshold; ++k) {
                 const double ts = sampleAt(k);
