@@ -12,19 +12,6 @@ namespace {
 
 constexpr int kTile = 16;
 
-// How table coordinates ("codes", 1 .. maxCode, with fractions) map to values.
-struct CodeMapping {
-    double offset = 0.0;  // value of code 1
-    double scale = 0.0;   // value step per code
-    std::uint32_t maxCode = 65535;
-    double valueOf(double code) const { return offset + (code - 1.0) * scale; }
-    double codeOf(double value) const {
-        return scale > 0.0
-                   ? std::clamp(1.0 + (value - offset) / scale, 1.0, static_cast<double>(maxCode))
-                   : 1.0;
-    }
-};
-
 // Premultiplied, opacity-corrected classification of every code, with one guard entry.
 struct Classification {
     std::vector<std::array<float, 4>> entries;
@@ -118,27 +105,7 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
     g->block = blockSize;
     const volume::Dims& d = volume_.dims();
     const std::int64_t n[3] = {d.samples, d.crosslines, d.inlines};
-    if (codes != nullptr) {
-        g->mapping = {codes->minimum(),
-                      codes->maxCode() > 1 && codes->maximum() > codes->minimum()
-                          ? (codes->maximum() - codes->minimum()) / (codes->maxCode() - 1.0)
-                          : 0.0,
-                      codes->maxCode()};
-    } else {
-        double lo = std::numeric_limits<double>::infinity();
-        double hi = -lo;
-        for (std::uint64_t i = 0; i < d.count(); ++i) {
-            const float v = volume_.data()[i];
-            if (std::isfinite(v)) {
-                lo = std::min(lo, static_cast<double>(v));
-                hi = std::max(hi, static_cast<double>(v));
-            }
-        }
-        if (!std::isfinite(lo)) {
-            lo = hi = 0.0;
-        }
-        g->mapping = {lo, hi > lo ? (hi - lo) / 65534.0 : 0.0, 65535};
-    }
+    g->mapping = codes != nullptr ? codes->mapping() : codeMapping(volume_, 16);
     for (int a = 0; a < 3; ++a) {
         g->blocks[a] = std::max<std::int64_t>(1, (n[a] - 1 + blockSize - 1) / blockSize);
     }

@@ -14,6 +14,23 @@ enum class Quantization { Bits8, Bits16, Float };
 
 const char* quantizationName(Quantization q);
 
+/// How codes (1 .. maxCode, with fractions) stand for values: code 1 is the smallest finite
+/// value, maxCode the largest. The fast ray caster's tables are indexed by codes whatever the
+/// quantisation (a float volume uses the 16-bit mapping without rounding its values).
+struct CodeMapping {
+    double offset = 0.0;  // value of code 1
+    double scale = 0.0;   // value step between codes; 0 for a constant volume
+    std::uint32_t maxCode = 65535;
+
+    double valueOf(double code) const { return offset + (code - 1.0) * scale; }
+    /// The code of a value, clamped to [1, maxCode].
+    double codeOf(double value) const;
+    double maximum() const { return offset + (maxCode - 1.0) * scale; }
+};
+
+/// The mapping of a volume's finite range onto codes of `bits` bits.
+CodeMapping codeMapping(const volume::Volume& volume, int bits);
+
 class QuantizedVolume {
   public:
     /// `bits` is 8 or 16. Finite samples map linearly onto codes 1 .. 2^bits - 1 over their
@@ -22,13 +39,10 @@ class QuantizedVolume {
 
     const volume::Dims& dims() const { return dims_; }
     int bits() const { return bits_; }
-    std::uint32_t maxCode() const { return (1u << bits_) - 1u; }
-    /// The value a code (with fraction) stands for.
-    double valueOf(double code) const { return offset_ + (code - 1.0) * scale_; }
-    /// The code (with fraction) of a value, clamped to the codes of finite samples.
-    double codeOf(double value) const;
-    double minimum() const { return offset_; }
-    double maximum() const { return offset_ + (maxCode() - 1.0) * scale_; }
+    std::uint32_t maxCode() const { return mapping_.maxCode; }
+    const CodeMapping& mapping() const { return mapping_; }
+    double minimum() const { return mapping_.offset; }
+    double maximum() const { return mapping_.maximum(); }
     std::uint64_t nonFiniteCount() const { return nonFinite_; }
 
     std::uint16_t code(std::uint64_t index) const {
@@ -40,8 +54,7 @@ class QuantizedVolume {
   private:
     volume::Dims dims_;
     int bits_;
-    double offset_ = 0.0;  // value of code 1
-    double scale_ = 0.0;   // value step between codes
+    CodeMapping mapping_;
     std::uint64_t nonFinite_ = 0;
     std::vector<std::uint8_t> codes8_;
     std::vector<std::uint16_t> codes16_;
