@@ -52,8 +52,8 @@ __attribute__((visibility("default"))) const char* glXQueryExtensionsString(void
     return "";
 }
 
-// GLX's own functions are not Mesa's to give: OSMesaGetProcAddress returns a do-nothing dispatch entry
-// for any unknown name that starts with "gl", so GLEW would get a glXGetCurrentDisplay that
+// GLX's own functions are not Mesa's to give: OSMesaGetProcAddress returns a do-nothing dispatch
+// entry for any unknown name that starts with "gl", so GLEW would get a glXGetCurrentDisplay that
 // returns null and fail with GLEW_ERROR_NO_GLX_DISPLAY ("Unknown error" in VTK's log). The
 // stand-ins above answer for GLX; other GLX names have no function.
 static OSMESAproc procAddress(const GLubyte* name) {
