@@ -16,6 +16,6 @@ if(SEISVIEW_WITH_VTK)
     CommonCore CommonDataModel CommonExecutionModel IOImage IOXML ImagingCore
     InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingVolume
     RenderingVolumeOpenGL2 RenderingAnnotation GUISupportQt)
-  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent Test)
   message(STATUS "seisview: VTK ${VTK_VERSION}, Qt ${Qt5_VERSION}")
 endif()

@@ -1,0 +1,71 @@
+#pragma once
+// The long work of making a work area, on worker threads: scanning a SEG-Y file and converting
+// it. The segy and workarea layers do the work; these classes only run it off the GUI thread and
+// report back through queued signals.
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <memory>
+#include <optional>
+
+#include "seisview/segy/Geometry.h"
+#include "seisview/segy/SegyFile.h"
+#include "seisview/workarea/Converter.h"
+
+namespace seisview::app {
+
+/// What a scan of a SEG-Y file found, or why it failed.
+struct ScanOutcome {
+    std::shared_ptr<const segy::SegyFile> file;  // null when the scan failed
+    segy::Geometry geometry;
+    QString error;  // the segy layer's message
+};
+
+/// Opens `path` and infers its geometry (the same calls `seis scan` makes). Never throws.
+ScanOutcome scanSegy(const QString& path, const segy::OpenOptions& open,
+                     const segy::KeyBytes& keys);
+
+/// One scan on a worker thread; finished() carries the outcome.
+class ScanJob : public QObject {
+    Q_OBJECT
+  public:
+    explicit ScanJob(QObject* parent = nullptr);
+    void start(const QString& path, const segy::OpenOptions& open, const segy::KeyBytes& keys);
+    bool running() const { return watcher_.isRunning(); }
+  signals:
+    void finished(const seisview::app::ScanOutcome& outcome);
+
+  private:
+    QFutureWatcher<ScanOutcome> watcher_;
+};
+
+struct ConvertOutcome {
+    std::optional<workarea::ConvertResult> result;  // set on success
+    bool cancelled = false;
+    QString error;  // the message `seis convert` prints after its prefix
+};
+
+/// One conversion on a worker thread, with progress and cancel.
+class ConvertJob : public QObject {
+    Q_OBJECT
+  public:
+    explicit ConvertJob(QObject* parent = nullptr);
+    ~ConvertJob() override;
+    void start(const QString& source, const QString& target,
+               const workarea::ConvertOptions& options);
+    /// Asks the converter to stop; it removes what it wrote and finished() reports cancelled.
+    void cancel() { cancelRequested_ = true; }
+    bool running() const { return watcher_.isRunning(); }
+  signals:
+    /// fraction of the traces done, seconds since the start
+    void progress(double fraction, double seconds);
+    void finished(const seisview::app::ConvertOutcome& outcome);
+
+  private:
+    QFutureWatcher<ConvertOutcome> watcher_;
+    std::atomic<bool> cancelRequested_{false};
+};
+
+}  // namespace seisview::app

@@ -1,0 +1,55 @@
+#pragma once
+// The workstation's main window: the views in the middle, the work area manager, headers,
+// transfer function and slice controls in docks. Window state, the last work area, the work area
+// folder, the recent work areas and the transfer function persist in QSettings.
+
+#include <QMainWindow>
+#include <memory>
+
+#include "seisview/volume/WorkAreaVolume.h"
+
+namespace seisview::app {
+
+class CreateWorkAreaDialog;
+class HeadersPanel;
+class WorkAreaPanel;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+  public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Opens a work area folder, or offers to make one from a SEG-Y file (the command line's
+    /// argument). Errors are shown in a message box; the window stays as it was.
+    void openPath(const QString& path);
+    /// Opens a work area on a worker thread; workAreaOpened or openFailed follows.
+    void openWorkArea(const QString& folder);
+    /// The dialog that makes a work area from `segyPath` (empty: the user chooses).
+    CreateWorkAreaDialog* createWorkArea(const QString& segyPath = {});
+
+    /// The open work area, or null.
+    std::shared_ptr<const volume::OpenWorkArea> workArea() const;
+    bool opening() const;
+
+    WorkAreaPanel* workAreaPanel() const;
+    HeadersPanel* headersPanel() const;
+
+  signals:
+    void workAreaOpened(const QString& folder);
+    void openFailed(const QString& message);
+
+  protected:
+    void closeEvent(QCloseEvent* event) override;
+
+  private:
+    void showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area);
+    void restoreSettings();
+    void saveSettings() const;
+    void updateRecentMenu();
+
+    struct Private;
+    std::unique_ptr<Private> d_;
+};
+
+}  // namespace seisview::app

@@ -1,0 +1,172 @@
+#include "seisview/app/WorkAreaPanel.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+#include <exception>
+
+#include "seisview/app/ErrorMessage.h"
+#include "seisview/workarea/WorkArea.h"
+
+namespace seisview::app {
+
+WorkAreaPanel::WorkAreaPanel(QWidget* parent) : QWidget(parent) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    auto* folderRow = new QHBoxLayout;
+    folderLabel_ = new QLabel(this);
+    folderLabel_->setWordWrap(true);
+    auto* chooseFolder = new QPushButton(tr("Folder…"), this);
+    folderRow->addWidget(folderLabel_, 1);
+    folderRow->addWidget(chooseFolder);
+    layout->addLayout(folderRow);
+
+    list_ = new QTreeWidget(this);
+    list_->setObjectName("workAreaList");
+    list_->setHeaderLabels({tr("Work area"), tr("Inl x Xl x Samples"), tr("MB")});
+    list_->setRootIsDecorated(false);
+    list_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    layout->addWidget(list_, 2);
+
+    auto* buttons = new QHBoxLayout;
+    auto* create = new QPushButton(tr("New…"), this);
+    create->setToolTip(tr("Make a work area from a SEG-Y file"));
+    auto* open = new QPushButton(tr("Open"), this);
+    auto* remove = new QPushButton(tr("Delete"), this);
+    auto* refreshButton = new QPushButton(tr("Refresh"), this);
+    for (QPushButton* button : {create, open, remove, refreshButton}) {
+        buttons->addWidget(button);
+    }
+    layout->addLayout(buttons);
+
+    layout->addWidget(new QLabel(tr("Recent"), this));
+    recentList_ = new QListWidget(this);
+    recentList_->setObjectName("recentList");
+    layout->addWidget(recentList_, 1);
+
+    connect(chooseFolder, &QPushButton::clicked, this, [this] {
+        const QString chosen =
+            QFileDialog::getExistingDirectory(this, tr("Folder of work areas"), folder_);
+        if (!chosen.isEmpty()) {
+            setFolder(chosen);
+        }
+    });
+    connect(create, &QPushButton::clicked, this, &WorkAreaPanel::createRequested);
+    connect(open, &QPushButton::clicked, this, [this] {
+        if (!selectedPath().isEmpty()) {
+            emit openRequested(selectedPath());
+        }
+    });
+    connect(list_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
+        emit openRequested(item->data(0, Qt::UserRole).toString());
+    });
+    connect(remove, &QPushButton::clicked, this, [this] {
+        if (!selectedPath().isEmpty()) {
+            deleteWithQuestion(selectedPath());
+        }
+    });
+    connect(refreshButton, &QPushButton::clicked, this, &WorkAreaPanel::refresh);
+    connect(recentList_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+        emit openRequested(item->data(Qt::UserRole).toString());
+    });
+}
+
+void WorkAreaPanel::setFolder(const QString& folder) {
+    folder_ = folder;
+    folderLabel_->setText(folder);
+    refresh();
+    emit folderChanged(folder);
+}
+
+void WorkAreaPanel::refresh() {
+    list_->clear();
+    if (folder_.isEmpty()) {
+        return;
+    }
+    try {
+        for (const workarea::WorkAreaEntry& entry :
+             workarea::listWorkAreas(folder_.toStdString())) {
+            const workarea::Manifest& m = entry.manifest;
+            const QString path = QString::fromStdString(entry.path);
+            auto* item = new QTreeWidgetItem(list_);
+            item->setText(0, QFileInfo(path).fileName());
+            item->setText(1, QString("%1 x %2 x %3")
+                                 .arg(m.inlines.count)
+                                 .arg(m.crosslines.count)
+                                 .arg(m.samples.count));
+            item->setText(
+                2, QString::number(static_cast<double>(workarea::workAreaBytes(entry.path)) / 1e6,
+                                   'f', 1));
+            item->setToolTip(0, path);
+            item->setData(0, Qt::UserRole, path);
+        }
+    } catch (const std::exception& e) {
+        auto* item = new QTreeWidgetItem(list_);
+        item->setText(0, messageOf(e));
+        item->setFlags(Qt::NoItemFlags);
+    }
+}
+
+QStringList WorkAreaPanel::listed() const {
+    QStringList paths;
+    for (int i = 0; i < list_->topLevelItemCount(); ++i) {
+        const QString path = list_->topLevelItem(i)->data(0, Qt::UserRole).toString();
+        if (!path.isEmpty()) {
+            paths << path;
+        }
+    }
+    return paths;
+}
+
+QString WorkAreaPanel::selectedPath() const {
+    const QTreeWidgetItem* item = list_->currentItem();
+    return item == nullptr ? QString() : item->data(0, Qt::UserRole).toString();
+}
+
+void WorkAreaPanel::setRecent(const QStringList& paths) {
+    recent_ = paths.mid(0, kRecentCount);
+    recentList_->clear();
+    for (const QString& path : recent_) {
+        auto* item = new QListWidgetItem(QFileInfo(path).fileName(), recentList_);
+        item->setToolTip(path);
+        item->setData(Qt::UserRole, path);
+    }
+}
+
+void WorkAreaPanel::addRecent(const QString& path) {
+    QStringList paths = recent_;
+    paths.removeAll(path);
+    paths.prepend(path);
+    setRecent(paths);
+    emit recentChanged(recent_);
+}
+
+void WorkAreaPanel::deleteWithQuestion(const QString& path) {
+    askYesNo(this, tr("Delete work area"),
+             tr("Delete the work area %1 and all its files? The SEG-Y file it was made from is "
+                "kept.")
+                 .arg(path),
+             [this, path] {
+                 try {
+                     workarea::deleteWorkArea(path.toStdString());
+                 } catch (const std::exception& e) {
+                     showError(this, tr("Delete"), messageOf(e));
+                     return;
+                 }
+                 QStringList paths = recent_;
+                 paths.removeAll(path);
+                 setRecent(paths);
+                 emit recentChanged(recent_);
+                 refresh();
+                 emit deleted(path);
+             });
+}
+
+}  // namespace seisview::app
