@@ -1,0 +1,173 @@
+#pragma once
+// A work area as a VTK scene: the volume (rendered by seisview's ray caster or by one of VTK's
+// mappers, chosen by one setting) and any number of slices per axis, all placed in survey
+// coordinates (SurveyFrame.h). The scene owns a vtkRenderer; whoever shows it (the Qt window, the
+// offscreen window of `seis render`) adds that renderer to its render window. Nothing here
+// prints; errors throw.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "seisview/render/RayCaster.h"
+#include "seisview/render/TransferFunction.h"
+#include "seisview/scene/ColorMaps.h"
+#include "seisview/scene/SurveyFrame.h"
+#include "seisview/scene/TransferPresets.h"
+#include "seisview/volume/WorkAreaVolume.h"
+
+class vtkImageData;
+class vtkProp;
+class vtkProp3D;
+class vtkRenderer;
+class vtkVolume;
+
+namespace seisview::scene {
+
+enum class RendererKind {
+    Improved,  // seisview's RayCaster in ImprovedVolumeMapper
+    VtkFixed,  // vtkFixedPointVolumeRayCastMapper
+    VtkGpu,    // vtkGPUVolumeRayCastMapper (vtkOpenGLGPUVolumeRayCastMapper)
+};
+const char* rendererName(RendererKind kind);  // "improved", "vtk-fixed", "vtk-gpu"
+std::optional<RendererKind> rendererFromName(const std::string& name);
+
+/// A slice, valid until removed. Ids are never reused within a scene.
+using SliceId = int;
+
+/// Inclusive index ranges of the part of the volume that is rendered.
+struct IndexBox {
+    std::array<std::int64_t, 2> samples{};
+    std::array<std::int64_t, 2> crosslines{};
+    std::array<std::int64_t, 2> inlines{};
+};
+
+/// What lies at a point of the survey.
+struct SurveyPoint {
+    double inlineNumber = 0.0;
+    double crosslineNumber = 0.0;
+    double timeMs = 0.0;
+    std::int64_t inlineIndex = 0;  // the nearest sample
+    std::int64_t crosslineIndex = 0;
+    std::int64_t sampleIndex = 0;
+    float value = 0.0f;         // at the nearest sample
+    bool traceMissing = false;  // the survey had no trace there (the value is a fill)
+};
+
+struct ScenePick {
+    std::optional<SliceId> slice;  // the slice hit, if any
+    std::array<double, 3> world{};
+    SurveyPoint point;
+};
+
+class Scene {
+  public:
+    struct Options {
+        double verticalScale = 1.0;  // world units per ms along Z
+        bool threeSlices = true;     // an InLine, a CrossLine and a TimeSlice through the middle
+        unsigned threads = 0;        // of the improved ray caster; 0: one per core
+    };
+
+    explicit Scene(volume::OpenWorkArea workArea);
+    Scene(volume::OpenWorkArea workArea, const Options& options);
+    ~Scene();
+    Scene(const Scene&) = delete;
+    Scene& operator=(const Scene&) = delete;
+
+    vtkRenderer* renderer() const;
+    const volume::OpenWorkArea& workArea() const;
+    const SurveyFrame& frame() const;
+    /// The samples as image data over the map (no copy), in index space: (sample, crossline,
+    /// inline), origin 0, spacing 1. The props place it with frame().indexToWorld().
+    vtkImageData* imageData() const;
+    /// The default amplitude range (99% clip, symmetric), from the manifest's statistics.
+    AmplitudeRange amplitudeRange() const;
+
+    // --- Slices -------------------------------------------------------------------------------
+    /// Adds a slice at an index along its axis (clamped into the volume); seismic colour map over
+    /// amplitudeRange(), opaque, visible.
+    SliceId addSlice(SliceAxis axis, std::int64_t index);
+    /// Adds a slice at a line number or time (the nearest position).
+    SliceId addSliceAt(SliceAxis axis, double surveyValue);
+    void removeSlice(SliceId id);
+    std::vector<SliceId> slices() const;
+    std::vector<SliceId> slices(SliceAxis axis) const;
+    /// The first slice of each axis made by Options::threeSlices (nullopt once removed).
+    std::optional<SliceId> primarySlice(SliceAxis axis) const;
+    bool hasSlice(SliceId id) const;
+
+    SliceAxis sliceAxis(SliceId id) const;
+    std::int64_t sliceIndex(SliceId id) const;
+    double slicePosition(SliceId id) const;                 // line number or ms
+    void setSliceIndex(SliceId id, std::int64_t index);     // clamped into the volume
+    void setSlicePosition(SliceId id, double surveyValue);  // nearest position
+    /// Moves the slice to the position nearest to a world point (dragging).
+    void moveSliceToWorldPoint(SliceId id, const std::array<double, 3>& world);
+    /// The slice's normal in the world (unit), for dragging along it.
+    std::array<double, 3> sliceNormal(SliceId id) const;
+
+    void setSliceVisible(SliceId id, bool visible);
+    bool sliceVisible(SliceId id) const;
+    void setSliceOpacity(SliceId id, double opacity);  // 0..1; below 1 the slice is translucent
+    double sliceOpacity(SliceId id) const;
+    void setSliceColorMap(SliceId id, const ColorMap& map);
+    ColorMap sliceColorMap(SliceId id) const;
+    /// The slice's prop (a vtkImageSlice), e.g. for a picker's pick list.
+    vtkProp3D* sliceProp(SliceId id) const;
+    std::optional<SliceId> sliceOfProp(const vtkProp* prop) const;
+
+    // --- Volume -------------------------------------------------------------------------------
+    void setVolumeVisible(bool visible);
+    bool volumeVisible() const;
+    void setRendererKind(RendererKind kind);
+    RendererKind rendererKind() const;
+    vtkVolume* volumeProp() const;
+
+    /// The transfer function every renderer gets (converted to a vtkVolumeProperty).
+    void setTransferFunction(const render::TransferFunction& transfer);
+    /// A preset over this survey's amplitudes (the preset's clip percentile).
+    void setTransferPreset(const TransferPreset& preset);
+    const render::TransferFunction& transferFunction() const;
+
+    /// World distance between samples along a ray in still frames; 0: half the smallest spacing.
+    void setSampleDistance(double distance);
+    double sampleDistance() const;
+    /// Coarser settings for interactive frames (the renderer's allocated time below
+    /// interactiveTimeThreshold: while the user drags). Defaults: every 2nd pixel, 2x the distance.
+    void setInteractiveOptions(double imageSampleDistance, double sampleDistanceFactor);
+    /// Sets the render window's desired update rate so that the next frames are interactive
+    /// (coarse) or still (full quality), as a vtkRenderWindowInteractor does while dragging.
+    void setInteractive(bool interactive);
+
+    /// Renders only this part of the volume (cropping planes); nullopt: the whole volume.
+    void setVolumeBox(const std::optional<IndexBox>& box);
+    std::optional<IndexBox> volumeBox() const;
+    /// Renders only the box between the given slices, and keeps following them as they move: on
+    /// each axis with two or more of them, from the lowest to the highest; other axes whole.
+    void setVolumeBoxBetweenSlices(const std::vector<SliceId>& slices);
+
+    // --- Camera -------------------------------------------------------------------------------
+    /// The whole volume in view, looking obliquely from the first inline, last crossline side,
+    /// time pointing down the screen.
+    void resetCamera();
+    /// Looks along an axis at the volume (InLine: the camera on the low-inline side, looking at
+    /// an inline section; TimeSlice: from above, map view), time down where it is on screen.
+    void viewAlong(SliceAxis axis);
+    /// Orbits the camera from resetCamera's position: azimuth about world Z, elevation above
+    /// the horizontal, degrees.
+    void setViewAngles(double azimuthDeg, double elevationDeg);
+
+    // --- Picking ------------------------------------------------------------------------------
+    /// The survey point at a world point; nullopt outside the volume.
+    std::optional<SurveyPoint> surveyPointAt(const std::array<double, 3>& world) const;
+    /// Picks the visible slices at a display position (pixels, origin bottom left).
+    std::optional<ScenePick> pick(double displayX, double displayY) const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace seisview::scene
