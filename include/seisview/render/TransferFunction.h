@@ -22,11 +22,14 @@ class ColorFunction {
     Rgb evaluate(double x) const;
     bool empty() const { return points_.empty(); }
 
-  private:
     struct Point {
         double x;
         Rgb color;
     };
+    /// The points, sorted by x (to hand the same function to VTK).
+    const std::vector<Point>& points() const { return points_; }
+
+  private:
     std::vector<Point> points_;  // sorted by x
 };
 
@@ -38,11 +41,14 @@ class OpacityFunction {
     /// The largest opacity over [lo, hi]: 0 means the whole range is transparent.
     double maximumOver(double lo, double hi) const;
 
-  private:
     struct Point {
         double x;
         double opacity;
     };
+    /// The points, sorted by x.
+    const std::vector<Point>& points() const { return points_; }
+
+  private:
     std::vector<Point> points_;
 };
 
