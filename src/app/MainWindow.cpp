@@ -1,18 +1,27 @@
 #include "seisview/app/MainWindow.h"
 
+#include <QActionGroup>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
+#include <QInputDialog>
+#include <QLabel>
 #include <QSettings>
 #include <QStatusBar>
 #include <QtConcurrent>
 #include <exception>
 
+#include "seisview/app/AmplitudeHistogram.h"
 #include "seisview/app/CreateWorkAreaDialog.h"
 #include "seisview/app/ErrorMessage.h"
 #include "seisview/app/HeadersPanel.h"
+#include "seisview/app/SceneView3D.h"
+#include "seisview/app/SliceView2D.h"
+#include "seisview/app/SlicesPanel.h"
+#include "seisview/app/TransferFunctionEditor.h"
 #include "seisview/app/WorkAreaPanel.h"
 #include "seisview/workarea/WorkArea.h"
 #include "ui_MainWindow.h"
@@ -23,8 +32,11 @@ namespace {
 struct OpenOutcome {
     std::shared_ptr<const volume::OpenWorkArea> area;
     std::shared_ptr<const segy::SegyFile> source;  // null when the source is gone or unreadable
+    AmplitudeHistogram histogram;
     QString error;
 };
+
+constexpr int kHistogramBins = 512;
 
 // Runs on a worker thread: mapping is cheap, but a big trace mask and a source on a slow disk
 // are not.
@@ -44,6 +56,9 @@ OpenOutcome openOnWorker(const QString& folder) {
                 // The work area stands on its own; the headers panel just stays empty.
             }
         }
+        const workarea::Statistics& statistics = area->manifest.statistics;
+        outcome.histogram =
+            amplitudeHistogram(area->volume, statistics.min, statistics.max, kHistogramBins);
         outcome.area = std::move(area);
     } catch (const std::exception& e) {
         outcome.error = messageOf(e);
@@ -56,8 +71,18 @@ OpenOutcome openOnWorker(const QString& folder) {
 struct MainWindow::Private {
     Ui::MainWindow ui;
     std::shared_ptr<const volume::OpenWorkArea> area;
+    std::unique_ptr<scene::Scene> scene;
     QFutureWatcher<OpenOutcome> openWatcher;
     QString opening;
+    AmplitudeHistogram histogram;
+    SceneView3D* view3d = nullptr;
+    SliceView2D* view2d = nullptr;
+    SlicesPanel* slices = nullptr;
+    TransferFunctionEditor* transfer = nullptr;
+    QLabel* frameLabel = nullptr;
+    QLabel* cursorLabel = nullptr;
+    QActionGroup* renderers = nullptr;
+    std::optional<scene::SliceId> slice2d;
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_unique<Private>()) {
@@ -67,7 +92,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
         ui.menuView->addAction(dock->toggleViewAction());
     }
     tabifyDockWidget(ui.workAreaDock, ui.headersDock);
+    tabifyDockWidget(ui.slicesDock, ui.transferDock);
     ui.workAreaDock->raise();
+    ui.slicesDock->raise();
+    resizeDocks({ui.workAreaDock, ui.slicesDock}, {300, 320}, Qt::Horizontal);
+    setupViews();
 
     connect(ui.actionNewWorkArea, &QAction::triggered, this, [this] { createWorkArea(); });
     connect(ui.actionOpenWorkArea, &QAction::triggered, this, [this] {
@@ -97,6 +126,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
             return;
         }
         d_->ui.headersPanel->setFile(outcome.source);
+        d_->histogram = outcome.histogram;
         showWorkArea(outcome.area);
         const QString path = QString::fromStdString(outcome.area->path);
         d_->ui.workAreaPanel->addRecent(path);
@@ -107,6 +137,208 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
 
 MainWindow::~MainWindow() {
     d_->openWatcher.waitForFinished();
+    // The views hold the scene's renderer: let go of it before the scene goes.
+    d_->view3d->setScene(nullptr);
+    d_->slices->setScene(nullptr);
+}
+
+void MainWindow::setupViews() {
+    Ui::MainWindow& ui = d_->ui;
+    d_->view3d = new SceneView3D(ui.view3dPage);
+    ui.view3dLayout->addWidget(d_->view3d);
+    d_->view2d = new SliceView2D(ui.view2dPage);
+    ui.view2dLayout->addWidget(d_->view2d);
+    d_->slices = new SlicesPanel(ui.slicesDockContents);
+    ui.slicesLayout->addWidget(d_->slices);
+    d_->transfer = new TransferFunctionEditor(ui.transferDockContents);
+    ui.transferLayout->addWidget(d_->transfer);
+    d_->frameLabel = new QLabel(this);
+    d_->cursorLabel = new QLabel(this);
+    statusBar()->addPermanentWidget(d_->cursorLabel);
+    statusBar()->addPermanentWidget(d_->frameLabel);
+
+    d_->renderers = new QActionGroup(this);
+    const std::pair<QAction*, scene::RendererKind> renderers[] = {
+        {ui.actionRendererImproved, scene::RendererKind::Improved},
+        {ui.actionRendererFixedPoint, scene::RendererKind::VtkFixed},
+        {ui.actionRendererGpu, scene::RendererKind::VtkGpu}};
+    for (const auto& [action, kind] : renderers) {
+        d_->renderers->addAction(action);
+        connect(action, &QAction::triggered, this, [this, kind = kind] { setRenderer(kind); });
+    }
+
+    const auto render3d = [this] { d_->view3d->renderNow(); };
+    connect(ui.actionResetCamera, &QAction::triggered, this, [this, render3d] {
+        if (d_->scene != nullptr) {
+            d_->scene->resetCamera();
+            render3d();
+        }
+    });
+    const std::pair<QAction*, scene::SliceAxis> views[] = {
+        {ui.actionViewAlongInline, scene::SliceAxis::InLine},
+        {ui.actionViewAlongCrossline, scene::SliceAxis::CrossLine},
+        {ui.actionViewAlongTime, scene::SliceAxis::TimeSlice}};
+    for (const auto& [action, axis] : views) {
+        connect(action, &QAction::triggered, this, [this, render3d, axis = axis] {
+            if (d_->scene != nullptr) {
+                d_->scene->viewAlong(axis);
+                render3d();
+            }
+        });
+    }
+    connect(ui.actionShowVolume, &QAction::toggled, d_->slices->volumeCheck(),
+            &QCheckBox::setChecked);
+    connect(d_->slices->volumeCheck(), &QCheckBox::toggled, ui.actionShowVolume,
+            &QAction::setChecked);
+    connect(ui.actionExport3d, &QAction::triggered, this, [this] { askExport(true); });
+    connect(ui.actionExport2d, &QAction::triggered, this, [this] { askExport(false); });
+    connect(ui.actionLoadTransfer, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load transfer function"), {},
+                                                          tr("JSON (*.json);;All files (*)"));
+        if (!path.isEmpty()) {
+            try {
+                d_->transfer->load(path);
+            } catch (const std::exception& e) {
+                showError(this, tr("Load transfer function"), messageOf(e));
+            }
+        }
+    });
+    connect(ui.actionSaveTransfer, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save transfer function"), {},
+                                                          tr("JSON (*.json)"));
+        if (!path.isEmpty()) {
+            try {
+                d_->transfer->save(path);
+            } catch (const std::exception& e) {
+                showError(this, tr("Save transfer function"), messageOf(e));
+            }
+        }
+    });
+
+    connect(d_->slices, &SlicesPanel::sceneChanged, this, render3d);
+    const auto follow2d = [this](scene::SliceId id) {
+        if (d_->slice2d == id) {
+            showSliceIn2d(id);
+        }
+    };
+    connect(d_->slices, &SlicesPanel::sliceMoved, this, follow2d);
+    connect(d_->slices, &SlicesPanel::sliceChanged, this, follow2d);
+    connect(d_->slices, &SlicesPanel::showIn2d, this, [this](scene::SliceId id) {
+        showSliceIn2d(id);
+        d_->ui.viewTabs->setCurrentWidget(d_->ui.view2dPage);
+    });
+    connect(d_->view3d, &SceneView3D::sliceDragged, this, [this, follow2d](scene::SliceId id) {
+        d_->slices->syncPositions();
+        follow2d(id);
+    });
+    connect(d_->view3d, &SceneView3D::frameRendered, this, [this](double seconds, bool coarse) {
+        d_->frameLabel->setText(tr("%1 frame %2 ms")
+                                    .arg(coarse ? tr("interactive") : tr("still"))
+                                    .arg(seconds * 1000.0, 0, 'f', 1));
+    });
+    connect(d_->view3d, &SceneView3D::hovered, d_->cursorLabel, &QLabel::setText);
+    connect(d_->view2d, &SliceView2D::hovered, d_->cursorLabel, &QLabel::setText);
+    connect(d_->transfer, &TransferFunctionEditor::presetChanged, this,
+            [this](const scene::TransferPreset& preset, bool dragging) {
+                if (d_->scene == nullptr) {
+                    return;
+                }
+                d_->scene->setTransferPreset(preset);
+                if (dragging) {
+                    d_->view3d->renderInteractive();
+                } else {
+                    d_->view3d->renderNow();
+                }
+            });
+}
+
+scene::Scene* MainWindow::scene() const {
+    return d_->scene.get();
+}
+
+SceneView3D* MainWindow::view3d() const {
+    return d_->view3d;
+}
+
+SliceView2D* MainWindow::view2d() const {
+    return d_->view2d;
+}
+
+SlicesPanel* MainWindow::slicesPanel() const {
+    return d_->slices;
+}
+
+TransferFunctionEditor* MainWindow::transferEditor() const {
+    return d_->transfer;
+}
+
+std::optional<scene::SliceId> MainWindow::sliceIn2d() const {
+    return d_->slice2d;
+}
+
+void MainWindow::showSliceIn2d(scene::SliceId id) {
+    if (d_->scene == nullptr || !d_->scene->hasSlice(id)) {
+        return;
+    }
+    d_->slice2d = id;
+    d_->view2d->setColorMap(d_->scene->sliceColorMap(id));
+    d_->view2d->setSlice(d_->scene->sliceAxis(id), d_->scene->sliceIndex(id));
+}
+
+void MainWindow::setRenderer(scene::RendererKind kind) {
+    if (d_->scene == nullptr) {
+        return;
+    }
+    try {
+        d_->scene->setRendererKind(kind);
+    } catch (const std::exception& e) {
+        showError(this, tr("Renderer"), messageOf(e));
+    }
+    d_->view3d->renderNow();
+}
+
+void MainWindow::export3d(const QString& path, const QSize& size) {
+    const QImage image = d_->view3d->renderImage(size);
+    if (image.isNull() || !image.save(path, "PNG")) {
+        throw std::runtime_error(path.toStdString() + ": could not write the PNG");
+    }
+}
+
+void MainWindow::export2d(const QString& path, const QSize& size) {
+    if (!d_->view2d->render(size).save(path, "PNG")) {
+        throw std::runtime_error(path.toStdString() + ": could not write the PNG");
+    }
+}
+
+void MainWindow::askExport(bool threeD) {
+    const QWidget* view = threeD ? static_cast<QWidget*>(d_->view3d) : d_->view2d;
+    bool ok = false;
+    const QString sizeText = QInputDialog::getText(
+        this, tr("Export as PNG"), tr("Size in pixels (WIDTHxHEIGHT)"), QLineEdit::Normal,
+        QString("%1x%2").arg(view->width() * 2).arg(view->height() * 2), &ok);
+    if (!ok) {
+        return;
+    }
+    const QStringList parts = sizeText.toLower().split('x');
+    const int width = parts.size() == 2 ? parts[0].trimmed().toInt() : 0;
+    const int height = parts.size() == 2 ? parts[1].trimmed().toInt() : 0;
+    if (width < 16 || height < 16 || width > 16384 || height > 16384) {
+        showError(
+            this, tr("Export as PNG"),
+            tr("'%1' is not a size: give WIDTHxHEIGHT, 16 to 16384 pixels each.").arg(sizeText));
+        return;
+    }
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export as PNG"), threeD ? "view3d.png" : "slice.png", tr("PNG (*.png)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    try {
+        threeD ? export3d(path, {width, height}) : export2d(path, {width, height});
+        statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+    } catch (const std::exception& e) {
+        showError(this, tr("Export as PNG"), messageOf(e));
+    }
 }
 
 void MainWindow::openPath(const QString& path) {
@@ -172,11 +404,40 @@ HeadersPanel* MainWindow::headersPanel() const {
 }
 
 void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) {
+    d_->view3d->setScene(nullptr);
+    d_->slices->setScene(nullptr);
+    d_->view2d->setWorkArea(nullptr);
+    d_->slice2d.reset();
+    d_->scene.reset();
     d_->area = std::move(area);
     if (d_->area == nullptr) {
         setWindowTitle(tr("seisview"));
         d_->ui.headersPanel->setFile(nullptr);
         return;
+    }
+    try {
+        d_->scene = std::make_unique<scene::Scene>(*d_->area);
+        d_->scene->setTransferPreset(d_->transfer->preset());
+        const QAction* chosen = d_->renderers->checkedAction();
+        if (chosen == d_->ui.actionRendererFixedPoint) {
+            d_->scene->setRendererKind(scene::RendererKind::VtkFixed);
+        } else if (chosen == d_->ui.actionRendererGpu) {
+            d_->scene->setRendererKind(scene::RendererKind::VtkGpu);
+        }
+        d_->scene->setVolumeVisible(d_->ui.actionShowVolume->isChecked());
+    } catch (const std::exception& e) {
+        d_->scene.reset();
+        showError(this, tr("Open work area"), messageOf(e));
+    }
+    d_->transfer->setAmplitudes(d_->area->manifest.statistics, d_->histogram.low,
+                                d_->histogram.high, d_->histogram.counts);
+    d_->view2d->setWorkArea(d_->area);
+    if (d_->scene != nullptr) {
+        d_->slices->setScene(d_->scene.get());
+        d_->view3d->setScene(d_->scene.get());
+        if (const auto inlineSlice = d_->scene->primarySlice(scene::SliceAxis::InLine)) {
+            showSliceIn2d(*inlineSlice);
+        }
     }
     const workarea::Manifest& m = d_->area->manifest;
     setWindowTitle(
@@ -209,6 +470,15 @@ void MainWindow::restoreSettings() {
     updateRecentMenu();
     d_->ui.workAreaPanel->setFolder(
         settings.value("workAreas/folder", QDir::homePath()).toString());
+    const QString preset = settings.value("transfer/preset").toString();
+    if (!preset.isEmpty()) {
+        try {
+            d_->transfer->setPreset(
+                scene::transferPresetFromJson(preset.toStdString(), "the saved settings"));
+        } catch (const std::exception&) {
+            // A setting from another version: the default preset stands.
+        }
+    }
 }
 
 void MainWindow::saveSettings() const {
@@ -217,6 +487,8 @@ void MainWindow::saveSettings() const {
     settings.setValue("window/state", saveState());
     settings.setValue("workAreas/folder", d_->ui.workAreaPanel->folder());
     settings.setValue("workAreas/recent", d_->ui.workAreaPanel->recent());
+    settings.setValue("transfer/preset",
+                      QString::fromStdString(scene::toJson(d_->transfer->preset())));
     if (d_->area != nullptr) {
         settings.setValue("workAreas/last", QString::fromStdString(d_->area->path));
     }

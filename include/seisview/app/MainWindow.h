@@ -6,12 +6,17 @@
 #include <QMainWindow>
 #include <memory>
 
+#include "seisview/scene/Scene.h"
 #include "seisview/volume/WorkAreaVolume.h"
 
 namespace seisview::app {
 
 class CreateWorkAreaDialog;
 class HeadersPanel;
+class SceneView3D;
+class SliceView2D;
+class SlicesPanel;
+class TransferFunctionEditor;
 class WorkAreaPanel;
 
 class MainWindow : public QMainWindow {
@@ -32,8 +37,23 @@ class MainWindow : public QMainWindow {
     std::shared_ptr<const volume::OpenWorkArea> workArea() const;
     bool opening() const;
 
+    /// The scene of the open work area, or null.
+    scene::Scene* scene() const;
+    /// Shows slice `id` in the 2-D view.
+    void showSliceIn2d(scene::SliceId id);
+    std::optional<scene::SliceId> sliceIn2d() const;
+    void setRenderer(scene::RendererKind kind);
+
+    /// The 3-D view or the 2-D slice as PNG at `size`; throws std::runtime_error naming the file.
+    void export3d(const QString& path, const QSize& size);
+    void export2d(const QString& path, const QSize& size);
+
     WorkAreaPanel* workAreaPanel() const;
     HeadersPanel* headersPanel() const;
+    SceneView3D* view3d() const;
+    SliceView2D* view2d() const;
+    SlicesPanel* slicesPanel() const;
+    TransferFunctionEditor* transferEditor() const;
 
   signals:
     void workAreaOpened(const QString& folder);
@@ -47,6 +67,8 @@ class MainWindow : public QMainWindow {
     void restoreSettings();
     void saveSettings() const;
     void updateRecentMenu();
+    void setupViews();
+    void askExport(bool threeD);
 
     struct Private;
     std::unique_ptr<Private> d_;

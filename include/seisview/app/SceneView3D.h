@@ -1,0 +1,65 @@
+#pragma once
+// The 3-D view: the scene's renderer in a QVTKOpenGLNativeWidget (GLX under Qt). The left button
+// rotates, the middle pans, the wheel and the right button zoom (VTK's trackball camera);
+// Ctrl + left drags a slice along its normal. While the camera moves the scene renders with its
+// interactive level of detail and refines when the mouse is released. Each frame's time and what
+// lies under the cursor are reported.
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QImage>
+#include <optional>
+
+#include "seisview/scene/Scene.h"
+
+class vtkObject;
+
+namespace seisview::app {
+
+class SceneView3D : public QVTKOpenGLNativeWidget {
+    Q_OBJECT
+  public:
+    explicit SceneView3D(QWidget* parent = nullptr);
+    ~SceneView3D() override;
+
+    /// The scene to show (not owned; null shows nothing). Resets the camera.
+    void setScene(scene::Scene* scene);
+    scene::Scene* scene() const { return scene_; }
+    /// Renders a still (full quality) frame now.
+    void renderNow();
+    /// Renders a frame at the interactive level of detail (while something is being dragged).
+    void renderInteractive();
+    /// The view rendered at `size` pixels (larger than the window: rendered in tiles).
+    QImage renderImage(const QSize& size);
+    double lastFrameSeconds() const { return lastFrameSeconds_; }
+    /// What is under a widget position (Qt's coordinates, origin top left), or empty.
+    QString describe(const QPoint& position) const;
+    /// Moves slice `id` to the position under widget point `position`, as dragging it does
+    /// from `grabbed` (the widget point where the slice was picked).
+    void dragSlice(scene::SliceId id, const QPoint& grabbed, const QPoint& position);
+
+  signals:
+    void frameRendered(double seconds, bool interactive);
+    void hovered(const QString& description);
+    void sliceDragged(scene::SliceId id);
+
+  protected:
+    bool event(QEvent* event) override;
+
+  private:
+    void onStartInteraction(vtkObject*, unsigned long, void*);
+    void onEndInteraction(vtkObject*, unsigned long, void*);
+    void onRendered(vtkObject*, unsigned long, void*);
+    std::array<double, 2> toDisplay(const QPoint& position) const;
+
+    scene::Scene* scene_ = nullptr;
+    bool interacting_ = false;
+    double lastFrameSeconds_ = 0.0;
+    struct Drag {
+        scene::SliceId slice;
+        QPoint grabbed;
+        std::array<double, 3> start;  // world point picked
+    };
+    std::optional<Drag> drag_;
+};
+
+}  // namespace seisview::app

@@ -1,0 +1,60 @@
+#pragma once
+// The controls of the scene's slices: for each, its position in survey units (line number or ms)
+// by spin box or slider, shown or hidden, its opacity and colour map, removal; slices added per
+// axis; the volume on or off and limited to the box between the slices.
+
+#include <QWidget>
+#include <map>
+
+#include "seisview/scene/Scene.h"
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QSlider;
+class QVBoxLayout;
+
+namespace seisview::app {
+
+class SlicesPanel : public QWidget {
+    Q_OBJECT
+  public:
+    explicit SlicesPanel(QWidget* parent = nullptr);
+
+    /// The scene to control (not owned; null empties the panel).
+    void setScene(scene::Scene* scene);
+    /// Shows the slices' positions again after they moved elsewhere (dragged in the view).
+    void syncPositions();
+
+    QDoubleSpinBox* positionSpin(scene::SliceId id) const;
+    QSlider* positionSlider(scene::SliceId id) const;
+    QCheckBox* volumeCheck() const { return volumeCheck_; }
+    QCheckBox* boxCheck() const { return boxCheck_; }
+    /// Adds a slice through the middle of `axis` (what the Add buttons do).
+    scene::SliceId addSlice(scene::SliceAxis axis);
+
+  signals:
+    /// Something in the scene changed: render it.
+    void sceneChanged();
+    void sliceMoved(scene::SliceId id);
+    void sliceChanged(scene::SliceId id);  // colour map or opacity
+    void sliceRemoved(scene::SliceId id);
+    void showIn2d(scene::SliceId id);
+
+  private:
+    struct Row {
+        QWidget* widget;
+        QDoubleSpinBox* position;
+        QSlider* slider;
+    };
+    void rebuild();
+    void addRow(scene::SliceId id);
+    void updateBox();
+
+    scene::Scene* scene_ = nullptr;
+    QVBoxLayout* rowsLayout_;
+    QCheckBox* volumeCheck_;
+    QCheckBox* boxCheck_;
+    std::map<scene::SliceId, Row> rows_;
+};
+
+}  // namespace seisview::app

@@ -1,0 +1,223 @@
+#include "seisview/app/SlicesPanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSlider>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace seisview::app {
+namespace {
+
+const scene::SliceAxis kAxes[] = {scene::SliceAxis::InLine, scene::SliceAxis::CrossLine,
+                                  scene::SliceAxis::TimeSlice};
+
+}  // namespace
+
+SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    auto* addRowLayout = new QHBoxLayout;
+    addRowLayout->addWidget(new QLabel(tr("Add"), this));
+    for (const scene::SliceAxis axis : kAxes) {
+        auto* button = new QPushButton(scene::sliceAxisName(axis), this);
+        button->setObjectName(QString("add%1").arg(scene::sliceAxisName(axis)));
+        connect(button, &QPushButton::clicked, this, [this, axis] { addSlice(axis); });
+        addRowLayout->addWidget(button);
+    }
+    layout->addLayout(addRowLayout);
+    volumeCheck_ = new QCheckBox(tr("Volume rendering"), this);
+    volumeCheck_->setChecked(true);
+    boxCheck_ = new QCheckBox(tr("Only between the slices"), this);
+    boxCheck_->setToolTip(
+        tr("Render the volume only in the box between the slices of each axis that has two"));
+    layout->addWidget(volumeCheck_);
+    layout->addWidget(boxCheck_);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    auto* rows = new QWidget(scroll);
+    rowsLayout_ = new QVBoxLayout(rows);
+    rowsLayout_->addStretch(1);
+    scroll->setWidget(rows);
+    layout->addWidget(scroll, 1);
+
+    connect(volumeCheck_, &QCheckBox::toggled, this, [this](bool on) {
+        if (scene_ != nullptr) {
+            scene_->setVolumeVisible(on);
+            emit sceneChanged();
+        }
+    });
+    connect(boxCheck_, &QCheckBox::toggled, this, [this] {
+        updateBox();
+        emit sceneChanged();
+    });
+    setEnabled(false);
+}
+
+void SlicesPanel::setScene(scene::Scene* scene) {
+    scene_ = scene;
+    setEnabled(scene_ != nullptr);
+    if (scene_ != nullptr) {
+        const QSignalBlocker blocker(volumeCheck_);
+        volumeCheck_->setChecked(scene_->volumeVisible());
+        boxCheck_->setChecked(false);
+    }
+    rebuild();
+}
+
+void SlicesPanel::rebuild() {
+    for (auto& [id, row] : rows_) {
+        delete row.widget;
+    }
+    rows_.clear();
+    if (scene_ == nullptr) {
+        return;
+    }
+    for (const scene::SliceId id : scene_->slices()) {
+        addRow(id);
+    }
+}
+
+void SlicesPanel::addRow(scene::SliceId id) {
+    const scene::SliceAxis axis = scene_->sliceAxis(id);
+    const scene::SurveyFrame& frame = scene_->frame();
+    auto* box = new QWidget(this);
+    auto* grid = new QGridLayout(box);
+    grid->setContentsMargins(2, 4, 2, 4);
+
+    auto* title = new QLabel(QString("<b>%1</b>").arg(scene::sliceAxisName(axis)), box);
+    auto* visible = new QCheckBox(tr("shown"), box);
+    visible->setChecked(scene_->sliceVisible(id));
+    auto* toView2d = new QToolButton(box);
+    toView2d->setText(tr("2-D"));
+    toView2d->setToolTip(tr("Show this slice in the 2-D view"));
+    auto* remove = new QToolButton(box);
+    remove->setText(tr("Remove"));
+    grid->addWidget(title, 0, 0);
+    grid->addWidget(visible, 0, 1);
+    grid->addWidget(toView2d, 0, 2);
+    grid->addWidget(remove, 0, 3);
+
+    // Positions in survey units; the spin box steps by the line step or the sample interval.
+    const std::int64_t count = frame.count(axis);
+    const double first = frame.surveyValueOf(axis, 0.0);
+    const double last = frame.surveyValueOf(axis, static_cast<double>(count - 1));
+    auto* position = new QDoubleSpinBox(box);
+    position->setObjectName(QString("slicePosition%1").arg(id));
+    position->setDecimals(axis == scene::SliceAxis::TimeSlice ? 1 : 0);
+    position->setRange(std::min(first, last), std::max(first, last));
+    position->setSingleStep(count > 1 ? std::abs(last - first) / (count - 1) : 1.0);
+    position->setSuffix(axis == scene::SliceAxis::TimeSlice ? tr(" ms") : QString());
+    position->setKeyboardTracking(false);
+    position->setValue(scene_->slicePosition(id));
+    auto* slider = new QSlider(Qt::Horizontal, box);
+    slider->setObjectName(QString("sliceSlider%1").arg(id));
+    slider->setRange(0, static_cast<int>(count - 1));
+    slider->setValue(static_cast<int>(scene_->sliceIndex(id)));
+    grid->addWidget(position, 1, 0, 1, 2);
+    grid->addWidget(slider, 1, 2, 1, 2);
+
+    auto* opacity = new QDoubleSpinBox(box);
+    opacity->setRange(0.0, 1.0);
+    opacity->setSingleStep(0.1);
+    opacity->setPrefix(tr("opacity "));
+    opacity->setValue(scene_->sliceOpacity(id));
+    auto* colorMap = new QComboBox(box);
+    for (const scene::ColorMapName map : scene::allColorMaps()) {
+        colorMap->addItem(scene::colorMapName(map), static_cast<int>(map));
+    }
+    colorMap->setCurrentIndex(colorMap->findData(static_cast<int>(scene_->sliceColorMap(id).name)));
+    grid->addWidget(opacity, 2, 0, 1, 2);
+    grid->addWidget(colorMap, 2, 2, 1, 2);
+    rowsLayout_->insertWidget(rowsLayout_->count() - 1, box);
+    rows_[id] = Row{box, position, slider};
+
+    connect(position, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this, id](double value) {
+                scene_->setSlicePosition(id, value);
+                syncPositions();  // snapped to the nearest line or sample
+                emit sliceMoved(id);
+                emit sceneChanged();
+            });
+    connect(slider, &QSlider::valueChanged, this, [this, id](int index) {
+        scene_->setSliceIndex(id, index);
+        syncPositions();
+        emit sliceMoved(id);
+        emit sceneChanged();
+    });
+    connect(visible, &QCheckBox::toggled, this, [this, id](bool on) {
+        scene_->setSliceVisible(id, on);
+        emit sceneChanged();
+    });
+    connect(opacity, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this, id](double value) {
+                scene_->setSliceOpacity(id, value);
+                emit sliceChanged(id);
+                emit sceneChanged();
+            });
+    connect(colorMap, qOverload<int>(&QComboBox::activated), this, [this, id, colorMap](int) {
+        scene::ColorMap map = scene_->sliceColorMap(id);
+        map.name = static_cast<scene::ColorMapName>(colorMap->currentData().toInt());
+        scene_->setSliceColorMap(id, map);
+        emit sliceChanged(id);
+        emit sceneChanged();
+    });
+    connect(toView2d, &QToolButton::clicked, this, [this, id] { emit showIn2d(id); });
+    connect(remove, &QToolButton::clicked, this, [this, id] {
+        scene_->removeSlice(id);
+        delete rows_.at(id).widget;
+        rows_.erase(id);
+        updateBox();
+        emit sliceRemoved(id);
+        emit sceneChanged();
+    });
+}
+
+void SlicesPanel::syncPositions() {
+    if (scene_ == nullptr) {
+        return;
+    }
+    for (auto& [id, row] : rows_) {
+        const QSignalBlocker blockSpin(row.position);
+        const QSignalBlocker blockSlider(row.slider);
+        row.position->setValue(scene_->slicePosition(id));
+        row.slider->setValue(static_cast<int>(scene_->sliceIndex(id)));
+    }
+}
+
+scene::SliceId SlicesPanel::addSlice(scene::SliceAxis axis) {
+    const scene::SliceId id = scene_->addSlice(axis, scene_->frame().count(axis) / 2);
+    addRow(id);
+    updateBox();
+    emit sceneChanged();
+    return id;
+}
+
+void SlicesPanel::updateBox() {
+    if (scene_ == nullptr) {
+        return;
+    }
+    if (boxCheck_->isChecked()) {
+        scene_->setVolumeBoxBetweenSlices(scene_->slices());
+    } else {
+        scene_->setVolumeBox(std::nullopt);
+    }
+}
+
+QDoubleSpinBox* SlicesPanel::positionSpin(scene::SliceId id) const {
+    const auto it = rows_.find(id);
+    return it == rows_.end() ? nullptr : it->second.position;
+}
+
+QSlider* SlicesPanel::positionSlider(scene::SliceId id) const {
+    const auto it = rows_.find(id);
+    return it == rows_.end() ? nullptr : it->second.slider;
+}
+
+}  // namespace seisview::app

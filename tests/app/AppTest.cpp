@@ -1,0 +1,543 @@
+// The workstation under a real X server (Xvfb, started by the ctest command): the window on a
+// work area, the slice controls, the transfer function editor, conversion from the dialog,
+// a broken SEG-Y, and a screenshot of the 3-D view.
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkProp3D.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTreeWidget>
+
+#include <cmath>
+#include <exception>
+
+#include "seisview/app/CreateWorkAreaDialog.h"
+#include "seisview/app/ErrorMessage.h"
+#include "seisview/app/HeadersPanel.h"
+#include "seisview/app/MainWindow.h"
+#include "seisview/app/SceneView3D.h"
+#include "seisview/app/SliceView2D.h"
+#include "seisview/app/SlicesPanel.h"
+#include "seisview/app/TransferFunctionEditor.h"
+#include "seisview/app/WorkAreaPanel.h"
+#include "seisview/segy/Error.h"
+#include "seisview/segy/Synthetic.h"
+#include "seisview/workarea/Converter.h"
+#include "seisview/workarea/WorkArea.h"
+
+using namespace seisview;
+
+namespace {
+
+constexpr int kWait = 20000;  // ms; generous for the sanitizer build
+
+// A small survey: big enough for slices to be told apart, small enough to render in moments.
+segy::SyntheticSpec tinySpec() {
+    segy::SyntheticSpec spec;
+    spec.inlines = 24;
+    spec.crosslines = 20;
+    spec.samples = 60;
+    spec.firstInline = 100;
+    spec.firstCrossline = 300;
+    spec.inlineStep = 2;
+    return spec;
+}
+
+QMessageBox* findBox(const QWidget* parent, const char* name) {
+    for (QMessageBox* box : parent->findChildren<QMessageBox*>(name)) {
+        if (box->isVisible()) {
+            return box;
+        }
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+class AppTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void windowOpensOnWorkArea();
+    void headersStepThroughTraces();
+    void sliceSpinBoxMovesSliceInScene();
+    void transferEditorChangesMapperTables();
+    void conversionFromDialogCompletes();
+    void cancelledConversionLeavesNothing();
+    void brokenSegyShowsErrorAndWindowStaysUsable();
+    void screenshotShowsSlicesAndVolume();
+    void exportWritesPngsOfChosenSize();
+    void settingsPersistBetweenRuns();
+
+  private:
+    /// A window with the tiny work area open.
+    std::unique_ptr<app::MainWindow> openWindow();
+
+    QTemporaryDir dir_;
+    QString survey_;
+    QString workArea_;
+    QString workAreas_;  // the window's folder of work areas
+};
+
+void AppTest::initTestCase() {
+    QVERIFY(dir_.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.filePath("settings"));
+    survey_ = dir_.filePath("tiny.sgy");
+    segy::writeSyntheticSurvey(survey_.toStdString(), tinySpec());
+    workAreas_ = dir_.filePath("areas");
+    QVERIFY(QDir().mkpath(workAreas_));
+    workArea_ = QDir(workAreas_).filePath("tiny");
+    workarea::convertToWorkArea(survey_.toStdString(), workArea_.toStdString());
+}
+
+void AppTest::init() {
+    QSettings settings;
+    settings.clear();
+    settings.setValue("workAreas/folder", workAreas_);
+}
+
+void AppTest::cleanup() {
+    for (QWidget* widget : QApplication::topLevelWidgets()) {
+        if (qobject_cast<QMessageBox*>(widget) != nullptr) {
+            widget->close();
+        }
+    }
+}
+
+std::unique_ptr<app::MainWindow> AppTest::openWindow() {
+    auto window = std::make_unique<app::MainWindow>();
+    window->resize(1000, 700);
+    window->show();
+    QSignalSpy opened(window.get(), &app::MainWindow::workAreaOpened);
+    window->openPath(workArea_);
+    if (!opened.wait(kWait)) {
+        return nullptr;
+    }
+    return window;
+}
+
+void AppTest::windowOpensOnWorkArea() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    QVERIFY(window->workArea() != nullptr);
+    QVERIFY(window->scene() != nullptr);
+    QVERIFY(window->windowTitle().contains("tiny"));
+    QCOMPARE(window->workArea()->manifest.inlines.count, tinySpec().inlines);
+    // The three slices, and the work area listed and remembered.
+    QCOMPARE(window->scene()->slices().size(), std::size_t{3});
+    QCOMPARE(window->workAreaPanel()->listed(), QStringList{workArea_});
+    QCOMPARE(window->workAreaPanel()->recent().value(0), QFileInfo(workArea_).absoluteFilePath());
+    // The 2-D view shows the inline slice through the middle.
+    QCOMPARE(window->view2d()->axis(), scene::SliceAxis::InLine);
+    QCOMPARE(window->view2d()->sliceImage().width(), static_cast<int>(tinySpec().crosslines));
+    QCOMPARE(window->view2d()->sliceImage().height(), static_cast<int>(tinySpec().samples));
+}
+
+void AppTest::headersStepThroughTraces() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    app::HeadersPanel* headers = window->headersPanel();
+    QVERIFY(headers->file() != nullptr);
+    const QStringList lines = headers->textView()->toPlainText().split('\n');
+    QCOMPARE(lines.size(), 40);
+    for (const QString& line : lines) {
+        QCOMPARE(line.size(), 80);
+    }
+    QCOMPARE(headers->binaryTable()->rowCount(),
+             static_cast<int>(segy::binaryHeaderFields().size()));
+    // Trace 30 is inline index 1, crossline index 10 of the inline-sorted survey.
+    headers->traceSpin()->setValue(30);
+    QTableWidget* table = headers->traceTable();
+    const auto valueOf = [table](const QString& name) {
+        for (int row = 0; row < table->rowCount(); ++row) {
+            if (table->item(row, 1)->text() == name) {
+                return table->item(row, 2)->text();
+            }
+        }
+        return QString();
+    };
+    QCOMPARE(valueOf("iline"), QString::number(tinySpec().firstInline + tinySpec().inlineStep));
+    QCOMPARE(valueOf("xline"), QString::number(tinySpec().firstCrossline + 10));
+}
+
+void AppTest::sliceSpinBoxMovesSliceInScene() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    const auto id = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(id.has_value());
+    QDoubleSpinBox* spin = window->slicesPanel()->positionSpin(*id);
+    QVERIFY(spin != nullptr);
+    // Inline 106 is index 3 (first 100, step 2).
+    spin->setValue(106);
+    QCOMPARE(scene->sliceIndex(*id), std::int64_t{3});
+    QCOMPARE(scene->slicePosition(*id), 106.0);
+    QCOMPARE(window->slicesPanel()->positionSlider(*id)->value(), 3);
+    // The slice is drawn at inline 106: alone in the view, it is what a ray through the point
+    // of inline 106 on screen hits, there.
+    for (const scene::SliceId other : scene->slices()) {
+        scene->setSliceVisible(other, other == *id);
+    }
+    scene->setVolumeVisible(false);
+    window->view3d()->renderNow();
+    const scene::SurveyFrame& frame = scene->frame();
+    const auto world = frame.worldOf(frame.samples.count / 2, frame.crosslines.count / 2, 3);
+    vtkRenderer* renderer = scene->renderer();
+    renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* display = renderer->GetDisplayPoint();
+    const auto pick = scene->pick(display[0], display[1]);
+    QVERIFY(pick.has_value());
+    QCOMPARE(pick->slice, id);
+    QCOMPARE(pick->point.inlineIndex, std::int64_t{3});
+    QVERIFY(std::abs(pick->world[0] - world[0]) < 1e-3);
+    // The 2-D view follows the slice it shows.
+    QCOMPARE(window->view2d()->index(), std::int64_t{3});
+    // The time slice moves by ms.
+    const auto time = scene->primarySlice(scene::SliceAxis::TimeSlice);
+    QVERIFY(time.has_value());
+    window->slicesPanel()->positionSpin(*time)->setValue(40.0);  // 4 ms samples: index 10
+    QCOMPARE(scene->sliceIndex(*time), std::int64_t{10});
+}
+
+void AppTest::transferEditorChangesMapperTables() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::TransferFunctionEditor* editor = window->transferEditor();
+    const scene::AmplitudeRange range = scene->amplitudeRange();
+    vtkVolumeProperty* property = scene->volumeProp()->GetProperty();
+
+    // Drag the rightmost point (the positive clip) down to opacity 0.
+    app::OpacityCurveWidget* curve = editor->curve();
+    curve->resize(400, 200);
+    const auto last = curve->points().back();
+    QVERIFY(last.second > 0.0);
+    const QPoint from = curve->toWidget(last.first, last.second).toPoint();
+    const QPoint to = curve->toWidget(last.first, 0.0).toPoint();
+    QTest::mousePress(curve, Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(curve, &move);
+    QTest::mouseRelease(curve, Qt::LeftButton, {}, to);
+    QCOMPARE(curve->points().back().second, 0.0);
+
+    const double amplitude = range.low + (last.first + 1.0) / 2.0 * (range.high - range.low);
+    QVERIFY(std::abs(scene->transferFunction().opacity.evaluate(amplitude)) < 1e-9);
+    QVERIFY(std::abs(property->GetScalarOpacity()->GetValue(amplitude)) < 1e-9);
+
+    // A click on empty space adds a point; the mapper's table has it.
+    const QPoint add = curve->toWidget(0.0, 0.8).toPoint();
+    const std::size_t before = curve->points().size();
+    QTest::mouseClick(curve, Qt::LeftButton, {}, add);
+    QCOMPARE(curve->points().size(), before + 1);
+    const double centre = (range.low + range.high) / 2.0;
+    QVERIFY(std::abs(property->GetScalarOpacity()->GetValue(centre) - 0.8) < 0.02);
+    // A right click removes it again.
+    QTest::mouseClick(curve, Qt::RightButton, {}, add);
+    QCOMPARE(curve->points().size(), before);
+
+    // Another colour map changes the colour table: grey is black at the negative clip.
+    QComboBox* maps = editor->colorMapCombo();
+    const int grey = maps->findText("grey");
+    QVERIFY(grey >= 0);
+    maps->setCurrentIndex(grey);
+    emit maps->activated(grey);
+    double rgb[3];
+    property->GetRGBTransferFunction()->GetColor(range.low, rgb);
+    QVERIFY2(
+        rgb[0] < 0.05 && rgb[1] < 0.05 && rgb[2] < 0.05,
+        qPrintable(QString("colour at the low clip %1 %2 %3").arg(rgb[0]).arg(rgb[1]).arg(rgb[2])));
+}
+
+void AppTest::conversionFromDialogCompletes() {
+    app::MainWindow window;
+    window.show();
+    app::CreateWorkAreaDialog* dialog = window.createWorkArea(survey_);
+    QSignalSpy scanned(dialog, &app::CreateWorkAreaDialog::scanFinished);
+    QVERIFY(scanned.wait(kWait));
+    QCOMPARE(scanned.front().front().toBool(), true);
+    QVERIFY(dialog->convertButton()->isEnabled());
+    const QString target = QDir(workAreas_).filePath("from-dialog");
+    QCOMPARE(dialog->target(), QDir(workAreas_).filePath("tiny"));  // proposed from the name
+    dialog->setTarget(target);
+    QSignalSpy ended(dialog, &app::CreateWorkAreaDialog::conversionEnded);
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    QTest::mouseClick(dialog->convertButton(), Qt::LeftButton);
+    QVERIFY(dialog->progressDialog() != nullptr);
+    QVERIFY(ended.wait(kWait));
+    QCOMPARE(ended.front().at(0).toBool(), true);
+    QVERIFY(workarea::isWorkArea(target.toStdString()));
+    // The new work area opens in the window and is listed.
+    QVERIFY(opened.wait(kWait));
+    QCOMPARE(QFileInfo(window.workArea()->path.c_str()), QFileInfo(target));
+    QVERIFY(window.workAreaPanel()->listed().contains(target));
+    workarea::deleteWorkArea(target.toStdString());
+}
+
+void AppTest::cancelledConversionLeavesNothing() {
+    app::MainWindow window;
+    window.show();
+    app::CreateWorkAreaDialog* dialog = window.createWorkArea(survey_);
+    QSignalSpy scanned(dialog, &app::CreateWorkAreaDialog::scanFinished);
+    QVERIFY(scanned.wait(kWait));
+    const QString target = QDir(workAreas_).filePath("cancelled");
+    dialog->setTarget(target);
+    QSignalSpy ended(dialog, &app::CreateWorkAreaDialog::conversionEnded);
+    dialog->convert();
+    QProgressDialog* progress = dialog->progressDialog();
+    QVERIFY(progress != nullptr);
+    // The Cancel button, before the converter's first report (it scans the file first).
+    QTest::mouseClick(progress->findChild<QPushButton*>(), Qt::LeftButton);
+    QVERIFY(ended.wait(kWait));
+    QCOMPARE(ended.front().at(0).toBool(), false);
+    QCOMPARE(ended.front().at(1).toBool(), true);
+    QVERIFY(!QFileInfo::exists(target));
+    // No hidden partial folder either: only what was there before.
+    const QStringList left =
+        QDir(workAreas_).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
+    QCOMPARE(left, QStringList{"tiny"});
+    QVERIFY(dialog->isVisible());  // the user can try again
+    QVERIFY(findBox(dialog, app::kErrorBoxName) == nullptr);
+}
+
+void AppTest::brokenSegyShowsErrorAndWindowStaysUsable() {
+    const QString broken = dir_.filePath("broken.sgy");
+    {
+        QFile file(broken);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(QByteArray(3000, 'x'));  // shorter than the 3600 header bytes
+    }
+    QString expected;
+    try {
+        segy::SegyFile file(broken.toStdString());
+    } catch (const segy::SegyError& e) {
+        expected = QString::fromUtf8(e.what());  // what `seis scan` prints after "seis scan: "
+    }
+    QVERIFY(!expected.isEmpty());
+
+    app::MainWindow window;
+    window.show();
+    app::CreateWorkAreaDialog* dialog = window.createWorkArea(broken);
+    QSignalSpy scanned(dialog, &app::CreateWorkAreaDialog::scanFinished);
+    QVERIFY(scanned.wait(kWait));
+    QCOMPARE(scanned.front().front().toBool(), false);
+    QMessageBox* box = findBox(dialog, app::kErrorBoxName);
+    QVERIFY(box != nullptr);
+    QCOMPARE(box->text(), expected);
+    QVERIFY(!dialog->convertButton()->isEnabled());
+    box->close();
+    dialog->close();
+
+    // The window carries on: a good work area opens.
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.openWorkArea(workArea_);
+    QVERIFY(opened.wait(kWait));
+    QVERIFY(window.scene() != nullptr);
+
+    // And a folder that is no work area is an error with the work area layer's message.
+    QSignalSpy failed(&window, &app::MainWindow::openFailed);
+    window.openWorkArea(dir_.filePath("nowhere"));
+    QVERIFY(failed.wait(kWait));
+    QVERIFY(findBox(&window, app::kErrorBoxName) != nullptr);
+    QVERIFY(failed.front().front().toString().contains("nowhere"));
+    QVERIFY(window.scene() != nullptr);  // the open work area stays
+}
+
+namespace {
+
+QColor backgroundOf(vtkRenderer* renderer) {
+    double rgb[3];
+    renderer->GetBackground(rgb);
+    return QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
+}
+
+bool near(const QColor& a, const QColor& b, int tolerance) {
+    return std::abs(a.red() - b.red()) <= tolerance &&
+           std::abs(a.green() - b.green()) <= tolerance &&
+           std::abs(a.blue() - b.blue()) <= tolerance;
+}
+
+// Where a world point lands in a grabbed image (rows from the top).
+QPoint onScreen(vtkRenderer* renderer, const std::array<double, 3>& world, const QImage& image) {
+    renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* display = renderer->GetDisplayPoint();
+    return {static_cast<int>(std::lround(display[0])),
+            image.height() - 1 - static_cast<int>(std::lround(display[1]))};
+}
+
+}  // namespace
+
+void AppTest::screenshotShowsSlicesAndVolume() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::SceneView3D* view = window->view3d();
+    vtkRenderer* renderer = scene->renderer();
+    const scene::SurveyFrame& frame = scene->frame();
+    const volume::Volume& volume = window->workArea()->volume;
+    const QColor background = backgroundOf(renderer);
+
+    // 1. The time slice alone, seen from above: each trace's colour where the trace is.
+    const auto time = scene->primarySlice(scene::SliceAxis::TimeSlice);
+    QVERIFY(time.has_value());
+    for (const scene::SliceId id : scene->slices()) {
+        scene->setSliceVisible(id, id == *time);
+    }
+    for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
+        dock->hide();  // the view gets the whole window
+    }
+    QTRY_VERIFY(view->width() > 800);
+    scene->setVolumeVisible(false);
+    scene->viewAlong(scene::SliceAxis::TimeSlice);
+    view->renderNow();
+    QImage shot = view->grabFramebuffer();
+    // Zoom until the slice fills most of the view: a trace is then several pixels wide.
+    const QPoint first = onScreen(renderer, frame.worldOf(0, 0, 0), shot);
+    const QPoint last = onScreen(
+        renderer, frame.worldOf(0, frame.crosslines.count - 1, frame.inlines.count - 1), shot);
+    const double zoom = 0.8 * std::min(shot.width() / (std::abs(last.x() - first.x()) + 1.0),
+                                       shot.height() / (std::abs(last.y() - first.y()) + 1.0));
+    renderer->GetActiveCamera()->Zoom(zoom);
+    view->renderNow();
+    shot = view->grabFramebuffer();
+    QVERIFY(!shot.isNull());
+    const render::ColorFunction colors = scene::colorFunction(scene->sliceColorMap(*time));
+    const std::int64_t sample = scene->sliceIndex(*time);
+    int matched = 0;
+    int total = 0;
+    QString firstMismatch;
+    for (std::int64_t il = 2; il < frame.inlines.count - 2; il += 3) {
+        for (std::int64_t xl = 2; xl < frame.crosslines.count - 2; xl += 3) {
+            const QPoint at = onScreen(renderer, frame.worldOf(sample, xl, il), shot);
+            QVERIFY(shot.rect().contains(at));
+            const render::Rgb c = colors.evaluate(volume.at(sample, xl, il));
+            const QColor expected = QColor::fromRgbF(c.r, c.g, c.b);
+            ++total;
+            if (near(shot.pixelColor(at), expected, 40)) {
+                ++matched;
+            } else if (firstMismatch.isEmpty()) {
+                firstMismatch =
+                    QString("inline index %1, crossline index %2 at (%3, %4): %5, expected %6")
+                        .arg(il)
+                        .arg(xl)
+                        .arg(at.x())
+                        .arg(at.y())
+                        .arg(shot.pixelColor(at).name(), expected.name());
+            }
+        }
+    }
+    QVERIFY2(matched >= total * 9 / 10, qPrintable(QString("%1 of %2 traces in their colour; %3")
+                                                       .arg(matched)
+                                                       .arg(total)
+                                                       .arg(firstMismatch)));
+    QVERIFY(near(shot.pixelColor(1, 1), background, 2));
+
+    // 2. The volume alone, everything opaque, obliquely: inside the outline of the volume's box
+    // something is drawn, well outside it nothing.
+    scene->setSliceVisible(*time, false);
+    scene->setVolumeVisible(true);
+    scene->setTransferPreset(*scene::builtInPreset("opaque"));
+    scene->resetCamera();
+    view->renderNow();
+    shot = view->grabFramebuffer();
+    QRect outline;
+    const double corners[2][3] = {{0, 0, 0},
+                                  {static_cast<double>(frame.samples.count - 1),
+                                   static_cast<double>(frame.crosslines.count - 1),
+                                   static_cast<double>(frame.inlines.count - 1)}};
+    for (int corner = 0; corner < 8; ++corner) {
+        const QPoint p =
+            onScreen(renderer,
+                     frame.worldOf(corners[corner & 1][0], corners[(corner >> 1) & 1][1],
+                                   corners[(corner >> 2) & 1][2]),
+                     shot);
+        outline = outline.isNull() ? QRect(p, QSize(1, 1)) : outline.united(QRect(p, QSize(1, 1)));
+    }
+    const QPoint middle =
+        onScreen(renderer,
+                 frame.worldOf((frame.samples.count - 1) / 2.0, (frame.crosslines.count - 1) / 2.0,
+                               (frame.inlines.count - 1) / 2.0),
+                 shot);
+    QVERIFY2(!near(shot.pixelColor(middle), background, 8),
+             qPrintable(QString("nothing drawn at the volume's centre (%1, %2)")
+                            .arg(middle.x())
+                            .arg(middle.y())));
+    const QRect outside = outline.adjusted(-4, -4, 4, 4);
+    int strays = 0;
+    for (int y = 0; y < shot.height(); y += 4) {
+        for (int x = 0; x < shot.width(); x += 4) {
+            if (!outside.contains(x, y) && !near(shot.pixelColor(x, y), background, 8)) {
+                ++strays;
+            }
+        }
+    }
+    QCOMPARE(strays, 0);
+
+    // 3. A transparent transfer function draws nothing at all.
+    scene->setTransferPreset(*scene::builtInPreset("transparent"));
+    view->renderNow();
+    shot = view->grabFramebuffer();
+    QVERIFY(near(shot.pixelColor(middle), background, 8));
+}
+
+void AppTest::exportWritesPngsOfChosenSize() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    const QString png3d = dir_.filePath("view.png");
+    const QString png2d = dir_.filePath("slice.png");
+    window->export3d(png3d, {320, 200});
+    window->export2d(png2d, {300, 240});
+    QCOMPARE(QImage(png3d).size(), QSize(320, 200));
+    QCOMPARE(QImage(png2d).size(), QSize(300, 240));
+}
+
+void AppTest::settingsPersistBetweenRuns() {
+    {
+        const auto window = openWindow();
+        QVERIFY(window != nullptr);
+        window->transferEditor()->presetCombo()->setCurrentIndex(1);
+        emit window->transferEditor()->presetCombo()->activated(1);
+        window->close();
+    }
+    const QString presetName = QString::fromStdString(scene::builtInPresets().at(1).name);
+    QSettings settings;
+    QCOMPARE(settings.value("workAreas/last").toString(), QFileInfo(workArea_).absoluteFilePath());
+    app::MainWindow again;
+    QCOMPARE(QString::fromStdString(again.transferEditor()->preset().name), presetName);
+    QCOMPARE(again.workAreaPanel()->recent().value(0), QFileInfo(workArea_).absoluteFilePath());
+}
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("seisview-tests");
+    QApplication::setApplicationName("seisview-tests");
+    AppTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "AppTest.moc"

@@ -1,0 +1,27 @@
+# The Qt workstation under Xvfb: every test function is a ctest test run by `xvfb-run`, which
+# starts a private X server (24-bit, GLX through Mesa's llvmpipe), so the suite runs where there
+# is no DISPLAY. The tests share a lock: two X servers starting at once may pick the same number.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(app_tests AppTest.cpp)
+set_target_properties(app_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(app_tests PRIVATE seisview_app Qt5::Test)
+vtk_module_autoinit(TARGETS app_tests MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+                    VTK::InteractionStyle)
+set(app_test_functions
+  windowOpensOnWorkArea
+  headersStepThroughTraces
+  sliceSpinBoxMovesSliceInScene
+  transferEditorChangesMapperTables
+  conversionFromDialogCompletes
+  cancelledConversionLeavesNothing
+  brokenSegyShowsErrorAndWindowStaysUsable
+  screenshotShowsSlicesAndVolume
+  exportWritesPngsOfChosenSize
+  settingsPersistBetweenRuns)
+foreach(function IN LISTS app_test_functions)
+  add_test(NAME app.${function}
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+                   $<TARGET_FILE:app_tests> ${function})
+  set_tests_properties(app.${function} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()
