@@ -113,8 +113,6 @@ void HeadersPanel::setFile(std::shared_ptr<const segy::SegyFile> file) {
         lines << QString::fromLatin1(line.c_str(), static_cast<int>(line.size()));
     }
     text_->setPlainText(lines.join('\n'));
-    // Wide enough for 80 characters, as the standard lays the card images out.
-    text_->setMinimumWidth(text_->fontMetrics().horizontalAdvance(QString(82, 'M')));
     fillFields(binary_, segy::binaryHeaderFields(),
                [this](const segy::HeaderField& field) { return file_->binaryField(field); });
     const QSignalBlocker blocker(traceSpin_);

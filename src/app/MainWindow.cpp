@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QtConcurrent>
 #include <exception>
 
@@ -37,6 +38,20 @@ struct OpenOutcome {
 };
 
 constexpr int kHistogramBins = 512;
+
+// Seismic time spans far more ms than a survey spans lines: exaggerate (or shrink) time so that
+// the volume is about 0.6 times as deep as it is wide, as interpreters usually look at it.
+scene::Scene::Options sceneOptions(const workarea::Manifest& m) {
+    scene::Scene::Options options;
+    const double width =
+        std::max(std::abs(static_cast<double>(m.inlines.last - m.inlines.first)),
+                 std::abs(static_cast<double>(m.crosslines.last - m.crosslines.first)));
+    const double depthMs = (m.samples.count - 1) * m.samples.intervalUs / 1000.0;
+    if (width > 0.0 && depthMs > 0.0) {
+        options.verticalScale = 0.6 * width / depthMs;
+    }
+    return options;
+}
 
 // Runs on a worker thread: mapping is cheap, but a big trace mask and a source on a slow disk
 // are not.
@@ -95,7 +110,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
     tabifyDockWidget(ui.slicesDock, ui.transferDock);
     ui.workAreaDock->raise();
     ui.slicesDock->raise();
-    resizeDocks({ui.workAreaDock, ui.slicesDock}, {300, 320}, Qt::Horizontal);
     setupViews();
 
     connect(ui.actionNewWorkArea, &QAction::triggered, this, [this] { createWorkArea(); });
@@ -129,6 +143,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
         d_->histogram = outcome.histogram;
         showWorkArea(outcome.area);
         const QString path = QString::fromStdString(outcome.area->path);
+        if (!d_->ui.workAreaPanel->listed().contains(path)) {
+            d_->ui.workAreaPanel->setFolder(QFileInfo(path).absolutePath());  // its neighbours
+        }
         d_->ui.workAreaPanel->addRecent(path);
         emit workAreaOpened(path);
     });
@@ -416,7 +433,7 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         return;
     }
     try {
-        d_->scene = std::make_unique<scene::Scene>(*d_->area);
+        d_->scene = std::make_unique<scene::Scene>(*d_->area, sceneOptions(d_->area->manifest));
         d_->scene->setTransferPreset(d_->transfer->preset());
         const QAction* chosen = d_->renderers->checkedAction();
         if (chosen == d_->ui.actionRendererFixedPoint) {
@@ -465,7 +482,12 @@ void MainWindow::updateRecentMenu() {
 void MainWindow::restoreSettings() {
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
+    if (!restoreState(settings.value("window/state").toByteArray())) {
+        // First run: the views get most of the window. Sizes apply once the window is laid out.
+        QTimer::singleShot(0, this, [this] {
+            resizeDocks({d_->ui.workAreaDock, d_->ui.slicesDock}, {300, 330}, Qt::Horizontal);
+        });
+    }
     d_->ui.workAreaPanel->setRecent(settings.value("workAreas/recent").toStringList());
     updateRecentMenu();
     d_->ui.workAreaPanel->setFolder(

@@ -6,6 +6,8 @@
 #include <QFileInfo>
 #include <QSettings>
 #include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
 
 #include "seisview/app/MainWindow.h"
 
@@ -21,6 +23,9 @@ int main(int argc, char** argv) {
     parser.setApplicationDescription("seisview: seismic interpretation workstation");
     parser.addHelpOption();
     parser.addVersionOption();
+    const QCommandLineOption screenshot(
+        "screenshot", "open the work area, save the window as a PNG, and quit", "PNG");
+    parser.addOption(screenshot);
     parser.addPositionalArgument("path", "a work area folder, or a SEG-Y file to make one from",
                                  "[WORKAREA | FILE.sgy]");
     parser.process(application);  // exits with status 0 for --help, 1 for an unknown option
@@ -30,6 +35,33 @@ int main(int argc, char** argv) {
 
     seisview::app::MainWindow window;
     window.show();
+    if (parser.isSet(screenshot)) {
+        // For the README and for checking a build: no dialog may wait for an answer here.
+        if (parser.positionalArguments().isEmpty()) {
+            std::fprintf(stderr, "seisview: --screenshot needs a work area\n");
+            return 2;
+        }
+        const QString png = parser.value(screenshot);
+        QObject::connect(&window, &seisview::app::MainWindow::workAreaOpened, [&window, png] {
+            QTimer::singleShot(1000, &window, [&window, png] {
+                if (!window.grab().save(png, "PNG")) {
+                    std::fprintf(stderr, "seisview: %s: could not write the PNG\n",
+                                 qPrintable(png));
+                    QApplication::exit(1);
+                    return;
+                }
+                std::printf("%s\n", qPrintable(png));
+                QApplication::exit(0);
+            });
+        });
+        QObject::connect(&window, &seisview::app::MainWindow::openFailed,
+                         [](const QString& message) {
+                             std::fprintf(stderr, "seisview: %s\n", qPrintable(message));
+                             QApplication::exit(1);
+                         });
+        window.openWorkArea(parser.positionalArguments().front());
+        return QApplication::exec();
+    }
     if (!parser.positionalArguments().isEmpty()) {
         window.openPath(parser.positionalArguments().front());
     } else {
