@@ -8,21 +8,18 @@ add_executable(workarea_bench workarea_bench.cpp)
 target_link_libraries(workarea_bench PRIVATE seisview::volume seisview_options)
 
 # seisview's RayCaster side by side with VTK's two volume mappers, offscreen through OSMesa
-# (DESIGN.md, "Offscreen rendering"): libOSMesa comes first on the link line, so that GL's entry
-# points resolve to it, and the executable exports the GLX stand-ins of OsmesaGlx.cpp to GLEW.
-if(SEISVIEW_WITH_VTK)
-  find_library(OSMESA_LIBRARY OSMesa)
-  if(OSMESA_LIBRARY)
-    add_executable(render_bench render_bench.cpp OsmesaGlx.cpp)
-    set_target_properties(render_bench PROPERTIES ENABLE_EXPORTS ON)
-    target_link_libraries(render_bench PRIVATE
-      ${OSMESA_LIBRARY}
-      seisview::render seisview::segy seisview_options
-      VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
-      VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
-    vtk_module_autoinit(TARGETS render_bench
-                        MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
-  else()
-    message(STATUS "seisview: OSMesa not found, render_bench not built")
-  endif()
+# (DESIGN.md, "Offscreen rendering"): seisview_offscreen comes first on the link line (libOSMesa
+# before libGL), and the executable exports its GLX stand-ins to GLEW.
+if(SEISVIEW_WITH_VTK AND SEISVIEW_HAVE_OFFSCREEN)
+  add_executable(render_bench render_bench.cpp)
+  set_target_properties(render_bench PROPERTIES ENABLE_EXPORTS ON)
+  target_link_libraries(render_bench PRIVATE
+    seisview::offscreen
+    seisview::render seisview::segy seisview_options
+    VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+  vtk_module_autoinit(TARGETS render_bench
+                      MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+elseif(SEISVIEW_WITH_VTK)
+  message(STATUS "seisview: OSMesa not found, render_bench not built")
 endif()

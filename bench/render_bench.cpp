@@ -50,7 +50,7 @@
 #include <thread>
 #include <vector>
 
-#include "OsmesaGlx.h"
+#include "seisview/scene/OsmesaContext.h"
 #include "seisview/render/Camera.h"
 #include "seisview/render/Image.h"
 #include "seisview/render/RayCaster.h"
@@ -62,7 +62,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using seisview::bench::OsmesaContext;
+using seisview::scene::OsmesaContext;
 namespace render = seisview::render;
 namespace volume = seisview::volume;
 

@@ -1,14 +1,14 @@
 #pragma once
-// Offscreen OpenGL for the benchmarks (DESIGN.md, "Offscreen rendering"): an OSMesa context on
-// a buffer in memory, plus (in OsmesaGlx.cpp) the GLX stand-ins GLEW needs to initialise without
-// a display. Link only into executables that always render offscreen: the stand-ins replace GLX
-// for the whole process. No GL header here, so that VTK's GLEW headers are never mixed with
-// Mesa's gl.h.
+// Offscreen OpenGL for the render tests, `seis render` and the benchmarks (DESIGN.md, "Offscreen
+// rendering"): an OSMesa context on a buffer in memory, plus (in src/scene/offscreen/OsmesaGlx.cpp,
+// target seisview_offscreen) the GLX stand-ins GLEW needs to initialise without a display. Link
+// only into executables that always render offscreen: the stand-ins replace GLX for the whole
+// process. No GL header here, so that VTK's GLEW headers are never mixed with Mesa's gl.h.
 
 #include <cstdint>
 #include <vector>
 
-namespace seisview::bench {
+namespace seisview::scene {
 
 class OsmesaContext {
   public:
@@ -37,4 +37,4 @@ class OsmesaContext {
     std::vector<std::uint8_t> buffer_;
 };
 
-}  // namespace seisview::bench
+}  // namespace seisview::scene

@@ -79,8 +79,8 @@ class Scene {
     vtkRenderer* renderer() const;
     const volume::OpenWorkArea& workArea() const;
     const SurveyFrame& frame() const;
-    /// The samples as image data over the map (no copy), in index space: (sample, crossline,
-    /// inline), origin 0, spacing 1. The props place it with frame().indexToWorld().
+    /// The samples as image data over the map (no copy): axes (sample, crossline, inline), origin
+    /// 0, spacing frame().dataSpacing(). The props place it with frame().dataToWorld().
     vtkImageData* imageData() const;
     /// The default amplitude range (99% clip, symmetric), from the manifest's statistics.
     AmplitudeRange amplitudeRange() const;

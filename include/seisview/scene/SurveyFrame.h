@@ -54,6 +54,12 @@ struct SurveyFrame {
     std::array<double, 3> indexOf(const std::array<double, 3>& world) const;
     /// The 4x4 matrix (row-major, as vtkMatrix4x4::DeepCopy takes it) from index space to world.
     std::array<double, 16> indexToWorld() const;
+    /// The spacing of the image data along (sample, crossline, inline): |step| in world units.
+    std::array<double, 3> dataSpacing() const;
+    /// The prop matrix from the image data (origin 0, dataSpacing()) to the world: a rotation (the
+    /// permutation of the axes) and a translation, so that distances are the same in the data and
+    /// in the world, which VTK's mappers need for their sample and unit distances.
+    std::array<double, 16> dataToWorld() const;
 };
 
 }  // namespace seisview::scene

@@ -1,4 +1,4 @@
-// OSMesa context and GLX stand-ins (see OsmesaGlx.h).
+// OSMesa context and GLX stand-ins (see seisview/scene/OsmesaContext.h).
 //
 // GLEW, which VTK uses, takes its function pointers from glXGetProcAddressARB and checks GLX's
 // version and extensions for the current display. With these definitions in the executable
@@ -6,7 +6,7 @@
 // points resolve to Mesa's offscreen library, not to the GLVND dispatcher), GLEW initialises on
 // the OSMesa context and VTK renders with llvmpipe, without any X display.
 
-#include "OsmesaGlx.h"
+#include "seisview/scene/OsmesaContext.h"
 
 #include <GL/osmesa.h>
 
@@ -86,7 +86,7 @@ __attribute__((visibility("default"))) OSMESAproc glXGetProcAddress(const GLubyt
 
 }  // extern "C"
 
-namespace seisview::bench {
+namespace seisview::scene {
 
 OsmesaContext::OsmesaContext(int width, int height)
     : width_(width),
@@ -126,4 +126,4 @@ const char* OsmesaContext::renderer() {
     return s != nullptr ? reinterpret_cast<const char*>(s) : "(none)";
 }
 
-}  // namespace seisview::bench
+}  // namespace seisview::scene

@@ -1,0 +1,87 @@
+#pragma once
+// seisview's ray caster as a VTK volume mapper, interchangeable with
+// vtkFixedPointVolumeRayCastMapper and vtkGPUVolumeRayCastMapper: it takes the vtkVolumeProperty's
+// RGB transfer function, scalar opacity and unit distance, the prop's matrix, cropping (the
+// sub-volume region), and the renderer's allocated time (interactive frames are coarser). It
+// renders the active camera with render::RayCaster, ends rays at the opaque geometry already in
+// the depth buffer, and draws the image through vtkRayCastImageDisplayHelper.
+//
+// Input: one-component float image data. Image data made by newImageDataOver (VtkBridge.h) is
+// rendered from the work area's map itself; other float input is copied once.
+
+#include <vtkVolumeMapper.h>
+
+#include <memory>
+#include <string>
+
+#include "seisview/render/Image.h"
+#include "seisview/render/Reference.h"
+
+namespace seisview::scene {
+
+class ImprovedVolumeMapper : public vtkVolumeMapper {
+  public:
+    static ImprovedVolumeMapper* New();
+    vtkTypeMacro(ImprovedVolumeMapper, vtkVolumeMapper) void PrintSelf(ostream& os,
+                                                                       vtkIndent indent) override;
+
+    void Render(vtkRenderer* renderer, vtkVolume* volume) override;
+    void ReleaseGraphicsResources(vtkWindow* window) override;
+
+    /// World distance between samples along a ray in still frames; 0: half the smallest spacing.
+    vtkSetMacro(SampleDistance, double);
+    vtkGetMacro(SampleDistance, double);
+    /// Interactive frames: the sample distance times this factor, one ray every
+    /// InteractiveImageSampleDistance pixels (filled in between).
+    vtkSetMacro(InteractiveSampleDistanceFactor, double);
+    vtkGetMacro(InteractiveSampleDistanceFactor, double);
+    vtkSetMacro(InteractiveImageSampleDistance, double);
+    vtkGetMacro(InteractiveImageSampleDistance, double);
+    /// A frame is interactive when the renderer allocates the volume less than this (seconds).
+    vtkSetMacro(InteractiveTimeThreshold, double);
+    vtkGetMacro(InteractiveTimeThreshold, double);
+    /// End rays at the geometry in the depth buffer (on by default).
+    vtkSetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+    vtkGetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+    vtkBooleanMacro(IntermixIntersectingGeometry, vtkTypeBool);
+    /// Worker threads of the ray caster; 0: one per core. Takes effect for new input.
+    vtkSetMacro(NumberOfThreads, int);
+    vtkGetMacro(NumberOfThreads, int);
+
+    /// What the last frame did: interactive or still, its report, its time, its image
+    /// (premultiplied RGBA, rows from the bottom, the viewport's size) and its ray lengths.
+    bool GetLastFrameInteractive() const { return lastInteractive_; }
+    const render::RenderReport& GetLastReport() const { return lastReport_; }
+    double GetLastRenderSeconds() const { return lastSeconds_; }
+    const render::Image& GetLastImage() const { return lastImage_; }
+    const render::DepthImage& GetLastDepth() const { return lastDepth_; }
+    /// Why the last frame drew nothing (unsupported input, a mirrored matrix...); empty when it
+    /// drew. The same text goes to ErrorEvent observers; nothing is printed.
+    const std::string& GetLastError() const { return lastError_; }
+
+  protected:
+    ImprovedVolumeMapper();
+    ~ImprovedVolumeMapper() override;
+
+    double SampleDistance = 0.0;
+    double InteractiveSampleDistanceFactor = 2.0;
+    double InteractiveImageSampleDistance = 2.0;
+    double InteractiveTimeThreshold = 1.0;
+    vtkTypeBool IntermixIntersectingGeometry = 1;
+    int NumberOfThreads = 0;
+
+  private:
+    ImprovedVolumeMapper(const ImprovedVolumeMapper&) = delete;
+    void operator=(const ImprovedVolumeMapper&) = delete;
+
+    struct Internals;
+    std::unique_ptr<Internals> internals_;
+    bool lastInteractive_ = false;
+    render::RenderReport lastReport_;
+    double lastSeconds_ = 0.0;
+    render::Image lastImage_;
+    render::DepthImage lastDepth_;
+    std::string lastError_;
+};
+
+}  // namespace seisview::scene

@@ -1,0 +1,316 @@
+#include "seisview/scene/ImprovedVolumeMapper.h"
+
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkRayCastImageDisplayHelper.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "seisview/render/RayCaster.h"
+#include "seisview/scene/VtkBridge.h"
+
+namespace seisview::scene {
+
+vtkStandardNewMacro(ImprovedVolumeMapper);
+
+namespace {
+
+using Box = std::array<std::int64_t, 6>;  // first and last index of sample, crossline, inline
+
+// A copy of the box's samples (cropping: the ray caster renders a whole volume).
+volume::Volume cropped(const volume::Volume& v, const Box& box) {
+    const volume::Dims dims{box[1] - box[0] + 1, box[3] - box[2] + 1, box[5] - box[4] + 1};
+    std::vector<float> samples(dims.count());
+    float* out = samples.data();
+    for (std::int64_t k = box[4]; k <= box[5]; ++k) {
+        for (std::int64_t j = box[2]; j <= box[3]; ++j) {
+            const float* run = v.data() + v.index(box[0], j, k);
+            out = std::copy(run, run + dims.samples, out);
+        }
+    }
+    return volume::Volume::fromSamples(dims, std::move(samples));
+}
+
+bool samePlacement(const render::Placement& a, const render::Placement& b) {
+    for (int c = 0; c < 3; ++c) {
+        if (a.origin[c] != b.origin[c] || a.spacing[c] != b.spacing[c]) {
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+struct ImprovedVolumeMapper::Internals {
+    vtkSmartPointer<vtkRayCastImageDisplayHelper> display;
+
+    // The input's samples as a Volume (no copy for image data made by newImageDataOver).
+    const float* sourceData = nullptr;
+    vtkMTimeType sourceTime = 0;
+    volume::Volume source;
+
+    // What the ray caster renders: the source or a cropped copy of it, and where it sits.
+    Box box{};
+    volume::Volume rendered;
+    render::Placement placement;
+    std::unique_ptr<render::RayCaster> caster;
+    int casterThreads = -1;
+
+    vtkVolumeProperty* property = nullptr;
+    vtkMTimeType propertyTime = 0;
+    render::TransferFunction transfer;
+
+    std::vector<float> zbuffer;
+    std::vector<unsigned char> pixels;
+};
+
+ImprovedVolumeMapper::ImprovedVolumeMapper() : internals_(std::make_unique<Internals>()) {
+    internals_->display =
+        vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
+}
+
+ImprovedVolumeMapper::~ImprovedVolumeMapper() = default;
+
+void ImprovedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
+    Superclass::PrintSelf(os, indent);
+    os << indent << "SampleDistance: " << SampleDistance << "\n"
+       << indent << "InteractiveSampleDistanceFactor: " << InteractiveSampleDistanceFactor << "\n"
+       << indent << "InteractiveImageSampleDistance: " << InteractiveImageSampleDistance << "\n"
+       << indent << "InteractiveTimeThreshold: " << InteractiveTimeThreshold << "\n"
+       << indent << "IntermixIntersectingGeometry: " << IntermixIntersectingGeometry << "\n"
+       << indent << "NumberOfThreads: " << NumberOfThreads << "\n";
+}
+
+void ImprovedVolumeMapper::ReleaseGraphicsResources(vtkWindow* window) {
+    if (internals_->display != nullptr) {
+        internals_->display->ReleaseGraphicsResources(window);
+    }
+}
+
+void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
+    lastError_.clear();
+    try {
+        Internals& in = *internals_;
+        vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
+        if (input == nullptr) {
+            throw std::invalid_argument("no input");
+        }
+        vtkDataArray* scalars = input->GetPointData()->GetScalars();
+        auto* floats = vtkFloatArray::SafeDownCast(scalars);
+        if (floats == nullptr || floats->GetNumberOfComponents() != 1) {
+            throw std::invalid_argument("the input is not one-component float image data");
+        }
+        int dimensions[3];
+        input->GetDimensions(dimensions);
+        const volume::Dims dims{dimensions[0], dimensions[1], dimensions[2]};
+        if (!dims.valid() || floats->GetNumberOfTuples() != static_cast<vtkIdType>(dims.count())) {
+            throw std::invalid_argument("the input's scalars do not fill its dimensions");
+        }
+        const float* data = floats->GetPointer(0);
+        if (data != in.sourceData || floats->GetMTime() != in.sourceTime) {
+            const auto over = volumeOverArray(data);
+            if (over && over->dims().samples == dims.samples &&
+                over->dims().crosslines == dims.crosslines &&
+                over->dims().inlines == dims.inlines) {
+                in.source = *over;
+            } else {
+                in.source = volume::Volume::fromSamples(
+                    dims, std::vector<float>(data, data + dims.count()));
+            }
+            in.sourceData = data;
+            in.sourceTime = floats->GetMTime();
+            in.caster.reset();
+        }
+
+        // The part to render: VTK's sub-volume cropping, planes in the image data's coordinates.
+        double origin[3];
+        double spacing[3];
+        input->GetOrigin(origin);
+        input->GetSpacing(spacing);
+        int extent[6];
+        input->GetExtent(extent);
+        Box box{0, dims.samples - 1, 0, dims.crosslines - 1, 0, dims.inlines - 1};
+        if (GetCropping()) {
+            if (GetCroppingRegionFlags() != VTK_CROP_SUBVOLUME) {
+                throw std::invalid_argument("only sub-volume cropping is supported");
+            }
+            const double* planes = GetCroppingRegionPlanes();
+            const std::int64_t n[3] = {dims.samples, dims.crosslines, dims.inlines};
+            for (int a = 0; a < 3; ++a) {
+                const double lo = (planes[2 * a] - origin[a]) / spacing[a] - extent[2 * a];
+                const double hi = (planes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a];
+                box[2 * a] = std::max<std::int64_t>(
+                    0, static_cast<std::int64_t>(std::ceil(std::min(lo, hi) - 1e-6)));
+                box[2 * a + 1] = std::min<std::int64_t>(
+                    n[a] - 1, static_cast<std::int64_t>(std::floor(std::max(lo, hi) + 1e-6)));
+                if (box[2 * a] > box[2 * a + 1]) {
+                    lastImage_ = render::Image();
+                    return;  // the cropping region is empty: nothing to draw
+                }
+            }
+        }
+        const bool whole = box[0] == 0 && box[1] == dims.samples - 1 && box[2] == 0 &&
+                           box[3] == dims.crosslines - 1 && box[4] == 0 &&
+                           box[5] == dims.inlines - 1;
+        if (box != in.box || in.rendered.empty() || in.caster == nullptr) {
+            in.rendered = whole ? in.source : cropped(in.source, box);
+            in.box = box;
+            in.caster.reset();
+        }
+
+        // Where it sits, and the camera in the frame where it is axis-aligned.
+        const double boxOrigin[3] = {origin[0] + (extent[0] + box[0]) * spacing[0],
+                                     origin[1] + (extent[2] + box[2]) * spacing[1],
+                                     origin[2] + (extent[4] + box[4]) * spacing[2]};
+        vtkCamera* camera = renderer->GetActiveCamera();
+        const render::Camera worldCamera = cameraOf(camera);
+        const PlacedView view = placedView(prop->GetMatrix(), boxOrigin, spacing, worldCamera);
+        if (in.caster == nullptr || !samePlacement(view.placement, in.placement) ||
+            in.casterThreads != NumberOfThreads) {
+            in.caster = std::make_unique<render::RayCaster>(
+                in.rendered, view.placement, static_cast<unsigned>(std::max(0, NumberOfThreads)));
+            in.placement = view.placement;
+            in.casterThreads = NumberOfThreads;
+        }
+
+        vtkVolumeProperty* property = prop->GetProperty();
+        if (property != in.property || property->GetMTime() != in.propertyTime ||
+            property->GetRGBTransferFunction(0)->GetMTime() > in.propertyTime ||
+            property->GetScalarOpacity(0)->GetMTime() > in.propertyTime) {
+            in.transfer = transferOf(property);
+            in.property = property;
+            in.propertyTime =
+                std::max({property->GetMTime(), property->GetRGBTransferFunction(0)->GetMTime(),
+                          property->GetScalarOpacity(0)->GetMTime()});
+        }
+
+        int width = 0;
+        int height = 0;
+        int x0 = 0;
+        int y0 = 0;
+        renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+        if (width <= 0 || height <= 0) {
+            return;
+        }
+
+        // Ray lengths from the depth buffer: the opaque geometry drawn before the volume.
+        render::DepthImage depth;
+        const render::DepthImage* depthPointer = nullptr;
+        if (IntermixIntersectingGeometry) {
+            in.zbuffer.resize(static_cast<std::size_t>(width) * height);
+            if (renderer->GetRenderWindow()->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1,
+                                                            in.zbuffer.data()) == 0) {
+                throw std::runtime_error("cannot read the depth buffer");
+            }
+            vtkNew<vtkMatrix4x4> toWorld;
+            toWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(
+                renderer->GetTiledAspectRatio(), -1.0, 1.0));
+            toWorld->Invert();
+            const render::RayGenerator rays(worldCamera, width, height);
+            depth.width = width;
+            depth.height = height;
+            depth.distance.assign(in.zbuffer.size(), std::numeric_limits<double>::infinity());
+            bool any = false;
+            for (int y = 0; y < height; ++y) {
+                for (int x = 0; x < width; ++x) {
+                    const std::size_t i = static_cast<std::size_t>(y) * width + x;
+                    const float z = in.zbuffer[i];
+                    if (!(z < 1.0f)) {
+                        continue;  // the background: nothing in the way
+                    }
+                    const double ndc[4] = {2.0 * (x + 0.5) / width - 1.0,
+                                           2.0 * (y + 0.5) / height - 1.0, 2.0 * z - 1.0, 1.0};
+                    double world[4];
+                    toWorld->MultiplyPoint(ndc, world);
+                    const render::Ray ray = rays.ray(x, y);
+                    const render::Vec3 p{world[0] / world[3], world[1] / world[3],
+                                         world[2] / world[3]};
+                    depth.distance[i] = std::max(0.0, render::dot(p - ray.origin, ray.direction));
+                    any = true;
+                }
+            }
+            if (any) {
+                depthPointer = &depth;
+            }
+        }
+
+        render::RenderOptions options;
+        lastInteractive_ = prop->GetAllocatedRenderTime() < InteractiveTimeThreshold;
+        options.sampleDistance = SampleDistance;
+        if (lastInteractive_) {
+            const double still =
+                SampleDistance > 0.0
+                    ? SampleDistance
+                    : 0.5 * std::min({view.placement.spacing.x, view.placement.spacing.y,
+                                      view.placement.spacing.z});
+            options.sampleDistance = still * std::max(1.0, InteractiveSampleDistanceFactor);
+            options.imageSampleDistance = std::max(1.0, InteractiveImageSampleDistance);
+        }
+        lastReport_ = render::RenderReport();
+        const auto start = std::chrono::steady_clock::now();
+        lastImage_ = in.caster->render(view.camera, in.transfer, width, height, options,
+                                       depthPointer, &lastReport_);
+        lastSeconds_ =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        lastDepth_ = std::move(depth);
+
+        // vtkRayCastImageDisplayHelper draws a texture of S texels over S viewport units with
+        // linear filtering, sampling texel centres 0.5 .. S - 0.5 across the quad: with one texel
+        // per pixel that stretches the image by (S - 1) / S, up to half a pixel at the borders.
+        // With every pixel doubled in both directions and S = 2W (2H) units, pixel x reads
+        // between texels 2x and 2x + 1, which hold the same value: the image comes out exact.
+        const std::size_t doubledWidth = 2 * static_cast<std::size_t>(width);
+        in.pixels.resize(doubledWidth * 2 * static_cast<std::size_t>(height) * 4);
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const float* p = lastImage_.pixel(x, y);
+                unsigned char rgba[4];
+                for (int c = 0; c < 4; ++c) {
+                    rgba[c] = static_cast<unsigned char>(
+                        std::lround(std::clamp(p[c], 0.0f, 1.0f) * 255.0f));
+                }
+                for (int dy = 0; dy < 2; ++dy) {
+                    unsigned char* row =
+                        in.pixels.data() + (static_cast<std::size_t>(2 * y + dy) * doubledWidth +
+                                            2 * static_cast<std::size_t>(x)) *
+                                               4;
+                    std::memcpy(row, rgba, 4);
+                    std::memcpy(row + 4, rgba, 4);
+                }
+            }
+        }
+        int size[2] = {2 * width, 2 * height};
+        int imageOrigin[2] = {0, 0};
+        in.display->PreMultipliedColorsOn();
+        // In front of everything: the rays already end at the geometry, so the depth test must
+        // not cut the image again.
+        constexpr float kNearestDepth = 1e-6f;
+        in.display->RenderTexture(prop, renderer, size, size, size, imageOrigin, kNearestDepth,
+                                  in.pixels.data());
+    } catch (const std::exception& e) {
+        lastError_ = e.what();
+        InvokeEvent(vtkCommand::ErrorEvent, const_cast<char*>(lastError_.c_str()));
+    }
+}
+
+}  // namespace seisview::scene

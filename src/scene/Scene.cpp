@@ -1,0 +1,698 @@
+#include "seisview/scene/Scene.h"
+
+#include <vtkCamera.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkImageProperty.h>
+#include <vtkImageSlice.h>
+#include <vtkImageSliceMapper.h>
+#include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "seisview/scene/ImprovedVolumeMapper.h"
+#include "seisview/scene/VtkBridge.h"
+
+namespace seisview::scene {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The image data's axis (0 sample, 1 crossline, 2 inline) that a slice of this axis holds fixed.
+int dataAxis(SliceAxis axis) {
+    switch (axis) {
+        case SliceAxis::InLine:
+            return 2;
+        case SliceAxis::CrossLine:
+            return 1;
+        case SliceAxis::TimeSlice:
+            return 0;
+    }
+    return 0;
+}
+
+// The world axis (0 X inline, 1 Y crossline, 2 Z time) along a slice's normal.
+int worldAxis(SliceAxis axis) {
+    switch (axis) {
+        case SliceAxis::InLine:
+            return 0;
+        case SliceAxis::CrossLine:
+            return 1;
+        case SliceAxis::TimeSlice:
+            return 2;
+    }
+    return 0;
+}
+
+struct Slice {
+    SliceAxis axis = SliceAxis::InLine;
+    std::int64_t index = 0;
+    ColorMap colorMap;
+    vtkNew<vtkImageSlice> prop;
+    vtkNew<vtkImageSliceMapper> mapper;
+    vtkNew<vtkImageProperty> property;
+    vtkSmartPointer<vtkLookupTable> table;
+};
+
+}  // namespace
+
+const char* rendererName(RendererKind kind) {
+    switch (kind) {
+        case RendererKind::Improved:
+            return "improved";
+        case RendererKind::VtkFixed:
+            return "vtk-fixed";
+        case RendererKind::VtkGpu:
+            return "vtk-gpu";
+    }
+    return "?";
+}
+
+std::optional<RendererKind> rendererFromName(const std::string& name) {
+    for (RendererKind k : {RendererKind::Improved, RendererKind::VtkFixed, RendererKind::VtkGpu}) {
+        if (name == rendererName(k)) {
+            return k;
+        }
+    }
+    return std::nullopt;
+}
+
+struct Scene::Impl {
+    volume::OpenWorkArea workArea;
+    Options options;
+    SurveyFrame frame;
+    AmplitudeRange amplitudes;
+    vtkSmartPointer<vtkImageData> image;
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkMatrix4x4> dataToWorld;
+
+    std::map<SliceId, std::unique_ptr<Slice>> slices;
+    SliceId nextSlice = 1;
+    std::array<std::optional<SliceId>, 3> primary;
+
+    vtkNew<vtkVolume> volume;
+    vtkNew<vtkVolumeProperty> property;
+    vtkSmartPointer<ImprovedVolumeMapper> improved;
+    vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> fixed;
+    vtkSmartPointer<vtkGPUVolumeRayCastMapper> gpu;
+    RendererKind kind = RendererKind::Improved;
+    render::TransferFunction transfer;
+    double sampleDistance = 0.0;
+    double interactiveImageSampleDistance = 2.0;
+    double interactiveSampleDistanceFactor = 2.0;
+    std::optional<IndexBox> box;
+    std::vector<SliceId> boxSlices;
+    double azimuthDeg = 45.0;
+    double elevationDeg = 30.0;
+
+    Slice& slice(SliceId id) {
+        const auto found = slices.find(id);
+        if (found == slices.end()) {
+            throw std::invalid_argument("no slice " + std::to_string(id) + " in the scene");
+        }
+        return *found->second;
+    }
+    const Slice& slice(SliceId id) const { return const_cast<Impl*>(this)->slice(id); }
+
+    double smallestSpacing() const {
+        return std::min({std::fabs(static_cast<double>(frame.inlines.step)),
+                         std::fabs(static_cast<double>(frame.crosslines.step)),
+                         frame.verticalScale * frame.samples.intervalUs / 1000.0});
+    }
+    double effectiveSampleDistance() const {
+        return sampleDistance > 0.0 ? sampleDistance : 0.5 * smallestSpacing();
+    }
+
+    vtkVolumeMapper* mapper() const {
+        switch (kind) {
+            case RendererKind::Improved:
+                return improved;
+            case RendererKind::VtkFixed:
+                return fixed;
+            case RendererKind::VtkGpu:
+                return gpu;
+        }
+        return nullptr;
+    }
+
+    void makeMapper(RendererKind k) {
+        const auto d = static_cast<float>(effectiveSampleDistance());
+        if (k == RendererKind::Improved && improved == nullptr) {
+            improved = vtkSmartPointer<ImprovedVolumeMapper>::New();
+            improved->SetInputData(image);
+            improved->SetNumberOfThreads(static_cast<int>(options.threads));
+        } else if (k == RendererKind::VtkFixed && fixed == nullptr) {
+            fixed = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+            fixed->SetInputData(image);
+            fixed->SetBlendModeToComposite();
+            fixed->SetAutoAdjustSampleDistances(0);
+            fixed->SetLockSampleDistanceToInputSpacing(0);
+            fixed->SetImageSampleDistance(1.0f);
+            fixed->SetMinimumImageSampleDistance(1.0f);
+            fixed->SetMaximumImageSampleDistance(1.0f);
+            fixed->SetIntermixIntersectingGeometry(1);
+            fixed->SetNumberOfThreads(1);
+        } else if (k == RendererKind::VtkGpu && gpu == nullptr) {
+            gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+            if (gpu == nullptr) {
+                throw std::runtime_error(
+                    "vtkGPUVolumeRayCastMapper is not available (RenderingVolumeOpenGL2 not "
+                    "initialised)");
+            }
+            gpu->SetInputData(image);
+            gpu->SetBlendModeToComposite();
+            gpu->SetAutoAdjustSampleDistances(0);
+            gpu->SetLockSampleDistanceToInputSpacing(0);
+            gpu->SetUseJittering(0);
+            gpu->SetImageSampleDistance(1.0f);
+            gpu->SetMinimumImageSampleDistance(1.0f);
+            gpu->SetMaximumImageSampleDistance(1.0f);
+        }
+        if (improved != nullptr) {
+            improved->SetSampleDistance(sampleDistance > 0.0 ? sampleDistance : 0.0);
+            improved->SetInteractiveImageSampleDistance(interactiveImageSampleDistance);
+            improved->SetInteractiveSampleDistanceFactor(interactiveSampleDistanceFactor);
+        }
+        if (fixed != nullptr) {
+            fixed->SetSampleDistance(d);
+            fixed->SetInteractiveSampleDistance(d);
+        }
+        if (gpu != nullptr) {
+            gpu->SetSampleDistance(d);
+        }
+        applyBox();
+    }
+
+    void applyBox() {
+        for (vtkVolumeMapper* m :
+             {static_cast<vtkVolumeMapper*>(improved), static_cast<vtkVolumeMapper*>(fixed),
+              static_cast<vtkVolumeMapper*>(gpu)}) {
+            if (m == nullptr) {
+                continue;
+            }
+            if (!box) {
+                m->CroppingOff();
+                continue;
+            }
+            // In the image data's coordinates: index times spacing (origin 0).
+            const std::array<double, 3> h = frame.dataSpacing();
+            m->SetCroppingRegionPlanes(h[0] * static_cast<double>(box->samples[0]),
+                                       h[0] * static_cast<double>(box->samples[1]),
+                                       h[1] * static_cast<double>(box->crosslines[0]),
+                                       h[1] * static_cast<double>(box->crosslines[1]),
+                                       h[2] * static_cast<double>(box->inlines[0]),
+                                       h[2] * static_cast<double>(box->inlines[1]));
+            m->SetCroppingRegionFlagsToSubVolume();
+            m->CroppingOn();
+        }
+    }
+
+    void followSlices() {
+        if (boxSlices.empty()) {
+            return;
+        }
+        const volume::Dims& d = workArea.volume.dims();
+        IndexBox b{{0, d.samples - 1}, {0, d.crosslines - 1}, {0, d.inlines - 1}};
+        for (SliceAxis axis : {SliceAxis::InLine, SliceAxis::CrossLine, SliceAxis::TimeSlice}) {
+            std::vector<std::int64_t> at;
+            for (SliceId id : boxSlices) {
+                const auto found = slices.find(id);
+                if (found != slices.end() && found->second->axis == axis) {
+                    at.push_back(found->second->index);
+                }
+            }
+            if (at.size() < 2) {
+                continue;
+            }
+            const auto [lo, hi] = std::minmax_element(at.begin(), at.end());
+            std::array<std::int64_t, 2>& range =
+                axis == SliceAxis::InLine
+                    ? b.inlines
+                    : (axis == SliceAxis::CrossLine ? b.crosslines : b.samples);
+            range = {*lo, *hi};
+        }
+        box = b;
+        applyBox();
+    }
+
+    void updateSliceTable(Slice& s) {
+        s.table = vtkSmartPointer<vtkLookupTable>::Take(newLookupTable(s.colorMap));
+        s.property->SetLookupTable(s.table);
+        s.property->UseLookupTableScalarRangeOn();
+    }
+
+    std::array<double, 6> worldBounds() const {
+        const volume::Dims& d = workArea.volume.dims();
+        const auto a = frame.worldOf(0, 0, 0);
+        const auto b =
+            frame.worldOf(static_cast<double>(d.samples - 1), static_cast<double>(d.crosslines - 1),
+                          static_cast<double>(d.inlines - 1));
+        return {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
+                std::max(a[1], b[1]), std::min(a[2], b[2]), std::max(a[2], b[2])};
+    }
+
+    void lookFrom(const std::array<double, 3>& direction, const std::array<double, 3>& up) {
+        const std::array<double, 6> bounds = worldBounds();
+        vtkCamera* camera = renderer->GetActiveCamera();
+        const double centre[3] = {0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+                                  0.5 * (bounds[4] + bounds[5])};
+        camera->SetFocalPoint(centre);
+        camera->SetPosition(centre[0] + direction[0], centre[1] + direction[1],
+                            centre[2] + direction[2]);
+        camera->SetViewUp(up[0], up[1], up[2]);
+        camera->SetViewAngle(30.0);
+        camera->ParallelProjectionOff();
+        double b[6];
+        std::copy(bounds.begin(), bounds.end(), b);
+        renderer->ResetCamera(b);  // keeps the direction, fits the distance
+        renderer->ResetCameraClippingRange(b);
+    }
+};
+
+Scene::Scene(volume::OpenWorkArea workArea) : Scene(std::move(workArea), Options{}) {}
+
+Scene::Scene(volume::OpenWorkArea workArea, const Options& options)
+    : impl_(std::make_unique<Impl>()) {
+    Impl& s = *impl_;
+    if (workArea.volume.empty()) {
+        throw std::invalid_argument(workArea.path + ": the work area has no volume");
+    }
+    s.workArea = std::move(workArea);
+    s.options = options;
+    s.frame = SurveyFrame::fromManifest(s.workArea.manifest, options.verticalScale);
+    const volume::Dims& d = s.workArea.volume.dims();
+    if (d.samples != s.frame.samples.count || d.crosslines != s.frame.crosslines.count ||
+        d.inlines != s.frame.inlines.count) {
+        throw std::invalid_argument(s.workArea.path +
+                                    ": the volume's size differs from the manifest's axes");
+    }
+    s.amplitudes = defaultAmplitudeRange(s.workArea.manifest.statistics);
+    s.image = vtkSmartPointer<vtkImageData>::Take(newImageDataOver(s.workArea.volume));
+    const std::array<double, 3> spacing = s.frame.dataSpacing();
+    s.image->SetSpacing(spacing[0], spacing[1], spacing[2]);
+    s.dataToWorld->DeepCopy(s.frame.dataToWorld().data());
+
+    s.renderer->SetBackground(0.0, 0.0, 0.0);
+    s.volume->SetUserMatrix(s.dataToWorld);
+    s.volume->SetProperty(s.property);
+    s.makeMapper(RendererKind::Improved);
+    s.volume->SetMapper(s.improved);
+    s.renderer->AddVolume(s.volume);
+    setTransferPreset(*builtInPreset("seismic-strong"));
+
+    if (options.threeSlices) {
+        s.primary[0] = addSlice(SliceAxis::InLine, d.inlines / 2);
+        s.primary[1] = addSlice(SliceAxis::CrossLine, d.crosslines / 2);
+        s.primary[2] = addSlice(SliceAxis::TimeSlice, d.samples / 2);
+    }
+    resetCamera();
+}
+
+Scene::~Scene() {
+    impl_->renderer->RemoveAllViewProps();
+}
+
+vtkRenderer* Scene::renderer() const {
+    return impl_->renderer;
+}
+const volume::OpenWorkArea& Scene::workArea() const {
+    return impl_->workArea;
+}
+const SurveyFrame& Scene::frame() const {
+    return impl_->frame;
+}
+vtkImageData* Scene::imageData() const {
+    return impl_->image;
+}
+AmplitudeRange Scene::amplitudeRange() const {
+    return impl_->amplitudes;
+}
+
+// --- Slices ---------------------------------------------------------------------------------
+
+SliceId Scene::addSlice(SliceAxis axis, std::int64_t index) {
+    Impl& s = *impl_;
+    auto slice = std::make_unique<Slice>();
+    slice->axis = axis;
+    slice->colorMap = {ColorMapName::Seismic, s.amplitudes};
+    slice->mapper->SetInputData(s.image);
+    slice->mapper->SliceFacesCameraOff();
+    slice->mapper->SliceAtFocalPointOff();
+    slice->mapper->SetOrientation(dataAxis(axis));
+    slice->property->SetInterpolationTypeToNearest();  // a sample is a sample: no smoothing
+    slice->property->SetOpacity(1.0);
+    s.updateSliceTable(*slice);
+    slice->prop->SetMapper(slice->mapper);
+    slice->prop->SetProperty(slice->property);
+    slice->prop->SetUserMatrix(s.dataToWorld);
+    const SliceId id = s.nextSlice++;
+    Slice& placed = *slice;
+    s.slices.emplace(id, std::move(slice));
+    s.renderer->AddViewProp(placed.prop);
+    setSliceIndex(id, index);
+    return id;
+}
+
+SliceId Scene::addSliceAt(SliceAxis axis, double surveyValue) {
+    return addSlice(axis, std::llround(impl_->frame.indexOf(axis, surveyValue)));
+}
+
+void Scene::removeSlice(SliceId id) {
+    Impl& s = *impl_;
+    Slice& slice = s.slice(id);
+    s.renderer->RemoveViewProp(slice.prop);
+    s.slices.erase(id);
+    for (auto& p : s.primary) {
+        if (p == id) {
+            p.reset();
+        }
+    }
+    const auto inBox = std::find(s.boxSlices.begin(), s.boxSlices.end(), id);
+    if (inBox != s.boxSlices.end()) {
+        s.boxSlices.erase(inBox);
+        s.followSlices();
+    }
+}
+
+std::vector<SliceId> Scene::slices() const {
+    std::vector<SliceId> ids;
+    for (const auto& [id, slice] : impl_->slices) {
+        ids.push_back(id);
+    }
+    return ids;
+}
+
+std::vector<SliceId> Scene::slices(SliceAxis axis) const {
+    std::vector<SliceId> ids;
+    for (const auto& [id, slice] : impl_->slices) {
+        if (slice->axis == axis) {
+            ids.push_back(id);
+        }
+    }
+    return ids;
+}
+
+std::optional<SliceId> Scene::primarySlice(SliceAxis axis) const {
+    return impl_->primary[static_cast<std::size_t>(worldAxis(axis))];
+}
+
+bool Scene::hasSlice(SliceId id) const {
+    return impl_->slices.count(id) != 0;
+}
+
+SliceAxis Scene::sliceAxis(SliceId id) const {
+    return impl_->slice(id).axis;
+}
+std::int64_t Scene::sliceIndex(SliceId id) const {
+    return impl_->slice(id).index;
+}
+double Scene::slicePosition(SliceId id) const {
+    const Slice& slice = impl_->slice(id);
+    return impl_->frame.surveyValueOf(slice.axis, static_cast<double>(slice.index));
+}
+
+void Scene::setSliceIndex(SliceId id, std::int64_t index) {
+    Impl& s = *impl_;
+    Slice& slice = s.slice(id);
+    const std::int64_t count = s.frame.count(slice.axis);
+    slice.index = std::clamp<std::int64_t>(index, 0, count - 1);
+    slice.mapper->SetSliceNumber(static_cast<int>(slice.index));
+    if (std::find(s.boxSlices.begin(), s.boxSlices.end(), id) != s.boxSlices.end()) {
+        s.followSlices();
+    }
+}
+
+void Scene::setSlicePosition(SliceId id, double surveyValue) {
+    const SliceAxis axis = sliceAxis(id);
+    setSliceIndex(id, std::llround(impl_->frame.indexOf(axis, surveyValue)));
+}
+
+void Scene::moveSliceToWorldPoint(SliceId id, const std::array<double, 3>& world) {
+    const std::array<double, 3> index = impl_->frame.indexOf(world);
+    setSliceIndex(id, std::llround(index[static_cast<std::size_t>(dataAxis(sliceAxis(id)))]));
+}
+
+std::array<double, 3> Scene::sliceNormal(SliceId id) const {
+    std::array<double, 3> n{0.0, 0.0, 0.0};
+    n[static_cast<std::size_t>(worldAxis(sliceAxis(id)))] = 1.0;
+    return n;
+}
+
+void Scene::setSliceVisible(SliceId id, bool visible) {
+    impl_->slice(id).prop->SetVisibility(visible ? 1 : 0);
+}
+bool Scene::sliceVisible(SliceId id) const {
+    return impl_->slice(id).prop->GetVisibility() != 0;
+}
+void Scene::setSliceOpacity(SliceId id, double opacity) {
+    impl_->slice(id).property->SetOpacity(std::clamp(opacity, 0.0, 1.0));
+}
+double Scene::sliceOpacity(SliceId id) const {
+    return impl_->slice(id).property->GetOpacity();
+}
+void Scene::setSliceColorMap(SliceId id, const ColorMap& map) {
+    Slice& slice = impl_->slice(id);
+    slice.colorMap = map;
+    impl_->updateSliceTable(slice);
+}
+ColorMap Scene::sliceColorMap(SliceId id) const {
+    return impl_->slice(id).colorMap;
+}
+vtkProp3D* Scene::sliceProp(SliceId id) const {
+    return impl_->slice(id).prop;
+}
+std::optional<SliceId> Scene::sliceOfProp(const vtkProp* prop) const {
+    for (const auto& [id, slice] : impl_->slices) {
+        if (static_cast<const vtkProp*>(slice->prop.GetPointer()) == prop) {
+            return id;
+        }
+    }
+    return std::nullopt;
+}
+
+// --- Volume ---------------------------------------------------------------------------------
+
+void Scene::setVolumeVisible(bool visible) {
+    impl_->volume->SetVisibility(visible ? 1 : 0);
+}
+bool Scene::volumeVisible() const {
+    return impl_->volume->GetVisibility() != 0;
+}
+
+void Scene::setRendererKind(RendererKind kind) {
+    Impl& s = *impl_;
+    s.makeMapper(kind);
+    s.kind = kind;
+    s.volume->SetMapper(s.mapper());
+}
+RendererKind Scene::rendererKind() const {
+    return impl_->kind;
+}
+vtkVolume* Scene::volumeProp() const {
+    return impl_->volume;
+}
+
+void Scene::setTransferFunction(const render::TransferFunction& transfer) {
+    impl_->transfer = transfer;
+    applyTransfer(transfer, impl_->property);
+}
+void Scene::setTransferPreset(const TransferPreset& preset) {
+    const AmplitudeRange range =
+        defaultAmplitudeRange(impl_->workArea.manifest.statistics, preset.clipPercentile);
+    setTransferFunction(makeTransferFunction(preset, range, impl_->smallestSpacing()));
+}
+const render::TransferFunction& Scene::transferFunction() const {
+    return impl_->transfer;
+}
+
+void Scene::setSampleDistance(double distance) {
+    if (!(distance >= 0.0) || !std::isfinite(distance)) {
+        throw std::invalid_argument("the sample distance must be a finite number >= 0");
+    }
+    impl_->sampleDistance = distance;
+    impl_->makeMapper(impl_->kind);
+}
+double Scene::sampleDistance() const {
+    return impl_->effectiveSampleDistance();
+}
+void Scene::setInteractiveOptions(double imageSampleDistance, double sampleDistanceFactor) {
+    impl_->interactiveImageSampleDistance = std::max(1.0, imageSampleDistance);
+    impl_->interactiveSampleDistanceFactor = std::max(1.0, sampleDistanceFactor);
+    impl_->makeMapper(impl_->kind);
+}
+void Scene::setInteractive(bool interactive) {
+    vtkRenderWindow* window = impl_->renderer->GetRenderWindow();
+    if (window != nullptr) {
+        // What vtkRenderWindowInteractor sets while dragging (15) and when still (0.0001).
+        window->SetDesiredUpdateRate(interactive ? 15.0 : 0.0001);
+    }
+}
+
+void Scene::setVolumeBox(const std::optional<IndexBox>& box) {
+    Impl& s = *impl_;
+    s.boxSlices.clear();
+    if (box) {
+        const volume::Dims& d = s.workArea.volume.dims();
+        IndexBox b = *box;
+        const auto clampRange = [](std::array<std::int64_t, 2>& r, std::int64_t n) {
+            r[0] = std::clamp<std::int64_t>(r[0], 0, n - 1);
+            r[1] = std::clamp<std::int64_t>(r[1], 0, n - 1);
+            if (r[0] > r[1]) {
+                std::swap(r[0], r[1]);
+            }
+        };
+        clampRange(b.samples, d.samples);
+        clampRange(b.crosslines, d.crosslines);
+        clampRange(b.inlines, d.inlines);
+        s.box = b;
+    } else {
+        s.box.reset();
+    }
+    s.applyBox();
+}
+std::optional<IndexBox> Scene::volumeBox() const {
+    return impl_->box;
+}
+void Scene::setVolumeBoxBetweenSlices(const std::vector<SliceId>& slices) {
+    for (SliceId id : slices) {
+        (void)impl_->slice(id);  // throws for an unknown slice
+    }
+    impl_->boxSlices = slices;
+    impl_->followSlices();
+}
+
+// --- Camera ---------------------------------------------------------------------------------
+
+void Scene::resetCamera() {
+    setViewAngles(45.0, 30.0);
+}
+
+void Scene::setViewAngles(double azimuthDeg, double elevationDeg) {
+    Impl& s = *impl_;
+    s.azimuthDeg = azimuthDeg;
+    s.elevationDeg = std::clamp(elevationDeg, -89.0, 89.0);
+    const double az = azimuthDeg * kPi / 180.0;
+    const double el = s.elevationDeg * kPi / 180.0;
+    // Azimuth 0: on the first-inline side (-X); 90: on the last-crossline side (+Y).
+    s.lookFrom({-std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)},
+               {0.0, 0.0, 1.0});
+}
+
+void Scene::viewAlong(SliceAxis axis) {
+    switch (axis) {
+        case SliceAxis::InLine:  // crosslines increase to the right, time down
+            impl_->lookFrom({1.0, 0.0, 0.0}, {0.0, 0.0, 1.0});
+            break;
+        case SliceAxis::CrossLine:  // inlines increase to the right, time down
+            impl_->lookFrom({0.0, -1.0, 0.0}, {0.0, 0.0, 1.0});
+            break;
+        case SliceAxis::TimeSlice:  // map view: inlines to the right, crosslines up
+            impl_->lookFrom({0.0, 0.0, 1.0}, {0.0, 1.0, 0.0});
+            break;
+    }
+}
+
+// --- Picking --------------------------------------------------------------------------------
+
+std::optional<SurveyPoint> Scene::surveyPointAt(const std::array<double, 3>& world) const {
+    const Impl& s = *impl_;
+    const std::array<double, 3> index = s.frame.indexOf(world);
+    const volume::Dims& d = s.workArea.volume.dims();
+    const std::int64_t n[3] = {d.samples, d.crosslines, d.inlines};
+    std::int64_t nearest[3];
+    for (int a = 0; a < 3; ++a) {
+        if (!(index[a] >= -0.5 && index[a] <= static_cast<double>(n[a]) - 0.5)) {
+            return std::nullopt;
+        }
+        nearest[a] = std::clamp<std::int64_t>(std::llround(index[a]), 0, n[a] - 1);
+    }
+    SurveyPoint p;
+    p.sampleIndex = nearest[0];
+    p.crosslineIndex = nearest[1];
+    p.inlineIndex = nearest[2];
+    p.inlineNumber = s.frame.inlineNumber(static_cast<double>(p.inlineIndex));
+    p.crosslineNumber = s.frame.crosslineNumber(static_cast<double>(p.crosslineIndex));
+    p.timeMs = s.frame.timeMs(static_cast<double>(p.sampleIndex));
+    p.value = s.workArea.volume.at(p.sampleIndex, p.crosslineIndex, p.inlineIndex);
+    const std::size_t trace =
+        static_cast<std::size_t>(p.inlineIndex * d.crosslines + p.crosslineIndex);
+    p.traceMissing = trace < s.workArea.traceMask.size() && s.workArea.traceMask[trace] == 0;
+    return p;
+}
+
+std::optional<ScenePick> Scene::pick(double displayX, double displayY) const {
+    const Impl& s = *impl_;
+    vtkRenderer* r = s.renderer;
+    double nearPoint[4];
+    double farPoint[4];
+    r->SetDisplayPoint(displayX, displayY, 0.0);
+    r->DisplayToWorld();
+    r->GetWorldPoint(nearPoint);
+    r->SetDisplayPoint(displayX, displayY, 1.0);
+    r->DisplayToWorld();
+    r->GetWorldPoint(farPoint);
+    if (nearPoint[3] == 0.0 || farPoint[3] == 0.0) {
+        return std::nullopt;
+    }
+    std::array<double, 3> a{};
+    std::array<double, 3> b{};
+    for (int c = 0; c < 3; ++c) {
+        a[c] = nearPoint[c] / nearPoint[3];
+        b[c] = farPoint[c] / farPoint[3];
+    }
+    const std::array<double, 6> bounds = s.worldBounds();
+    std::optional<ScenePick> best;
+    double bestT = std::numeric_limits<double>::infinity();
+    for (const auto& [id, slice] : s.slices) {
+        if (slice->prop->GetVisibility() == 0) {
+            continue;
+        }
+        const int axis = worldAxis(slice->axis);
+        const std::array<double, 3> on =
+            slice->axis == SliceAxis::InLine
+                ? s.frame.worldOf(0, 0, static_cast<double>(slice->index))
+                : (slice->axis == SliceAxis::CrossLine
+                       ? s.frame.worldOf(0, static_cast<double>(slice->index), 0)
+                       : s.frame.worldOf(static_cast<double>(slice->index), 0, 0));
+        const double denominator = b[axis] - a[axis];
+        if (denominator == 0.0) {
+            continue;
+        }
+        const double t = (on[axis] - a[axis]) / denominator;
+        if (!(t >= 0.0 && t <= 1.0) || t >= bestT) {
+            continue;
+        }
+        std::array<double, 3> hit{};
+        bool inside = true;
+        for (int c = 0; c < 3; ++c) {
+            hit[c] = c == axis ? on[c] : a[c] + t * (b[c] - a[c]);
+            inside = inside && (c == axis || (hit[c] >= bounds[2 * c] - 1e-9 &&
+                                              hit[c] <= bounds[2 * c + 1] + 1e-9));
+        }
+        if (!inside) {
+            continue;
+        }
+        const auto point = surveyPointAt(hit);
+        if (!point) {
+            continue;
+        }
+        bestT = t;
+        best = ScenePick{id, hit, *point};
+    }
+    return best;
+}
+
+}  // namespace seisview::scene

@@ -1,0 +1,19 @@
+# Scene tests without a display: rendering through OSMesa (seisview_offscreen first on the link
+# line, the GLX stand-ins exported to GLEW).
+add_executable(scene_tests
+  ColorMapsTest.cpp
+  SceneRenderTest.cpp
+  SceneTest.cpp
+  SceneTestSupport.cpp)
+set_target_properties(scene_tests PROPERTIES ENABLE_EXPORTS ON)
+target_link_libraries(scene_tests PRIVATE seisview::offscreen seisview::scene seisview::workarea
+                                          seisview_test_support GTest::gtest_main
+                                          VTK::RenderingCore VTK::RenderingVolume
+                                          VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+                                          VTK::CommonCore VTK::CommonDataModel)
+vtk_module_autoinit(TARGETS scene_tests
+                    MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+target_compile_definitions(scene_tests PRIVATE
+  SEISVIEW_SCENE_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SEISVIEW_SCENE_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
+gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)

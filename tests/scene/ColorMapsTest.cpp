@@ -1,0 +1,162 @@
+// Colour maps, the default amplitude range, and transfer presets as JSON.
+
+#include <gtest/gtest.h>
+#include <vtkLookupTable.h>
+#include <vtkSmartPointer.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "TestSupport.h"
+#include "seisview/scene/ColorMaps.h"
+#include "seisview/scene/TransferPresets.h"
+
+namespace seisview::scene {
+namespace {
+
+void expectColor(const render::Rgb& c, double r, double g, double b) {
+    EXPECT_NEAR(c.r, r, 1e-6);
+    EXPECT_NEAR(c.g, g, 1e-6);
+    EXPECT_NEAR(c.b, b, 1e-6);
+}
+
+TEST(ColorMaps, SeismicIsRedWhiteBlue) {
+    const render::ColorFunction f = colorFunction({ColorMapName::Seismic, {-2.0, 2.0}});
+    expectColor(f.evaluate(-2.0), 1.0, 0.0, 0.0);
+    expectColor(f.evaluate(0.0), 1.0, 1.0, 1.0);
+    expectColor(f.evaluate(2.0), 0.0, 0.0, 1.0);
+    expectColor(f.evaluate(-1.0), 1.0, 0.5, 0.5);
+    expectColor(f.evaluate(-50.0), 1.0, 0.0, 0.0);  // clamped outside the range
+    expectColor(f.evaluate(50.0), 0.0, 0.0, 1.0);
+}
+
+TEST(ColorMaps, GreyAndViridisEnds) {
+    expectColor(colorAt(ColorMapName::Grey, 0.0), 0.0, 0.0, 0.0);
+    expectColor(colorAt(ColorMapName::Grey, 1.0), 1.0, 1.0, 1.0);
+    expectColor(colorAt(ColorMapName::Grey, 0.25), 0.25, 0.25, 0.25);
+    expectColor(colorAt(ColorMapName::Viridis, 0.0), 0.267004, 0.004874, 0.329415);
+    expectColor(colorAt(ColorMapName::Viridis, 1.0), 0.993248, 0.906157, 0.143936);
+    expectColor(colorAt(ColorMapName::Viridis, 0.5), 0.127568, 0.566949, 0.550556);
+    // Perceptual: lightness (here, green) rises monotonically.
+    double previous = -1.0;
+    for (int i = 0; i <= 20; ++i) {
+        const double g = colorAt(ColorMapName::Viridis, i / 20.0).g;
+        EXPECT_GT(g, previous);
+        previous = g;
+    }
+}
+
+TEST(ColorMaps, LookupTableSpansTheRange) {
+    auto table = vtkSmartPointer<vtkLookupTable>::Take(
+        newLookupTable({ColorMapName::Seismic, {-10.0, 10.0}}));
+    double rgb[3];
+    table->GetColor(-10.0, rgb);
+    EXPECT_NEAR(rgb[0], 1.0, 0.01);
+    EXPECT_NEAR(rgb[1], 0.0, 0.01);
+    table->GetColor(10.0, rgb);
+    EXPECT_NEAR(rgb[2], 1.0, 0.01);
+    EXPECT_NEAR(rgb[0], 0.0, 0.01);
+    table->GetColor(-1000.0, rgb);  // clamped, not a special colour
+    EXPECT_NEAR(rgb[0], 1.0, 0.01);
+    table->GetColor(0.0, rgb);
+    EXPECT_GT(rgb[1], 0.98);
+    EXPECT_EQ(table->GetOpacity(3.0), 1.0);
+}
+
+TEST(ColorMaps, Names) {
+    for (ColorMapName name : allColorMaps()) {
+        EXPECT_EQ(colorMapFromName(colorMapName(name)), name);
+    }
+    EXPECT_EQ(colorMapFromName("gray"), ColorMapName::Grey);
+    EXPECT_FALSE(colorMapFromName("jet"));
+}
+
+TEST(AmplitudeRange, SymmetricAtThe99Percentile) {
+    workarea::Statistics s;
+    s.min = -100.0;
+    s.max = 80.0;
+    s.percentiles = {{0.5, -9.0}, {1.0, -7.0}, {2.0, -5.0}, {98.0, 4.0}, {99.0, 6.0}, {99.5, 8.0}};
+    const AmplitudeRange r = defaultAmplitudeRange(s);
+    EXPECT_DOUBLE_EQ(r.low, -7.0);  // |1%| is larger than |99%|
+    EXPECT_DOUBLE_EQ(r.high, 7.0);
+    const AmplitudeRange tight = defaultAmplitudeRange(s, 98.0);
+    EXPECT_DOUBLE_EQ(tight.high, 5.0);
+    // Not recorded: the largest magnitude.
+    const AmplitudeRange wide = defaultAmplitudeRange(s, 99.9);
+    EXPECT_DOUBLE_EQ(wide.high, 100.0);
+    workarea::Statistics zeros;
+    EXPECT_DOUBLE_EQ(defaultAmplitudeRange(zeros).high, 1.0);
+}
+
+TEST(TransferPresets, BuiltInsMapOntoTheRange) {
+    const auto strong = builtInPreset("seismic-strong");
+    ASSERT_TRUE(strong);
+    const render::TransferFunction t = makeTransferFunction(*strong, {-4.0, 4.0}, 2.0);
+    EXPECT_NEAR(t.opacity.evaluate(-4.0), 0.8, 1e-12);
+    EXPECT_NEAR(t.opacity.evaluate(4.0), 0.8, 1e-12);
+    EXPECT_NEAR(t.opacity.evaluate(0.0), 0.0, 1e-12);
+    EXPECT_NEAR(t.opacity.evaluate(1.8), 0.0, 1e-12);  // below 0.45 of the clip
+    EXPECT_NEAR(t.unitDistance, 2.0, 1e-12);
+    expectColor(t.color.evaluate(-4.0), 1.0, 0.0, 0.0);
+    EXPECT_FALSE(builtInPreset("no-such-preset"));
+    for (const TransferPreset& p : builtInPresets()) {
+        EXPECT_FALSE(p.opacity.empty()) << p.name;
+    }
+}
+
+TEST(TransferPresets, JsonRoundTrip) {
+    TransferPreset p;
+    p.name = "mine";
+    p.colorMap = ColorMapName::Viridis;
+    p.clipPercentile = 99.5;
+    p.opacity = {{-1.0, 0.5}, {0.25, 0.0}, {1.0, 0.75}};
+    p.unitDistanceVoxels = 3.0;
+    test::TempDir dir;
+    const std::string path = (dir / "mine.json").string();
+    saveTransferPreset(p, path);
+    const TransferPreset q = loadTransferPreset(path);
+    EXPECT_EQ(q.name, "mine");
+    EXPECT_EQ(q.colorMap, ColorMapName::Viridis);
+    EXPECT_DOUBLE_EQ(q.clipPercentile, 99.5);
+    EXPECT_EQ(q.opacity, p.opacity);
+    EXPECT_DOUBLE_EQ(q.unitDistanceVoxels, 3.0);
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()),
+                            std::filesystem::directory_iterator()),
+              1)
+        << "the temporary file was left behind";
+}
+
+void expectRefused(const std::string& text, const std::string& part) {
+    try {
+        (void)transferPresetFromJson(text, "preset.json");
+        ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::runtime_error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("preset.json"), std::string::npos) << message;
+        EXPECT_NE(message.find(part), std::string::npos) << message;
+    }
+}
+
+TEST(TransferPresets, MalformedJsonIsRefusedWithTheKey) {
+    expectRefused("{", "not JSON");
+    expectRefused("[1, 2]", "object");
+    expectRefused(R"({"name": "x"})", "opacity");
+    expectRefused(R"({"opacity": []})", "opacity");
+    expectRefused(R"({"opacity": [[0, 2]]})", "opacity[0]");
+    expectRefused(R"({"opacity": [[0, 0.5], [1]]})", "opacity[1]");
+    expectRefused(R"({"opacity": [[0, 0.5]], "color_map": "jet"})", "color_map");
+    expectRefused(R"({"opacity": [[0, 0.5]], "clip_percentile": 20})", "clip_percentile");
+    expectRefused(R"({"opacity": [[0, 0.5]], "unit_distance_voxels": 0})", "unit_distance_voxels");
+}
+
+TEST(TransferPresets, MissingFileNamesIt) {
+    try {
+        (void)loadTransferPreset("/nonexistent/preset.json");
+        ADD_FAILURE();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/preset.json"), std::string::npos);
+    }
+}
+
+}  // namespace
+}  // namespace seisview::scene

@@ -1,0 +1,514 @@
+// The scene rendered offscreen through OSMesa: where voxels land in every renderer, our mapper
+// against the render layer, intermixing with an opaque slice, renderers swapped in one scene,
+// golden images and how strict their comparison is.
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "SceneTestSupport.h"
+#include "seisview/render/RayCaster.h"
+#include "seisview/scene/ImageFiles.h"
+#include "seisview/scene/ImprovedVolumeMapper.h"
+#include "seisview/scene/OffscreenWindow.h"
+#include "seisview/scene/Scene.h"
+#include "seisview/scene/VtkBridge.h"
+
+namespace seisview::scene {
+namespace {
+
+using test::kCrosslines;
+using test::kInlines;
+using test::kSamples;
+
+constexpr int kWidth = 96;
+constexpr int kHeight = 72;
+constexpr RendererKind kAllRenderers[] = {RendererKind::Improved, RendererKind::VtkFixed,
+                                          RendererKind::VtkGpu};
+
+Scene::Options sceneOptions(bool threeSlices = true) {
+    Scene::Options o;
+    o.verticalScale = 0.5;  // 2 world units per 4 ms sample
+    o.threads = 2;
+    o.threeSlices = threeSlices;
+    return o;
+}
+
+// A scene in an offscreen window.
+struct Shown {
+    explicit Shown(volume::OpenWorkArea workArea = test::syntheticWorkArea(),
+                   const Scene::Options& options = sceneOptions(), int width = kWidth,
+                   int height = kHeight)
+        : window(width, height), scene(std::move(workArea), options) {
+        window.addRenderer(scene.renderer());
+    }
+    ~Shown() { window.removeRenderer(scene.renderer()); }
+    render::Image frame() {
+        scene.renderer()->ResetCameraClippingRange();
+        window.render();
+        return window.image();
+    }
+    void showSlices(bool visible) {
+        for (SliceId id : scene.slices()) {
+            scene.setSliceVisible(id, visible);
+        }
+    }
+    ImprovedVolumeMapper* improved() {
+        return ImprovedVolumeMapper::SafeDownCast(scene.volumeProp()->GetMapper());
+    }
+    OffscreenWindow window;
+    Scene scene;
+};
+
+// Premultiplied `front` over opaque `back`.
+render::Image over(const render::Image& front, const render::Image& back) {
+    render::Image out(back.width, back.height);
+    for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
+        const float a = front.rgba[i + 3];
+        for (int c = 0; c < 3; ++c) {
+            out.rgba[i + c] = front.rgba[i + c] + (1.0f - a) * back.rgba[i + c];
+        }
+        out.rgba[i + 3] = 1.0f;
+    }
+    return out;
+}
+
+render::Image overBlack(const render::Image& front) {
+    render::Image black(front.width, front.height);
+    for (std::size_t i = 3; i < black.rgba.size(); i += 4) {
+        black.rgba[i] = 1.0f;
+    }
+    return over(front, black);
+}
+
+// The frame where the synthetic survey's volume is axis-aligned, worked out by hand from the
+// survey (not by placedView): p = (sample * 2, crossline index, inline index * 2), world =
+// (p.z + 100, p.y + 300, -p.x).
+const render::Placement kPlacement{{0.0, 0.0, 0.0}, {2.0, 1.0, 2.0}};
+render::Vec3 toPlacementFrame(const render::Vec3& w, bool point) {
+    return point ? render::Vec3{-w.z, w.y - 300.0, w.x - 100.0} : render::Vec3{-w.z, w.y, w.x};
+}
+render::Camera placementCamera(vtkCamera* vtk) {
+    render::Camera c = cameraOf(vtk);
+    c.position = toPlacementFrame(c.position, true);
+    c.focalPoint = toPlacementFrame(c.focalPoint, true);
+    c.viewUp = toPlacementFrame(c.viewUp, false);
+    return c;
+}
+
+// Brightness-weighted centre of the pixels brighter than half the brightest, in pixel indices.
+std::array<double, 2> brightCentre(const render::Image& image) {
+    double brightest = 0.0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+        brightest =
+            std::max<double>(brightest, image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2]);
+    }
+    double sum = 0.0;
+    double sx = 0.0;
+    double sy = 0.0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const float* p = image.pixel(x, y);
+            const double b = p[0] + p[1] + p[2];
+            if (b > 0.5 * brightest) {
+                sum += b;
+                sx += b * x;
+                sy += b * y;
+            }
+        }
+    }
+    return {sum > 0.0 ? sx / sum : -1.0, sum > 0.0 ? sy / sum : -1.0};
+}
+
+// Where a world point shows, in pixel indices (VTK's display coordinates put a pixel's centre
+// at index + 0.5).
+std::array<double, 2> displayed(vtkRenderer* renderer, const std::array<double, 3>& world) {
+    renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    return {d[0] - 0.5, d[1] - 0.5};
+}
+
+// A 3x3x3 cube of ones around one voxel, zero elsewhere.
+constexpr std::int64_t kCubeSample = 27;
+constexpr std::int64_t kCubeCrossline = 9;
+constexpr std::int64_t kCubeInline = 15;
+volume::OpenWorkArea cubeWorkArea() {
+    return test::workAreaOf([](std::int64_t i, std::int64_t j, std::int64_t k) {
+        const bool inside = std::abs(i - kCubeSample) <= 1 && std::abs(j - kCubeCrossline) <= 1 &&
+                            std::abs(k - kCubeInline) <= 1;
+        return inside ? 1.0f : 0.0f;
+    });
+}
+
+render::TransferFunction whiteAboveHalf() {
+    render::TransferFunction t;
+    t.color.addPoint(0.0, 1.0, 1.0, 1.0);
+    t.opacity.addPoint(0.45, 0.0);
+    t.opacity.addPoint(0.55, 1.0);
+    t.unitDistance = 1.0;
+    return t;
+}
+
+TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {
+    Shown s(cubeWorkArea(), sceneOptions(false));
+    s.scene.setTransferFunction(whiteAboveHalf());
+    const std::array<double, 3> world =
+        s.scene.frame().worldOf(kCubeSample, kCubeCrossline, kCubeInline);
+    EXPECT_DOUBLE_EQ(world[0], 130.0);  // inline 100 + 15 * 2
+    EXPECT_DOUBLE_EQ(world[1], 309.0);  // crossline 300 + 9
+    EXPECT_DOUBLE_EQ(world[2], -54.0);  // 27 * 4 ms, half a world unit per ms, downwards
+    for (SliceAxis view : {SliceAxis::InLine, SliceAxis::TimeSlice}) {
+        s.scene.viewAlong(view);
+        vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
+        camera->ParallelProjectionOn();
+        camera->SetParallelScale(20.0);  // about 1.8 pixels per world unit
+        for (RendererKind kind : kAllRenderers) {
+            SCOPED_TRACE(std::string(rendererName(kind)) + " looking along " + sliceAxisName(view));
+            s.scene.setRendererKind(kind);
+            const render::Image image = s.frame();
+            const auto centre = brightCentre(image);
+            const auto expected = displayed(s.scene.renderer(), world);
+            // Half a crossline (the smallest spacing) is 0.9 pixels here. VTK's fixed-point
+            // mapper's image is stretched by (W - 1) / W on its way to the screen (see
+            // kFixedRmse), up to half a pixel near the borders.
+            const double tolerance = kind == RendererKind::VtkFixed ? 0.55 : 0.3;
+            EXPECT_NEAR(centre[0], expected[0], tolerance);
+            EXPECT_NEAR(centre[1], expected[1], tolerance);
+            if (HasFailure()) {
+                test::writeFailure(
+                    std::string("voxel-") + rendererName(kind) + "-" + sliceAxisName(view), image,
+                    nullptr);
+            }
+        }
+    }
+}
+
+TEST(SceneRender, ASliceShowsAVoxelAtItsWorldPoint) {
+    Shown s(cubeWorkArea(), sceneOptions(false));
+    s.scene.setVolumeVisible(false);
+    const SliceId slice = s.scene.addSliceAt(SliceAxis::TimeSlice, kCubeSample * 4.0);
+    EXPECT_EQ(s.scene.sliceIndex(slice), kCubeSample);
+    s.scene.setSliceColorMap(slice, {ColorMapName::Grey, {0.0, 1.0}});
+    s.scene.viewAlong(SliceAxis::TimeSlice);
+    vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(20.0);
+    const render::Image image = s.frame();
+    const auto centre = brightCentre(image);
+    const auto expected = displayed(
+        s.scene.renderer(), s.scene.frame().worldOf(kCubeSample, kCubeCrossline, kCubeInline));
+    EXPECT_NEAR(centre[0], expected[0], 0.3);
+    EXPECT_NEAR(centre[1], expected[1], 0.3);
+}
+
+TEST(SceneRender, OurMapperDrawsTheRenderLayersImage) {
+    Shown s;
+    s.showSlices(false);
+    const render::Image window = s.frame();
+    ImprovedVolumeMapper* mapper = s.improved();
+    ASSERT_NE(mapper, nullptr);
+    ASSERT_TRUE(mapper->GetLastError().empty()) << mapper->GetLastError();
+    EXPECT_FALSE(mapper->GetLastFrameInteractive());
+
+    render::RayCaster caster(s.scene.workArea().volume, kPlacement, 2);
+    render::RenderOptions options;
+    options.sampleDistance = s.scene.sampleDistance();
+    const render::Camera camera = placementCamera(s.scene.renderer()->GetActiveCamera());
+    const render::Image expected =
+        caster.render(camera, s.scene.transferFunction(), kWidth, kHeight, options);
+    const render::ImageError same = render::compareImages(mapper->GetLastImage(), expected);
+    EXPECT_EQ(same.maxDifference, 0.0) << "the mapper renders another camera or placement";
+    EXPECT_GT(test::meanRgb(overBlack(expected)), 0.02);
+
+    // What the window shows is that image over the black background, to 8 bits.
+    const render::ImageError shown = render::compareImages(window, overBlack(expected));
+    EXPECT_LE(shown.maxDifference, 1.0);
+    if (shown.maxDifference > 1.0) {
+        const render::Image e = overBlack(expected);
+        test::writeFailure("mapper-window", window, &e);
+    }
+
+    // And the ground truth agrees.
+    const render::Image reference = render::renderReference(
+        s.scene.workArea().volume, kPlacement, camera, s.scene.transferFunction(), kWidth, kHeight);
+    const render::ImageError truth = render::compareImages(window, overBlack(reference));
+    EXPECT_LT(truth.rmse, 1.5);
+}
+
+// An opaque time slice through the middle: behind it the volume is hidden, in front of it the
+// volume is composited over it.
+TEST(SceneRender, RaysEndAtAnOpaqueSlice) {
+    Shown s;
+    const SliceAxis hidden[] = {SliceAxis::InLine, SliceAxis::CrossLine};
+    for (SliceAxis axis : hidden) {
+        s.scene.setSliceVisible(*s.scene.primarySlice(axis), false);
+    }
+    const SliceId plane = *s.scene.primarySlice(SliceAxis::TimeSlice);
+    s.scene.renderer()->GetActiveCamera()->Zoom(1.6);
+    s.scene.setSliceIndex(plane, kSamples / 2);
+    const render::Image both = s.frame();
+    s.scene.setVolumeVisible(false);
+    const render::Image sliceOnly = s.frame();
+    s.scene.setVolumeVisible(true);
+
+    // The ray lengths to the plane, worked out from the camera.
+    vtkCamera* vtk = s.scene.renderer()->GetActiveCamera();
+    const render::Camera world = cameraOf(vtk);
+    const render::RayGenerator rays(world, kWidth, kHeight);
+    const double planeZ = -0.5 * 4.0 * (kSamples / 2);
+    render::DepthImage depth;
+    depth.width = kWidth;
+    depth.height = kHeight;
+    depth.distance.assign(static_cast<std::size_t>(kWidth) * kHeight,
+                          std::numeric_limits<double>::infinity());
+    int onPlane = 0;
+    for (int y = 0; y < kHeight; ++y) {
+        for (int x = 0; x < kWidth; ++x) {
+            const render::Ray r = rays.ray(x, y);
+            const double t = (planeZ - r.origin.z) / r.direction.z;
+            const double hx = r.origin.x + t * r.direction.x;
+            const double hy = r.origin.y + t * r.direction.y;
+            if (t > 0.0 && hx >= 100.0 && hx <= 146.0 && hy >= 300.0 && hy <= 331.0) {
+                depth.distance[static_cast<std::size_t>(y) * kWidth + x] = t;
+                ++onPlane;
+            }
+        }
+    }
+    ASSERT_GT(onPlane, kWidth * kHeight / 10) << "the plane is hardly in view";
+    render::RayCaster caster(s.scene.workArea().volume, kPlacement, 2);
+    render::RenderOptions options;
+    options.sampleDistance = s.scene.sampleDistance();
+    const render::Camera camera = placementCamera(vtk);
+    const render::Image cut =
+        caster.render(camera, s.scene.transferFunction(), kWidth, kHeight, options, &depth);
+    const render::Image uncut =
+        caster.render(camera, s.scene.transferFunction(), kWidth, kHeight, options);
+    const render::Image expected = over(cut, sliceOnly);
+    const render::Image wrong = over(uncut, sliceOnly);
+
+    const render::ImageError error = render::compareImages(both, expected);
+    const render::ImageError wrongError = render::compareImages(both, wrong);
+    // Pixels on the plane's rim may be covered by the rasteriser or not.
+    EXPECT_LT(error.shareOffBy2, 0.02);
+    EXPECT_LT(error.rmse, 1.5);
+    EXPECT_GT(wrongError.rmse, 4.0 * std::max(error.rmse, 1.0))
+        << "the volume behind the plane barely shows: the test does not tell";
+    if (error.shareOffBy2 >= 0.02 || error.rmse >= 1.5) {
+        test::writeFailure("intermix", both, &expected);
+    }
+}
+
+TEST(SceneRender, InteractiveFramesAreCoarser) {
+    Shown s;
+    s.showSlices(false);
+    s.frame();
+    const std::uint64_t stillSamples = s.improved()->GetLastReport().samples;
+    EXPECT_FALSE(s.improved()->GetLastFrameInteractive());
+    s.scene.setInteractive(true);
+    s.frame();
+    EXPECT_TRUE(s.improved()->GetLastFrameInteractive());
+    const std::uint64_t interactiveSamples = s.improved()->GetLastReport().samples;
+    // One ray per 2x2 pixels and twice the sample distance: about an eighth of the samples.
+    EXPECT_LT(interactiveSamples * 4, stillSamples);
+    s.scene.setInteractive(false);
+    s.frame();
+    EXPECT_FALSE(s.improved()->GetLastFrameInteractive());
+    EXPECT_EQ(s.improved()->GetLastReport().samples, stillSamples);
+}
+
+// Renderers swapped in one scene, RGB over black in 1/255: the GPU mapper within RMSE 1.5 of ours
+// (it quantises opacity per step to 8 bits and samples other positions); VTK's fixed-point
+// mapper within RMSE 8: besides its 15-bit weights and table quantisation, its image reaches the
+// screen through vtkRayCastImageDisplayHelper with one texel per pixel, stretched by (W - 1) / W
+// (up to half a pixel at the borders), which on 96x72 images of sharp blobs is most of it.
+constexpr double kGpuRmse = 1.5;
+constexpr double kGpuShareOffBy2 = 0.12;
+constexpr double kFixedRmse = 8.0;
+constexpr double kFixedShareOffBy2 = 0.3;
+
+void expectClose(const render::Image& image, const render::Image& ours, RendererKind kind,
+                 const std::string& name) {
+    const render::ImageError e = render::compareImages(image, ours);
+    const bool gpu = kind == RendererKind::VtkGpu;
+    EXPECT_LT(e.rmse, gpu ? kGpuRmse : kFixedRmse);
+    EXPECT_LT(e.shareOffBy2, gpu ? kGpuShareOffBy2 : kFixedShareOffBy2);
+    EXPECT_GT(test::meanRgb(image), 0.02);
+    if (e.rmse >= (gpu ? kGpuRmse : kFixedRmse) ||
+        e.shareOffBy2 >= (gpu ? kGpuShareOffBy2 : kFixedShareOffBy2)) {
+        test::writeFailure(name + "-" + rendererName(kind), image, &ours);
+    }
+}
+
+TEST(SceneRender, SwappingRenderersKeepsTheImage) {
+    Shown s;
+    s.showSlices(false);
+    const render::Image improved = s.frame();
+    for (RendererKind kind : {RendererKind::VtkFixed, RendererKind::VtkGpu}) {
+        SCOPED_TRACE(rendererName(kind));
+        s.scene.setRendererKind(kind);
+        expectClose(s.frame(), improved, kind, "swap");
+    }
+    s.scene.setRendererKind(RendererKind::Improved);
+    EXPECT_EQ(render::compareImages(s.frame(), improved).maxDifference, 0.0);
+}
+
+// With the slices cutting the volume: the GPU mapper ends its rays at them as ours does.
+// (vtkFixedPointVolumeRayCastMapper is left out: offscreen on OSMesa its rays go on behind the
+// slices, which tints them; see docs/architecture.md.)
+TEST(SceneRender, SwappingRenderersKeepsTheImageWithSlices) {
+    Shown s;
+    const render::Image improved = s.frame();
+    s.scene.setRendererKind(RendererKind::VtkGpu);
+    expectClose(s.frame(), improved, RendererKind::VtkGpu, "swap-slices");
+}
+
+// --- Golden images ----------------------------------------------------------------------------
+
+TEST(SceneGolden, ThreeSlices) {
+    Shown s;
+    s.scene.setVolumeVisible(false);
+    EXPECT_TRUE(test::matchesGolden(s.frame(), "three-slices"));
+}
+
+TEST(SceneGolden, InlineSectionSeenAlongTheInlines) {
+    Shown s;
+    s.scene.setVolumeVisible(false);
+    s.scene.viewAlong(SliceAxis::InLine);
+    EXPECT_TRUE(test::matchesGolden(s.frame(), "inline-section"));
+}
+
+TEST(SceneGolden, SlicesInOtherColourMapsAndOpacity) {
+    Shown s;
+    const AmplitudeRange range = s.scene.amplitudeRange();
+    s.scene.setSliceColorMap(*s.scene.primarySlice(SliceAxis::InLine), {ColorMapName::Grey, range});
+    s.scene.setSliceColorMap(*s.scene.primarySlice(SliceAxis::CrossLine),
+                             {ColorMapName::Viridis, range});
+    s.scene.setSliceOpacity(*s.scene.primarySlice(SliceAxis::TimeSlice), 0.5);
+    EXPECT_TRUE(test::matchesGolden(s.frame(), "slices-grey-viridis-translucent"));
+}
+
+TEST(SceneGolden, VolumeAlone) {
+    Shown s;
+    s.showSlices(false);
+    EXPECT_TRUE(test::matchesGolden(s.frame(), "volume-alone"));
+}
+
+// Goldens of our mapper and of VTK's GPU mapper (deterministic on llvmpipe). VTK's fixed-point
+// mapper has none: after other windows have come and gone in the process it sometimes draws its
+// image stretched (see docs/architecture.md); it is checked by the placement and swap tests.
+TEST(SceneGolden, VolumeCutBySlices) {
+    Shown s;
+    for (RendererKind kind : {RendererKind::Improved, RendererKind::VtkGpu}) {
+        s.scene.setRendererKind(kind);
+        EXPECT_TRUE(
+            test::matchesGolden(s.frame(), std::string("volume-slices-") + rendererName(kind)));
+    }
+}
+
+TEST(SceneGolden, VolumeCroppedBetweenSlices) {
+    Shown s;
+    const SliceId inlineA = *s.scene.primarySlice(SliceAxis::InLine);
+    const SliceId inlineB = s.scene.addSlice(SliceAxis::InLine, 4);
+    const SliceId timeA = s.scene.addSlice(SliceAxis::TimeSlice, 6);
+    const SliceId timeB = s.scene.addSlice(SliceAxis::TimeSlice, 31);
+    s.scene.setVolumeBoxBetweenSlices({inlineA, inlineB, timeA, timeB});
+    const IndexBox box = *s.scene.volumeBox();
+    EXPECT_EQ(box.inlines, (std::array<std::int64_t, 2>{4, kInlines / 2}));
+    EXPECT_EQ(box.samples, (std::array<std::int64_t, 2>{6, 31}));
+    EXPECT_EQ(box.crosslines, (std::array<std::int64_t, 2>{0, kCrosslines - 1}));
+    s.showSlices(false);
+    const render::Image improved = s.frame();
+    EXPECT_TRUE(test::matchesGolden(improved, "volume-cropped"));
+    // VTK's GPU mapper crops the same box. On the cut faces the rays enter dense amplitudes and
+    // where their first samples fall matters most: RMSE 5 there. (vtkFixedPointVolumeRayCastMapper
+    // is left out: offscreen it visibly cuts another box; see docs/architecture.md.)
+    s.scene.setRendererKind(RendererKind::VtkGpu);
+    const render::Image gpu = s.frame();
+    const render::ImageError e = render::compareImages(gpu, improved);
+    EXPECT_LT(e.rmse, 5.0);
+    EXPECT_LT(e.shareOffBy2, 0.15);
+    EXPECT_GT(test::meanRgb(gpu), 0.01);
+    if (e.rmse >= 5.0 || e.shareOffBy2 >= 0.15) {
+        test::writeFailure("cropped-vtk-gpu", gpu, &improved);
+    }
+}
+
+TEST(SceneGolden, ExtremeTransferFunctions) {
+    Shown s;
+    s.showSlices(false);
+    s.scene.setTransferPreset(*builtInPreset("opaque"));
+    EXPECT_TRUE(test::matchesGolden(s.frame(), "transfer-opaque"));
+    // Nothing visible: the slices alone, exactly.
+    s.showSlices(true);
+    s.scene.setTransferPreset(*builtInPreset("transparent"));
+    EXPECT_TRUE(test::matchesGolden(s.frame(), "three-slices", 0.0));
+}
+
+// The comparison catches a slice one line off, a half-voxel shift and a wrong colour map.
+TEST(SceneGolden, TheComparisonIsStrict) {
+    {
+        Shown s;
+        s.scene.setVolumeVisible(false);
+        const SliceId id = *s.scene.primarySlice(SliceAxis::InLine);
+        s.scene.setSliceIndex(id, s.scene.sliceIndex(id) + 1);
+        EXPECT_TRUE(test::differsFromGolden(s.frame(), "three-slices"));
+    }
+    {
+        Shown s;
+        s.scene.setVolumeVisible(false);
+        // Half a sample down (1 world unit): the time slice moves, the others shift.
+        for (SliceId id : s.scene.slices()) {
+            s.scene.sliceProp(id)->SetPosition(0.0, 0.0, -1.0);
+        }
+        EXPECT_TRUE(test::differsFromGolden(s.frame(), "three-slices"));
+    }
+    {
+        Shown s;
+        s.scene.setVolumeVisible(false);
+        s.scene.setSliceColorMap(*s.scene.primarySlice(SliceAxis::TimeSlice),
+                                 {ColorMapName::Grey, s.scene.amplitudeRange()});
+        EXPECT_TRUE(test::differsFromGolden(s.frame(), "three-slices"));
+    }
+    {
+        Shown s;
+        s.showSlices(false);
+        render::TransferFunction t = s.scene.transferFunction();
+        t.unitDistance *= 1.5;  // a little more transparent
+        s.scene.setTransferFunction(t);
+        EXPECT_TRUE(test::differsFromGolden(s.frame(), "volume-alone"));
+    }
+}
+
+}  // namespace
+}  // namespace seisview::scene
+
+namespace seisview::scene {
+namespace {
+
+TEST(SceneRender, PickingFindsTheSliceAndItsSample) {
+    Shown s;
+    s.scene.viewAlong(SliceAxis::TimeSlice);  // map view: the time slice faces the camera
+    s.frame();
+    const SliceId t = *s.scene.primarySlice(SliceAxis::TimeSlice);
+    const auto world = s.scene.frame().worldOf(static_cast<double>(s.scene.sliceIndex(t)), 5, 3);
+    const auto at = displayed(s.scene.renderer(), world);
+    const auto pick = s.scene.pick(at[0] + 0.5, at[1] + 0.5);
+    ASSERT_TRUE(pick);
+    EXPECT_EQ(pick->slice, t);
+    EXPECT_EQ(pick->point.crosslineIndex, 5);
+    EXPECT_EQ(pick->point.inlineIndex, 3);
+    EXPECT_EQ(pick->point.sampleIndex, s.scene.sliceIndex(t));
+    EXPECT_NEAR(pick->world[2], world[2], 1e-9);
+    s.scene.setSliceVisible(t, false);  // then the ray goes on to a slice below, or nothing
+    const auto below = s.scene.pick(at[0] + 0.5, at[1] + 0.5);
+    EXPECT_TRUE(!below || below->slice != t);
+    EXPECT_FALSE(s.scene.pick(0.5, 0.5)) << "a corner of the window shows no slice";
+}
+
+}  // namespace
+}  // namespace seisview::scene
