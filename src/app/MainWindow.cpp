@@ -161,16 +161,14 @@ MainWindow::~MainWindow() {
 
 void MainWindow::setupViews() {
     Ui::MainWindow& ui = d_->ui;
-    d_->view3d = new SceneView3D(ui.view3dPage);
-    ui.view3dLayout->addWidget(d_->view3d);
-    d_->view2d = new SliceView2D(ui.view2dPage);
-    ui.view2dLayout->addWidget(d_->view2d);
-    d_->slices = new SlicesPanel(ui.slicesDockContents);
-    ui.slicesLayout->addWidget(d_->slices);
-    d_->transfer = new TransferFunctionEditor(ui.transferDockContents);
-    ui.transferLayout->addWidget(d_->transfer);
+    d_->view3d = ui.view3d;
+    d_->view2d = ui.view2d;
+    d_->slices = ui.slicesPanel;
+    d_->transfer = ui.transferEditor;
     d_->frameLabel = new QLabel(this);
+    d_->frameLabel->setObjectName("frameTime");
     d_->cursorLabel = new QLabel(this);
+    d_->cursorLabel->setObjectName("underCursor");
     statusBar()->addPermanentWidget(d_->cursorLabel);
     statusBar()->addPermanentWidget(d_->frameLabel);
 

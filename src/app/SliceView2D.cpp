@@ -154,6 +154,12 @@ QPointF SliceView2D::toImage(const QPointF& position) const {
             visible_.top() + (position.y() - plot.top()) / plot.height() * visible_.height()};
 }
 
+QPointF SliceView2D::widgetPosition(const QPointF& imagePoint) const {
+    const QRectF plot = plotArea(rect());
+    return {plot.left() + (imagePoint.x() - visible_.left()) / visible_.width() * plot.width(),
+            plot.top() + (imagePoint.y() - visible_.top()) / visible_.height() * plot.height()};
+}
+
 double SliceView2D::horizontalValue(double x) const {
     return axis_ == scene::SliceAxis::InLine ? frame_.crosslineNumber(x) : frame_.inlineNumber(x);
 }

@@ -16,6 +16,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressDialog>
@@ -89,6 +90,9 @@ class AppTest : public QObject {
     void cancelledConversionLeavesNothing();
     void brokenSegyShowsErrorAndWindowStaysUsable();
     void screenshotShowsSlicesAndVolume();
+    void draggingSliceMovesIt();
+    void cameraDragRendersCoarseThenRefines();
+    void view2dZoomsAndTellsWhatIsUnderTheCursor();
     void exportWritesPngsOfChosenSize();
     void settingsPersistBetweenRuns();
 
@@ -502,6 +506,121 @@ void AppTest::screenshotShowsSlicesAndVolume() {
     view->renderNow();
     shot = view->grabFramebuffer();
     QVERIFY(near(shot.pixelColor(middle), background, 8));
+}
+
+namespace {
+
+// A world point in the widget's coordinates (origin top left).
+QPoint inWidget(vtkRenderer* renderer, const std::array<double, 3>& world, const QWidget* widget) {
+    renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* display = renderer->GetDisplayPoint();
+    const double ratio = widget->devicePixelRatioF();
+    return {static_cast<int>(std::lround(display[0] / ratio)),
+            widget->height() - 1 - static_cast<int>(std::lround(display[1] / ratio))};
+}
+
+}  // namespace
+
+void AppTest::draggingSliceMovesIt() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::SceneView3D* view = window->view3d();
+    const auto id = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(id.has_value());
+    for (const scene::SliceId other : scene->slices()) {
+        scene->setSliceVisible(other, other == *id);
+    }
+    scene->setVolumeVisible(false);
+    view->renderNow();
+    const scene::SurveyFrame& frame = scene->frame();
+    const std::int64_t start = scene->sliceIndex(*id);
+    const double sample = frame.samples.count / 2.0;
+    const double crossline = frame.crosslines.count / 2.0;
+    vtkRenderer* renderer = scene->renderer();
+    const QPoint grabbed = inWidget(renderer, frame.worldOf(sample, crossline, start), view);
+    // What is under the cursor: the slice's inline.
+    QVERIFY2(
+        view->describe(grabbed).startsWith(QString("inline %1,").arg(frame.inlineNumber(start))),
+        qPrintable(view->describe(grabbed)));
+
+    // Ctrl + left drag, as the user does it: the slice follows the cursor along its normal.
+    const QPoint to = inWidget(renderer, frame.worldOf(sample, crossline, start - 5), view);
+    QTest::mousePress(view, Qt::LeftButton, Qt::ControlModifier, grabbed);
+    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::ControlModifier);
+    QApplication::sendEvent(view, &move);
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::ControlModifier, to);
+    QCOMPARE(scene->sliceIndex(*id), start - 5);
+    // The spin box and the 2-D view follow.
+    QCOMPARE(window->slicesPanel()->positionSpin(*id)->value(), frame.inlineNumber(start - 5));
+    QCOMPARE(window->view2d()->index(), start - 5);
+}
+
+void AppTest::cameraDragRendersCoarseThenRefines() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    app::SceneView3D* view = window->view3d();
+    vtkCamera* camera = window->scene()->renderer()->GetActiveCamera();
+    double before[3];
+    camera->GetPosition(before);
+    QSignalSpy frames(view, &app::SceneView3D::frameRendered);
+    const QPoint centre(view->width() / 2, view->height() / 2);
+    QTest::mousePress(view, Qt::LeftButton, {}, centre);
+    for (int step = 1; step <= 5; ++step) {
+        QMouseEvent move(QEvent::MouseMove, centre + QPoint(12 * step, 4 * step), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &move);
+        QTest::qWait(30);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(60, 20));
+    QTRY_VERIFY_WITH_TIMEOUT(!frames.isEmpty() && !frames.back().at(1).toBool(), kWait);
+    double after[3];
+    camera->GetPosition(after);
+    QVERIFY(std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]) > 1e-3);
+    int coarse = 0;
+    for (const QList<QVariant>& frame : frames) {
+        coarse += frame.at(1).toBool() ? 1 : 0;
+    }
+    QVERIFY2(coarse > 0, "no frame rendered at the interactive level of detail while rotating");
+    QVERIFY(window->findChild<QLabel*>("frameTime")->text().contains("still frame"));
+}
+
+void AppTest::view2dZoomsAndTellsWhatIsUnderTheCursor() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    app::SliceView2D* view = window->view2d();
+    view->resize(600, 400);
+    const volume::Volume& volume = window->workArea()->volume;
+    const scene::SurveyFrame frame = window->scene()->frame();
+    const std::int64_t inlineIndex = view->index();
+    // Pixel (crossline 7, sample 30) of the inline section.
+    const QPointF at = view->widgetPosition({7.5, 30.5});
+    QCOMPARE(view->describe(at), QString("inline %1, crossline %2, %3 ms: %4")
+                                     .arg(frame.inlineNumber(inlineIndex))
+                                     .arg(frame.crosslineNumber(7))
+                                     .arg(frame.timeMs(30))
+                                     .arg(volume.at(30, 7, inlineIndex), 0, 'g', 5));
+    // A rectangle dragged with the left button is what the view shows next.
+    const QPoint from = view->widgetPosition({4.0, 10.0}).toPoint();
+    const QPoint to = view->widgetPosition({12.0, 40.0}).toPoint();
+    QTest::mousePress(view, Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, to);
+    const QRectF visible = view->visibleRect();
+    QVERIFY2(std::abs(visible.left() - 4.0) < 0.2 && std::abs(visible.right() - 12.0) < 0.2 &&
+                 std::abs(visible.top() - 10.0) < 0.2 && std::abs(visible.bottom() - 40.0) < 0.2,
+             qPrintable(QString("visible %1,%2 %3x%4")
+                            .arg(visible.left())
+                            .arg(visible.top())
+                            .arg(visible.width())
+                            .arg(visible.height())));
+    // The same pixel still tells the same.
+    QVERIFY(view->describe(view->widgetPosition({7.5, 30.5}))
+                .contains(QString("crossline %1,").arg(frame.crosslineNumber(7))));
+    view->showWholeSlice();
+    QCOMPARE(view->visibleRect(), QRectF(0, 0, frame.crosslines.count, frame.samples.count));
 }
 
 void AppTest::exportWritesPngsOfChosenSize() {

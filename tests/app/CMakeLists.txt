@@ -16,6 +16,9 @@ set(app_test_functions
   cancelledConversionLeavesNothing
   brokenSegyShowsErrorAndWindowStaysUsable
   screenshotShowsSlicesAndVolume
+  draggingSliceMovesIt
+  cameraDragRendersCoarseThenRefines
+  view2dZoomsAndTellsWhatIsUnderTheCursor
   exportWritesPngsOfChosenSize
   settingsPersistBetweenRuns)
 foreach(function IN LISTS app_test_functions)

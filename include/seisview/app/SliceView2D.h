@@ -34,6 +34,8 @@ class SliceView2D : public QWidget {
     QImage render(const QSize& size) const;
     /// The image of the slice itself: one pixel per trace and sample.
     const QImage& sliceImage() const { return image_; }
+    /// The widget position of an image coordinate (pixel (x, y) spans x..x+1, y..y+1).
+    QPointF widgetPosition(const QPointF& imagePoint) const;
     /// What is at a widget position: "inline 1010, crossline 2004, 120 ms: 0.153", or empty.
     QString describe(const QPointF& position) const;
 
