@@ -17,6 +17,14 @@ ScanOutcome scanSegy(const QString& path, const segy::OpenOptions& open,
         outcome.file = std::move(file);
     } catch (const std::exception& e) {
         outcome.error = messageOf(e);
+        segy::OpenOptions headers = open;
+        headers.headersOnly = true;
+        try {
+            outcome.headersOnly =
+                std::make_shared<const segy::SegyFile>(path.toStdString(), headers);
+        } catch (const std::exception&) {
+            // Not even the headers: the error above says why.
+        }
     }
     return outcome;
 }

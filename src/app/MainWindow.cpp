@@ -361,7 +361,7 @@ void MainWindow::openPath(const QString& path) {
     if (info.isDir() || !info.exists()) {
         openWorkArea(path);  // a missing path gets the work area layer's message
     } else {
-        createWorkArea(path)->open();
+        createWorkArea(path);
     }
 }
 
@@ -386,23 +386,14 @@ CreateWorkAreaDialog* MainWindow::createWorkArea(const QString& segyPath) {
         d_->ui.workAreaPanel->refresh();
         openWorkArea(path);
     });
+    connect(dialog, &CreateWorkAreaDialog::scanFinished, this, [this, dialog](bool ok) {
+        const ScanOutcome& scan = dialog->lastScan();
+        d_->ui.headersPanel->setFile(ok ? scan.file : scan.headersOnly);
+    });
     if (!segyPath.isEmpty()) {
         dialog->setSource(segyPath);
-        d_->ui.headersPanel->setFile(nullptr);
-        connect(dialog, &CreateWorkAreaDialog::scanFinished, this, [this, dialog](bool ok) {
-            if (ok) {
-                d_->ui.headersPanel->setFile(dialog->lastScan().file);
-            }
-        });
-        dialog->show();
-    } else {
-        connect(dialog, &CreateWorkAreaDialog::scanFinished, this, [this, dialog](bool ok) {
-            if (ok) {
-                d_->ui.headersPanel->setFile(dialog->lastScan().file);
-            }
-        });
-        dialog->show();
     }
+    dialog->show();
     return dialog;
 }
 

@@ -368,6 +368,30 @@ void AppTest::brokenSegyShowsErrorAndWindowStaysUsable() {
     QVERIFY(findBox(&window, app::kErrorBoxName) != nullptr);
     QVERIFY(failed.front().front().toString().contains("nowhere"));
     QVERIFY(window.scene() != nullptr);  // the open work area stays
+    findBox(&window, app::kErrorBoxName)->close();
+
+    // A file cut short after its headers: the error names the trace, the headers still show.
+    const QString cut = dir_.filePath("cut.sgy");
+    {
+        QFile source(survey_);
+        QVERIFY(source.open(QIODevice::ReadOnly));
+        QFile file(cut);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(source.read(3600 + 100));
+    }
+    QString cutMessage;
+    try {
+        segy::SegyFile file(cut.toStdString());
+    } catch (const segy::SegyError& e) {
+        cutMessage = QString::fromUtf8(e.what());
+    }
+    QVERIFY(!cutMessage.isEmpty());
+    app::CreateWorkAreaDialog* second = window.createWorkArea(cut);
+    QSignalSpy scannedCut(second, &app::CreateWorkAreaDialog::scanFinished);
+    QVERIFY(scannedCut.wait(kWait));
+    QCOMPARE(findBox(second, app::kErrorBoxName)->text(), cutMessage);
+    QCOMPARE(window.headersPanel()->textView()->toPlainText().split('\n').size(), 40);
+    QVERIFY(window.headersPanel()->textView()->toPlainText().startsWith("C 1"));
 }
 
 namespace {
@@ -506,6 +530,18 @@ void AppTest::screenshotShowsSlicesAndVolume() {
     view->renderNow();
     shot = view->grabFramebuffer();
     QVERIFY(near(shot.pixelColor(middle), background, 8));
+
+    // 4. Every renderer of the Renderer menu draws the opaque volume there.
+    scene->setTransferPreset(*scene::builtInPreset("opaque"));
+    for (const scene::RendererKind kind :
+         {scene::RendererKind::VtkFixed, scene::RendererKind::VtkGpu,
+          scene::RendererKind::Improved}) {
+        window->setRenderer(kind);
+        QCOMPARE(scene->rendererKind(), kind);
+        shot = view->grabFramebuffer();
+        QVERIFY2(!near(shot.pixelColor(middle), background, 8), scene::rendererName(kind));
+        QVERIFY2(near(shot.pixelColor(1, 1), background, 8), scene::rendererName(kind));
+    }
 }
 
 namespace {

@@ -19,6 +19,9 @@ namespace seisview::app {
 /// What a scan of a SEG-Y file found, or why it failed.
 struct ScanOutcome {
     std::shared_ptr<const segy::SegyFile> file;  // null when the scan failed
+    /// When the file does not open as a whole: its textual and binary headers alone, if those
+    /// can be read (they often tell why: a wrong format code, a wrong sample count).
+    std::shared_ptr<const segy::SegyFile> headersOnly;
     segy::Geometry geometry;
     QString error;  // the segy layer's message
 };
