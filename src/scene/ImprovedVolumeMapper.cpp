@@ -222,33 +222,10 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
                                                             in.zbuffer.data()) == 0) {
                 throw std::runtime_error("cannot read the depth buffer");
             }
-            vtkNew<vtkMatrix4x4> toWorld;
-            toWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(
-                renderer->GetTiledAspectRatio(), -1.0, 1.0));
-            toWorld->Invert();
-            const render::RayGenerator rays(worldCamera, width, height);
-            depth.width = width;
-            depth.height = height;
-            depth.distance.assign(in.zbuffer.size(), std::numeric_limits<double>::infinity());
-            bool any = false;
-            for (int y = 0; y < height; ++y) {
-                for (int x = 0; x < width; ++x) {
-                    const std::size_t i = static_cast<std::size_t>(y) * width + x;
-                    const float z = in.zbuffer[i];
-                    if (!(z < 1.0f)) {
-                        continue;  // the background: nothing in the way
-                    }
-                    const double ndc[4] = {2.0 * (x + 0.5) / width - 1.0,
-                                           2.0 * (y + 0.5) / height - 1.0, 2.0 * z - 1.0, 1.0};
-                    double world[4];
-                    toWorld->MultiplyPoint(ndc, world);
-                    const render::Ray ray = rays.ray(x, y);
-                    const render::Vec3 p{world[0] / world[3], world[1] / world[3],
-                                         world[2] / world[3]};
-                    depth.distance[i] = std::max(0.0, render::dot(p - ray.origin, ray.direction));
-                    any = true;
-                }
-            }
+            depth = depthFromZBuffer(in.zbuffer, width, height, camera,
+                                     renderer->GetTiledAspectRatio());
+            const bool any = std::any_of(depth.distance.begin(), depth.distance.end(),
+                                         [](double d) { return std::isfinite(d); });
             if (any) {
                 depthPointer = &depth;
             }

@@ -9,7 +9,9 @@
 #include <vtkPointData.h>
 #include <vtkVolumeProperty.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -141,6 +143,39 @@ render::Camera cameraOf(vtkCamera* camera) {
     c.parallel = camera->GetParallelProjection() != 0;
     c.parallelScale = camera->GetParallelScale();
     return c;
+}
+
+render::DepthImage depthFromZBuffer(const std::vector<float>& zbuffer, int width, int height,
+                                    vtkCamera* camera, double aspect) {
+    if (zbuffer.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+        throw std::invalid_argument("the depth buffer's size differs from the viewport's");
+    }
+    vtkNew<vtkMatrix4x4> toWorld;
+    toWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+    toWorld->Invert();
+    const render::RayGenerator rays(cameraOf(camera), width, height);
+    render::DepthImage depth;
+    depth.width = width;
+    depth.height = height;
+    depth.distance.assign(zbuffer.size(), std::numeric_limits<double>::infinity());
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * width + x;
+            const float z = zbuffer[i];
+            if (!(z < 1.0f)) {
+                continue;  // the background: nothing in the way
+            }
+            // The pixel's centre at its depth, back through the projection into the world.
+            const double ndc[4] = {2.0 * (x + 0.5) / width - 1.0, 2.0 * (y + 0.5) / height - 1.0,
+                                   2.0 * z - 1.0, 1.0};
+            double world[4];
+            toWorld->MultiplyPoint(ndc, world);
+            const render::Ray ray = rays.ray(x, y);
+            const render::Vec3 p{world[0] / world[3], world[1] / world[3], world[2] / world[3]};
+            depth.distance[i] = std::max(0.0, render::dot(p - ray.origin, ray.direction));
+        }
+    }
+    return depth;
 }
 
 PlacedView placedView(const vtkMatrix4x4* propMatrix, const double imageOrigin[3],

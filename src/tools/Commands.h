@@ -38,5 +38,7 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console);
 void addWorkAreaCommands(CLI::App& app, Action& action);
 void addScanCommand(CLI::App& app, Action& action);
 void addHeadersCommand(CLI::App& app, Action& action);
+/// `seis render` (RenderCommand.cpp): only where the scene layer and offscreen rendering are built.
+void addRenderCommand(CLI::App& app, Action& action);
 
 }  // namespace seisview::tools

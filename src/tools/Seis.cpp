@@ -18,6 +18,9 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     const Console console{errIsTerminal};
     addConvertCommand(app, action, console);
     addWorkAreaCommands(app, action);
+#ifdef SEISVIEW_WITH_RENDER_COMMAND
+    addRenderCommand(app, action);
+#endif
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
     try {
@@ -37,7 +40,7 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             err << "seis: " << e.what() << "\n";
         }
         if (parsed.empty()) {
-            err << "usage: seis <synth|scan|headers|convert|info|list|delete> ...; see seis "
+            err << "usage: seis <synth|scan|headers|convert|info|list|delete|render> ...; see seis "
                    "--help\n";
         }
         for (const CLI::App* command : parsed) {

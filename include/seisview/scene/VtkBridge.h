@@ -5,7 +5,10 @@
 #include <array>
 #include <optional>
 
+#include <vector>
+
 #include "seisview/render/Camera.h"
+#include "seisview/render/Image.h"
 #include "seisview/render/Reference.h"
 #include "seisview/render/TransferFunction.h"
 #include "seisview/volume/Volume.h"
@@ -34,6 +37,12 @@ render::TransferFunction transferOf(vtkVolumeProperty* property);
 
 /// The VTK camera as a render::Camera (same world).
 render::Camera cameraOf(vtkCamera* camera);
+
+/// Ray lengths from a renderer's depth buffer (window depths 0..1, rows from the bottom, the
+/// renderer's viewport): the distance along each pixel's ray (render::RayGenerator of the camera)
+/// to the geometry drawn there, +infinity where the depth is 1 (nothing drawn).
+render::DepthImage depthFromZBuffer(const std::vector<float>& zbuffer, int width, int height,
+                                    vtkCamera* camera, double aspect);
 
 /// A volume's frame: world = rotation * p + translation, p in the placement's coordinates
 /// (axis-aligned, spacing along the volume's axes), and the camera in that frame.

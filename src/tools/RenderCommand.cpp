@@ -1,0 +1,345 @@
+// seis render: a work area's scene rendered offscreen (OSMesa) to a PNG, with timing and, against
+// a reference image, the image metrics.
+
+#include <vtkCamera.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
+
+#include "Commands.h"
+#include "seisview/render/Reference.h"
+#include "seisview/scene/ImageFiles.h"
+#include "seisview/scene/ImprovedVolumeMapper.h"
+#include "seisview/scene/OffscreenWindow.h"
+#include "seisview/scene/Scene.h"
+#include "seisview/scene/VtkBridge.h"
+#include "seisview/tools/Seis.h"
+#include "seisview/volume/WorkAreaVolume.h"
+
+namespace seisview::tools {
+namespace {
+
+struct RenderOptions {
+    std::string workArea;
+    std::string output;
+    std::string size = "800x600";
+    double azimuth = 45.0;
+    double elevation = 30.0;
+    std::string renderer = "improved";
+    double sampleDistance = 0.0;
+    std::string transfer = "seismic-strong";
+    std::optional<double> inlineNumber;
+    std::optional<double> crosslineNumber;
+    std::optional<double> timeMs;
+    int frames = 1;
+    bool json = false;
+    std::string reference;
+    double verticalScale = 0.0;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+// A value outside the survey is a wrong command line for this work area: exit status 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+scene::TransferPreset transferPreset(const std::string& nameOrFile) {
+    if (const auto preset = scene::builtInPreset(nameOrFile)) {
+        return *preset;
+    }
+    std::error_code ignored;
+    if (!std::filesystem::exists(nameOrFile, ignored)) {
+        std::string names;
+        for (const scene::TransferPreset& p : scene::builtInPresets()) {
+            names += (names.empty() ? "" : ", ") + p.name;
+        }
+        throw UsageError("--transfer: '" + nameOrFile + "' is neither a preset (" + names +
+                         ") nor a file");
+    }
+    return scene::loadTransferPreset(nameOrFile);
+}
+
+// The slice position of a survey value, refused when it lies outside the survey.
+std::int64_t sliceIndex(const scene::SurveyFrame& frame, scene::SliceAxis axis, double value,
+                        const char* option) {
+    const double index = frame.indexOf(axis, value);
+    const std::int64_t count = frame.count(axis);
+    if (!(index >= -0.5 && index <= static_cast<double>(count) - 0.5)) {
+        const double first = frame.surveyValueOf(axis, 0.0);
+        const double last = frame.surveyValueOf(axis, static_cast<double>(count - 1));
+        std::ostringstream message;
+        message << option << " " << value << " is outside the survey (" << std::min(first, last)
+                << " to " << std::max(first, last) << ")";
+        throw UsageError(message.str());
+    }
+    return std::llround(index);
+}
+
+// World Z per ms so that time spans as much of the world as the longer line axis.
+double automaticVerticalScale(const workarea::Manifest& m) {
+    const double inlines = std::fabs(static_cast<double>(m.inlines.step)) * (m.inlines.count - 1);
+    const double crosslines =
+        std::fabs(static_cast<double>(m.crosslines.step)) * (m.crosslines.count - 1);
+    const double time = m.samples.intervalUs / 1000.0 * (m.samples.count - 1);
+    const double horizontal = std::max({inlines, crosslines, 1.0});
+    return time > 0.0 ? horizontal / time : 1.0;
+}
+
+int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
+    const std::smatch size = [&] {
+        std::smatch m;
+        static const std::regex pattern("([0-9]{1,5})x([0-9]{1,5})");
+        if (!std::regex_match(o.size, m, pattern)) {
+            throw UsageError("--size: '" + o.size + "' is not WIDTHxHEIGHT (e.g. 800x600)");
+        }
+        return m;
+    }();
+    const int width = std::stoi(size[1].str());
+    const int height = std::stoi(size[2].str());
+    if (width < 1 || height < 1 || width > 8192 || height > 8192) {
+        throw UsageError("--size: " + o.size + " is not within 1x1 .. 8192x8192");
+    }
+    const bool reference = o.renderer == "reference";
+    const scene::TransferPreset preset = transferPreset(o.transfer);
+
+    volume::OpenWorkArea workArea = volume::openWorkArea(o.workArea);
+    scene::Scene::Options sceneOptions;
+    sceneOptions.threeSlices = false;
+    sceneOptions.verticalScale =
+        o.verticalScale > 0.0 ? o.verticalScale : automaticVerticalScale(workArea.manifest);
+    scene::Scene view(std::move(workArea), sceneOptions);
+    if (o.inlineNumber) {
+        view.addSlice(scene::SliceAxis::InLine, sliceIndex(view.frame(), scene::SliceAxis::InLine,
+                                                           *o.inlineNumber, "--inline"));
+    }
+    if (o.crosslineNumber) {
+        view.addSlice(scene::SliceAxis::CrossLine,
+                      sliceIndex(view.frame(), scene::SliceAxis::CrossLine, *o.crosslineNumber,
+                                 "--crossline"));
+    }
+    if (o.timeMs) {
+        view.addSlice(scene::SliceAxis::TimeSlice,
+                      sliceIndex(view.frame(), scene::SliceAxis::TimeSlice, *o.timeMs, "--time"));
+    }
+    view.setTransferPreset(preset);
+    view.setSampleDistance(o.sampleDistance);
+    if (!reference) {
+        view.setRendererKind(*scene::rendererFromName(o.renderer));
+    }
+    view.setViewAngles(o.azimuth, o.elevation);
+
+    scene::OffscreenWindow window(width, height);
+    window.addRenderer(view.renderer());
+    struct Detach {
+        scene::OffscreenWindow& window;
+        scene::Scene& scene;
+        ~Detach() { window.removeRenderer(scene.renderer()); }
+    } detach{window, view};
+    view.renderer()->ResetCameraClippingRange();
+
+    std::vector<double> frameMs;
+    std::vector<double> samples;
+    double warmupMs = 0.0;
+    render::Image image;
+    if (reference) {
+        // The slices drawn by VTK, then the reference renderer's volume over them, its rays
+        // ending at the slices' depth.
+        view.setVolumeVisible(false);
+        window.render();
+        const render::Image slices = window.image();
+        render::DepthImage depth;
+        const bool anySlice = !view.slices().empty();
+        if (anySlice) {
+            std::vector<float> z(static_cast<std::size_t>(width) * height);
+            if (window.window()->GetZbufferData(0, 0, width - 1, height - 1, z.data()) == 0) {
+                throw std::runtime_error("cannot read the depth buffer of the slices");
+            }
+            depth = scene::depthFromZBuffer(z, width, height, view.renderer()->GetActiveCamera(),
+                                            view.renderer()->GetTiledAspectRatio());
+        }
+        const double spacing[3] = {view.frame().dataSpacing()[0], view.frame().dataSpacing()[1],
+                                   view.frame().dataSpacing()[2]};
+        const double origin[3] = {0.0, 0.0, 0.0};
+        const scene::PlacedView placed =
+            scene::placedView(view.volumeProp()->GetMatrix(), origin, spacing,
+                              scene::cameraOf(view.renderer()->GetActiveCamera()));
+        for (int f = -1; f < o.frames; ++f) {
+            render::RenderReport report;
+            const auto start = Clock::now();
+            const render::Image volume = render::renderReference(
+                view.workArea().volume, placed.placement, placed.camera, view.transferFunction(),
+                width, height, {}, anySlice ? &depth : nullptr, &report);
+            const double ms = millisecondsSince(start);
+            if (f < 0) {
+                warmupMs = ms;
+            } else {
+                frameMs.push_back(ms);
+                samples.push_back(static_cast<double>(report.samples));
+            }
+            image = render::Image(width, height);
+            for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+                const float a = volume.rgba[i + 3];
+                for (int c = 0; c < 3; ++c) {
+                    image.rgba[i + c] = volume.rgba[i + c] + (1.0f - a) * slices.rgba[i + c];
+                }
+                image.rgba[i + 3] = 1.0f;
+            }
+        }
+    } else {
+        auto* improved = scene::ImprovedVolumeMapper::SafeDownCast(view.volumeProp()->GetMapper());
+        for (int f = -1; f < o.frames; ++f) {
+            const auto start = Clock::now();
+            window.render();
+            const double ms = millisecondsSince(start);
+            if (improved != nullptr && !improved->GetLastError().empty()) {
+                throw std::runtime_error("the improved renderer drew nothing: " +
+                                         improved->GetLastError());
+            }
+            if (f < 0) {
+                warmupMs = ms;
+            } else {
+                frameMs.push_back(ms);
+                if (improved != nullptr) {
+                    samples.push_back(static_cast<double>(improved->GetLastReport().samples));
+                }
+            }
+        }
+        image = window.image();
+    }
+
+    std::optional<render::ImageError> error;
+    if (!o.reference.empty()) {
+        const render::Image expected = scene::readPng(o.reference);
+        if (expected.width != width || expected.height != height) {
+            err << "seis render: " << o.reference << ": the reference is " << expected.width << "x"
+                << expected.height << ", the rendering " << width << "x" << height << "\n";
+            return kFailure;
+        }
+        render::Image rounded = image;  // as the PNG will hold it
+        for (float& v : rounded.rgba) {
+            v = static_cast<float>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) / 255.0f;
+        }
+        error = render::compareImages(rounded, expected);
+    }
+    scene::writePng(image, o.output);
+
+    const double msPerFrame = median(frameMs);
+    const double samplesPerFrame = median(samples);
+    if (o.json) {
+        nlohmann::ordered_json j;
+        j["renderer"] = o.renderer;
+        j["width"] = width;
+        j["height"] = height;
+        j["frames"] = o.frames;
+        j["ms_per_frame"] = msPerFrame;
+        j["warmup_ms"] = warmupMs;
+        // VTK's mappers do not say how many samples they take.
+        j["samples_per_second"] = samples.empty() || msPerFrame <= 0.0
+                                      ? nlohmann::ordered_json()
+                                      : nlohmann::ordered_json(samplesPerFrame / msPerFrame * 1e3);
+        j["samples_per_frame"] =
+            samples.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(samplesPerFrame);
+        j["output"] = o.output;
+        j["transfer"] = preset.name.empty() ? o.transfer : preset.name;
+        j["azimuth"] = o.azimuth;
+        j["elevation"] = o.elevation;
+        j["vertical_scale"] = view.frame().verticalScale;
+        j["sample_distance"] =
+            reference ? nlohmann::ordered_json() : nlohmann::ordered_json(view.sampleDistance());
+        nlohmann::ordered_json slices = nlohmann::ordered_json::object();
+        for (scene::SliceId id : view.slices()) {
+            slices[scene::sliceAxisName(view.sliceAxis(id))] = view.slicePosition(id);
+        }
+        j["slices"] = slices;
+        if (error) {
+            j["reference"] = {
+                {"path", o.reference},
+                {"rmse", error->rmse},
+                {"psnr", std::isfinite(error->psnr) ? nlohmann::ordered_json(error->psnr)
+                                                    : nlohmann::ordered_json()},
+                {"max_difference", error->maxDifference},
+                {"share_off_by_2", error->shareOffBy2}};
+        }
+        out << j.dump() << "\n";
+    } else {
+        out << "wrote " << o.output << " (" << width << "x" << height << ", " << o.renderer << ", "
+            << msPerFrame << " ms per frame)\n";
+        if (error) {
+            out << "against " << o.reference << ": RMSE " << error->rmse << ", max difference "
+                << error->maxDifference << " (1/255)\n";
+        }
+    }
+    return kSuccess;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, Action& action) {
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* command = app.add_subcommand(
+        "render", "render a work area offscreen to a PNG (the volume, and slices if asked)");
+    command->add_option("workarea", o->workArea, "the work area folder")->required();
+    command->add_option("-o,--output", o->output, "the PNG file to write")->required();
+    command->add_option("--size", o->size, "image size WIDTHxHEIGHT (800x600)");
+    command
+        ->add_option("--azimuth", o->azimuth,
+                     "degrees about the vertical: 0 looks from the first inline, 90 from the "
+                     "last crossline (45)")
+        ->check(CLI::Range(-360.0, 360.0));
+    command->add_option("--elevation", o->elevation, "degrees above the horizontal (30)")
+        ->check(CLI::Range(-89.0, 89.0));
+    command->add_option("--renderer", o->renderer, "improved, vtk-fixed, vtk-gpu or reference")
+        ->check(CLI::IsMember({"improved", "vtk-fixed", "vtk-gpu", "reference"}));
+    command
+        ->add_option("--sample-distance", o->sampleDistance,
+                     "world distance between samples along a ray (0: half the smallest spacing)")
+        ->check(CLI::Range(0.0, 1e9));
+    command->add_option("--transfer", o->transfer,
+                        "a preset (seismic-strong, seismic-soft, grey-strong, opaque, "
+                        "transparent) or a preset JSON file");
+    command->add_option("--inline", o->inlineNumber, "an inline section at this inline number");
+    command->add_option("--crossline", o->crosslineNumber,
+                        "a crossline section at this crossline number");
+    command->add_option("--time", o->timeMs, "a time slice at this time (ms)");
+    command->add_option("--frames", o->frames, "frames timed after one warm-up (1)")
+        ->check(CLI::Range(1, 10000));
+    command->add_flag("--json", o->json, "print one JSON object");
+    command->add_option("--reference", o->reference,
+                        "a PNG to compare the rendering with (image metrics)");
+    command
+        ->add_option("--vertical-scale", o->verticalScale,
+                     "world units per ms along time (0: time as long as the longer line axis)")
+        ->check(CLI::Range(0.0, 1e9));
+    command->callback([o, &action] {
+        action = [o](std::ostream& out, std::ostream& err) {
+            try {
+                return runRender(*o, out, err);
+            } catch (const UsageError& e) {
+                err << "seis render: " << e.what() << "\n";
+                return static_cast<int>(kUsage);
+            }
+        };
+    });
+}
+
+}  // namespace seisview::tools
