@@ -1,0 +1,186 @@
+// seis render, run as a child process: the image, the JSON report, the metrics against a
+// reference, and refusals with exit status 1 (input) or 2 (command line).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "SeisProcess.h"
+#include "TestSupport.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using seisview::test::containsInsensitive;
+using seisview::test::exitedWith;
+using seisview::test::parseJson;
+using seisview::test::run;
+using seisview::test::RunResult;
+using seisview::test::TempDir;
+
+// A PNG's size from its IHDR chunk.
+std::pair<int, int> pngSize(const fs::path& path) {
+    const std::vector<std::uint8_t> b = seisview::test::readFile(path);
+    if (b.size() < 24 || b[1] != 'P' || b[2] != 'N' || b[3] != 'G') {
+        return {0, 0};
+    }
+    const auto be32 = [&](std::size_t at) {
+        return static_cast<int>((b[at] << 24) | (b[at + 1] << 16) | (b[at + 2] << 8) | b[at + 3]);
+    };
+    return {be32(16), be32(20)};
+}
+
+class RenderCommand : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        folder_ = std::make_unique<TempDir>();
+        ASSERT_NO_FATAL_FAILURE(seisview::test::synth(
+            *folder_ / "s.sgy", {"--inlines", "16", "--crosslines", "12", "--samples", "40",
+                                 "--first-inline", "500", "--inline-step", "2"}));
+        const RunResult r =
+            run({"convert", (*folder_ / "s.sgy").string(), (*folder_ / "wa").string()});
+        ASSERT_TRUE(exitedWith(r, 0)) << r;
+    }
+    static void TearDownTestSuite() { folder_.reset(); }
+    static std::string workArea() { return (*folder_ / "wa").string(); }
+
+    RunResult render(std::vector<std::string> extra) {
+        std::vector<std::string> args = {"render", workArea()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return run(args);
+    }
+    static void expectUsage(const RunResult& r, const std::string& part) {
+        EXPECT_TRUE(exitedWith(r, 2)) << r;
+        EXPECT_TRUE(containsInsensitive(r.err, part)) << r;
+        EXPECT_EQ(r.out, "") << r;
+    }
+    static void expectFailure(const RunResult& r, const std::string& part) {
+        EXPECT_TRUE(exitedWith(r, 1)) << r;
+        EXPECT_TRUE(containsInsensitive(r.err, part)) << r;
+    }
+
+    TempDir dir_;
+    static std::unique_ptr<TempDir> folder_;
+};
+std::unique_ptr<TempDir> RenderCommand::folder_;
+
+TEST_F(RenderCommand, WritesThePngAndReportsTheTiming) {
+    const fs::path out = dir_ / "volume.png";
+    const RunResult r = render({"-o", out.string(), "--size", "64x48", "--frames", "3", "--json",
+                                "--inline", "510", "--time", "80"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    EXPECT_EQ(pngSize(out), (std::pair<int, int>{64, 48}));
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["renderer"], "improved");
+    EXPECT_EQ(j["width"], 64);
+    EXPECT_EQ(j["height"], 48);
+    EXPECT_EQ(j["frames"], 3);
+    EXPECT_GT(j["ms_per_frame"].get<double>(), 0.0);
+    EXPECT_GT(j["samples_per_second"].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(j["slices"]["inline"].get<double>(), 510.0);
+    EXPECT_DOUBLE_EQ(j["slices"]["time"].get<double>(), 80.0);
+    EXPECT_FALSE(j.contains("reference"));
+    std::size_t entries = 0;
+    for (const auto& e : fs::directory_iterator(dir_.path())) {
+        (void)e;
+        ++entries;
+    }
+    EXPECT_EQ(entries, 1u) << "a temporary file was left behind";
+}
+
+TEST_F(RenderCommand, ComparesWithAReference) {
+    const fs::path first = dir_ / "first.png";
+    ASSERT_TRUE(exitedWith(render({"-o", first.string(), "--size", "48x40"}), 0));
+    // The same rendering again: identical.
+    RunResult r = render({"-o", (dir_ / "again.png").string(), "--size", "48x40", "--json",
+                          "--reference", first.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["reference"]["rmse"], 0.0);
+    EXPECT_EQ(j["reference"]["max_difference"], 0.0);
+    EXPECT_TRUE(j["reference"]["psnr"].is_null());  // infinite
+    // The reference renderer agrees with ours, slices included.
+    const fs::path ours = dir_ / "ours.png";
+    ASSERT_TRUE(exitedWith(
+        render({"-o", ours.string(), "--size", "48x40", "--crossline", "2005", "--time", "60"}),
+        0));
+    r = render({"-o", (dir_ / "truth.png").string(), "--size", "48x40", "--crossline", "2005",
+                "--time", "60", "--renderer", "reference", "--json", "--reference", ours.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["renderer"], "reference");
+    EXPECT_LT(j["reference"]["rmse"].get<double>(), 2.0);
+    EXPECT_GT(j["reference"]["rmse"].get<double>(), 0.0);
+}
+
+TEST_F(RenderCommand, VtkRenderersRenderTheSameScene) {
+    const fs::path ours = dir_ / "ours.png";
+    ASSERT_TRUE(exitedWith(render({"-o", ours.string(), "--size", "48x40"}), 0));
+    for (const char* renderer : {"vtk-fixed", "vtk-gpu"}) {
+        const RunResult r =
+            render({"-o", (dir_ / (std::string(renderer) + ".png")).string(), "--size", "48x40",
+                    "--renderer", renderer, "--json", "--reference", ours.string()});
+        ASSERT_TRUE(exitedWith(r, 0)) << r;
+        json j;
+        ASSERT_TRUE(parseJson(r.out, j)) << r;
+        EXPECT_EQ(j["renderer"], renderer);
+        EXPECT_TRUE(j["samples_per_second"].is_null()) << "VTK does not count its samples";
+        EXPECT_LT(j["reference"]["rmse"].get<double>(), 10.0) << renderer;
+    }
+}
+
+TEST_F(RenderCommand, BadCommandLinesExit2) {
+    const std::string out = (dir_ / "x.png").string();
+    expectUsage(run({"render", workArea()}), "--output");
+    expectUsage(render({"-o", out, "--size", "64"}), "--size");
+    expectUsage(render({"-o", out, "--size", "0x10"}), "--size");
+    expectUsage(render({"-o", out, "--size", "99999x10"}), "--size");
+    expectUsage(render({"-o", out, "--renderer", "raytracer"}), "--renderer");
+    expectUsage(render({"-o", out, "--frames", "0"}), "--frames");
+    expectUsage(render({"-o", out, "--elevation", "95"}), "--elevation");
+    expectUsage(render({"-o", out, "--sample-distance", "-1"}), "--sample-distance");
+    expectUsage(render({"-o", out, "--transfer", "no-such-preset"}), "no-such-preset");
+    const RunResult outside = render({"-o", out, "--inline", "400"});
+    expectUsage(outside, "500 to 530");
+    expectUsage(render({"-o", out, "--time", "1e6"}), "--time");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(RenderCommand, BrokenInputsExit1) {
+    const std::string out = (dir_ / "x.png").string();
+    expectFailure(run({"render", (dir_ / "missing").string(), "-o", out}), "missing");
+    // A work area whose volume file is cut short.
+    const fs::path broken = dir_ / "broken";
+    fs::copy(workArea(), broken, fs::copy_options::recursive);
+    fs::resize_file(broken / "volume.vti", fs::file_size(broken / "volume.vti") / 2);
+    expectFailure(run({"render", broken.string(), "-o", out}), "volume.vti");
+    // A manifest that is not JSON.
+    const fs::path bad = dir_ / "bad";
+    fs::copy(workArea(), bad, fs::copy_options::recursive);
+    std::ofstream(bad / "workarea.json") << "{ not json";
+    expectFailure(run({"render", bad.string(), "-o", out}), "workarea.json");
+    // A transfer preset file that is malformed.
+    const fs::path preset = dir_ / "preset.json";
+    std::ofstream(preset) << R"({"opacity": [[0, 7]]})";
+    expectFailure(render({"-o", out, "--transfer", preset.string()}), "preset.json");
+    // A reference that is not a PNG, or of another size.
+    const fs::path text = dir_ / "ref.png";
+    std::ofstream(text) << "not a png";
+    expectFailure(render({"-o", out, "--reference", text.string()}), "ref.png");
+    const fs::path small = dir_ / "small.png";
+    ASSERT_TRUE(exitedWith(render({"-o", small.string(), "--size", "20x10"}), 0));
+    expectFailure(render({"-o", out, "--size", "30x10", "--reference", small.string()}),
+                  "small.png");
+    // An output folder that does not exist.
+    const fs::path nowhere = dir_ / "no" / "such" / "x.png";
+    expectFailure(render({"-o", nowhere.string(), "--size", "20x10"}), nowhere.string());
+    EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
