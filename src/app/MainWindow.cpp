@@ -207,28 +207,10 @@ void MainWindow::setupViews() {
             &QAction::setChecked);
     connect(ui.actionExport3d, &QAction::triggered, this, [this] { askExport(true); });
     connect(ui.actionExport2d, &QAction::triggered, this, [this] { askExport(false); });
-    connect(ui.actionLoadTransfer, &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Load transfer function"), {},
-                                                          tr("JSON (*.json);;All files (*)"));
-        if (!path.isEmpty()) {
-            try {
-                d_->transfer->load(path);
-            } catch (const std::exception& e) {
-                showError(this, tr("Load transfer function"), messageOf(e));
-            }
-        }
-    });
-    connect(ui.actionSaveTransfer, &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save transfer function"), {},
-                                                          tr("JSON (*.json)"));
-        if (!path.isEmpty()) {
-            try {
-                d_->transfer->save(path);
-            } catch (const std::exception& e) {
-                showError(this, tr("Save transfer function"), messageOf(e));
-            }
-        }
-    });
+    connect(ui.actionLoadTransfer, &QAction::triggered, d_->transfer,
+            &TransferFunctionEditor::loadWithDialog);
+    connect(ui.actionSaveTransfer, &QAction::triggered, d_->transfer,
+            &TransferFunctionEditor::saveWithDialog);
 
     connect(d_->slices, &SlicesPanel::sceneChanged, this, render3d);
     const auto follow2d = [this](scene::SliceId id) {

@@ -253,31 +253,8 @@ TransferFunctionEditor::TransferFunctionEditor(QWidget* parent) : QWidget(parent
         preset_.opacity = curve_->points();
         changed(dragging);
     });
-    connect(loadButton, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Load transfer function"), {},
-                                                          tr("JSON (*.json);;All files (*)"));
-        if (path.isEmpty()) {
-            return;
-        }
-        try {
-            load(path);
-        } catch (const std::exception& e) {
-            showError(this, tr("Load transfer function"), messageOf(e));
-        }
-    });
-    connect(saveButton, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(
-            this, tr("Save transfer function"), QString::fromStdString(preset_.name) + ".json",
-            tr("JSON (*.json)"));
-        if (path.isEmpty()) {
-            return;
-        }
-        try {
-            save(path);
-        } catch (const std::exception& e) {
-            showError(this, tr("Save transfer function"), messageOf(e));
-        }
-    });
+    connect(loadButton, &QPushButton::clicked, this, &TransferFunctionEditor::loadWithDialog);
+    connect(saveButton, &QPushButton::clicked, this, &TransferFunctionEditor::saveWithDialog);
     setPreset(scene::builtInPresets().front());
 }
 
@@ -348,6 +325,33 @@ void TransferFunctionEditor::changed(bool dragging) {
         }
     }
     emit presetChanged(preset_, dragging);
+}
+
+void TransferFunctionEditor::loadWithDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load transfer function"), {},
+                                                      tr("JSON (*.json);;All files (*)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    try {
+        load(path);
+    } catch (const std::exception& e) {
+        showError(this, tr("Load transfer function"), messageOf(e));
+    }
+}
+
+void TransferFunctionEditor::saveWithDialog() {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save transfer function"), QString::fromStdString(preset_.name) + ".json",
+        tr("JSON (*.json)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    try {
+        save(path);
+    } catch (const std::exception& e) {
+        showError(this, tr("Save transfer function"), messageOf(e));
+    }
 }
 
 void TransferFunctionEditor::save(const QString& path) const {

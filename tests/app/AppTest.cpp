@@ -274,6 +274,31 @@ void AppTest::transferEditorChangesMapperTables() {
     QVERIFY2(
         rgb[0] < 0.05 && rgb[1] < 0.05 && rgb[2] < 0.05,
         qPrintable(QString("colour at the low clip %1 %2 %3").arg(rgb[0]).arg(rgb[1]).arg(rgb[2])));
+
+    // Saved as JSON and loaded again: the same preset, and the scene follows the load.
+    const QString saved = dir_.filePath("edited.json");
+    editor->save(saved);
+    const scene::TransferPreset edited = editor->preset();
+    editor->setPreset(*scene::builtInPreset("transparent"));
+    editor->load(saved);
+    QCOMPARE(editor->preset().opacity, edited.opacity);
+    QCOMPARE(editor->preset().colorMap, scene::ColorMapName::Grey);
+    property->GetRGBTransferFunction()->GetColor(range.low, rgb);
+    QVERIFY(rgb[0] < 0.05);
+    // A broken file is refused with its name; the editor keeps what it had.
+    const QString broken = dir_.filePath("broken.json");
+    {
+        QFile file(broken);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("{\"name\": \"x\", \"opacity\": 3}");
+    }
+    try {
+        editor->load(broken);
+        QFAIL("a broken transfer function file was accepted");
+    } catch (const std::exception& e) {
+        QVERIFY2(QString(e.what()).contains("broken.json"), e.what());
+    }
+    QCOMPARE(editor->preset().opacity, edited.opacity);
 }
 
 void AppTest::conversionFromDialogCompletes() {

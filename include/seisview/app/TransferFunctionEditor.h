@@ -78,6 +78,9 @@ class TransferFunctionEditor : public QWidget {
     /// Saves or loads the preset as JSON; throws std::runtime_error naming the file.
     void save(const QString& path) const;
     void load(const QString& path);
+    /// The same, the file chosen in a dialog and errors shown in a message box.
+    void loadWithDialog();
+    void saveWithDialog();
 
     OpacityCurveWidget* curve() const { return curve_; }
     QComboBox* presetCombo() const { return presetCombo_; }
