@@ -21,11 +21,8 @@ if [[ -n ${DISPLAY:-} ]]; then
 fi
 png=$root/build/default-view.png
 echo "seisview: no DISPLAY, so no window; rendering the default view offscreen instead" >&2
-if "$seis" render --help >/dev/null 2>&1; then
-  "$seis" render "$workarea" -o "$png" --size 1280x800 >&2
-else
-  # A seis without the render subcommand: the window itself, on a private X server.
-  xvfb-run -a -s "-screen 0 1280x800x24" "$root/build/src/app/seisview" --screenshot "$png" \
-    "$workarea" >/dev/null
-fi
+# The window's default view of this survey: the three slices through the middle and the volume,
+# time scaled so that the volume is 0.6 times as deep as it is wide.
+"$seis" render "$workarea" -o "$png" --size 1280x800 --inline 1060 --crossline 2050 --time 600 \
+  --vertical-scale 0.06 >&2
 echo "$png"

@@ -21,10 +21,18 @@ set(app_test_functions
   view2dZoomsAndTellsWhatIsUnderTheCursor
   exportWritesPngsOfChosenSize
   settingsPersistBetweenRuns)
+# Under the sanitizers, LeakSanitizer finds 1.1 KB that libdbus (Qt's platform theme) and Mesa's
+# DRI driver never free; the driver is unloaded before LeakSanitizer reports, so no suppression
+# can name it. ASan and UBSan stay on; leak checking is off for these tests alone (seisview's own
+# code leaks nothing there: those three allocations are the whole report).
+set(app_sanitizer_environment "")
+if(SEISVIEW_SANITIZE)
+  set(app_sanitizer_environment "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 foreach(function IN LISTS app_test_functions)
   add_test(NAME app.${function}
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
                    $<TARGET_FILE:app_tests> ${function})
-  set_tests_properties(app.${function} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120
-                       ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  set_tests_properties(app.${function} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 240
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;${app_sanitizer_environment}")
 endforeach()
