@@ -3,13 +3,10 @@
 #include <QVTKInteractor.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkImageData.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 #include <QMouseEvent>
 
 #include <cmath>
@@ -188,36 +185,21 @@ void SceneView3D::onRendered(vtkObject*, unsigned long, void*) {
 }
 
 QImage SceneView3D::renderImage(const QSize& size) {
-    vtkRenderWindow* window = renderWindow();
-    const int* current = window->GetSize();
-    if (current[0] <= 0 || current[1] <= 0 || size.isEmpty()) {
+    if (size.isEmpty()) {
         return {};
     }
-    // Whole multiples of the window, rendered in tiles by VTK, then cut to the size asked for.
-    const int scale =
-        static_cast<int>(std::ceil(std::max(static_cast<double>(size.width()) / current[0],
-                                            static_cast<double>(size.height()) / current[1])));
+    // A still frame at the view's own resolution, scaled and cut to the size asked for. (VTK's
+    // tiled rendering, vtkWindowToImageFilter with a scale, puts the ray-cast image of the volume
+    // mappers in every tile: it cannot make a larger picture of this scene.)
     if (scene_ != nullptr) {
         scene_->setInteractive(false);
     }
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->SetScale(std::max(scale, 1));
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOn();
-    grab->Update();
-    vtkImageData* image = grab->GetOutput();
-    int dims[3];
-    image->GetDimensions(dims);
-    QImage full(dims[0], dims[1], QImage::Format_RGB888);
-    const auto* pixels = static_cast<const unsigned char*>(image->GetScalarPointer());
-    for (int y = 0; y < dims[1]; ++y) {  // VTK's rows start at the bottom
-        std::copy_n(pixels + static_cast<std::size_t>(y) * dims[0] * 3, dims[0] * 3,
-                    full.scanLine(dims[1] - 1 - y));
+    const QImage frame = grabFramebuffer();
+    if (frame.isNull()) {
+        return {};
     }
     const QImage scaled =
-        full.scaled(size, Qt::KeepAspectRatioByExpanding, Qt::SmoothTransformation);
+        frame.scaled(size, Qt::KeepAspectRatioByExpanding, Qt::SmoothTransformation);
     return scaled.copy((scaled.width() - size.width()) / 2, (scaled.height() - size.height()) / 2,
                        size.width(), size.height());
 }

@@ -692,6 +692,28 @@ void AppTest::exportWritesPngsOfChosenSize() {
     window->export3d(png3d, {320, 200});
     window->export2d(png2d, {300, 240});
     QCOMPARE(QImage(png3d).size(), QSize(320, 200));
+    // Larger than the view: the same picture (scaled back down, it matches the view's frame).
+    const QSize viewSize = window->view3d()->size();
+    const QSize big(viewSize.width() * 3 / 2, viewSize.height() * 3 / 2);
+    const QString pngBig = dir_.filePath("view-big.png");
+    window->export3d(pngBig, big);
+    const QImage bigImage(pngBig);
+    QCOMPARE(bigImage.size(), big);
+    const QImage small = window->view3d()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    const QImage shrunk =
+        bigImage.scaled(small.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
+            .convertToFormat(QImage::Format_RGB32);
+    double difference = 0.0;
+    for (int y = 0; y < small.height(); ++y) {
+        for (int x = 0; x < small.width(); ++x) {
+            const QRgb a = small.pixel(x, y);
+            const QRgb b = shrunk.pixel(x, y);
+            difference += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) +
+                          std::abs(qBlue(a) - qBlue(b));
+        }
+    }
+    difference /= 3.0 * small.width() * small.height();
+    QVERIFY2(difference < 12.0, qPrintable(QString("mean difference %1 of 255").arg(difference)));
     QCOMPARE(QImage(png2d).size(), QSize(300, 240));
 }
 

@@ -28,7 +28,7 @@ class SceneView3D : public QVTKOpenGLNativeWidget {
     void renderNow();
     /// Renders a frame at the interactive level of detail (while something is being dragged).
     void renderInteractive();
-    /// The view rendered at `size` pixels (larger than the window: rendered in tiles).
+    /// A still frame of the view scaled to `size` pixels (cut to its aspect ratio).
     QImage renderImage(const QSize& size);
     double lastFrameSeconds() const { return lastFrameSeconds_; }
     /// What is under a widget position (Qt's coordinates, origin top left), or empty.
