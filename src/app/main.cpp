@@ -28,9 +28,22 @@ int main(int argc, char** argv) {
     parser.addOption(screenshot);
     parser.addPositionalArgument("path", "a work area folder, or a SEG-Y file to make one from",
                                  "[WORKAREA | FILE.sgy]");
-    parser.process(application);  // exits with status 0 for --help, 1 for an unknown option
+    // A wrong command line exits with 2, as `seis` does (QCommandLineParser::process gives 1).
+    if (!parser.parse(QApplication::arguments())) {
+        std::fprintf(stderr, "seisview: %s\n%s", qPrintable(parser.errorText()),
+                     qPrintable(parser.helpText()));
+        return 2;
+    }
+    if (parser.isSet("help")) {
+        parser.showHelp(0);
+    }
+    if (parser.isSet("version")) {
+        parser.showVersion();
+    }
     if (parser.positionalArguments().size() > 1) {
-        parser.showHelp(2);
+        std::fprintf(stderr, "seisview: one work area or SEG-Y file at most\n%s",
+                     qPrintable(parser.helpText()));
+        return 2;
     }
 
     seisview::app::MainWindow window;
