@@ -245,8 +245,15 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         }
         lastReport_ = render::RenderReport();
         const auto start = std::chrono::steady_clock::now();
+        if (view.mirrored && depthPointer != nullptr) {
+            flipColumns(depth);
+        }
         lastImage_ = in.caster->render(view.camera, in.transfer, width, height, options,
                                        depthPointer, &lastReport_);
+        if (view.mirrored) {
+            flipColumns(lastImage_);
+            flipColumns(depth);
+        }
         lastSeconds_ =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         lastDepth_ = std::move(depth);

@@ -180,7 +180,12 @@ render::DepthImage depthFromZBuffer(const std::vector<float>& zbuffer, int width
 
 PlacedView placedView(const vtkMatrix4x4* propMatrix, const double imageOrigin[3],
                       const double imageSpacing[3], const render::Camera& worldCamera) {
-    const auto m = [&](int r, int c) { return propMatrix->GetElement(r, c); };
+    // A mirroring matrix is rendered in the world mirrored across X = 0 (row 0 negated).
+    const double raw = vtkMatrix4x4::Determinant(*propMatrix->Element);
+    const bool mirrored = raw < 0.0;
+    const auto m = [&](int r, int c) {
+        return (mirrored && r == 0 ? -1.0 : 1.0) * propMatrix->GetElement(r, c);
+    };
     if (m(3, 0) != 0.0 || m(3, 1) != 0.0 || m(3, 2) != 0.0 || m(3, 3) != 1.0) {
         throw std::invalid_argument("the volume's matrix is projective");
     }
@@ -208,8 +213,9 @@ PlacedView placedView(const vtkMatrix4x4* propMatrix, const double imageOrigin[3
                                R[1] * (R[3] * R[8] - R[5] * R[6]) +
                                R[2] * (R[3] * R[7] - R[4] * R[6]);
     if (determinant < 0.0) {
-        throw std::invalid_argument("the volume's matrix mirrors");
+        throw std::invalid_argument("the volume's matrix mirrors");  // not after the flip above
     }
+    view.mirrored = mirrored;
     view.translation = {m(0, 3), m(1, 3), m(2, 3)};
     for (int c = 0; c < 3; ++c) {
         if (!(imageSpacing[c] > 0.0)) {
@@ -228,11 +234,36 @@ PlacedView placedView(const vtkMatrix4x4* propMatrix, const double imageOrigin[3
                             R[1] * w.x + R[4] * w.y + R[7] * w.z,
                             R[2] * w.x + R[5] * w.y + R[8] * w.z};
     };
+    const auto mirror = [&](render::Vec3 v) {
+        if (mirrored) {
+            v.x = -v.x;
+        }
+        return v;
+    };
     view.camera = worldCamera;
-    view.camera.position = toFrame(worldCamera.position, true);
-    view.camera.focalPoint = toFrame(worldCamera.focalPoint, true);
-    view.camera.viewUp = toFrame(worldCamera.viewUp, false);
+    view.camera.position = toFrame(mirror(worldCamera.position), true);
+    view.camera.focalPoint = toFrame(mirror(worldCamera.focalPoint), true);
+    view.camera.viewUp = toFrame(mirror(worldCamera.viewUp), false);
     return view;
+}
+
+void flipColumns(render::Image& image) {
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width / 2; ++x) {
+            float* a = image.pixel(x, y);
+            float* b = image.pixel(image.width - 1 - x, y);
+            for (int c = 0; c < 4; ++c) {
+                std::swap(a[c], b[c]);
+            }
+        }
+    }
+}
+
+void flipColumns(render::DepthImage& depth) {
+    for (int y = 0; y < depth.height; ++y) {
+        auto row = depth.distance.begin() + static_cast<std::ptrdiff_t>(y) * depth.width;
+        std::reverse(row, row + depth.width);
+    }
 }
 
 }  // namespace seisview::scene

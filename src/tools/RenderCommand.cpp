@@ -186,9 +186,16 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         for (int f = -1; f < o.frames; ++f) {
             render::RenderReport report;
             const auto start = Clock::now();
-            const render::Image volume = render::renderReference(
+            render::DepthImage frameDepth = depth;
+            if (placed.mirrored && anySlice) {
+                scene::flipColumns(frameDepth);
+            }
+            render::Image volume = render::renderReference(
                 view.workArea().volume, placed.placement, placed.camera, view.transferFunction(),
-                width, height, {}, anySlice ? &depth : nullptr, &report);
+                width, height, {}, anySlice ? &frameDepth : nullptr, &report);
+            if (placed.mirrored) {
+                scene::flipColumns(volume);
+            }
             const double ms = millisecondsSince(start);
             if (f < 0) {
                 warmupMs = ms;

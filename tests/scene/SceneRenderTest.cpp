@@ -188,6 +188,35 @@ TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {
     }
 }
 
+// Inlines numbered downwards (146, 144, ...): the prop matrix mirrors, which our mapper renders
+// in the mirrored world and flips back.
+TEST(SceneRender, AVoxelLandsAtItsWorldPointWithDecreasingInlines) {
+    volume::OpenWorkArea w = cubeWorkArea();
+    w.manifest.inlines = {146, 100, -2, kInlines};
+    Shown s(std::move(w), sceneOptions(false));
+    s.scene.setTransferFunction(whiteAboveHalf());
+    const std::array<double, 3> world =
+        s.scene.frame().worldOf(kCubeSample, kCubeCrossline, kCubeInline);
+    EXPECT_DOUBLE_EQ(world[0], 116.0);        // 146 - 15 * 2
+    s.scene.viewAlong(SliceAxis::TimeSlice);  // map view: inlines to the right
+    vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(20.0);
+    for (RendererKind kind : kAllRenderers) {
+        SCOPED_TRACE(rendererName(kind));
+        s.scene.setRendererKind(kind);
+        const render::Image image = s.frame();
+        const auto centre = brightCentre(image);
+        const auto expected = displayed(s.scene.renderer(), world);
+        const double tolerance = kind == RendererKind::VtkFixed ? 0.55 : 0.3;
+        EXPECT_NEAR(centre[0], expected[0], tolerance);
+        EXPECT_NEAR(centre[1], expected[1], tolerance);
+        if (kind == RendererKind::Improved) {
+            EXPECT_TRUE(s.improved()->GetLastError().empty()) << s.improved()->GetLastError();
+        }
+    }
+}
+
 TEST(SceneRender, ASliceShowsAVoxelAtItsWorldPoint) {
     Shown s(cubeWorkArea(), sceneOptions(false));
     s.scene.setVolumeVisible(false);

@@ -45,18 +45,26 @@ render::DepthImage depthFromZBuffer(const std::vector<float>& zbuffer, int width
                                     vtkCamera* camera, double aspect);
 
 /// A volume's frame: world = rotation * p + translation, p in the placement's coordinates
-/// (axis-aligned, spacing along the volume's axes), and the camera in that frame.
+/// (axis-aligned, spacing along the volume's axes), and the camera in that frame. A prop matrix
+/// that mirrors (one survey axis decreasing) is rendered in the world mirrored across X = 0:
+/// `mirrored` says so, and the image (and any depth image) must then be flipped left to right,
+/// since a mirrored camera sees the mirrored picture.
 struct PlacedView {
     render::Placement placement;
     render::Camera camera;
     std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
     std::array<double, 3> translation{};
+    bool mirrored = false;
 };
 
 /// Splits the prop matrix (rotation times per-axis scale, plus translation) and places the image
-/// data's origin and spacing. Throws std::invalid_argument when the matrix shears, mirrors, or is
-/// projective (the ray caster places volumes by a rotation and axis scales only).
+/// data's origin and spacing. Throws std::invalid_argument when the matrix shears, flattens an
+/// axis or is projective (the ray caster places volumes by a rotation and axis scales only).
 PlacedView placedView(const vtkMatrix4x4* propMatrix, const double imageOrigin[3],
                       const double imageSpacing[3], const render::Camera& worldCamera);
+
+/// The image flipped left to right (for a mirrored PlacedView).
+void flipColumns(render::Image& image);
+void flipColumns(render::DepthImage& depth);
 
 }  // namespace seisview::scene
