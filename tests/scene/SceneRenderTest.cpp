@@ -154,6 +154,35 @@ render::TransferFunction whiteAboveHalf() {
     return t;
 }
 
+// Looks at the scene along an axis with a parallel camera, about 1.8 pixels per world unit.
+void lookCloselyAlong(Shown& s, SliceAxis axis) {
+    s.scene.viewAlong(axis);
+    vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(20.0);
+}
+
+// The volume's bright spot is where `world` shows. Half a crossline (the smallest spacing) is 0.9
+// pixels here. VTK's fixed-point mapper's image is stretched by (W - 1) / W on its way to the
+// screen (see kFixedRmse), up to half a pixel near the borders.
+void expectBrightSpotAt(Shown& s, RendererKind kind, const std::array<double, 3>& world,
+                        const std::string& name) {
+    s.scene.setRendererKind(kind);
+    const render::Image image = s.frame();
+    const auto centre = brightCentre(image);
+    const auto expected = displayed(s.scene.renderer(), world);
+    const double tolerance = kind == RendererKind::VtkFixed ? 0.55 : 0.3;
+    EXPECT_NEAR(centre[0], expected[0], tolerance);
+    EXPECT_NEAR(centre[1], expected[1], tolerance);
+    if (std::fabs(centre[0] - expected[0]) > tolerance ||
+        std::fabs(centre[1] - expected[1]) > tolerance) {
+        test::writeFailure(name + "-" + rendererName(kind), image, nullptr);
+    }
+    if (kind == RendererKind::Improved) {
+        EXPECT_TRUE(s.improved()->GetLastError().empty()) << s.improved()->GetLastError();
+    }
+}
+
 TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {
     Shown s(cubeWorkArea(), sceneOptions(false));
     s.scene.setTransferFunction(whiteAboveHalf());
@@ -163,27 +192,10 @@ TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {
     EXPECT_DOUBLE_EQ(world[1], 309.0);  // crossline 300 + 9
     EXPECT_DOUBLE_EQ(world[2], -54.0);  // 27 * 4 ms, half a world unit per ms, downwards
     for (SliceAxis view : {SliceAxis::InLine, SliceAxis::TimeSlice}) {
-        s.scene.viewAlong(view);
-        vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
-        camera->ParallelProjectionOn();
-        camera->SetParallelScale(20.0);  // about 1.8 pixels per world unit
+        lookCloselyAlong(s, view);
         for (RendererKind kind : kAllRenderers) {
             SCOPED_TRACE(std::string(rendererName(kind)) + " looking along " + sliceAxisName(view));
-            s.scene.setRendererKind(kind);
-            const render::Image image = s.frame();
-            const auto centre = brightCentre(image);
-            const auto expected = displayed(s.scene.renderer(), world);
-            // Half a crossline (the smallest spacing) is 0.9 pixels here. VTK's fixed-point
-            // mapper's image is stretched by (W - 1) / W on its way to the screen (see
-            // kFixedRmse), up to half a pixel near the borders.
-            const double tolerance = kind == RendererKind::VtkFixed ? 0.55 : 0.3;
-            EXPECT_NEAR(centre[0], expected[0], tolerance);
-            EXPECT_NEAR(centre[1], expected[1], tolerance);
-            if (HasFailure()) {
-                test::writeFailure(
-                    std::string("voxel-") + rendererName(kind) + "-" + sliceAxisName(view), image,
-                    nullptr);
-            }
+            expectBrightSpotAt(s, kind, world, std::string("voxel-") + sliceAxisName(view));
         }
     }
 }
@@ -197,23 +209,11 @@ TEST(SceneRender, AVoxelLandsAtItsWorldPointWithDecreasingInlines) {
     s.scene.setTransferFunction(whiteAboveHalf());
     const std::array<double, 3> world =
         s.scene.frame().worldOf(kCubeSample, kCubeCrossline, kCubeInline);
-    EXPECT_DOUBLE_EQ(world[0], 116.0);        // 146 - 15 * 2
-    s.scene.viewAlong(SliceAxis::TimeSlice);  // map view: inlines to the right
-    vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
-    camera->ParallelProjectionOn();
-    camera->SetParallelScale(20.0);
+    EXPECT_DOUBLE_EQ(world[0], 116.0);          // 146 - 15 * 2
+    lookCloselyAlong(s, SliceAxis::TimeSlice);  // map view: inlines to the right
     for (RendererKind kind : kAllRenderers) {
         SCOPED_TRACE(rendererName(kind));
-        s.scene.setRendererKind(kind);
-        const render::Image image = s.frame();
-        const auto centre = brightCentre(image);
-        const auto expected = displayed(s.scene.renderer(), world);
-        const double tolerance = kind == RendererKind::VtkFixed ? 0.55 : 0.3;
-        EXPECT_NEAR(centre[0], expected[0], tolerance);
-        EXPECT_NEAR(centre[1], expected[1], tolerance);
-        if (kind == RendererKind::Improved) {
-            EXPECT_TRUE(s.improved()->GetLastError().empty()) << s.improved()->GetLastError();
-        }
+        expectBrightSpotAt(s, kind, world, "voxel-decreasing");
     }
 }
 
@@ -223,10 +223,7 @@ TEST(SceneRender, ASliceShowsAVoxelAtItsWorldPoint) {
     const SliceId slice = s.scene.addSliceAt(SliceAxis::TimeSlice, kCubeSample * 4.0);
     EXPECT_EQ(s.scene.sliceIndex(slice), kCubeSample);
     s.scene.setSliceColorMap(slice, {ColorMapName::Grey, {0.0, 1.0}});
-    s.scene.viewAlong(SliceAxis::TimeSlice);
-    vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
-    camera->ParallelProjectionOn();
-    camera->SetParallelScale(20.0);
+    lookCloselyAlong(s, SliceAxis::TimeSlice);
     const render::Image image = s.frame();
     const auto centre = brightCentre(image);
     const auto expected = displayed(

@@ -57,6 +57,22 @@ std::filesystem::path testOutputFolder() {
     return folder;
 }
 
+namespace {
+
+// The image as its PNG holds it: 8-bit channels, opaque.
+render::Image asPng(const render::Image& image) {
+    render::Image rounded = image;
+    for (float& v : rounded.rgba) {
+        v = static_cast<float>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) / 255.0f;
+    }
+    for (std::size_t i = 3; i < rounded.rgba.size(); i += 4) {
+        rounded.rgba[i] = 1.0f;
+    }
+    return rounded;
+}
+
+}  // namespace
+
 void writeFailure(const std::string& name, const render::Image& actual,
                   const render::Image* expected) {
     const std::filesystem::path folder = testOutputFolder();
@@ -91,13 +107,7 @@ void writeFailure(const std::string& name, const render::Image& actual,
                << expected.width << "x" << expected.height;
     }
     // The golden is 8-bit: compare the image as the PNG would hold it.
-    render::Image rounded = image;
-    for (float& v : rounded.rgba) {
-        v = static_cast<float>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) / 255.0f;
-    }
-    for (std::size_t i = 3; i < rounded.rgba.size(); i += 4) {
-        rounded.rgba[i] = 1.0f;
-    }
+    const render::Image rounded = asPng(image);
     const render::ImageError error = render::compareImages(rounded, expected);
     if (error.maxDifference > tolerance + 1e-6) {
         writeFailure(name, rounded, &expected);
@@ -114,13 +124,7 @@ bool differsFromGolden(const render::Image& image, const std::string& name, doub
     const std::filesystem::path golden =
         std::filesystem::path(SEISVIEW_SCENE_GOLDEN) / (name + ".png");
     const render::Image expected = scene::readPng(golden.string());
-    render::Image rounded = image;
-    for (float& v : rounded.rgba) {
-        v = static_cast<float>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) / 255.0f;
-    }
-    for (std::size_t i = 3; i < rounded.rgba.size(); i += 4) {
-        rounded.rgba[i] = 1.0f;
-    }
+    const render::Image rounded = asPng(image);
     return render::compareImages(rounded, expected).maxDifference > tolerance + 1e-6;
 }
 
