@@ -14,10 +14,12 @@ target_link_libraries(seisview_scene
   PUBLIC seisview::render seisview::volume seisview::workarea seisview_options
          VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingVolume
   PRIVATE nlohmann_json::nlohmann_json VTK::CommonMath VTK::RenderingOpenGL2
-          VTK::RenderingVolumeOpenGL2 VTK::IOImage)
+          VTK::RenderingVolumeOpenGL2 VTK::IOImage VTK::RenderingAnnotation
+          VTK::RenderingFreeType)
 # The scene's own translation units create VTK's OpenGL objects through the object factories.
 vtk_module_autoinit(TARGETS seisview_scene
-                    MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+                    MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+                            VTK::RenderingFreeType)
 
 # Offscreen rendering on OSMesa with GLX stand-ins for GLEW (DESIGN.md, "Offscreen rendering").
 # Only for executables that always render offscreen (seis, the scene tests, render_bench), never

@@ -1,6 +1,7 @@
 #include "seisview/scene/Scene.h"
 
 #include <vtkCamera.h>
+#include <vtkCubeAxesActor.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkImageData.h>
@@ -13,6 +14,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkTextProperty.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
@@ -105,6 +107,7 @@ struct Scene::Impl {
 
     vtkNew<vtkVolume> volume;
     vtkNew<vtkVolumeProperty> property;
+    vtkSmartPointer<vtkCubeAxesActor> axes;
     vtkSmartPointer<ImprovedVolumeMapper> improved;
     vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> fixed;
     vtkSmartPointer<vtkGPUVolumeRayCastMapper> gpu;
@@ -603,6 +606,36 @@ void Scene::viewAlong(SliceAxis axis) {
             impl_->lookFrom({0.0, 0.0, 1.0}, {0.0, 1.0, 0.0});
             break;
     }
+}
+
+// --- Axes -----------------------------------------------------------------------------------
+
+void Scene::setAxesVisible(bool visible) {
+    Impl& s = *impl_;
+    if (visible && s.axes == nullptr) {
+        s.axes = vtkSmartPointer<vtkCubeAxesActor>::New();
+        std::array<double, 6> b = s.worldBounds();
+        s.axes->SetBounds(b.data());
+        s.axes->SetCamera(s.renderer->GetActiveCamera());
+        // World X and Y are the line numbers; world Z is -verticalScale * time, so the Z labels
+        // run from the last time at the bottom to the first at the top.
+        s.axes->SetXAxisRange(b[0], b[1]);
+        s.axes->SetYAxisRange(b[2], b[3]);
+        s.axes->SetZAxisRange(-b[4] / s.frame.verticalScale, -b[5] / s.frame.verticalScale);
+        s.axes->SetXTitle("Inline");
+        s.axes->SetYTitle("Crossline");
+        s.axes->SetZTitle("Time (ms)");
+        s.axes->SetFlyModeToOuterEdges();
+        s.axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
+        s.renderer->AddActor(s.axes);
+    }
+    if (s.axes != nullptr) {
+        s.axes->SetVisibility(visible ? 1 : 0);
+    }
+}
+
+bool Scene::axesVisible() const {
+    return impl_->axes != nullptr && impl_->axes->GetVisibility() != 0;
 }
 
 // --- Picking --------------------------------------------------------------------------------

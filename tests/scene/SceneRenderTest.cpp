@@ -516,6 +516,24 @@ TEST(SceneGolden, TheComparisonIsStrict) {
 namespace seisview::scene {
 namespace {
 
+TEST(SceneRender, AxesInSurveyUnits) {
+    Shown s(test::syntheticWorkArea(), sceneOptions(), 240, 180);
+    const render::Image without = s.frame();
+    EXPECT_FALSE(s.scene.axesVisible());
+    s.scene.setAxesVisible(true);
+    EXPECT_TRUE(s.scene.axesVisible());
+    const render::Image with = s.frame();
+    // Lines and labels are drawn where the background was.
+    int lit = 0;
+    for (std::size_t i = 0; i < with.rgba.size(); i += 4) {
+        const bool wasBlack = without.rgba[i] + without.rgba[i + 1] + without.rgba[i + 2] == 0.0f;
+        lit += wasBlack && with.rgba[i] + with.rgba[i + 1] + with.rgba[i + 2] > 0.0f;
+    }
+    EXPECT_GT(lit, 300);
+    s.scene.setAxesVisible(false);
+    EXPECT_EQ(render::compareImages(s.frame(), without).maxDifference, 0.0);
+}
+
 TEST(SceneRender, PickingFindsTheSliceAndItsSample) {
     Shown s;
     s.scene.viewAlong(SliceAxis::TimeSlice);  // map view: the time slice faces the camera

@@ -159,6 +159,12 @@ class Scene {
     /// the horizontal, degrees.
     void setViewAngles(double azimuthDeg, double elevationDeg);
 
+    // --- Axes -------------------------------------------------------------------------------
+    /// Axes around the volume labelled in survey units: inline and crossline numbers, time in ms
+    /// (increasing downwards). Off by default.
+    void setAxesVisible(bool visible);
+    bool axesVisible() const;
+
     // --- Picking ------------------------------------------------------------------------------
     /// The survey point at a world point; nullopt outside the volume.
     std::optional<SurveyPoint> surveyPointAt(const std::array<double, 3>& world) const;
