@@ -7,30 +7,54 @@
 #include <limits>
 #include <stdexcept>
 
+#include "RayRun.h"
+
 namespace seisview::render {
 namespace {
 
 constexpr int kTile = 16;
 
-// Premultiplied, opacity-corrected classification of every code, with one guard entry.
+// Premultiplied, opacity-corrected classification at every 2^shift-th code (entry i stands for
+// code i << shift), interpolated between entries. 4097 entries (64 KiB) stay in the first-level
+// caches where one per 16-bit code (1 MiB) did not; between entries lies at most 1/4096 of the
+// volume's range, over which a piecewise-linear function is linear except at its points.
+constexpr int kTableBits = 12;
+
 struct Classification {
+    int shift = 0;
     std::vector<std::array<float, 4>> entries;
     std::vector<std::uint32_t> opaqueBefore;  // entries with alpha > 0 below each index
+
+    /// Whether every entry that interpolating codes lo .. hi reads with a weight is transparent:
+    /// the entries around each position, and the one above only where a fraction reaches it.
+    bool transparentBetween(double lo, double hi) const {
+        const double first = std::floor(std::ldexp(lo, -shift));
+        const double top = std::ldexp(hi, -shift);
+        const double below = std::floor(top);
+        const auto end =
+            std::min(static_cast<std::size_t>(below) + (top > below ? 2 : 1), entries.size());
+        return opaqueBefore[end] == opaqueBefore[static_cast<std::size_t>(first)];
+    }
 };
 
 Classification classify(const TransferFunction& transfer, const CodeMapping& mapping,
                         double sampleDistance) {
     Classification c;
-    c.entries.assign(mapping.maxCode + 2, {0.0f, 0.0f, 0.0f, 0.0f});
-    for (std::uint32_t code = 1; code <= mapping.maxCode; ++code) {
-        const double value = mapping.valueOf(code);
+    int bits = 0;
+    while ((std::uint32_t{1} << bits) <= mapping.maxCode) {
+        ++bits;
+    }
+    c.shift = std::max(0, bits - kTableBits);
+    // Up to the entry above the largest code, so that every code has two entries around it.
+    c.entries.resize((mapping.maxCode >> c.shift) + 2);
+    for (std::size_t i = 0; i < c.entries.size(); ++i) {
+        const double value = mapping.valueOf(static_cast<double>(i << c.shift));
         const double a = correctedOpacity(transfer.opacity.evaluate(value), sampleDistance,
                                           transfer.unitDistance);
         const Rgb rgb = transfer.color.evaluate(value);
-        c.entries[code] = {static_cast<float>(rgb.r * a), static_cast<float>(rgb.g * a),
-                           static_cast<float>(rgb.b * a), static_cast<float>(a)};
+        c.entries[i] = {static_cast<float>(rgb.r * a), static_cast<float>(rgb.g * a),
+                        static_cast<float>(rgb.b * a), static_cast<float>(a)};
     }
-    c.entries[mapping.maxCode + 1] = c.entries[mapping.maxCode];
     c.opaqueBefore.assign(c.entries.size() + 1, 0);
     for (std::size_t i = 0; i < c.entries.size(); ++i) {
         c.opaqueBefore[i + 1] = c.opaqueBefore[i] + (c.entries[i][3] > 0.0f);
@@ -70,6 +94,56 @@ struct RayCaster::Grid {
     }
 };
 
+// The ranges of the blocks in block row `bz` (along the inlines): each row of codes reduced per
+// block along the samples, then merged into the blocks of the rows that share it.
+template <typename Code>
+void RayCaster::reduceBlocks(const Code* codes, const std::int64_t n[3], std::int64_t bz, Grid& g) {
+    const int block = g.block;
+    const auto rowBlocks = static_cast<std::size_t>(g.blocks[0]);
+    std::vector<std::uint32_t> rowLow(rowBlocks);
+    std::vector<std::uint32_t> rowHigh(rowBlocks);
+    std::vector<std::uint8_t> rowBad(rowBlocks);
+    const std::int64_t k0 = bz * block;
+    const std::int64_t k1 = std::min(n[2] - 1, (bz + 1) * block);
+    for (std::int64_t k = k0; k <= k1; ++k) {
+        for (std::int64_t j = 0; j < n[1]; ++j) {
+            const Code* row =
+                codes + static_cast<std::uint64_t>(k * n[1] + j) * static_cast<std::uint64_t>(n[0]);
+            for (std::size_t bx = 0; bx < rowBlocks; ++bx) {
+                const std::int64_t i0 = static_cast<std::int64_t>(bx) * block;
+                const std::int64_t i1 = std::min(n[0] - 1, i0 + block);
+                std::uint32_t lo = 0xFFFFFFFFu;
+                std::uint32_t hi = 0;
+                std::uint32_t bad = 0;
+                for (std::int64_t i = i0; i <= i1; ++i) {
+                    const std::uint32_t c = row[i];
+                    bad |= c == 0 ? 1u : 0u;  // code 0: not finite, in no range
+                    lo = std::min(lo, c == 0 ? 0xFFFFFFFFu : c);
+                    hi = std::max(hi, c);
+                }
+                rowLow[bx] = lo;
+                rowHigh[bx] = hi;
+                rowBad[bx] = static_cast<std::uint8_t>(bad);
+            }
+            // A row on a block border belongs to the blocks on both sides.
+            for (std::int64_t by : {j / block, j / block - 1}) {
+                if (by < 0 || by >= g.blocks[1] || j > (by + 1) * block) {
+                    continue;
+                }
+                for (std::size_t bx = 0; bx < rowBlocks; ++bx) {
+                    const auto b = static_cast<std::size_t>(
+                        g.blockIndex(static_cast<std::int64_t>(bx), by, bz));
+                    if (rowLow[bx] <= rowHigh[bx]) {
+                        g.low[b] = std::min(g.low[b], static_cast<float>(rowLow[bx]));
+                        g.high[b] = std::max(g.high[b], static_cast<float>(rowHigh[bx]));
+                    }
+                    g.nonFinite[b] |= rowBad[bx];
+                }
+            }
+        }
+    }
+}
+
 RayCaster::RayCaster(volume::Volume volume, Placement placement, unsigned threads)
     : volume_(std::move(volume)), placement_(placement), pool_(threads) {
     if (volume_.empty()) {
@@ -83,6 +157,27 @@ RayCaster::RayCaster(volume::Volume volume, Placement placement, unsigned thread
 }
 
 RayCaster::~RayCaster() = default;
+
+RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double stillSeconds,
+                                            double budgetSeconds) const {
+    RenderOptions fast = still;
+    if (!(stillSeconds > budgetSeconds) || !(budgetSeconds > 0.0)) {
+        return fast;
+    }
+    double speedup = stillSeconds / budgetSeconds;
+    const double stillRays = std::max(1.0, still.imageSampleDistance);
+    const double fewerRays = std::min(2.0, std::sqrt(speedup));
+    speedup /= fewerRays * fewerRays;
+    const double longerSteps = std::clamp(speedup, 1.0, 2.0);
+    speedup /= longerSteps;
+    const double fewerStill = std::clamp(std::sqrt(speedup), 1.0, 2.0);
+    fast.imageSampleDistance = stillRays * fewerRays * fewerStill;
+    const double smallest =
+        std::min({placement_.spacing.x, placement_.spacing.y, placement_.spacing.z});
+    const double stillStep = still.sampleDistance > 0.0 ? still.sampleDistance : 0.5 * smallest;
+    fast.sampleDistance = stillStep * longerSteps;
+    return fast;
+}
 
 const QuantizedVolume& RayCaster::quantized(int bits) {
     std::lock_guard<std::mutex> lock(cacheMutex_);
@@ -110,9 +205,20 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
         g->blocks[a] = std::max<std::int64_t>(1, (n[a] - 1 + blockSize - 1) / blockSize);
     }
     const std::int64_t count = g->blocks[0] * g->blocks[1] * g->blocks[2];
+    const volume::Volume::SequentialPass pass(volume_);
     g->low.assign(static_cast<std::size_t>(count), std::numeric_limits<float>::infinity());
     g->high.assign(static_cast<std::size_t>(count), -std::numeric_limits<float>::infinity());
     g->nonFinite.assign(static_cast<std::size_t>(count), 0);
+    if (codes != nullptr) {
+        // One pass over the codes, a block row of inlines a task (border rows twice: blocks
+        // share them), each row reduced per block with loops the compiler vectorises.
+        pool_.run(g->blocks[2], [&](std::int64_t bz, unsigned) {
+            codes->bits() == 8 ? reduceBlocks(codes->codes8(), n, bz, *g)
+                               : reduceBlocks(codes->codes16(), n, bz, *g);
+        });
+        slot = std::move(g);
+        return *slot;
+    }
     for (std::int64_t bz = 0; bz < g->blocks[2]; ++bz) {
         for (std::int64_t by = 0; by < g->blocks[1]; ++by) {
             for (std::int64_t bx = 0; bx < g->blocks[0]; ++bx) {
@@ -127,22 +233,12 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
                     for (std::int64_t j = by * blockSize; j <= j1; ++j) {
                         const std::uint64_t row = volume_.index(0, j, k);
                         for (std::int64_t i = bx * blockSize; i <= i1; ++i) {
-                            float c;
-                            if (codes != nullptr) {
-                                const std::uint16_t code = codes->code(row + i);
-                                bad |= code == 0;
-                                c = static_cast<float>(code);
-                                if (code == 0) {
-                                    continue;
-                                }
-                            } else {
-                                const float v = volume_.data()[row + i];
-                                if (!std::isfinite(v)) {
-                                    bad = 1;
-                                    continue;
-                                }
-                                c = static_cast<float>(g->mapping.codeOf(v));
+                            const float v = volume_.data()[row + i];
+                            if (!std::isfinite(v)) {
+                                bad = 1;
+                                continue;
                             }
+                            const auto c = static_cast<float>(g->mapping.codeOf(v));
                             lo = std::min(lo, c);
                             hi = std::max(hi, c);
                         }
@@ -189,10 +285,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 transparent[b] = 1;  // only non-finite samples
                 continue;
             }
-            const auto lo = static_cast<std::size_t>(std::floor(g.low[b]));
-            const auto hi =
-                std::min(static_cast<std::size_t>(std::floor(g.high[b])) + 2, table.entries.size());
-            transparent[b] = table.opaqueBefore[hi] == table.opaqueBefore[lo];
+            transparent[b] = table.transparentBetween(g.low[b], g.high[b]);
         }
     }
 
@@ -215,6 +308,28 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                                    n[2] > 1 ? strideZ : 0u};
     const float threshold = static_cast<float>(options.terminationOpacity);
     const int blockSize = g.block;
+
+    // What the batched run needs about the volume; each ray adds its start and step.
+    const bool fastRun =
+        codes != nullptr && detail::fitsFastRun(dims.samples, dims.crosslines, dims.inlines);
+    detail::RunInputs runTemplate;
+    if (fastRun) {
+        runTemplate.bits = codes->bits();
+        runTemplate.codes = codes->bits() == 8 ? static_cast<const void*>(codes->codes8())
+                                               : static_cast<const void*>(codes->codes16());
+        for (int a = 0; a < 3; ++a) {
+            runTemplate.last[a] = static_cast<double>(n[a] - 1);
+            runTemplate.maxIndex[a] =
+                static_cast<std::int32_t>(std::max<std::int64_t>(n[a] - 2, 0));
+        }
+        runTemplate.strideY = static_cast<std::int64_t>(strideY);
+        runTemplate.strideZ = static_cast<std::int64_t>(strideZ);
+        runTemplate.cornerY = static_cast<std::int64_t>(step[1]);
+        runTemplate.cornerZ = static_cast<std::int64_t>(step[2]);
+        runTemplate.table = table.entries.data();
+        runTemplate.tableShift = table.shift;
+        runTemplate.threshold = threshold;
+    }
 
     const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {
         ++r.rays;
@@ -253,6 +368,11 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             blockDelta[a] = static_cast<double>(blockSize) * std::fabs(inverse[a]);
         }
         const double perSample = 1.0 / dt;
+        detail::RunInputs run = runTemplate;
+        for (int a = 0; a < 3; ++a) {
+            run.start[a] = o[a] + d[a] * (entry + 0.5 * dt);
+            run.step[a] = d[a] * dt;
+        }
         // The index of the first sample at or past ray parameter t.
         const auto firstSampleFrom = [&](double t) {
             return static_cast<std::int64_t>(std::ceil((t - entry) * perSample - 0.5));
@@ -294,10 +414,34 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                            : total;
                 continue;
             }
-            const double blockExit = std::min({exit, blockEnd[0], blockEnd[1], blockEnd[2]});
+            const bool checkFinite = g.nonFinite[b] != 0;
+            // Carry the run on through the following blocks that are not transparent either
+            // (nor touch non-finite samples), so that runs are long and batches full.
+            double runExit = std::min({blockEnd[0], blockEnd[1], blockEnd[2]});
+            while (!checkFinite && runExit < exit) {
+                const int a = blockEnd[0] <= blockEnd[1] ? (blockEnd[0] <= blockEnd[2] ? 0 : 2)
+                                                         : (blockEnd[1] <= blockEnd[2] ? 1 : 2);
+                block[a] += d[a] > 0.0 ? 1 : -1;
+                if (block[a] < 0 || block[a] >= g.blocks[a]) {
+                    break;
+                }
+                const std::int64_t next = g.blockIndex(block[0], block[1], block[2]);
+                if (transparent[next] || g.nonFinite[next]) {
+                    break;
+                }
+                blockEnd[a] += blockDelta[a];
+                runExit = std::min({blockEnd[0], blockEnd[1], blockEnd[2]});
+            }
+            const double blockExit = std::min(exit, runExit);
             const std::int64_t end =
                 std::clamp<std::int64_t>(firstSampleFrom(blockExit), k + 1, total);
-            const bool checkFinite = g.nonFinite[b] != 0;
+            if (fastRun && !checkFinite && k < whole) {
+                // The batched, vectorised run for the whole segments; the shorter last one
+                // and blocks touching non-finite samples take the general loop below.
+                const std::int64_t before = k;
+                k = detail::compositeRunVector(run, k, std::min(end, whole), color);
+                r.samples += static_cast<std::uint64_t>(k - before);
+            }
             for (; k < end && color[3] < threshold; ++k) {
                 const double ts = sampleAt(k);
                 const AxisPosition px = fixedPosition(o[0] + d[0] * ts, n[0]);
@@ -364,8 +508,9 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                     }
                     code = g.mapping.codeOf(value);
                 }
-                const auto index = static_cast<std::size_t>(code);
-                const auto w = static_cast<float>(code - static_cast<double>(index));
+                const double position = std::ldexp(code, -table.shift);
+                const auto index = static_cast<std::size_t>(position);
+                const auto w = static_cast<float>(position - static_cast<double>(index));
                 const auto& e0 = table.entries[index];
                 const auto& e1 = table.entries[index + 1];
                 float sample[4];

@@ -118,6 +118,20 @@ std::vector<float> Volume::crosslineSlice(std::int64_t crosslineIndex) const {
     return slice;
 }
 
+Volume::SequentialPass::SequentialPass(const Volume& volume) : mapping_(volume.mapping_) {
+    if (mapping_ != nullptr) {
+        const auto* m = static_cast<const Mapping*>(mapping_.get());
+        ::madvise(m->address, m->size, MADV_SEQUENTIAL);
+    }
+}
+
+Volume::SequentialPass::~SequentialPass() {
+    if (mapping_ != nullptr) {
+        const auto* m = static_cast<const Mapping*>(mapping_.get());
+        ::madvise(m->address, m->size, MADV_RANDOM);
+    }
+}
+
 std::vector<float> Volume::timeSlice(std::int64_t sampleIndex) const {
     if (sampleIndex < 0 || sampleIndex >= dims_.samples) {
         throw VolumeError("sample index " + std::to_string(sampleIndex) + " outside 0.." +
@@ -125,23 +139,8 @@ std::vector<float> Volume::timeSlice(std::int64_t sampleIndex) const {
     }
     const auto traces = static_cast<std::size_t>(dims_.inlines * dims_.crosslines);
     std::vector<float> slice(traces);
-    // One value per trace touches every page when a trace is shorter than a page: let the
-    // kernel read ahead for the sweep (the map is otherwise random), then restore the advice.
-    struct Sweep {
-        const Mapping* mapping;
-        explicit Sweep(const Mapping* m) : mapping(m) {
-            if (mapping != nullptr) {
-                ::madvise(mapping->address, mapping->size, MADV_SEQUENTIAL);
-            }
-        }
-        ~Sweep() {
-            if (mapping != nullptr) {
-                ::madvise(mapping->address, mapping->size, MADV_RANDOM);
-            }
-        }
-        Sweep(const Sweep&) = delete;
-        Sweep& operator=(const Sweep&) = delete;
-    } sweep(mapping_.get());
+    // One value per trace touches every page when a trace is shorter than a page.
+    const SequentialPass sweep(*this);
     const auto ns = static_cast<std::size_t>(dims_.samples);
     const float* first = data_ + sampleIndex;
     for (std::size_t t = 0; t < traces; ++t) {

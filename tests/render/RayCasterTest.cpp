@@ -369,6 +369,39 @@ TEST(RayCaster, OnePixelAndLargeImages) {
     EXPECT_EQ(large.rgba.size(), 4096u * 4096u * 4u);
 }
 
+TEST(RayCaster, InteractiveLevelOfDetailFitsTheBudget) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    RayCaster caster(volume, {{0.0, 0.0, 0.0}, {1.0, 2.0, 4.0}});
+    const RenderOptions still;
+    // Within the budget: nothing changes.
+    const RenderOptions same = caster.interactiveOptions(still, 0.05, 0.1);
+    EXPECT_EQ(same.imageSampleDistance, still.imageSampleDistance);
+    EXPECT_EQ(same.sampleDistance, still.sampleDistance);
+    // Four times over: half as many rays each way, the same steps.
+    const RenderOptions four = caster.interactiveOptions(still, 0.4, 0.1);
+    EXPECT_DOUBLE_EQ(four.imageSampleDistance, 2.0);
+    EXPECT_DOUBLE_EQ(four.sampleDistance, 0.5);  // half the smallest spacing, as still
+    // Eight times over: steps twice as long too.
+    const RenderOptions eight = caster.interactiveOptions(still, 0.8, 0.1);
+    EXPECT_DOUBLE_EQ(eight.imageSampleDistance, 2.0);
+    EXPECT_DOUBLE_EQ(eight.sampleDistance, 1.0);
+    // Far over: bounded, so the picture stays recognisable.
+    const RenderOptions far = caster.interactiveOptions(still, 100.0, 0.1);
+    EXPECT_DOUBLE_EQ(far.imageSampleDistance, 4.0);
+    EXPECT_DOUBLE_EQ(far.sampleDistance, 1.0);
+    // And the work shrinks as promised, measured on a render: a quarter of the rays, and with
+    // steps twice as long about an eighth of the samples.
+    RenderReport full;
+    RenderReport fast;
+    const Image a = caster.render(obliqueCamera(dims), transfer, 64, 64, still, nullptr, &full);
+    const Image b = caster.render(obliqueCamera(dims), transfer, 64, 64, eight, nullptr, &fast);
+    EXPECT_EQ(fast.rays * 4, full.rays);
+    EXPECT_LT(static_cast<double>(fast.samples), 0.15 * static_cast<double>(full.samples));
+    EXPECT_LT(compareImages(b, a).rmse, 12.0);
+}
+
 TEST(ThreadPool, RunsEveryTaskOnceAndPassesOnFailures) {
     ThreadPool pool(3);
     std::vector<int> seen(1000, 0);

@@ -50,12 +50,23 @@ class RayCaster {
                  const RenderOptions& options = {}, const DepthImage* depth = nullptr,
                  RenderReport* report = nullptr);
 
+    /// The level of detail for frames while the camera moves: from the still settings and the
+    /// seconds the last still frame took, settings expected to fit in `budgetSeconds`. Fewer
+    /// rays first (the image sample distance, up to 2: a frame costs about its inverse square,
+    /// and the image only blurs), then longer steps (up to twice the still sample distance:
+    /// opacity correction keeps the colours, thin features may flicker), then fewer rays again
+    /// (up to 4). The still settings where they already fit.
+    RenderOptions interactiveOptions(const RenderOptions& still, double stillSeconds,
+                                     double budgetSeconds) const;
+
     /// The quantised copy, made on first use and kept.
     const QuantizedVolume& quantized(int bits);
 
   private:
     struct Grid;
     const Grid& grid(Quantization quantization, int blockSize);
+    template <typename Code>
+    static void reduceBlocks(const Code* codes, const std::int64_t n[3], std::int64_t bz, Grid& g);
 
     volume::Volume volume_;
     Placement placement_;

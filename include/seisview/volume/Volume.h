@@ -55,6 +55,20 @@ class Volume {
         return data_[index(sample, crossline, inlineIndex)];
     }
 
+    /// While the returned guard lives, a mapped volume reads ahead, for a pass over all of it
+    /// (quantising, min-max grids, time slices); the map otherwise reads only the pages asked
+    /// for. A volume in memory ignores it.
+    class SequentialPass {
+      public:
+        explicit SequentialPass(const volume::Volume& volume);
+        ~SequentialPass();
+        SequentialPass(const SequentialPass&) = delete;
+        SequentialPass& operator=(const SequentialPass&) = delete;
+
+      private:
+        std::shared_ptr<const void> mapping_;
+    };
+
     /// An inline (by index) is contiguous: crosslines x samples, samples fastest. No copy.
     const float* inlineSlice(std::int64_t inlineIndex) const;
     /// A crossline (by index): inlines x samples, samples fastest. Copies only that slice.
@@ -63,6 +77,7 @@ class Volume {
     std::vector<float> timeSlice(std::int64_t sampleIndex) const;
 
   private:
+    friend class SequentialPass;
     struct Mapping;
     Dims dims_;
     const float* data_ = nullptr;

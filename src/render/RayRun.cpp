@@ -1,0 +1,266 @@
+#include "RayRun.h"
+
+#include <algorithm>
+#include <cmath>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define SEISVIEW_AVX2_RUN 1
+#include <immintrin.h>
+#endif
+#if defined(__GNUC__)
+#define SEISVIEW_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define SEISVIEW_ALWAYS_INLINE inline
+#endif
+
+namespace seisview::render::detail {
+namespace {
+
+constexpr int kFraction = 16;
+constexpr std::uint32_t kUnit = 1u << kFraction;
+constexpr std::uint64_t kHalf = kUnit >> 1;
+
+// Composites up to `count` classified samples, front to back: the table is indexed by the
+// code's position among its entries and interpolated by the fraction. Returns how many samples it
+// took: fewer when the opacity reached the threshold.
+SEISVIEW_ALWAYS_INLINE int compositeBatch(const RunInputs& in, const std::uint32_t* code, int count,
+                                          float color[4]) {
+    // The colour in locals: through the pointer, every sample would store and reload it.
+    float r = color[0];
+    float g = color[1];
+    float b = color[2];
+    float a = color[3];
+    int taken = 0;
+    while (taken < count) {
+        const std::uint32_t position = code[taken] >> in.tableShift;  // 16.16, in entries
+        const float* e0 = in.table[position >> kFraction].data();
+        const float* e1 = in.table[(position >> kFraction) + 1].data();
+        const float f = static_cast<float>(position & (kUnit - 1)) * (1.0f / kUnit);
+        const float remaining = 1.0f - a;
+        r += remaining * (e0[0] + (e1[0] - e0[0]) * f);
+        g += remaining * (e0[1] + (e1[1] - e0[1]) * f);
+        b += remaining * (e0[2] + (e1[2] - e0[2]) * f);
+        a += remaining * (e0[3] + (e1[3] - e0[3]) * f);
+        ++taken;
+        if (a >= in.threshold) {
+            break;
+        }
+    }
+    color[0] = r;
+    color[1] = g;
+    color[2] = b;
+    color[3] = a;
+    return taken;
+}
+
+// The codes of samples k .. k + kBatch - 1, in 16.16 fixed point. Positions past the run's end
+// are clamped to the volume like any other, so reading them is safe.
+template <typename Code>
+SEISVIEW_ALWAYS_INLINE void interpolateBatch(const RunInputs& in, std::int64_t k,
+                                             std::uint32_t code[kBatch]) {
+    const Code* const codes = static_cast<const Code*>(in.codes);
+    const std::int64_t y = in.cornerY;
+    const std::int64_t z = in.cornerZ;
+    // Fixed-point positions, 16 fraction bits rounded to nearest, each from the ray's start.
+    std::int32_t index[3][kBatch];
+    std::uint32_t weight[3][kBatch];
+    for (int a = 0; a < 3; ++a) {
+        for (int i = 0; i < kBatch; ++i) {
+            const double p = std::min(
+                std::max(in.start[a] + static_cast<double>(k + i) * in.step[a], 0.0), in.last[a]);
+            const auto fixed = static_cast<std::int32_t>(p * double{kUnit} + 0.5);
+            const std::int32_t below = std::min(fixed >> kFraction, in.maxIndex[a]);
+            index[a][i] = below;
+            // 0 .. 2^16: the last voxel of an axis is reached with weight one.
+            weight[a][i] = static_cast<std::uint32_t>(fixed - (below << kFraction));
+        }
+    }
+    // Trilinear interpolation: weights w0 = 2^16 - w1 summing exactly to one, each stage
+    // rounded to nearest.
+    for (int i = 0; i < kBatch; ++i) {
+        const Code* c = codes + (index[0][i] + index[1][i] * in.strideY +
+                                 static_cast<std::int64_t>(index[2][i]) * in.strideZ);
+        const std::uint32_t wx1 = weight[0][i];
+        const std::uint32_t wx0 = kUnit - wx1;
+        const std::uint64_t wy1 = weight[1][i];
+        const std::uint64_t wy0 = kUnit - wy1;
+        const std::uint64_t wz1 = weight[2][i];
+        const std::uint64_t wz0 = kUnit - wz1;
+        const std::uint32_t x00 = c[0] * wx0 + c[1] * wx1;
+        const std::uint32_t x10 = c[y] * wx0 + c[y + 1] * wx1;
+        const std::uint32_t x01 = c[z] * wx0 + c[z + 1] * wx1;
+        const std::uint32_t x11 = c[y + z] * wx0 + c[y + z + 1] * wx1;
+        const std::uint64_t y0 = (x00 * wy0 + x10 * wy1 + kHalf) >> kFraction;
+        const std::uint64_t y1 = (x01 * wy0 + x11 * wy1 + kHalf) >> kFraction;
+        code[i] = static_cast<std::uint32_t>((y0 * wz0 + y1 * wz1 + kHalf) >> kFraction);
+    }
+}
+
+template <typename Code>
+std::int64_t runPortable(const RunInputs& in, std::int64_t k, std::int64_t end, float color[4]) {
+    while (k < end && color[3] < in.threshold) {
+        std::uint32_t code[kBatch];
+        interpolateBatch<Code>(in, k, code);
+        const int count = static_cast<int>(std::min<std::int64_t>(kBatch, end - k));
+        k += compositeBatch(in, code, count, color);
+    }
+    return k;
+}
+
+#if SEISVIEW_AVX2_RUN
+#define SEISVIEW_AVX2 __attribute__((target("avx2")))
+
+// (a wa + b wb + 2^15) >> 16 in each 32-bit lane, through 64-bit products: the even lanes, then
+// the odd ones shifted down. The result fits 32 bits because wa + wb = 2^16.
+SEISVIEW_AVX2 inline __m256i lerpRound(__m256i a, __m256i b, __m256i wa, __m256i wb) {
+    const __m256i half = _mm256_set1_epi64x(static_cast<long long>(kHalf));
+    __m256i even = _mm256_add_epi64(_mm256_mul_epu32(a, wa), _mm256_mul_epu32(b, wb));
+    even = _mm256_srli_epi64(_mm256_add_epi64(even, half), kFraction);
+    __m256i odd =
+        _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64(a, 32), _mm256_srli_epi64(wa, 32)),
+                         _mm256_mul_epu32(_mm256_srli_epi64(b, 32), _mm256_srli_epi64(wb, 32)));
+    odd = _mm256_slli_epi64(_mm256_srli_epi64(_mm256_add_epi64(odd, half), kFraction), 32);
+    return _mm256_blend_epi32(even, odd, 0xAA);
+}
+
+// A code and its neighbour along the fastest axis, from one 32-bit gather.
+template <typename Code>
+SEISVIEW_AVX2 inline void pairAt(const Code* base, __m256i offset, __m256i& low, __m256i& high) {
+    const __m256i mask = _mm256_set1_epi32(sizeof(Code) == 2 ? 0xFFFF : 0xFF);
+    const __m256i pair =
+        _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offset, sizeof(Code));
+    low = _mm256_and_si256(pair, mask);
+    high = _mm256_and_si256(_mm256_srli_epi32(pair, 8 * sizeof(Code)), mask);
+}
+
+// The same integers as interpolateBatch, eight lanes at once: positions in double (the same
+// operations in the same order), 32-bit gathers that read a code and its neighbour along the
+// fastest axis together, and the interpolation in integer lanes.
+template <typename Code>
+SEISVIEW_AVX2 inline void interpolateBatchAvx2(const RunInputs& in, std::int64_t k,
+                                               std::uint32_t code[kBatch]) {
+    static_assert(sizeof(Code) == 1 || sizeof(Code) == 2, "8- or 16-bit codes");
+    const __m256d lanesLow = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
+    const __m256d lanesHigh = _mm256_set_pd(7.0, 6.0, 5.0, 4.0);
+    const __m256d unit = _mm256_set1_pd(double{kUnit});
+    const __m256d roundHalf = _mm256_set1_pd(0.5);
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256i one = _mm256_set1_epi32(static_cast<int>(kUnit));
+    const auto cornerY = static_cast<std::int32_t>(in.cornerY);
+    const auto cornerZ = static_cast<std::int32_t>(in.cornerZ);
+    __m256i index[3];
+    __m256i weight[3];
+    const __m256d first = _mm256_set1_pd(static_cast<double>(k));
+    for (int a = 0; a < 3; ++a) {
+        const __m256d start = _mm256_set1_pd(in.start[a]);
+        const __m256d step = _mm256_set1_pd(in.step[a]);
+        const __m256d last = _mm256_set1_pd(in.last[a]);
+        __m128i fixedHalves[2];
+        for (int h = 0; h < 2; ++h) {
+            const __m256d s = _mm256_add_pd(first, h == 0 ? lanesLow : lanesHigh);
+            __m256d p = _mm256_add_pd(start, _mm256_mul_pd(s, step));
+            p = _mm256_min_pd(_mm256_max_pd(p, zero), last);
+            fixedHalves[h] = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(p, unit), roundHalf));
+        }
+        const __m256i fixed =
+            _mm256_inserti128_si256(_mm256_castsi128_si256(fixedHalves[0]), fixedHalves[1], 1);
+        index[a] = _mm256_min_epi32(_mm256_srai_epi32(fixed, kFraction),
+                                    _mm256_set1_epi32(in.maxIndex[a]));
+        weight[a] = _mm256_sub_epi32(fixed, _mm256_slli_epi32(index[a], kFraction));
+    }
+    // Offsets from the first lane's inline: small enough for 32-bit gather indices.
+    const std::int32_t inlineBase = _mm_cvtsi128_si32(_mm256_castsi256_si128(index[2]));
+    const Code* base =
+        static_cast<const Code*>(in.codes) + static_cast<std::int64_t>(inlineBase) * in.strideZ;
+    const __m256i offset = _mm256_add_epi32(
+        _mm256_add_epi32(index[0], _mm256_mullo_epi32(
+                                       index[1], _mm256_set1_epi32(static_cast<int>(in.strideY)))),
+        _mm256_mullo_epi32(_mm256_sub_epi32(index[2], _mm256_set1_epi32(inlineBase)),
+                           _mm256_set1_epi32(static_cast<int>(in.strideZ))));
+    const __m256i wx1 = weight[0];
+    const __m256i wx0 = _mm256_sub_epi32(one, wx1);
+    __m256i x[4];
+    const std::int32_t corners[4] = {0, cornerY, cornerZ, cornerY + cornerZ};
+    for (int c = 0; c < 4; ++c) {
+        __m256i low;
+        __m256i high;
+        pairAt(base, _mm256_add_epi32(offset, _mm256_set1_epi32(corners[c])), low, high);
+        x[c] = _mm256_add_epi32(_mm256_mullo_epi32(low, wx0), _mm256_mullo_epi32(high, wx1));
+    }
+    const __m256i wy0 = _mm256_sub_epi32(one, weight[1]);
+    const __m256i wz0 = _mm256_sub_epi32(one, weight[2]);
+    const __m256i y0 = lerpRound(x[0], x[1], wy0, weight[1]);
+    const __m256i y1 = lerpRound(x[2], x[3], wy0, weight[1]);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(code), lerpRound(y0, y1, wz0, weight[2]));
+}
+
+template <typename Code>
+SEISVIEW_AVX2 std::int64_t runAvx2(const RunInputs& in, std::int64_t k, std::int64_t end,
+                                   float color[4]) {
+    while (k < end && color[3] < in.threshold) {
+        alignas(32) std::uint32_t code[kBatch];
+        interpolateBatchAvx2<Code>(in, k, code);
+        const int count = static_cast<int>(std::min<std::int64_t>(kBatch, end - k));
+        k += compositeBatch(in, code, count, color);
+    }
+    return k;
+}
+
+SEISVIEW_AVX2 void interpolateAvx2(const RunInputs& in, std::int64_t k, std::uint32_t* code) {
+    in.bits == 8 ? interpolateBatchAvx2<std::uint8_t>(in, k, code)
+                 : interpolateBatchAvx2<std::uint16_t>(in, k, code);
+}
+#endif
+
+}  // namespace
+
+bool fitsFastRun(std::int64_t samples, std::int64_t crosslines, std::int64_t inlines) {
+    constexpr std::int64_t kLimit = std::int64_t{1} << (31 - kFraction);
+    return samples < kLimit && crosslines < kLimit && inlines < kLimit;
+}
+
+bool vectorRunAvailable() {
+#if SEISVIEW_AVX2_RUN
+    static const bool available = __builtin_cpu_supports("avx2") != 0;
+    return available;
+#else
+    return false;
+#endif
+}
+
+std::int64_t compositeRunPortable(const RunInputs& in, std::int64_t k, std::int64_t end,
+                                  float color[4]) {
+    return in.bits == 8 ? runPortable<std::uint8_t>(in, k, end, color)
+                        : runPortable<std::uint16_t>(in, k, end, color);
+}
+
+bool vectorFits(const RunInputs& in) {
+    // A batch's gather offsets are 32-bit, from the inline of its first sample.
+    const double inlinesSpanned = std::fabs(in.step[2]) * kBatch + 2.0;
+    return vectorRunAvailable() && static_cast<double>(in.strideZ) * inlinesSpanned < 2147483647.0;
+}
+
+void interpolateCodes(const RunInputs& in, std::int64_t k, bool vector, std::uint32_t* code) {
+#if SEISVIEW_AVX2_RUN
+    if (vector && vectorFits(in)) {
+        interpolateAvx2(in, k, code);
+        return;
+    }
+#endif
+    (void)vector;
+    in.bits == 8 ? interpolateBatch<std::uint8_t>(in, k, code)
+                 : interpolateBatch<std::uint16_t>(in, k, code);
+}
+
+std::int64_t compositeRunVector(const RunInputs& in, std::int64_t k, std::int64_t end,
+                                float color[4]) {
+#if SEISVIEW_AVX2_RUN
+    if (vectorFits(in)) {
+        return in.bits == 8 ? runAvx2<std::uint8_t>(in, k, end, color)
+                            : runAvx2<std::uint16_t>(in, k, end, color);
+    }
+#endif
+    return compositeRunPortable(in, k, end, color);
+}
+
+}  // namespace seisview::render::detail

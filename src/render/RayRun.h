@@ -1,0 +1,52 @@
+#pragma once
+// The ray caster's hot loop, apart so that it can be built for more than one instruction set:
+// the samples of one ray inside one block of the min-max grid, interpolated from the quantised
+// codes in batches and composited front to back. Internal to the render layer.
+
+#include <array>
+#include <cstdint>
+
+namespace seisview::render::detail {
+
+/// Everything the run needs about a ray and the volume. Positions are index coordinates: sample
+/// k of the ray lies at start + k * step, computed from the ray's start for every sample.
+struct RunInputs {
+    const void* codes = nullptr;  // 8- or 16-bit codes, padded by kCodePadding elements
+    int bits = 16;
+    double start[3] = {0.0, 0.0, 0.0};
+    double step[3] = {0.0, 0.0, 0.0};
+    double last[3] = {0.0, 0.0, 0.0};             // n - 1 on each axis: positions clamp to it
+    std::int32_t maxIndex[3] = {0, 0, 0};         // max(n - 2, 0): the last cell's lower voxel
+    std::int64_t strideY = 0;                     // codes between crosslines
+    std::int64_t strideZ = 0;                     // codes between inlines
+    std::int64_t cornerY = 0;                     // strideY, or 0 for a single crossline
+    std::int64_t cornerZ = 0;                     // strideZ, or 0 for a single inline
+    const std::array<float, 4>* table = nullptr;  // premultiplied classification by code
+    int tableShift = 0;                           // entry i of the table is code i << tableShift
+    float threshold = 1.0f;                       // early ray termination opacity
+};
+
+/// Codes past the last sample that a quantised copy keeps, zeroed, so that a pair of
+/// neighbouring codes can be read with one load at the volume's last voxel.
+constexpr std::uint64_t kCodePadding = 8;
+
+/// Whether the run's 32-bit fixed-point positions hold the volume: fewer than 2^15 voxels on
+/// every axis.
+bool fitsFastRun(std::int64_t samples, std::int64_t crosslines, std::int64_t inlines);
+
+/// Composites samples [k, end) into `color` (premultiplied RGBA), stopping after the sample at
+/// which the opacity reaches the threshold. Returns the index of the next sample. The vector
+/// run (AVX2, where the CPU has it and the batch's offsets fit 32 bits) computes the same
+/// integers as the portable one.
+std::int64_t compositeRunVector(const RunInputs& in, std::int64_t k, std::int64_t end,
+                                float color[4]);
+std::int64_t compositeRunPortable(const RunInputs& in, std::int64_t k, std::int64_t end,
+                                  float color[4]);
+/// The 16.16 fixed-point codes of samples k .. k + kBatch - 1, by the vector run where `vector`
+/// is asked for and available, else by the portable one: what the runs composite.
+constexpr int kBatch = 8;
+void interpolateCodes(const RunInputs& in, std::int64_t k, bool vector, std::uint32_t* code);
+/// Whether this CPU runs the AVX2 version.
+bool vectorRunAvailable();
+
+}  // namespace seisview::render::detail

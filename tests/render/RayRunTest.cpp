@@ -1,0 +1,155 @@
+// The ray caster's hot loop: the AVX2 run computes exactly what the portable run computes, and
+// its fixed-point positions are those of fixedPosition, far from the origin too.
+
+#include "RayRun.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "seisview/render/RayCaster.h"
+
+namespace seisview::render::detail {
+namespace {
+
+struct Fixture {
+    std::int64_t n[3];
+    std::vector<std::uint16_t> codes16;
+    std::vector<std::uint8_t> codes8;
+    std::vector<std::array<float, 4>> table;
+
+    Fixture(std::int64_t samples, std::int64_t crosslines, std::int64_t inlines, unsigned seed)
+        : n{samples, crosslines, inlines} {
+        const auto count = static_cast<std::size_t>(samples * crosslines * inlines);
+        std::mt19937 random(seed);
+        std::uniform_int_distribution<int> code(1, 65535);
+        codes16.assign(count + kCodePadding, 0);
+        codes8.assign(count + kCodePadding, 0);
+        for (std::size_t i = 0; i < count; ++i) {
+            codes16[i] = static_cast<std::uint16_t>(code(random));
+            codes8[i] = static_cast<std::uint8_t>(1 + codes16[i] % 255);
+        }
+        // Weak opacities, so that rays run long before they end.
+        table.resize(65537);
+        for (std::size_t i = 0; i < table.size(); ++i) {
+            const float a = 0.02f * static_cast<float>((i * 7919) % 97) / 97.0f;
+            table[i] = {a * 0.3f, a * 0.5f, a * 0.9f, a};
+        }
+    }
+
+    RunInputs inputs(int bits, const double start[3], const double step[3]) const {
+        RunInputs in;
+        in.bits = bits;
+        in.codes = bits == 8 ? static_cast<const void*>(codes8.data())
+                             : static_cast<const void*>(codes16.data());
+        for (int a = 0; a < 3; ++a) {
+            in.start[a] = start[a];
+            in.step[a] = step[a];
+            in.last[a] = static_cast<double>(n[a] - 1);
+            in.maxIndex[a] = static_cast<std::int32_t>(std::max<std::int64_t>(n[a] - 2, 0));
+        }
+        in.strideY = n[0];
+        in.strideZ = n[0] * n[1];
+        in.cornerY = n[1] > 1 ? n[0] : 0;
+        in.cornerZ = n[2] > 1 ? n[0] * n[1] : 0;
+        in.table = table.data();
+        in.threshold = 0.99f;
+        return in;
+    }
+};
+
+TEST(RayRun, VectorRunEqualsPortableRun) {
+    if (!vectorRunAvailable()) {
+        GTEST_SKIP() << "this CPU has no AVX2: only the portable run exists";
+    }
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (const auto& shape : {std::array<std::int64_t, 3>{37, 29, 23}, {1, 17, 9}, {12, 1, 1}}) {
+        const Fixture f(shape[0], shape[1], shape[2], 11);
+        for (int bits : {8, 16}) {
+            for (int trial = 0; trial < 300; ++trial) {
+                double start[3];
+                double step[3];
+                for (int a = 0; a < 3; ++a) {
+                    start[a] = unit(random) * static_cast<double>(shape[a] - 1);
+                    step[a] = (unit(random) - 0.5) * (trial % 3 == 0 ? 4.0 : 0.6);
+                }
+                const RunInputs in = f.inputs(bits, start, step);
+                const std::int64_t first = trial % 5;
+                const std::int64_t end = first + 1 + trial % 70;
+                float portable[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+                float vector[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+                const std::int64_t a = compositeRunPortable(in, first, end, portable);
+                const std::int64_t b = compositeRunVector(in, first, end, vector);
+                ASSERT_EQ(a, b) << "bits " << bits << " trial " << trial;
+                for (int c = 0; c < 4; ++c) {
+                    ASSERT_EQ(portable[c], vector[c]) << "bits " << bits << " trial " << trial;
+                }
+            }
+        }
+    }
+}
+
+// The code a direct evaluation gives: fixedPosition on each axis, then the same rounding.
+std::uint32_t directCode(const Fixture& f, const double p[3]) {
+    AxisPosition pos[3];
+    for (int a = 0; a < 3; ++a) {
+        pos[a] = fixedPosition(p[a], f.n[a]);
+    }
+    const auto at = [&](int dx, int dy, int dz) -> std::uint64_t {
+        const std::int64_t i = std::min(pos[0].index + dx, f.n[0] - 1);
+        const std::int64_t j = std::min(pos[1].index + dy, f.n[1] - 1);
+        const std::int64_t k = std::min(pos[2].index + dz, f.n[2] - 1);
+        return f.codes16[static_cast<std::size_t>((k * f.n[1] + j) * f.n[0] + i)];
+    };
+    const auto lerp = [](std::uint64_t a, std::uint64_t b, std::int64_t w) {
+        return a * static_cast<std::uint64_t>(kOne - w) + b * static_cast<std::uint64_t>(w);
+    };
+    const auto round = [](std::uint64_t v) { return (v + (kOne >> 1)) >> kFractionBits; };
+    const std::uint64_t y0 =
+        round(lerp(lerp(at(0, 0, 0), at(1, 0, 0), pos[0].weight),
+                   lerp(at(0, 1, 0), at(1, 1, 0), pos[0].weight), pos[1].weight));
+    const std::uint64_t y1 =
+        round(lerp(lerp(at(0, 0, 1), at(1, 0, 1), pos[0].weight),
+                   lerp(at(0, 1, 1), at(1, 1, 1), pos[0].weight), pos[1].weight));
+    return static_cast<std::uint32_t>(round(lerp(y0, y1, pos[2].weight)));
+}
+
+TEST(RayRun, PositionsAreExactFarFromTheOrigin) {
+    // A volume 4100 voxels long along each axis in turn, sampled near its far end at steps of
+    // 1/65536 voxel: every position must reach its weight exactly, rounded to nearest.
+    for (int axis = 0; axis < 3; ++axis) {
+        std::int64_t shape[3] = {3, 3, 3};
+        shape[axis] = 4100;
+        const Fixture f(shape[0], shape[1], shape[2], 5 + axis);
+        for (std::int64_t fraction : {0, 1, 4096, 32767, 32768, 65535}) {
+            double start[3] = {0.6, 1.3, 0.2};
+            // 0.55 of a weight step past the fraction: rounding to nearest takes the next one.
+            start[axis] = 3990.0 + (static_cast<double>(fraction) + 0.55) / 65536.0;
+            double step[3] = {0.0, 0.0, 0.0};
+            step[axis] = 1.0 / 65536.0;  // the batch's samples one weight step apart
+            const RunInputs in = f.inputs(16, start, step);
+            for (bool vector : {false, true}) {
+                std::uint32_t codes[kBatch];
+                interpolateCodes(in, 0, vector, codes);
+                for (int i = 0; i < kBatch; ++i) {
+                    double p[3] = {start[0], start[1], start[2]};
+                    p[axis] += static_cast<double>(i) * step[axis];
+                    const AxisPosition exact = fixedPosition(p[axis], shape[axis]);
+                    ASSERT_EQ(exact.index, 3990 + (fraction + i + 1) / 65536);
+                    ASSERT_EQ(exact.weight, (fraction + i + 1) % 65536);
+                    EXPECT_EQ(codes[i], directCode(f, p))
+                        << "axis " << axis << " fraction " << fraction << " lane " << i
+                        << (vector ? " (vector)" : " (portable)");
+                }
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace seisview::render::detail
