@@ -19,9 +19,11 @@ if(SEISVIEW_WITH_VTK)
       ${OSMESA_LIBRARY}
       seisview::render seisview::segy seisview_options
       VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
-      VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+      VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+      VTK::ChartsCore VTK::RenderingContext2D VTK::RenderingContextOpenGL2)
     vtk_module_autoinit(TARGETS render_bench
-                        MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+                        MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+                                VTK::RenderingContextOpenGL2)
   else()
     message(STATUS "seisview: OSMesa not found, render_bench not built")
   endif()

@@ -8,7 +8,12 @@
 //   render_bench [--volume N] [--sizes 512,1024] [--frames 5] [--sample-distance 0.5]
 //                [--reference-step 0.0625] [--reference-size N] [--threads T] [--out DIR]
 //                [--transfers typical,sparse] [--skip-gpu] [--skip-fixed] [--no-variants]
-//                [--orientation-only]
+//                [--orientation-only] [--sweep [--plot FILE.png]]
+//
+// --sweep renders, in place of the variants, every setting of a one-at-a-time sweep from the
+// defaults (sample distance, image sample distance, quantisation, termination opacity) and
+// prints it with its time relative to VTK's mappers; --plot draws error against time for each
+// swept setting with VTK's charts.
 //
 // Errors are on RGB composited over black, in 1/255 units, of each renderer's image as 8-bit
 // values (what a screen shows; VTK's images are 8-bit anyway) against the reference in floating
@@ -16,8 +21,12 @@
 // RayCaster::render the call itself, for VTK vtkRenderWindow::Render then glFinish (the image
 // is in the buffer). A plain program, run by hand, never by ctest.
 
+#include <vtkAxis.h>
 #include <vtkCamera.h>
+#include <vtkChartXY.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -26,9 +35,12 @@
 #include <vtkOpenGLGPUVolumeRayCastMapper.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
 #include <vtkPointData.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkTable.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -431,6 +443,8 @@ struct Options {
     bool fixed = true;
     bool variants = true;
     bool orientationOnly = false;
+    bool sweep = false;  // the speed/accuracy sweep instead of the variants
+    std::string plot;    // PNG of the sweep
     std::vector<std::string> transfers{"typical", "sparse"};
 };
 
@@ -592,6 +606,10 @@ Options parse(int argc, char** argv) {
                 }
                 o.transfers.push_back(item);
             }
+        } else if (arg == "--sweep") {
+            o.sweep = true;
+        } else if (arg == "--plot") {
+            o.plot = next();
         } else if (arg == "--orientation-only") {
             o.orientationOnly = true;
         } else {
@@ -599,6 +617,91 @@ Options parse(int argc, char** argv) {
         }
     }
     return o;
+}
+
+std::string formatNumber(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+// The speed/accuracy trade as a chart: error (RMSE) against milliseconds per frame, both on log
+// scales, one line per swept setting through the defaults, VTK's mappers as single points.
+struct PlotPoint {
+    std::string series;
+    double ms;
+    double rmse;
+    double setting = 0.0;  // the swept value: points are joined in its order
+};
+
+void plotSweep(const std::vector<PlotPoint>& points, const std::string& title,
+               const std::string& path) {
+    constexpr int kWidth = 1000;
+    constexpr int kHeight = 700;
+    VtkOffscreen window(kWidth, kHeight);
+    window.renderer()->SetBackground(1.0, 1.0, 1.0);
+    window.renderer()->SetBackgroundAlpha(1.0);
+    vtkNew<vtkChartXY> chart;
+    chart->SetTitle(title);
+    chart->SetShowLegend(true);
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("milliseconds per frame (log)");
+    chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against the reference, 1/255 (log)");
+    chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+    std::vector<std::string> series;
+    for (const PlotPoint& p : points) {
+        if (std::find(series.begin(), series.end(), p.series) == series.end()) {
+            series.push_back(p.series);
+        }
+    }
+    const unsigned char colors[][3] = {{31, 119, 180},  {255, 127, 14},  {44, 160, 44},
+                                       {214, 39, 40},   {148, 103, 189}, {140, 86, 75},
+                                       {227, 119, 194}, {127, 127, 127}};
+    std::vector<vtkSmartPointer<vtkTable>> tables;
+    for (std::size_t s = 0; s < series.size(); ++s) {
+        std::vector<PlotPoint> mine;
+        for (const PlotPoint& p : points) {
+            if (p.series == series[s]) {
+                mine.push_back(p);
+            }
+        }
+        std::sort(mine.begin(), mine.end(),
+                  [](const PlotPoint& a, const PlotPoint& b) { return a.setting < b.setting; });
+        auto table = vtkSmartPointer<vtkTable>::New();
+        vtkNew<vtkFloatArray> x;
+        x->SetName("ms");
+        vtkNew<vtkFloatArray> y;
+        y->SetName(series[s].c_str());
+        for (const PlotPoint& p : mine) {
+            x->InsertNextValue(static_cast<float>(p.ms));
+            y->InsertNextValue(static_cast<float>(std::max(p.rmse, 1e-3)));
+        }
+        table->AddColumn(x);
+        table->AddColumn(y);
+        tables.push_back(table);
+        vtkPlot* plot = chart->AddPlot(mine.size() > 1 ? vtkChart::LINE : vtkChart::POINTS);
+        plot->SetInputData(table, 0, 1);
+        const unsigned char* c = colors[s % (sizeof colors / sizeof colors[0])];
+        plot->SetColor(c[0], c[1], c[2], 255);
+        plot->SetWidth(1.0);
+        if (auto* points2d = vtkPlotPoints::SafeDownCast(plot)) {
+            points2d->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+            points2d->SetMarkerSize(mine.size() > 1 ? 8.0f : 14.0f);
+        }
+    }
+    vtkNew<vtkContextScene> scene;
+    scene->AddItem(chart);
+    vtkNew<vtkContextActor> actor;
+    actor->SetScene(scene);
+    scene->SetRenderer(window.renderer());
+    window.renderer()->AddActor(actor);
+    // The plots take the axes' log scales on their first update, after the first frame has
+    // set the axes up: the second frame is the chart.
+    window.renderFrame();
+    chart->RecalculateBounds();
+    window.renderFrame();
+    writePng(window.readBack(0), path);
+    window.renderer()->RemoveAllViewProps();
 }
 
 struct Row {
@@ -610,6 +713,108 @@ struct Row {
     double samplesPerSecondPerCore = 0.0;  // seisview only
     std::string notes;
 };
+
+// The sweep per image size and transfer function: each setting's time against VTK's mappers'
+// in the same run, and its error; then the chart.
+void printSweep(const std::vector<Row>& rows, double sampleDistance, const std::string& plotPath) {
+    std::vector<std::pair<int, std::string>> groups;
+    for (const Row& r : rows) {
+        if (std::find(groups.begin(), groups.end(), std::make_pair(r.size, r.transfer)) ==
+            groups.end()) {
+            groups.emplace_back(r.size, r.transfer);
+        }
+    }
+    for (const auto& [size, transfer] : groups) {
+        double fixedMs = 0.0;
+        double gpuMs = 0.0;
+        const Row* defaults = nullptr;
+        for (const Row& r : rows) {
+            if (r.size != size || r.transfer != transfer) {
+                continue;
+            }
+            if (r.renderer == "vtkFixedPointVolumeRayCastMapper") {
+                fixedMs = r.timing.median() * 1e3;
+            } else if (r.renderer == "vtkOpenGLGPUVolumeRayCastMapper") {
+                gpuMs = r.timing.median() * 1e3;
+            } else if (r.renderer == "seisview RayCaster") {
+                defaults = &r;
+            }
+        }
+        std::printf(
+            "\nSweep, %dx%d, %s transfer function (one setting changed at a time from "
+            "the defaults):\n\n",
+            size, size, transfer.c_str());
+        std::printf(
+            "| renderer / setting | ms/frame | fixed point / this | GPU / this | RMSE | "
+            "PSNR dB | max diff | share >2/255 |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
+        std::vector<PlotPoint> points;
+        for (const Row& r : rows) {
+            if (r.size != size || r.transfer != transfer) {
+                continue;
+            }
+            const double ms = r.timing.median() * 1e3;
+            char fixedRatio[16] = "";
+            char gpuRatio[16] = "";
+            if (fixedMs > 0.0) {
+                std::snprintf(fixedRatio, sizeof fixedRatio, "%.2f", fixedMs / ms);
+            }
+            if (gpuMs > 0.0) {
+                std::snprintf(gpuRatio, sizeof gpuRatio, "%.2f", gpuMs / ms);
+            }
+            const double psnr =
+                r.error.rmse > 0.0 ? 20.0 * std::log10(255.0 / r.error.rmse) : 999.0;
+            std::string name = r.renderer;
+            name.erase(0, name.find_first_not_of(' '));
+            std::printf("| %s | %.1f | %s | %s | %.3f | %.1f | %.1f | %.2f%% |\n", name.c_str(), ms,
+                        fixedRatio, gpuRatio, r.error.rmse, psnr, r.error.maxDifference,
+                        100.0 * r.error.shareOffBy2);
+            // The series a point belongs to: the words of its setting before the value.
+            if (r.renderer == "vtkFixedPointVolumeRayCastMapper") {
+                points.push_back({"VTK fixed point", ms, r.error.rmse});
+            } else if (r.renderer == "vtkOpenGLGPUVolumeRayCastMapper") {
+                points.push_back({"VTK GPU (llvmpipe)", ms, r.error.rmse});
+            } else if (&r != defaults) {
+                const std::size_t space = name.find_last_of(' ');
+                const std::string value = name.substr(space + 1);
+                const double setting =
+                    value == "float" ? 32.0 : std::strtod(value.c_str(), nullptr);
+                points.push_back({name.substr(0, space), ms, r.error.rmse, setting});
+            }
+        }
+        if (defaults != nullptr) {
+            // Every sweep passes through the defaults.
+            std::vector<std::string> series;
+            for (const PlotPoint& p : points) {
+                if (p.series.rfind("VTK", 0) != 0 &&
+                    std::find(series.begin(), series.end(), p.series) == series.end()) {
+                    series.push_back(p.series);
+                }
+            }
+            const render::RenderOptions still;
+            for (const std::string& name : series) {
+                const double setting = name == "sample distance"         ? sampleDistance
+                                       : name == "image sample distance" ? 1.0
+                                       : name == "termination"           ? still.terminationOpacity
+                                                                         : 16.0;  // 16-bit
+                points.push_back(
+                    {name, defaults->timing.median() * 1e3, defaults->error.rmse, setting});
+            }
+            points.push_back(
+                {"seisview defaults", defaults->timing.median() * 1e3, defaults->error.rmse});
+        }
+        if (!plotPath.empty()) {
+            std::string path = plotPath;
+            const std::size_t dot = path.rfind(".png");
+            path.insert(dot == std::string::npos ? path.size() : dot,
+                        "-" + transfer + "-" + std::to_string(size));
+            plotSweep(points,
+                      "seisview RayCaster, " + std::to_string(size) + "x" + std::to_string(size) +
+                          ", " + transfer + " transfer function",
+                      path);
+            std::printf("\nplot: %s\n", path.c_str());
+        }
+    }
+}
 
 int run(const Options& options) {
     const unsigned cores =
@@ -747,7 +952,30 @@ int run(const Options& options) {
             base.sampleDistance = options.sampleDistance;
             std::vector<std::pair<std::string, render::RenderOptions>> variants;
             variants.push_back({"seisview RayCaster", base});
-            if (options.variants) {
+            if (options.sweep) {
+                for (double d : {0.125, 0.25, 1.0, 2.0}) {
+                    render::RenderOptions o = base;
+                    o.sampleDistance = d;
+                    variants.push_back({"  sample distance " + formatNumber(d), o});
+                }
+                for (double d : {1.5, 2.0, 3.0, 4.0}) {
+                    render::RenderOptions o = base;
+                    o.imageSampleDistance = d;
+                    variants.push_back({"  image sample distance " + formatNumber(d), o});
+                }
+                for (render::Quantization q :
+                     {render::Quantization::Bits8, render::Quantization::Float}) {
+                    render::RenderOptions o = base;
+                    o.quantization = q;
+                    variants.push_back(
+                        {std::string("  quantisation ") + render::quantizationName(q), o});
+                }
+                for (double t : {0.9, 0.95, 0.999, 1.0}) {
+                    render::RenderOptions o = base;
+                    o.terminationOpacity = t;
+                    variants.push_back({"  termination " + formatNumber(t), o});
+                }
+            } else if (options.variants) {
                 render::RenderOptions o = base;
                 o.quantization = render::Quantization::Bits8;
                 variants.push_back({"  (8-bit)", o});
@@ -898,6 +1126,9 @@ int run(const Options& options) {
                     r.size, r.size, r.transfer.c_str(), r.renderer.c_str(), r.timing.median() * 1e3,
                     r.timing.minimum() * 1e3, r.timing.warmup * 1e3, r.error.rmse,
                     r.error.maxDifference, 100.0 * r.error.shareOffBy2, sps);
+    }
+    if (options.sweep) {
+        printSweep(rows, options.sampleDistance, options.plot);
     }
     std::printf(
         "\nErrors: RGB over black, 1/255 units, 8-bit images against the reference in floating "

@@ -15,7 +15,8 @@ if(SEISVIEW_WITH_VTK)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel IOImage IOXML ImagingCore
     InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingVolume
-    RenderingVolumeOpenGL2 RenderingAnnotation GUISupportQt)
+    RenderingVolumeOpenGL2 RenderingAnnotation GUISupportQt
+    ChartsCore RenderingContext2D RenderingContextOpenGL2)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
   message(STATUS "seisview: VTK ${VTK_VERSION}, Qt ${Qt5_VERSION}")
 endif()
