@@ -137,8 +137,8 @@ SEISVIEW_AVX2 inline void pairAt(const Code* base, __m256i offset, __m256i& low,
 // operations in the same order), 32-bit gathers that read a code and its neighbour along the
 // fastest axis together, and the interpolation in integer lanes.
 template <typename Code>
-SEISVIEW_AVX2 inline void interpolateBatchAvx2(const RunInputs& in, std::int64_t k,
-                                               std::uint32_t code[kBatch]) {
+SEISVIEW_AVX2 inline void interpolateLanesAvx2(const RunInputs& in, std::int64_t k,
+                                               std::uint32_t code[8]) {
     static_assert(sizeof(Code) == 1 || sizeof(Code) == 2, "8- or 16-bit codes");
     const __m256d lanesLow = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
     const __m256d lanesHigh = _mm256_set_pd(7.0, 6.0, 5.0, 4.0);
@@ -195,15 +195,37 @@ SEISVIEW_AVX2 inline void interpolateBatchAvx2(const RunInputs& in, std::int64_t
 }
 
 template <typename Code>
+SEISVIEW_AVX2 inline void interpolateBatchAvx2(const RunInputs& in, std::int64_t k,
+                                               std::uint32_t code[kBatch]) {
+    static_assert(kBatch % 8 == 0, "whole vectors");
+    for (int lane = 0; lane < kBatch; lane += 8) {
+        interpolateLanesAvx2<Code>(in, k + lane, code + lane);
+    }
+}
+
+template <typename Code>
 SEISVIEW_AVX2 std::int64_t runAvx2(const RunInputs& in, std::int64_t k, std::int64_t end,
                                    float color[4]) {
-    while (k < end && color[3] < in.threshold) {
-        alignas(32) std::uint32_t code[kBatch];
-        interpolateBatchAvx2<Code>(in, k, code);
-        const int count = static_cast<int>(std::min<std::int64_t>(kBatch, end - k));
-        k += compositeBatch(in, code, count, color);
+    if (!(k < end && color[3] < in.threshold)) {
+        return k;
     }
-    return k;
+    // Pipelined: the next batch is interpolated before this one is composited, so that its
+    // gathers do not wait for the compositing (the last one may be wasted).
+    alignas(32) std::uint32_t codes[2][kBatch];
+    int current = 0;
+    interpolateBatchAvx2<Code>(in, k, codes[current]);
+    for (;;) {
+        const int count = static_cast<int>(std::min<std::int64_t>(kBatch, end - k));
+        if (count == kBatch && k + kBatch < end) {
+            interpolateBatchAvx2<Code>(in, k + kBatch, codes[1 - current]);
+        }
+        const int taken = compositeBatch(in, codes[current], count, color);
+        k += taken;
+        if (taken < kBatch || k >= end) {
+            return k;  // the threshold reached, or the run's end
+        }
+        current = 1 - current;
+    }
 }
 
 SEISVIEW_AVX2 void interpolateAvx2(const RunInputs& in, std::int64_t k, std::uint32_t* code) {
@@ -236,7 +258,7 @@ std::int64_t compositeRunPortable(const RunInputs& in, std::int64_t k, std::int6
 
 bool vectorFits(const RunInputs& in) {
     // A batch's gather offsets are 32-bit, from the inline of its first sample.
-    const double inlinesSpanned = std::fabs(in.step[2]) * kBatch + 2.0;
+    const double inlinesSpanned = std::fabs(in.step[2]) * 8 + 2.0;
     return vectorRunAvailable() && static_cast<double>(in.strideZ) * inlinesSpanned < 2147483647.0;
 }
 
