@@ -3,6 +3,11 @@
 add_executable(segy_bench segy_bench.cpp)
 target_link_libraries(segy_bench PRIVATE seisview::segy seisview_options benchmark::benchmark)
 
+# The ray caster's inner loop alone, portable and AVX2 (it reaches src/render's internal header).
+add_executable(ray_run_bench ray_run_bench.cpp)
+target_include_directories(ray_run_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+target_link_libraries(ray_run_bench PRIVATE seisview::render seisview_options benchmark::benchmark)
+
 # A plain program: each of its steps (open, first slices) is a one-time, cold event.
 add_executable(workarea_bench workarea_bench.cpp)
 target_link_libraries(workarea_bench PRIVATE seisview::volume seisview_options)

@@ -1,0 +1,82 @@
+// The ray caster's inner loop alone (src/render/RayRun.h): samples per second of the portable
+// and the AVX2 run along long oblique rays through a 64^3 volume of random codes, with weak
+// opacities so that no ray ends early. What a frame costs beyond this is the ray set-up, the
+// leaps and the tiles.
+
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "RayRun.h"
+
+namespace {
+
+using seisview::render::detail::RunInputs;
+
+struct RunFixture {
+    static constexpr std::int64_t kSize = 64;
+    std::vector<std::uint16_t> codes;
+    std::vector<std::array<float, 4>> table;
+    RunInputs in;
+
+    RunFixture() {
+        std::mt19937 random(1);
+        std::uniform_int_distribution<int> code(1, 65535);
+        codes.resize(kSize * kSize * kSize + seisview::render::detail::kCodePadding);
+        for (auto& c : codes) {
+            c = static_cast<std::uint16_t>(code(random));
+        }
+        table.resize(4098);
+        for (std::size_t i = 0; i < table.size(); ++i) {
+            const float a = 1e-6f * static_cast<float>(i % 7);
+            table[i] = {a, a, a, a};
+        }
+        in.codes = codes.data();
+        in.bits = 16;
+        for (int a = 0; a < 3; ++a) {
+            in.last[a] = kSize - 1;
+            in.maxIndex[a] = kSize - 2;
+        }
+        in.strideY = kSize;
+        in.strideZ = kSize * kSize;
+        in.cornerY = kSize;
+        in.cornerZ = kSize * kSize;
+        in.table = table.data();
+        in.tableShift = 4;
+        in.threshold = 0.99f;
+    }
+};
+
+template <bool Vector>
+void BM_RayRun(benchmark::State& state) {
+    RunFixture f;
+    std::int64_t samples = 0;
+    std::uint64_t ray = 0;
+    for (auto _ : state) {
+        // A diagonal ray from a different corner each time: 100 samples of 0.5 voxel.
+        const double offset = static_cast<double>(ray++ % 16);
+        f.in.start[0] = 2.0 + offset;
+        f.in.start[1] = 3.0 + 0.5 * offset;
+        f.in.start[2] = 1.0;
+        f.in.step[0] = 0.25;
+        f.in.step[1] = 0.2;
+        f.in.step[2] = 0.35;
+        float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        const std::int64_t end =
+            Vector ? seisview::render::detail::compositeRunVector(f.in, 0, 160, color)
+                   : seisview::render::detail::compositeRunPortable(f.in, 0, 160, color);
+        benchmark::DoNotOptimize(color);
+        samples += end;
+    }
+    state.counters["samples/s"] =
+        benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RayRun<false>)->Name("RayRun/portable");
+BENCHMARK(BM_RayRun<true>)->Name("RayRun/avx2");
+
+}  // namespace
+
+BENCHMARK_MAIN();
