@@ -94,6 +94,7 @@ ImprovedVolumeMapper::~ImprovedVolumeMapper() = default;
 void ImprovedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
     Superclass::PrintSelf(os, indent);
     os << indent << "SampleDistance: " << SampleDistance << "\n"
+       << indent << "InteractiveAdaptive: " << InteractiveAdaptive << "\n"
        << indent << "InteractiveSampleDistanceFactor: " << InteractiveSampleDistanceFactor << "\n"
        << indent << "InteractiveImageSampleDistance: " << InteractiveImageSampleDistance << "\n"
        << indent << "InteractiveTimeThreshold: " << InteractiveTimeThreshold << "\n"
@@ -232,9 +233,12 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         }
 
         render::RenderOptions options;
-        lastInteractive_ = prop->GetAllocatedRenderTime() < InteractiveTimeThreshold;
         options.sampleDistance = SampleDistance;
-        if (lastInteractive_) {
+        const double allocated = prop->GetAllocatedRenderTime();
+        lastInteractive_ = allocated < InteractiveTimeThreshold;
+        if (lastInteractive_ && InteractiveAdaptive) {
+            options = in.caster->interactiveOptions(options, lastStillSeconds_, allocated);
+        } else if (lastInteractive_) {
             const double still =
                 SampleDistance > 0.0
                     ? SampleDistance
@@ -256,6 +260,9 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         }
         lastSeconds_ =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!lastInteractive_) {
+            lastStillSeconds_ = lastSeconds_;
+        }
         lastDepth_ = std::move(depth);
 
         // vtkRayCastImageDisplayHelper draws a texture of S texels over S viewport units with

@@ -116,6 +116,7 @@ struct Scene::Impl {
     double sampleDistance = 0.0;
     double interactiveImageSampleDistance = 2.0;
     double interactiveSampleDistanceFactor = 2.0;
+    bool interactiveAdaptive = true;
     std::optional<IndexBox> box;
     std::vector<SliceId> boxSlices;
     double azimuthDeg = 45.0;
@@ -188,6 +189,7 @@ struct Scene::Impl {
             improved->SetSampleDistance(sampleDistance > 0.0 ? sampleDistance : 0.0);
             improved->SetInteractiveImageSampleDistance(interactiveImageSampleDistance);
             improved->SetInteractiveSampleDistanceFactor(interactiveSampleDistanceFactor);
+            improved->SetInteractiveAdaptive(interactiveAdaptive ? 1 : 0);
         }
         if (fixed != nullptr) {
             fixed->SetSampleDistance(d);
@@ -531,7 +533,9 @@ void Scene::setSampleDistance(double distance) {
 double Scene::sampleDistance() const {
     return impl_->effectiveSampleDistance();
 }
-void Scene::setInteractiveOptions(double imageSampleDistance, double sampleDistanceFactor) {
+void Scene::setInteractiveOptions(double imageSampleDistance, double sampleDistanceFactor,
+                                  bool adaptive) {
+    impl_->interactiveAdaptive = adaptive;
     impl_->interactiveImageSampleDistance = std::max(1.0, imageSampleDistance);
     impl_->interactiveSampleDistanceFactor = std::max(1.0, sampleDistanceFactor);
     impl_->makeMapper(impl_->kind);

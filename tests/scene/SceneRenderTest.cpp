@@ -3,6 +3,7 @@
 // golden images and how strict their comparison is.
 
 #include <vtkCamera.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 
@@ -332,6 +333,7 @@ TEST(SceneRender, RaysEndAtAnOpaqueSlice) {
 TEST(SceneRender, InteractiveFramesAreCoarser) {
     Shown s;
     s.showSlices(false);
+    s.scene.setInteractiveOptions(2.0, 2.0);  // fixed, not adaptive
     s.frame();
     const std::uint64_t stillSamples = s.improved()->GetLastReport().samples;
     EXPECT_FALSE(s.improved()->GetLastFrameInteractive());
@@ -345,6 +347,27 @@ TEST(SceneRender, InteractiveFramesAreCoarser) {
     s.frame();
     EXPECT_FALSE(s.improved()->GetLastFrameInteractive());
     EXPECT_EQ(s.improved()->GetLastReport().samples, stillSamples);
+}
+
+// By default interactive frames are as coarse as the allocated time needs: still quality when
+// the frame fits, the ray caster's coarsest level when the time allocated is tiny.
+TEST(SceneRender, InteractiveFramesFitTheAllocatedTime) {
+    Shown s;
+    s.showSlices(false);
+    s.frame();
+    const std::uint64_t stillSamples = s.improved()->GetLastReport().samples;
+    const double stillSeconds = s.improved()->GetLastRenderSeconds();
+    ASSERT_GT(stillSeconds, 0.0);
+    // 0.9 s: interactive, but far more than this small frame needs.
+    s.window.window()->SetDesiredUpdateRate(1.0 / 0.9);
+    s.frame();
+    EXPECT_TRUE(s.improved()->GetLastFrameInteractive());
+    EXPECT_EQ(s.improved()->GetLastReport().samples, stillSamples);
+    // A millionth of the still frame's time: the coarsest level.
+    s.window.window()->SetDesiredUpdateRate(1e6 / stillSeconds);
+    s.frame();
+    EXPECT_TRUE(s.improved()->GetLastFrameInteractive());
+    EXPECT_LT(s.improved()->GetLastReport().samples * 8, stillSamples);
 }
 
 // Renderers swapped in one scene, RGB over black in 1/255: the GPU mapper within RMSE 1.5 of ours

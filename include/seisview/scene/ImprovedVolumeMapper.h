@@ -31,7 +31,13 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     /// World distance between samples along a ray in still frames; 0: half the smallest spacing.
     vtkSetMacro(SampleDistance, double);
     vtkGetMacro(SampleDistance, double);
-    /// Interactive frames: the sample distance times this factor, one ray every
+    /// Interactive frames, adaptive (the default): the ray caster's level of detail
+    /// (render::RayCaster::interactiveOptions) that fits the time the renderer allocates the
+    /// volume, from the time of the last still frame; the still settings where they fit.
+    vtkSetMacro(InteractiveAdaptive, vtkTypeBool);
+    vtkGetMacro(InteractiveAdaptive, vtkTypeBool);
+    vtkBooleanMacro(InteractiveAdaptive, vtkTypeBool);
+    /// Interactive frames, not adaptive: the sample distance times this factor, one ray every
     /// InteractiveImageSampleDistance pixels (filled in between).
     vtkSetMacro(InteractiveSampleDistanceFactor, double);
     vtkGetMacro(InteractiveSampleDistanceFactor, double);
@@ -64,6 +70,7 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     ~ImprovedVolumeMapper() override;
 
     double SampleDistance = 0.0;
+    vtkTypeBool InteractiveAdaptive = 1;
     double InteractiveSampleDistanceFactor = 2.0;
     double InteractiveImageSampleDistance = 2.0;
     double InteractiveTimeThreshold = 1.0;
@@ -79,6 +86,7 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     bool lastInteractive_ = false;
     render::RenderReport lastReport_;
     double lastSeconds_ = 0.0;
+    double lastStillSeconds_ = 0.0;
     render::Image lastImage_;
     render::DepthImage lastDepth_;
     std::string lastError_;

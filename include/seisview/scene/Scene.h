@@ -134,9 +134,13 @@ class Scene {
     /// World distance between samples along a ray in still frames; 0: half the smallest spacing.
     void setSampleDistance(double distance);
     double sampleDistance() const;
-    /// Coarser settings for interactive frames (the renderer's allocated time below
-    /// interactiveTimeThreshold: while the user drags). Defaults: every 2nd pixel, 2x the distance.
-    void setInteractiveOptions(double imageSampleDistance, double sampleDistanceFactor);
+    /// Interactive frames (the renderer allocates the volume less than a second: while the user
+    /// drags) of the improved renderer take, by default, the ray caster's level of detail that
+    /// fits the allocated time. This sets fixed coarser settings instead (one ray every
+    /// imageSampleDistance pixels, the sample distance times the factor); `adaptive` true goes
+    /// back to the default.
+    void setInteractiveOptions(double imageSampleDistance, double sampleDistanceFactor,
+                               bool adaptive = false);
     /// Sets the render window's desired update rate so that the next frames are interactive
     /// (coarse) or still (full quality), as a vtkRenderWindowInteractor does while dragging.
     void setInteractive(bool interactive);
