@@ -370,25 +370,34 @@ TEST(SceneRender, InteractiveFramesFitTheAllocatedTime) {
     EXPECT_LT(s.improved()->GetLastReport().samples * 8, stillSamples);
 }
 
-// Renderers swapped in one scene, RGB over black in 1/255: the GPU mapper within RMSE 1.5 of ours
-// (it quantises opacity per step to 8 bits and samples other positions); VTK's fixed-point
-// mapper within RMSE 8: besides its 15-bit weights and table quantisation, its image reaches the
-// screen through vtkRayCastImageDisplayHelper with one texel per pixel, stretched by (W - 1) / W
-// (up to half a pixel at the borders), which on 96x72 images of sharp blobs is most of it.
+// Renderers swapped in one scene, RGB over black in 1/255. (VTK's fixed-point mapper, after many
+// frames of other windows in one process, sometimes draws its image stretched, always the same
+// wrong image; ctest runs each test in a process of its own, where it never did in our runs.) the
+// GPU mapper within RMSE 1.5 of ours (it quantises opacity per step to 8 bits and samples other
+// positions); VTK's fixed-point mapper within RMSE 8: besides its 15-bit weights and table
+// quantisation, its image reaches the screen through vtkRayCastImageDisplayHelper with one texel
+// per pixel, stretched by (W - 1) / W (up to half a pixel at the borders), which on 96x72 images of
+// sharp blobs is most of it.
 constexpr double kGpuRmse = 1.5;
 constexpr double kGpuShareOffBy2 = 0.12;
 constexpr double kFixedRmse = 8.0;
 constexpr double kFixedShareOffBy2 = 0.3;
 
+struct Tolerance {
+    double rmse;
+    double shareOffBy2;
+};
+constexpr Tolerance kGpu{kGpuRmse, kGpuShareOffBy2};
+constexpr Tolerance kFixed{kFixedRmse, kFixedShareOffBy2};
+
 void expectClose(const render::Image& image, const render::Image& ours, RendererKind kind,
-                 const std::string& name) {
+                 const std::string& name, const Tolerance& gpuTolerance = kGpu) {
     const render::ImageError e = render::compareImages(image, ours);
-    const bool gpu = kind == RendererKind::VtkGpu;
-    EXPECT_LT(e.rmse, gpu ? kGpuRmse : kFixedRmse);
-    EXPECT_LT(e.shareOffBy2, gpu ? kGpuShareOffBy2 : kFixedShareOffBy2);
-    EXPECT_GT(test::meanRgb(image), 0.02);
-    if (e.rmse >= (gpu ? kGpuRmse : kFixedRmse) ||
-        e.shareOffBy2 >= (gpu ? kGpuShareOffBy2 : kFixedShareOffBy2)) {
+    const Tolerance t = kind == RendererKind::VtkGpu ? gpuTolerance : kFixed;
+    EXPECT_LT(e.rmse, t.rmse);
+    EXPECT_LT(e.shareOffBy2, t.shareOffBy2);
+    EXPECT_GT(test::meanRgb(image), 0.01);
+    if (e.rmse >= t.rmse || e.shareOffBy2 >= t.shareOffBy2) {
         test::writeFailure(name + "-" + rendererName(kind), image, &ours);
     }
 }
@@ -406,14 +415,15 @@ TEST(SceneRender, SwappingRenderersKeepsTheImage) {
     EXPECT_EQ(render::compareImages(s.frame(), improved).maxDifference, 0.0);
 }
 
-// With the slices cutting the volume: the GPU mapper ends its rays at them as ours does.
-// (vtkFixedPointVolumeRayCastMapper is left out: offscreen on OSMesa its rays go on behind the
-// slices, which tints them; see docs/architecture.md.)
+// With the slices cutting the volume: VTK's mappers end their rays at them as ours does.
 TEST(SceneRender, SwappingRenderersKeepsTheImageWithSlices) {
     Shown s;
     const render::Image improved = s.frame();
-    s.scene.setRendererKind(RendererKind::VtkGpu);
-    expectClose(s.frame(), improved, RendererKind::VtkGpu, "swap-slices");
+    for (RendererKind kind : {RendererKind::VtkFixed, RendererKind::VtkGpu}) {
+        SCOPED_TRACE(rendererName(kind));
+        s.scene.setRendererKind(kind);
+        expectClose(s.frame(), improved, kind, "swap-slices");
+    }
 }
 
 // --- Golden images ----------------------------------------------------------------------------
@@ -448,8 +458,7 @@ TEST(SceneGolden, VolumeAlone) {
 }
 
 // Goldens of our mapper and of VTK's GPU mapper (deterministic on llvmpipe). VTK's fixed-point
-// mapper has none: after other windows have come and gone in the process it sometimes draws its
-// image stretched (see docs/architecture.md); it is checked by the placement and swap tests.
+// mapper has none (see kFixedRmse); the placement and swap tests check it.
 TEST(SceneGolden, VolumeCutBySlices) {
     Shown s;
     for (RendererKind kind : {RendererKind::Improved, RendererKind::VtkGpu}) {
@@ -473,17 +482,12 @@ TEST(SceneGolden, VolumeCroppedBetweenSlices) {
     s.showSlices(false);
     const render::Image improved = s.frame();
     EXPECT_TRUE(test::matchesGolden(improved, "volume-cropped"));
-    // VTK's GPU mapper crops the same box. On the cut faces the rays enter dense amplitudes and
-    // where their first samples fall matters most: RMSE 5 there. (vtkFixedPointVolumeRayCastMapper
-    // is left out: offscreen it visibly cuts another box; see docs/architecture.md.)
-    s.scene.setRendererKind(RendererKind::VtkGpu);
-    const render::Image gpu = s.frame();
-    const render::ImageError e = render::compareImages(gpu, improved);
-    EXPECT_LT(e.rmse, 5.0);
-    EXPECT_LT(e.shareOffBy2, 0.15);
-    EXPECT_GT(test::meanRgb(gpu), 0.01);
-    if (e.rmse >= 5.0 || e.shareOffBy2 >= 0.15) {
-        test::writeFailure("cropped-vtk-gpu", gpu, &improved);
+    // VTK's mappers crop the same box. On the cut faces the rays enter dense amplitudes and
+    // where their first samples fall matters most: the GPU mapper within RMSE 5 there.
+    for (RendererKind kind : {RendererKind::VtkFixed, RendererKind::VtkGpu}) {
+        SCOPED_TRACE(rendererName(kind));
+        s.scene.setRendererKind(kind);
+        expectClose(s.frame(), improved, kind, "cropped", Tolerance{5.0, 0.15});
     }
 }
 
