@@ -17,6 +17,7 @@ if(SEISVIEW_WITH_VTK)
     InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingVolume
     RenderingVolumeOpenGL2 RenderingAnnotation GUISupportQt
     ChartsCore RenderingContext2D RenderingContextOpenGL2 RenderingFreeType)
+  find_package(PNG REQUIRED)  # the scene reads reference images with libpng
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
   message(STATUS "seisview: VTK ${VTK_VERSION}, Qt ${Qt5_VERSION}")
 endif()

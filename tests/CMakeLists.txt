@@ -11,6 +11,10 @@ target_link_libraries(seisview_test_support PUBLIC GTest::gtest seisview_options
 target_compile_definitions(seisview_test_support
                            PRIVATE SEISVIEW_SHARED_DATA="${SEISVIEW_SHARED_DATA}")
 
+# Mesa's OSMesa leaks its framebuffers (tests/scene/lsan-osmesa.supp): for the tests that render.
+set(SEISVIEW_OSMESA_LSAN_OPTIONS
+    "suppressions=${CMAKE_CURRENT_SOURCE_DIR}/scene/lsan-osmesa.supp:print_suppressions=0")
+
 add_subdirectory(segy)
 add_subdirectory(volume)
 add_subdirectory(render)

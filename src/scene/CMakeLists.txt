@@ -15,7 +15,7 @@ target_link_libraries(seisview_scene
          VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingVolume
   PRIVATE nlohmann_json::nlohmann_json VTK::CommonMath VTK::RenderingOpenGL2
           VTK::RenderingVolumeOpenGL2 VTK::IOImage VTK::RenderingAnnotation
-          VTK::RenderingFreeType)
+          VTK::RenderingFreeType PNG::PNG)
 # The scene's own translation units create VTK's OpenGL objects through the object factories.
 vtk_module_autoinit(TARGETS seisview_scene
                     MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2

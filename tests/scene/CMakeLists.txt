@@ -16,4 +16,5 @@ vtk_module_autoinit(TARGETS scene_tests
 target_compile_definitions(scene_tests PRIVATE
   SEISVIEW_SCENE_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SEISVIEW_SCENE_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
-gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=${SEISVIEW_OSMESA_LSAN_OPTIONS}")

@@ -6,4 +6,5 @@ target_link_libraries(tools_tests PRIVATE seisview_tools seisview_test_support G
                                           nlohmann_json::nlohmann_json)
 target_compile_definitions(tools_tests PRIVATE SEIS_EXECUTABLE="$<TARGET_FILE:seis>")
 add_dependencies(tools_tests seis)
-gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=${SEISVIEW_OSMESA_LSAN_OPTIONS}")

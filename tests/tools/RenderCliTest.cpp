@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -61,6 +62,8 @@ class RenderCommand : public ::testing::Test {
     static void expectFailure(const RunResult& r, const std::string& part) {
         EXPECT_TRUE(exitedWith(r, 1)) << r;
         EXPECT_TRUE(containsInsensitive(r.err, part)) << r;
+        EXPECT_EQ(r.err.find("ERR|"), std::string::npos) << "VTK printed its own error: " << r;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r;
     }
 
     TempDir dir_;
@@ -175,6 +178,12 @@ TEST_F(RenderCommand, BrokenInputsExit1) {
     expectFailure(render({"-o", out, "--reference", text.string()}), "ref.png");
     const fs::path small = dir_ / "small.png";
     ASSERT_TRUE(exitedWith(render({"-o", small.string(), "--size", "20x10"}), 0));
+    // A PNG cut short after its header.
+    std::vector<std::uint8_t> bytes = seisview::test::readFile(small);
+    bytes.resize(60);
+    const fs::path cut = dir_ / "cut.png";
+    seisview::test::writeFile(cut, bytes);
+    expectFailure(render({"-o", out, "--size", "20x10", "--reference", cut.string()}), "cut.png");
     expectFailure(render({"-o", out, "--size", "30x10", "--reference", small.string()}),
                   "small.png");
     // An output folder that does not exist.

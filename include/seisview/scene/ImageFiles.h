@@ -1,5 +1,5 @@
 #pragma once
-// PNG files of rendered images (through VTK's PNG reader and writer).
+// PNG files of rendered images (VTK's PNG writer, libpng's reader).
 
 #include <string>
 
@@ -11,8 +11,9 @@ namespace seisview::scene {
 /// renamed into place when complete. Throws std::runtime_error naming the file.
 void writePng(const render::Image& image, const std::string& path);
 
-/// Reads an 8-bit PNG (grey, grey+alpha, RGB or RGBA) as an opaque image (alpha 1; a PNG alpha
-/// channel is composited over black). Throws std::runtime_error naming the file.
+/// Reads a PNG (any colour type; converted to 8-bit RGBA) as an opaque image (alpha 1; a PNG alpha
+/// channel is composited over black). Throws std::runtime_error naming the file, also for a
+/// damaged or truncated one.
 render::Image readPng(const std::string& path);
 
 /// |a - b| per channel, scaled by `gain` (so that small differences show), alpha 1.
