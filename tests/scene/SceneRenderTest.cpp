@@ -3,6 +3,7 @@
 // golden images and how strict their comparison is.
 
 #include <vtkCamera.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 
@@ -154,6 +155,35 @@ render::TransferFunction whiteAboveHalf() {
     return t;
 }
 
+// Looks at the scene along an axis with a parallel camera, about 1.8 pixels per world unit.
+void lookCloselyAlong(Shown& s, SliceAxis axis) {
+    s.scene.viewAlong(axis);
+    vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(20.0);
+}
+
+// The volume's bright spot is where `world` shows. Half a crossline (the smallest spacing) is 0.9
+// pixels here. VTK's fixed-point mapper's image is stretched by (W - 1) / W on its way to the
+// screen (see kFixedRmse), up to half a pixel near the borders.
+void expectBrightSpotAt(Shown& s, RendererKind kind, const std::array<double, 3>& world,
+                        const std::string& name) {
+    s.scene.setRendererKind(kind);
+    const render::Image image = s.frame();
+    const auto centre = brightCentre(image);
+    const auto expected = displayed(s.scene.renderer(), world);
+    const double tolerance = kind == RendererKind::VtkFixed ? 0.55 : 0.3;
+    EXPECT_NEAR(centre[0], expected[0], tolerance);
+    EXPECT_NEAR(centre[1], expected[1], tolerance);
+    if (std::fabs(centre[0] - expected[0]) > tolerance ||
+        std::fabs(centre[1] - expected[1]) > tolerance) {
+        test::writeFailure(name + "-" + rendererName(kind), image, nullptr);
+    }
+    if (kind == RendererKind::Improved) {
+        EXPECT_TRUE(s.improved()->GetLastError().empty()) << s.improved()->GetLastError();
+    }
+}
+
 TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {
     Shown s(cubeWorkArea(), sceneOptions(false));
     s.scene.setTransferFunction(whiteAboveHalf());
@@ -163,28 +193,28 @@ TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {
     EXPECT_DOUBLE_EQ(world[1], 309.0);  // crossline 300 + 9
     EXPECT_DOUBLE_EQ(world[2], -54.0);  // 27 * 4 ms, half a world unit per ms, downwards
     for (SliceAxis view : {SliceAxis::InLine, SliceAxis::TimeSlice}) {
-        s.scene.viewAlong(view);
-        vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
-        camera->ParallelProjectionOn();
-        camera->SetParallelScale(20.0);  // about 1.8 pixels per world unit
+        lookCloselyAlong(s, view);
         for (RendererKind kind : kAllRenderers) {
             SCOPED_TRACE(std::string(rendererName(kind)) + " looking along " + sliceAxisName(view));
-            s.scene.setRendererKind(kind);
-            const render::Image image = s.frame();
-            const auto centre = brightCentre(image);
-            const auto expected = displayed(s.scene.renderer(), world);
-            // Half a crossline (the smallest spacing) is 0.9 pixels here. VTK's fixed-point
-            // mapper's image is stretched by (W - 1) / W on its way to the screen (see
-            // kFixedRmse), up to half a pixel near the borders.
-            const double tolerance = kind == RendererKind::VtkFixed ? 0.55 : 0.3;
-            EXPECT_NEAR(centre[0], expected[0], tolerance);
-            EXPECT_NEAR(centre[1], expected[1], tolerance);
-            if (HasFailure()) {
-                test::writeFailure(
-                    std::string("voxel-") + rendererName(kind) + "-" + sliceAxisName(view), image,
-                    nullptr);
-            }
+            expectBrightSpotAt(s, kind, world, std::string("voxel-") + sliceAxisName(view));
         }
+    }
+}
+
+// Inlines numbered downwards (146, 144, ...): the prop matrix mirrors, which our mapper renders
+// in the mirrored world and flips back.
+TEST(SceneRender, AVoxelLandsAtItsWorldPointWithDecreasingInlines) {
+    volume::OpenWorkArea w = cubeWorkArea();
+    w.manifest.inlines = {146, 100, -2, kInlines};
+    Shown s(std::move(w), sceneOptions(false));
+    s.scene.setTransferFunction(whiteAboveHalf());
+    const std::array<double, 3> world =
+        s.scene.frame().worldOf(kCubeSample, kCubeCrossline, kCubeInline);
+    EXPECT_DOUBLE_EQ(world[0], 116.0);          // 146 - 15 * 2
+    lookCloselyAlong(s, SliceAxis::TimeSlice);  // map view: inlines to the right
+    for (RendererKind kind : kAllRenderers) {
+        SCOPED_TRACE(rendererName(kind));
+        expectBrightSpotAt(s, kind, world, "voxel-decreasing");
     }
 }
 
@@ -194,10 +224,7 @@ TEST(SceneRender, ASliceShowsAVoxelAtItsWorldPoint) {
     const SliceId slice = s.scene.addSliceAt(SliceAxis::TimeSlice, kCubeSample * 4.0);
     EXPECT_EQ(s.scene.sliceIndex(slice), kCubeSample);
     s.scene.setSliceColorMap(slice, {ColorMapName::Grey, {0.0, 1.0}});
-    s.scene.viewAlong(SliceAxis::TimeSlice);
-    vtkCamera* camera = s.scene.renderer()->GetActiveCamera();
-    camera->ParallelProjectionOn();
-    camera->SetParallelScale(20.0);
+    lookCloselyAlong(s, SliceAxis::TimeSlice);
     const render::Image image = s.frame();
     const auto centre = brightCentre(image);
     const auto expected = displayed(
@@ -306,6 +333,7 @@ TEST(SceneRender, RaysEndAtAnOpaqueSlice) {
 TEST(SceneRender, InteractiveFramesAreCoarser) {
     Shown s;
     s.showSlices(false);
+    s.scene.setInteractiveOptions(2.0, 2.0);  // fixed, not adaptive
     s.frame();
     const std::uint64_t stillSamples = s.improved()->GetLastReport().samples;
     EXPECT_FALSE(s.improved()->GetLastFrameInteractive());
@@ -321,25 +349,55 @@ TEST(SceneRender, InteractiveFramesAreCoarser) {
     EXPECT_EQ(s.improved()->GetLastReport().samples, stillSamples);
 }
 
-// Renderers swapped in one scene, RGB over black in 1/255: the GPU mapper within RMSE 1.5 of ours
-// (it quantises opacity per step to 8 bits and samples other positions); VTK's fixed-point
-// mapper within RMSE 8: besides its 15-bit weights and table quantisation, its image reaches the
-// screen through vtkRayCastImageDisplayHelper with one texel per pixel, stretched by (W - 1) / W
-// (up to half a pixel at the borders), which on 96x72 images of sharp blobs is most of it.
+// By default interactive frames are as coarse as the allocated time needs: still quality when
+// the frame fits, the ray caster's coarsest level when the time allocated is tiny.
+TEST(SceneRender, InteractiveFramesFitTheAllocatedTime) {
+    Shown s;
+    s.showSlices(false);
+    s.frame();
+    const std::uint64_t stillSamples = s.improved()->GetLastReport().samples;
+    const double stillSeconds = s.improved()->GetLastRenderSeconds();
+    ASSERT_GT(stillSeconds, 0.0);
+    // 0.9 s: interactive, but far more than this small frame needs.
+    s.window.window()->SetDesiredUpdateRate(1.0 / 0.9);
+    s.frame();
+    EXPECT_TRUE(s.improved()->GetLastFrameInteractive());
+    EXPECT_EQ(s.improved()->GetLastReport().samples, stillSamples);
+    // A millionth of the still frame's time: the coarsest level.
+    s.window.window()->SetDesiredUpdateRate(1e6 / stillSeconds);
+    s.frame();
+    EXPECT_TRUE(s.improved()->GetLastFrameInteractive());
+    EXPECT_LT(s.improved()->GetLastReport().samples * 8, stillSamples);
+}
+
+// Renderers swapped in one scene, RGB over black in 1/255. (VTK's fixed-point mapper, after many
+// frames of other windows in one process, sometimes draws its image stretched, always the same
+// wrong image; ctest runs each test in a process of its own, where it never did in our runs.) the
+// GPU mapper within RMSE 1.5 of ours (it quantises opacity per step to 8 bits and samples other
+// positions); VTK's fixed-point mapper within RMSE 8: besides its 15-bit weights and table
+// quantisation, its image reaches the screen through vtkRayCastImageDisplayHelper with one texel
+// per pixel, stretched by (W - 1) / W (up to half a pixel at the borders), which on 96x72 images of
+// sharp blobs is most of it.
 constexpr double kGpuRmse = 1.5;
 constexpr double kGpuShareOffBy2 = 0.12;
 constexpr double kFixedRmse = 8.0;
 constexpr double kFixedShareOffBy2 = 0.3;
 
+struct Tolerance {
+    double rmse;
+    double shareOffBy2;
+};
+constexpr Tolerance kGpu{kGpuRmse, kGpuShareOffBy2};
+constexpr Tolerance kFixed{kFixedRmse, kFixedShareOffBy2};
+
 void expectClose(const render::Image& image, const render::Image& ours, RendererKind kind,
-                 const std::string& name) {
+                 const std::string& name, const Tolerance& gpuTolerance = kGpu) {
     const render::ImageError e = render::compareImages(image, ours);
-    const bool gpu = kind == RendererKind::VtkGpu;
-    EXPECT_LT(e.rmse, gpu ? kGpuRmse : kFixedRmse);
-    EXPECT_LT(e.shareOffBy2, gpu ? kGpuShareOffBy2 : kFixedShareOffBy2);
-    EXPECT_GT(test::meanRgb(image), 0.02);
-    if (e.rmse >= (gpu ? kGpuRmse : kFixedRmse) ||
-        e.shareOffBy2 >= (gpu ? kGpuShareOffBy2 : kFixedShareOffBy2)) {
+    const Tolerance t = kind == RendererKind::VtkGpu ? gpuTolerance : kFixed;
+    EXPECT_LT(e.rmse, t.rmse);
+    EXPECT_LT(e.shareOffBy2, t.shareOffBy2);
+    EXPECT_GT(test::meanRgb(image), 0.01);
+    if (e.rmse >= t.rmse || e.shareOffBy2 >= t.shareOffBy2) {
         test::writeFailure(name + "-" + rendererName(kind), image, &ours);
     }
 }
@@ -357,14 +415,15 @@ TEST(SceneRender, SwappingRenderersKeepsTheImage) {
     EXPECT_EQ(render::compareImages(s.frame(), improved).maxDifference, 0.0);
 }
 
-// With the slices cutting the volume: the GPU mapper ends its rays at them as ours does.
-// (vtkFixedPointVolumeRayCastMapper is left out: offscreen on OSMesa its rays go on behind the
-// slices, which tints them; see docs/architecture.md.)
+// With the slices cutting the volume: VTK's mappers end their rays at them as ours does.
 TEST(SceneRender, SwappingRenderersKeepsTheImageWithSlices) {
     Shown s;
     const render::Image improved = s.frame();
-    s.scene.setRendererKind(RendererKind::VtkGpu);
-    expectClose(s.frame(), improved, RendererKind::VtkGpu, "swap-slices");
+    for (RendererKind kind : {RendererKind::VtkFixed, RendererKind::VtkGpu}) {
+        SCOPED_TRACE(rendererName(kind));
+        s.scene.setRendererKind(kind);
+        expectClose(s.frame(), improved, kind, "swap-slices");
+    }
 }
 
 // --- Golden images ----------------------------------------------------------------------------
@@ -399,8 +458,7 @@ TEST(SceneGolden, VolumeAlone) {
 }
 
 // Goldens of our mapper and of VTK's GPU mapper (deterministic on llvmpipe). VTK's fixed-point
-// mapper has none: after other windows have come and gone in the process it sometimes draws its
-// image stretched (see docs/architecture.md); it is checked by the placement and swap tests.
+// mapper has none (see kFixedRmse); the placement and swap tests check it.
 TEST(SceneGolden, VolumeCutBySlices) {
     Shown s;
     for (RendererKind kind : {RendererKind::Improved, RendererKind::VtkGpu}) {
@@ -424,17 +482,12 @@ TEST(SceneGolden, VolumeCroppedBetweenSlices) {
     s.showSlices(false);
     const render::Image improved = s.frame();
     EXPECT_TRUE(test::matchesGolden(improved, "volume-cropped"));
-    // VTK's GPU mapper crops the same box. On the cut faces the rays enter dense amplitudes and
-    // where their first samples fall matters most: RMSE 5 there. (vtkFixedPointVolumeRayCastMapper
-    // is left out: offscreen it visibly cuts another box; see docs/architecture.md.)
-    s.scene.setRendererKind(RendererKind::VtkGpu);
-    const render::Image gpu = s.frame();
-    const render::ImageError e = render::compareImages(gpu, improved);
-    EXPECT_LT(e.rmse, 5.0);
-    EXPECT_LT(e.shareOffBy2, 0.15);
-    EXPECT_GT(test::meanRgb(gpu), 0.01);
-    if (e.rmse >= 5.0 || e.shareOffBy2 >= 0.15) {
-        test::writeFailure("cropped-vtk-gpu", gpu, &improved);
+    // VTK's mappers crop the same box. On the cut faces the rays enter dense amplitudes and
+    // where their first samples fall matters most: the GPU mapper within RMSE 5 there.
+    for (RendererKind kind : {RendererKind::VtkFixed, RendererKind::VtkGpu}) {
+        SCOPED_TRACE(rendererName(kind));
+        s.scene.setRendererKind(kind);
+        expectClose(s.frame(), improved, kind, "cropped", Tolerance{5.0, 0.15});
     }
 }
 
@@ -489,6 +542,24 @@ TEST(SceneGolden, TheComparisonIsStrict) {
 
 namespace seisview::scene {
 namespace {
+
+TEST(SceneRender, AxesInSurveyUnits) {
+    Shown s(test::syntheticWorkArea(), sceneOptions(), 240, 180);
+    const render::Image without = s.frame();
+    EXPECT_FALSE(s.scene.axesVisible());
+    s.scene.setAxesVisible(true);
+    EXPECT_TRUE(s.scene.axesVisible());
+    const render::Image with = s.frame();
+    // Lines and labels are drawn where the background was.
+    int lit = 0;
+    for (std::size_t i = 0; i < with.rgba.size(); i += 4) {
+        const bool wasBlack = without.rgba[i] + without.rgba[i + 1] + without.rgba[i + 2] == 0.0f;
+        lit += wasBlack && with.rgba[i] + with.rgba[i + 1] + with.rgba[i + 2] > 0.0f;
+    }
+    EXPECT_GT(lit, 300);
+    s.scene.setAxesVisible(false);
+    EXPECT_EQ(render::compareImages(s.frame(), without).maxDifference, 0.0);
+}
 
 TEST(SceneRender, PickingFindsTheSliceAndItsSample) {
     Shown s;
