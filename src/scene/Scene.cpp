@@ -297,7 +297,10 @@ Scene::Scene(volume::OpenWorkArea workArea, const Options& options)
     }
     s.workArea = std::move(workArea);
     s.options = options;
-    s.frame = SurveyFrame::fromManifest(s.workArea.manifest, options.verticalScale);
+    s.frame = SurveyFrame::fromManifest(
+        s.workArea.manifest, options.verticalScale > 0.0
+                                 ? options.verticalScale
+                                 : SurveyFrame::automaticVerticalScale(s.workArea.manifest));
     const volume::Dims& d = s.workArea.volume.dims();
     if (d.samples != s.frame.samples.count || d.crosslines != s.frame.crosslines.count ||
         d.inlines != s.frame.inlines.count) {

@@ -1,5 +1,6 @@
 #include "seisview/scene/SurveyFrame.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,6 +32,16 @@ SurveyFrame SurveyFrame::fromManifest(const workarea::Manifest& manifest, double
     f.samples = manifest.samples;
     f.verticalScale = verticalScale;
     return f;
+}
+
+double SurveyFrame::automaticVerticalScale(const workarea::Manifest& m) {
+    const double inlines =
+        std::fabs(static_cast<double>(m.inlines.step)) * static_cast<double>(m.inlines.count - 1);
+    const double crosslines = std::fabs(static_cast<double>(m.crosslines.step)) *
+                              static_cast<double>(m.crosslines.count - 1);
+    const double time = m.samples.intervalUs / 1000.0 * static_cast<double>(m.samples.count - 1);
+    const double horizontal = std::max({inlines, crosslines, 1.0});
+    return time > 0.0 ? horizontal / time : 1.0;
 }
 
 std::int64_t SurveyFrame::count(SliceAxis axis) const {

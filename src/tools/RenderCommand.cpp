@@ -95,16 +95,6 @@ std::int64_t sliceIndex(const scene::SurveyFrame& frame, scene::SliceAxis axis, 
     return std::llround(index);
 }
 
-// World Z per ms so that time spans as much of the world as the longer line axis.
-double automaticVerticalScale(const workarea::Manifest& m) {
-    const double inlines = std::fabs(static_cast<double>(m.inlines.step)) * (m.inlines.count - 1);
-    const double crosslines =
-        std::fabs(static_cast<double>(m.crosslines.step)) * (m.crosslines.count - 1);
-    const double time = m.samples.intervalUs / 1000.0 * (m.samples.count - 1);
-    const double horizontal = std::max({inlines, crosslines, 1.0});
-    return time > 0.0 ? horizontal / time : 1.0;
-}
-
 int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     const std::smatch size = [&] {
         std::smatch m;
@@ -125,8 +115,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     volume::OpenWorkArea workArea = volume::openWorkArea(o.workArea);
     scene::Scene::Options sceneOptions;
     sceneOptions.threeSlices = false;
-    sceneOptions.verticalScale =
-        o.verticalScale > 0.0 ? o.verticalScale : automaticVerticalScale(workArea.manifest);
+    sceneOptions.verticalScale = o.verticalScale;  // 0: automatic
     scene::Scene view(std::move(workArea), sceneOptions);
     if (o.inlineNumber) {
         view.addSlice(scene::SliceAxis::InLine, sliceIndex(view.frame(), scene::SliceAxis::InLine,

@@ -57,6 +57,18 @@ TEST(SurveyFrame, IndicesAndWorldAgree) {
     }
 }
 
+TEST(SurveyFrame, AutomaticVerticalScale) {
+    const volume::OpenWorkArea w = test::syntheticWorkArea();
+    // Inlines span 46 (23 steps of 2), crosslines 31, time 156 ms (39 samples of 4 ms).
+    EXPECT_DOUBLE_EQ(SurveyFrame::automaticVerticalScale(w.manifest), 46.0 / 156.0);
+    Scene::Options o;
+    o.verticalScale = 0.0;
+    o.threeSlices = false;
+    const Scene scene(test::syntheticWorkArea(), o);
+    EXPECT_DOUBLE_EQ(scene.frame().verticalScale, 46.0 / 156.0);
+    EXPECT_NEAR(scene.frame().worldOf(39, 0, 0)[2], -46.0, 1e-9);
+}
+
 TEST(Scene, ImageDataIsTheVolumesMemory) {
     volume::OpenWorkArea w = test::syntheticWorkArea();
     const float* samples = w.volume.data();

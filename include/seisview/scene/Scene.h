@@ -11,7 +11,6 @@
 #include <optional>
 #include <vector>
 
-#include "seisview/render/RayCaster.h"
 #include "seisview/render/TransferFunction.h"
 #include "seisview/scene/ColorMaps.h"
 #include "seisview/scene/SurveyFrame.h"
@@ -65,9 +64,11 @@ struct ScenePick {
 class Scene {
   public:
     struct Options {
-        double verticalScale = 1.0;  // world units per ms along Z
-        bool threeSlices = true;     // an InLine, a CrossLine and a TimeSlice through the middle
-        unsigned threads = 0;        // of the improved ray caster; 0: one per core
+        /// World units per ms along Z; 0: SurveyFrame::automaticVerticalScale (time as long as
+        /// the longer line axis).
+        double verticalScale = 1.0;
+        bool threeSlices = true;  // an InLine, a CrossLine and a TimeSlice through the middle
+        unsigned threads = 0;     // of the improved ray caster; 0: one per core
     };
 
     explicit Scene(volume::OpenWorkArea workArea);

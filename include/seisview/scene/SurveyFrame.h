@@ -22,6 +22,8 @@ struct SurveyFrame {
     double verticalScale = 1.0;  // world Z units per ms (a vertical exaggeration)
 
     static SurveyFrame fromManifest(const workarea::Manifest& manifest, double verticalScale = 1.0);
+    /// A vertical scale that makes the time axis as long in the world as the longer line axis.
+    static double automaticVerticalScale(const workarea::Manifest& manifest);
 
     double inlineNumber(double inlineIndex) const {
         return inlines.first + inlineIndex * inlines.step;
