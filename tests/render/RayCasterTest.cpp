@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -367,6 +368,61 @@ TEST(RayCaster, OnePixelAndLargeImages) {
         caster.render(obliqueCamera(dims, 1.2), transfer, 4096, 4096, {}, nullptr, &report);
     EXPECT_EQ(report.rays, 4096u * 4096u);
     EXPECT_EQ(large.rgba.size(), 4096u * 4096u * 4u);
+}
+
+// Sample distances far below and far above a voxel. Compositing stays stable at 1/64 voxel
+// (thousands of samples a ray) and 16 voxels (two or three), and agrees with the reference at
+// the same steps; against the fine reference, opacity correction keeps an image of smooth data
+// close at any step, while steps longer than the seismic wavelet alias it (the figures are in
+// docs/performance.md).
+TEST(RayCaster, SampleDistancesFarBelowAndAboveAVoxel) {
+    const volume::Dims dims{48, 40, 32};
+    const auto seismic = seismicVolume(dims);
+    std::vector<float> blob(dims.count());
+    for (std::int64_t k = 0; k < dims.inlines; ++k) {
+        for (std::int64_t j = 0; j < dims.crosslines; ++j) {
+            for (std::int64_t i = 0; i < dims.samples; ++i) {
+                const double r2 =
+                    std::pow(i - 24.0, 2) + std::pow(j - 20.0, 2) + std::pow(k - 16.0, 2);
+                blob[static_cast<std::size_t>((k * dims.crosslines + j) * dims.samples + i)] =
+                    static_cast<float>(1.5 * std::exp(-r2 / (2.0 * 12.0 * 12.0)));
+            }
+        }
+    }
+    const auto smooth = volume::Volume::fromSamples(dims, std::move(blob));
+    const TransferFunction transfer = seismicTransfer();
+    const Camera camera = obliqueCamera(dims);
+    // Bounds on RMSE (1/255) against the fine reference: {step, seismic, smooth}.
+    const double bounds[][3] = {{1.0 / 64.0, 1.0, 1.0},
+                                {0.25, 1.0, 1.0},
+                                {1.0, 3.0, 1.0},
+                                {4.0, 35.0, 2.0},
+                                {16.0, 120.0, 30.0}};
+    for (const auto* volume : {&seismic, &smooth}) {
+        const bool isSmooth = volume == &smooth;
+        const Image fine = renderReference(*volume, {}, camera, transfer, 48, 48);
+        RayCaster caster(*volume, {});
+        for (const auto& bound : bounds) {
+            RenderOptions options;
+            options.sampleDistance = bound[0];
+            const Image image = caster.render(camera, transfer, 48, 48, options);
+            for (float v : image.rgba) {
+                ASSERT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0001f) << bound[0];
+            }
+            ReferenceOptions sameSteps;
+            sameSteps.stepVoxels = bound[0];
+            const Image same = renderReference(*volume, {}, camera, transfer, 48, 48, sameSteps);
+            const ImageError toFine = compareImages(image, fine);
+            const ImageError toSame = compareImages(image, same);
+            std::printf(
+                "%s, sample distance %g: RMSE %.3f (max %.1f) to the fine reference, "
+                "%.3f (max %.1f) to the reference at the same steps\n",
+                isSmooth ? "smooth" : "seismic", bound[0], toFine.rmse, toFine.maxDifference,
+                toSame.rmse, toSame.maxDifference);
+            EXPECT_LT(toFine.rmse, bound[isSmooth ? 2 : 1]) << "sample distance " << bound[0];
+            EXPECT_LT(toSame.rmse, 1.0) << "sample distance " << bound[0];
+        }
+    }
 }
 
 TEST(RayCaster, InteractiveLevelOfDetailFitsTheBudget) {
