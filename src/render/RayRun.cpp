@@ -203,6 +203,17 @@ SEISVIEW_AVX2 inline void interpolateBatchAvx2(const RunInputs& in, std::int64_t
     }
 }
 
+// Runs of a few samples (small features, the edges of transparent blocks) take one vector.
+template <typename Code>
+SEISVIEW_AVX2 inline void interpolateUpTo(const RunInputs& in, std::int64_t k,
+                                          std::int64_t remaining, std::uint32_t code[kBatch]) {
+    if (remaining <= 8) {
+        interpolateLanesAvx2<Code>(in, k, code);
+    } else {
+        interpolateBatchAvx2<Code>(in, k, code);
+    }
+}
+
 template <typename Code>
 SEISVIEW_AVX2 std::int64_t runAvx2(const RunInputs& in, std::int64_t k, std::int64_t end,
                                    float color[4]) {
@@ -213,11 +224,11 @@ SEISVIEW_AVX2 std::int64_t runAvx2(const RunInputs& in, std::int64_t k, std::int
     // gathers do not wait for the compositing (the last one may be wasted).
     alignas(32) std::uint32_t codes[2][kBatch];
     int current = 0;
-    interpolateBatchAvx2<Code>(in, k, codes[current]);
+    interpolateUpTo<Code>(in, k, end - k, codes[current]);
     for (;;) {
         const int count = static_cast<int>(std::min<std::int64_t>(kBatch, end - k));
         if (count == kBatch && k + kBatch < end) {
-            interpolateBatchAvx2<Code>(in, k + kBatch, codes[1 - current]);
+            interpolateUpTo<Code>(in, k + kBatch, end - k - kBatch, codes[1 - current]);
         }
         const int taken = compositeBatch(in, codes[current], count, color);
         k += taken;
