@@ -309,6 +309,8 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const float threshold = static_cast<float>(options.terminationOpacity);
     const int blockSize = g.block;
 
+    const IndexBox box = renderedBox(dims, options.crop);  // where the rays run
+
     // What the batched run needs about the volume; each ray adds its start and step.
     const bool fastRun =
         codes != nullptr && detail::fitsFastRun(dims.samples, dims.crosslines, dims.inlines);
@@ -335,7 +337,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
         ++r.rays;
         double entry;
         double exit;
-        if (!intersectVolume(ray, placement_, dims, entry, exit)) {
+        if (!intersectBox(ray, placement_, box, entry, exit)) {
             return;
         }
         entry = std::max(entry, 0.0);

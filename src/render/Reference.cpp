@@ -18,22 +18,26 @@ double extentOf(const volume::Dims& dims, int axis) {
 
 }  // namespace
 
-bool intersectVolume(const Ray& ray, const Placement& placement, const volume::Dims& dims,
-                     double& entry, double& exit) {
+bool intersectBox(const Ray& ray, const Placement& placement, const IndexBox& box, double& entry,
+                  double& exit) {
     entry = -std::numeric_limits<double>::infinity();
     exit = std::numeric_limits<double>::infinity();
     for (int axis = 0; axis < 3; ++axis) {
         // In index space: p(t) = (origin_ray - origin) / spacing + t * direction / spacing.
         const double o = (ray.origin[axis] - placement.origin[axis]) / placement.spacing[axis];
         const double d = ray.direction[axis] / placement.spacing[axis];
-        const double hi = extentOf(dims, axis);
+        const double lo = box.lo[axis];
+        const double hi = box.hi[axis];
+        if (!(lo <= hi)) {
+            return false;
+        }
         if (d == 0.0) {
-            if (o < 0.0 || o > hi) {
+            if (o < lo || o > hi) {
                 return false;
             }
             continue;
         }
-        double t0 = (0.0 - o) / d;
+        double t0 = (lo - o) / d;
         double t1 = (hi - o) / d;
         if (t0 > t1) {
             std::swap(t0, t1);
@@ -42,6 +46,22 @@ bool intersectVolume(const Ray& ray, const Placement& placement, const volume::D
         exit = std::min(exit, t1);
     }
     return entry <= exit;
+}
+
+IndexBox renderedBox(const volume::Dims& dims, const std::optional<IndexBox>& crop) {
+    IndexBox box{{0.0, 0.0, 0.0}, {extentOf(dims, 0), extentOf(dims, 1), extentOf(dims, 2)}};
+    if (crop) {
+        for (int a = 0; a < 3; ++a) {
+            box.lo[a] = std::max(box.lo[a], std::min(crop->lo[a], crop->hi[a]));
+            box.hi[a] = std::min(box.hi[a], std::max(crop->lo[a], crop->hi[a]));
+        }
+    }
+    return box;
+}
+
+bool intersectVolume(const Ray& ray, const Placement& placement, const volume::Dims& dims,
+                     double& entry, double& exit) {
+    return intersectBox(ray, placement, renderedBox(dims, std::nullopt), entry, exit);
 }
 
 double trilinear(const volume::Volume& volume, const Vec3& p) {
@@ -94,6 +114,7 @@ Image renderReference(const volume::Volume& volume, const Placement& placement,
     const double step = options.stepVoxels * smallest;
     const unsigned threads =
         std::max(1u, options.threads != 0 ? options.threads : std::thread::hardware_concurrency());
+    const IndexBox box = renderedBox(volume.dims(), options.crop);
     std::atomic<int> nextRow{0};
     std::vector<RenderReport> reports(threads);
     const auto work = [&](unsigned worker) {
@@ -105,7 +126,7 @@ Image renderReference(const volume::Volume& volume, const Placement& placement,
                 const Ray ray = rays.ray(column, row);
                 double entry;
                 double exit;
-                if (!intersectVolume(ray, placement, volume.dims(), entry, exit)) {
+                if (!intersectBox(ray, placement, box, entry, exit)) {
                     continue;
                 }
                 entry = std::max(entry, 0.0);  // a camera inside the volume starts at its eye

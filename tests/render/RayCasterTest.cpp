@@ -425,6 +425,49 @@ TEST(RayCaster, SampleDistancesFarBelowAndAboveAVoxel) {
     }
 }
 
+TEST(RayCaster, CroppingRendersOnlyTheBoxLikeACopyOfIt) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    const Camera camera = obliqueCamera(dims);
+    const IndexBox box{{6.0, 8.0, 3.0}, {40.0, 30.0, 28.0}};
+    // The same samples as a volume of their own, placed where they lie.
+    const volume::Dims part{35, 23, 26};
+    std::vector<float> samples;
+    for (std::int64_t k = 3; k <= 28; ++k) {
+        for (std::int64_t j = 8; j <= 30; ++j) {
+            for (std::int64_t i = 6; i <= 40; ++i) {
+                samples.push_back(volume.at(i, j, k));
+            }
+        }
+    }
+    const auto copy = volume::Volume::fromSamples(part, std::move(samples));
+    RayCaster whole(volume, {});
+    RayCaster cropped(copy, {{6.0, 8.0, 3.0}, {1.0, 1.0, 1.0}});
+    RenderOptions options;
+    options.quantization = Quantization::Float;
+    options.crop = box;
+    const Image image = whole.render(camera, transfer, 48, 48, options);
+    options.crop.reset();
+    const Image expected = cropped.render(camera, transfer, 48, 48, options);
+    // The same rays and samples: only the code mapping (each volume's own range) differs.
+    EXPECT_LT(compareImages(image, expected).rmse, 0.3);
+    EXPECT_LT(compareImages(image, expected).maxDifference, 2.0);
+    // And the reference crops the same way.
+    ReferenceOptions exact;
+    exact.crop = box;
+    const Image reference = renderReference(volume, {}, camera, transfer, 48, 48, exact);
+    EXPECT_LT(compareImages(image, reference).rmse, 1.0);
+    // Not the uncropped picture.
+    EXPECT_GT(compareImages(image, whole.render(camera, transfer, 48, 48)).rmse, 5.0);
+    // A box outside the volume, or turned inside out by the clamping, draws nothing.
+    options.crop = IndexBox{{50.0, 0.0, 0.0}, {60.0, 10.0, 10.0}};
+    const Image nothing = whole.render(camera, transfer, 16, 16, options);
+    for (float v : nothing.rgba) {
+        ASSERT_EQ(v, 0.0f);
+    }
+}
+
 TEST(RayCaster, InteractiveLevelOfDetailFitsTheBudget) {
     const volume::Dims dims{48, 40, 32};
     const auto volume = seismicVolume(dims);

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "seisview/render/QuantizedVolume.h"
 #include "seisview/render/Reference.h"
@@ -21,6 +22,9 @@ struct RenderOptions {
     int blockSize = 8;                 // of the min-max grid: 8 or 16 voxels
     Quantization quantization = Quantization::Bits16;
     bool emptySpaceSkipping = true;
+    /// Renders only the part of the volume inside this box (VTK's sub-volume cropping): rays
+    /// start and end on its faces. No copy, no new quantisation or min-max grid.
+    std::optional<IndexBox> crop;
 };
 
 /// Fixed-point trilinear weights: 16 fraction bits, w0 + w1 = 2^16 exactly.

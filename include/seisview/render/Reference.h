@@ -4,6 +4,7 @@
 // setting of the fast renderer is measured against it.
 
 #include <cstdint>
+#include <optional>
 
 #include "seisview/render/Camera.h"
 #include "seisview/render/Image.h"
@@ -19,9 +20,17 @@ struct Placement {
     Vec3 spacing{1.0, 1.0, 1.0};
 };
 
+/// A box in index coordinates: the voxel points lo .. hi along the sample, crossline and inline
+/// axes (fractions allowed), as VTK's sub-volume cropping planes give it.
+struct IndexBox {
+    Vec3 lo;
+    Vec3 hi;
+};
+
 struct ReferenceOptions {
     double stepVoxels = 1.0 / 16.0;  // in units of the smallest spacing
     unsigned threads = 0;            // 0: one per core
+    std::optional<IndexBox> crop;    // as RenderOptions::crop
 };
 
 /// What a render did, so that a benchmark shows where the time goes.
@@ -34,6 +43,13 @@ struct RenderReport {
     std::uint64_t blocksLeapt = 0;       // transparent blocks skipped whole
     std::vector<double> threadSeconds;   // busy time of each worker
 };
+
+/// The volume's box (voxel points 0 .. n - 1), or the part of it inside `crop`.
+IndexBox renderedBox(const volume::Dims& dims, const std::optional<IndexBox>& crop);
+
+/// The ray parameters where a ray is inside `box`; false when it misses (or the box is empty).
+bool intersectBox(const Ray& ray, const Placement& placement, const IndexBox& box, double& entry,
+                  double& exit);
 
 /// The ray parameters where a ray is inside the volume's box (voxel points 0 .. n-1 on each
 /// axis); false when it misses. `exit` may equal `entry` for a box of zero thickness.
