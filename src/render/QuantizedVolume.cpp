@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 #endif
 
 #include "RayRun.h"
+#include "seisview/render/ThreadPool.h"
 
 namespace seisview::render {
 namespace {
@@ -44,21 +46,51 @@ const char* quantizationName(Quantization q) {
     return "16-bit";
 }
 
-CodeMapping codeMapping(const volume::Volume& volume, int bits) {
+namespace {
+
+// Whole-volume passes in chunks of 2^20 samples, on the pool's threads where there is one.
+constexpr std::uint64_t kChunk = std::uint64_t{1} << 20;
+
+void forEachChunk(std::uint64_t n, ThreadPool* pool,
+                  const std::function<void(std::uint64_t, std::uint64_t, unsigned)>& chunk) {
+    const auto chunks = static_cast<std::int64_t>((n + kChunk - 1) / kChunk);
+    const auto run = [&](std::int64_t c, unsigned worker) {
+        const std::uint64_t first = static_cast<std::uint64_t>(c) * kChunk;
+        chunk(first, std::min(n, first + kChunk), worker);
+    };
+    if (pool != nullptr) {
+        pool->run(chunks, run);
+    } else {
+        for (std::int64_t c = 0; c < chunks; ++c) {
+            run(c, 0);
+        }
+    }
+}
+
+}  // namespace
+
+CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool) {
     const std::uint64_t n = volume.dims().count();
     const float* data = volume.data();
     const volume::Volume::SequentialPass pass(volume);
-    // Branch-free, in float (exact: the extremes are floats), so that the loop vectorises.
-    float lowest = std::numeric_limits<float>::infinity();
-    float highest = -lowest;
-    for (std::uint64_t i = 0; i < n; ++i) {
-        const float v = data[i];
-        const bool finite = std::fabs(v) <= std::numeric_limits<float>::max();
-        lowest = std::min(lowest, finite ? v : std::numeric_limits<float>::infinity());
-        highest = std::max(highest, finite ? v : -std::numeric_limits<float>::infinity());
-    }
-    double lo = lowest;
-    double hi = highest;
+    const unsigned workers = pool != nullptr ? pool->size() : 1;
+    std::vector<float> lowest(workers, std::numeric_limits<float>::infinity());
+    std::vector<float> highest(workers, -std::numeric_limits<float>::infinity());
+    forEachChunk(n, pool, [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
+        // Branch-free, in float (exact: the extremes are floats).
+        float lo = lowest[worker];
+        float hi = highest[worker];
+        for (std::uint64_t i = first; i < end; ++i) {
+            const float v = data[i];
+            const bool finite = std::fabs(v) <= std::numeric_limits<float>::max();
+            lo = std::min(lo, finite ? v : std::numeric_limits<float>::infinity());
+            hi = std::max(hi, finite ? v : -std::numeric_limits<float>::infinity());
+        }
+        lowest[worker] = lo;
+        highest[worker] = hi;
+    });
+    double lo = *std::min_element(lowest.begin(), lowest.end());
+    double hi = *std::max_element(highest.begin(), highest.end());
     if (!std::isfinite(lo)) {  // nothing finite at all
         lo = hi = 0.0;
     }
@@ -76,41 +108,50 @@ double CodeMapping::codeOf(double value) const {
     return std::clamp(1.0 + (value - offset) / scale, 1.0, static_cast<double>(maxCode));
 }
 
-QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits)
+QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadPool* pool)
     : dims_(volume.dims()), bits_(bits) {
     if (bits != 8 && bits != 16) {
         throw std::invalid_argument("quantisation is 8 or 16 bits");
     }
-    mapping_ = codeMapping(volume, bits);
+    mapping_ = codeMapping(volume, bits, pool);
     const std::uint64_t n = dims_.count();
     const float* data = volume.data();
     const double inverse = mapping_.scale > 0.0 ? 1.0 / mapping_.scale : 0.0;
     const volume::Volume::SequentialPass pass(volume);
-    const auto quantize = [&](auto& codes) {
-        // Zeroed padding past the end: the ray caster's run reads neighbour pairs in one go.
-        codes.reserve(n + detail::kCodePadding);
-        adviseHugePages(codes.data(), codes.capacity() * sizeof(codes[0]));
-        codes.assign(n + detail::kCodePadding, 0);
-        using Code = std::remove_reference_t<decltype(codes[0])>;
+    const unsigned workers = pool != nullptr ? pool->size() : 1;
+    std::vector<std::uint64_t> nonFinite(workers, 0);
+    const auto quantize = [&](auto& storage) {
+        using Code = std::remove_reference_t<decltype(storage[0])>;
+        // Left uninitialised (every code is written below) but for the zeroed padding past the
+        // end: the ray caster's run reads neighbour pairs in one go.
+        storage.reset(new Code[n + detail::kCodePadding]);
+        Code* out = storage.get();
+        adviseHugePages(out, (n + detail::kCodePadding) * sizeof(Code));
+        std::fill(out + n, out + n + detail::kCodePadding, Code{0});
         const double top = static_cast<double>(maxCode());
-        Code* out = codes.data();
-        std::uint64_t nonFinite = 0;
-        for (std::uint64_t i = 0; i < n; ++i) {
-            const float v = data[i];
-            const bool finite = std::fabs(v) <= std::numeric_limits<float>::max();
-            nonFinite += finite ? 0 : 1;
-            // Rounded to nearest (x >= 0 for a finite value), clamped: 1 .. maxCode; 0 for
-            // NaN and infinities.
-            const double x = finite ? (static_cast<double>(v) - mapping_.offset) * inverse : 0.0;
-            const double code = std::min(1.0 + std::floor(x + 0.5), top);
-            out[i] = finite ? static_cast<Code>(code) : Code{0};
-        }
-        nonFinite_ = nonFinite;
+        forEachChunk(n, pool, [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
+            std::uint64_t bad = 0;
+            for (std::uint64_t i = first; i < end; ++i) {
+                const float v = data[i];
+                const bool finite = std::fabs(v) <= std::numeric_limits<float>::max();
+                bad += finite ? 0 : 1;
+                // Rounded to nearest (x >= 0 for a finite value), clamped: 1 .. maxCode; 0
+                // for NaN and infinities.
+                const double x =
+                    finite ? (static_cast<double>(v) - mapping_.offset) * inverse : 0.0;
+                const double code = std::min(1.0 + std::floor(x + 0.5), top);
+                out[i] = finite ? static_cast<Code>(code) : Code{0};
+            }
+            nonFinite[worker] += bad;
+        });
     };
     if (bits == 8) {
         quantize(codes8_);
     } else {
         quantize(codes16_);
+    }
+    for (std::uint64_t count : nonFinite) {
+        nonFinite_ += count;
     }
 }
 

@@ -183,7 +183,7 @@ const QuantizedVolume& RayCaster::quantized(int bits) {
     std::lock_guard<std::mutex> lock(cacheMutex_);
     auto& slot = quantized_[bits];
     if (!slot) {
-        slot = std::make_unique<QuantizedVolume>(volume_, bits);
+        slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_);
     }
     return *slot;
 }
@@ -200,7 +200,7 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
     g->block = blockSize;
     const volume::Dims& d = volume_.dims();
     const std::int64_t n[3] = {d.samples, d.crosslines, d.inlines};
-    g->mapping = codes != nullptr ? codes->mapping() : codeMapping(volume_, 16);
+    g->mapping = codes != nullptr ? codes->mapping() : codeMapping(volume_, 16, &pool_);
     for (int a = 0; a < 3; ++a) {
         g->blocks[a] = std::max<std::int64_t>(1, (n[a] - 1 + blockSize - 1) / blockSize);
     }

@@ -4,6 +4,7 @@
 // volume and quantisation, and kept by the ray caster.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "seisview/volume/Volume.h"
@@ -28,14 +29,17 @@ struct CodeMapping {
     double maximum() const { return offset + (maxCode - 1.0) * scale; }
 };
 
-/// The mapping of a volume's finite range onto codes of `bits` bits.
-CodeMapping codeMapping(const volume::Volume& volume, int bits);
+class ThreadPool;
+
+/// The mapping of a volume's finite range onto codes of `bits` bits (on the pool's threads
+/// where one is given).
+CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool = nullptr);
 
 class QuantizedVolume {
   public:
     /// `bits` is 8 or 16. Finite samples map linearly onto codes 1 .. 2^bits - 1 over their
     /// range (a constant volume maps to code 1); NaN and infinities to code 0.
-    QuantizedVolume(const volume::Volume& volume, int bits);
+    QuantizedVolume(const volume::Volume& volume, int bits, ThreadPool* pool = nullptr);
 
     const volume::Dims& dims() const { return dims_; }
     int bits() const { return bits_; }
@@ -48,16 +52,16 @@ class QuantizedVolume {
     std::uint16_t code(std::uint64_t index) const {
         return bits_ == 8 ? codes8_[index] : codes16_[index];
     }
-    const std::uint8_t* codes8() const { return codes8_.data(); }
-    const std::uint16_t* codes16() const { return codes16_.data(); }
+    const std::uint8_t* codes8() const { return codes8_.get(); }
+    const std::uint16_t* codes16() const { return codes16_.get(); }
 
   private:
     volume::Dims dims_;
     int bits_;
     CodeMapping mapping_;
     std::uint64_t nonFinite_ = 0;
-    std::vector<std::uint8_t> codes8_;
-    std::vector<std::uint16_t> codes16_;
+    std::unique_ptr<std::uint8_t[]> codes8_;
+    std::unique_ptr<std::uint16_t[]> codes16_;
 };
 
 }  // namespace seisview::render
