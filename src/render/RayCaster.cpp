@@ -183,7 +183,7 @@ const QuantizedVolume& RayCaster::quantized(int bits) {
     std::lock_guard<std::mutex> lock(cacheMutex_);
     auto& slot = quantized_[bits];
     if (!slot) {
-        slot = std::make_unique<QuantizedVolume>(volume_, bits);
+        slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_);
     }
     return *slot;
 }
@@ -200,7 +200,7 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
     g->block = blockSize;
     const volume::Dims& d = volume_.dims();
     const std::int64_t n[3] = {d.samples, d.crosslines, d.inlines};
-    g->mapping = codes != nullptr ? codes->mapping() : codeMapping(volume_, 16);
+    g->mapping = codes != nullptr ? codes->mapping() : codeMapping(volume_, 16, &pool_);
     for (int a = 0; a < 3; ++a) {
         g->blocks[a] = std::max<std::int64_t>(1, (n[a] - 1 + blockSize - 1) / blockSize);
     }
@@ -309,6 +309,8 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const float threshold = static_cast<float>(options.terminationOpacity);
     const int blockSize = g.block;
 
+    const IndexBox box = renderedBox(dims, options.crop);  // where the rays run
+
     // What the batched run needs about the volume; each ray adds its start and step.
     const bool fastRun =
         codes != nullptr && detail::fitsFastRun(dims.samples, dims.crosslines, dims.inlines);
@@ -335,7 +337,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
         ++r.rays;
         double entry;
         double exit;
-        if (!intersectVolume(ray, placement_, dims, entry, exit)) {
+        if (!intersectBox(ray, placement_, box, entry, exit)) {
             return;
         }
         entry = std::max(entry, 0.0);

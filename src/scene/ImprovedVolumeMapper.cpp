@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "seisview/render/RayCaster.h"
@@ -33,22 +34,6 @@ namespace seisview::scene {
 vtkStandardNewMacro(ImprovedVolumeMapper);
 
 namespace {
-
-using Box = std::array<std::int64_t, 6>;  // first and last index of sample, crossline, inline
-
-// A copy of the box's samples (cropping: the ray caster renders a whole volume).
-volume::Volume cropped(const volume::Volume& v, const Box& box) {
-    const volume::Dims dims{box[1] - box[0] + 1, box[3] - box[2] + 1, box[5] - box[4] + 1};
-    std::vector<float> samples(dims.count());
-    float* out = samples.data();
-    for (std::int64_t k = box[4]; k <= box[5]; ++k) {
-        for (std::int64_t j = box[2]; j <= box[3]; ++j) {
-            const float* run = v.data() + v.index(box[0], j, k);
-            out = std::copy(run, run + dims.samples, out);
-        }
-    }
-    return volume::Volume::fromSamples(dims, std::move(samples));
-}
 
 bool samePlacement(const render::Placement& a, const render::Placement& b) {
     for (int c = 0; c < 3; ++c) {
@@ -69,9 +54,7 @@ struct ImprovedVolumeMapper::Internals {
     vtkMTimeType sourceTime = 0;
     volume::Volume source;
 
-    // What the ray caster renders: the source or a cropped copy of it, and where it sits.
-    Box box{};
-    volume::Volume rendered;
+    // Where the ray caster places it.
     render::Placement placement;
     std::unique_ptr<render::RayCaster> caster;
     int casterThreads = -1;
@@ -143,53 +126,46 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
             in.caster.reset();
         }
 
-        // The part to render: VTK's sub-volume cropping, planes in the image data's coordinates.
+        // The part to render: VTK's sub-volume cropping, planes in the image data's coordinates,
+        // handed to the ray caster as a box of index coordinates (no copy).
         double origin[3];
         double spacing[3];
         input->GetOrigin(origin);
         input->GetSpacing(spacing);
         int extent[6];
         input->GetExtent(extent);
-        Box box{0, dims.samples - 1, 0, dims.crosslines - 1, 0, dims.inlines - 1};
+        std::optional<render::IndexBox> crop;
         if (GetCropping()) {
             if (GetCroppingRegionFlags() != VTK_CROP_SUBVOLUME) {
                 throw std::invalid_argument("only sub-volume cropping is supported");
             }
             const double* planes = GetCroppingRegionPlanes();
             const std::int64_t n[3] = {dims.samples, dims.crosslines, dims.inlines};
+            render::IndexBox box;
             for (int a = 0; a < 3; ++a) {
                 const double lo = (planes[2 * a] - origin[a]) / spacing[a] - extent[2 * a];
                 const double hi = (planes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a];
-                box[2 * a] = std::max<std::int64_t>(
-                    0, static_cast<std::int64_t>(std::ceil(std::min(lo, hi) - 1e-6)));
-                box[2 * a + 1] = std::min<std::int64_t>(
-                    n[a] - 1, static_cast<std::int64_t>(std::floor(std::max(lo, hi) + 1e-6)));
-                if (box[2 * a] > box[2 * a + 1]) {
+                box.lo[a] = std::max(0.0, std::min(lo, hi));
+                box.hi[a] = std::min(static_cast<double>(n[a] - 1), std::max(lo, hi));
+                if (box.lo[a] > box.hi[a]) {
                     lastImage_ = render::Image();
                     return;  // the cropping region is empty: nothing to draw
                 }
             }
-        }
-        const bool whole = box[0] == 0 && box[1] == dims.samples - 1 && box[2] == 0 &&
-                           box[3] == dims.crosslines - 1 && box[4] == 0 &&
-                           box[5] == dims.inlines - 1;
-        if (box != in.box || in.rendered.empty() || in.caster == nullptr) {
-            in.rendered = whole ? in.source : cropped(in.source, box);
-            in.box = box;
-            in.caster.reset();
+            crop = box;
         }
 
         // Where it sits, and the camera in the frame where it is axis-aligned.
-        const double boxOrigin[3] = {origin[0] + (extent[0] + box[0]) * spacing[0],
-                                     origin[1] + (extent[2] + box[2]) * spacing[1],
-                                     origin[2] + (extent[4] + box[4]) * spacing[2]};
+        const double firstPoint[3] = {origin[0] + extent[0] * spacing[0],
+                                      origin[1] + extent[2] * spacing[1],
+                                      origin[2] + extent[4] * spacing[2]};
         vtkCamera* camera = renderer->GetActiveCamera();
         const render::Camera worldCamera = cameraOf(camera);
-        const PlacedView view = placedView(prop->GetMatrix(), boxOrigin, spacing, worldCamera);
+        const PlacedView view = placedView(prop->GetMatrix(), firstPoint, spacing, worldCamera);
         if (in.caster == nullptr || !samePlacement(view.placement, in.placement) ||
             in.casterThreads != NumberOfThreads) {
             in.caster = std::make_unique<render::RayCaster>(
-                in.rendered, view.placement, static_cast<unsigned>(std::max(0, NumberOfThreads)));
+                in.source, view.placement, static_cast<unsigned>(std::max(0, NumberOfThreads)));
             in.placement = view.placement;
             in.casterThreads = NumberOfThreads;
         }
@@ -234,6 +210,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
 
         render::RenderOptions options;
         options.sampleDistance = SampleDistance;
+        options.crop = crop;
         const double allocated = prop->GetAllocatedRenderTime();
         lastInteractive_ = allocated < InteractiveTimeThreshold;
         if (lastInteractive_ && InteractiveAdaptive) {

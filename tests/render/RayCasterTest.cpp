@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -367,6 +368,104 @@ TEST(RayCaster, OnePixelAndLargeImages) {
         caster.render(obliqueCamera(dims, 1.2), transfer, 4096, 4096, {}, nullptr, &report);
     EXPECT_EQ(report.rays, 4096u * 4096u);
     EXPECT_EQ(large.rgba.size(), 4096u * 4096u * 4u);
+}
+
+// Sample distances far below and far above a voxel. Compositing stays stable at 1/64 voxel
+// (thousands of samples a ray) and 16 voxels (two or three), and agrees with the reference at
+// the same steps; against the fine reference, opacity correction keeps an image of smooth data
+// close at any step, while steps longer than the seismic wavelet alias it (the figures are in
+// docs/performance.md).
+TEST(RayCaster, SampleDistancesFarBelowAndAboveAVoxel) {
+    const volume::Dims dims{48, 40, 32};
+    const auto seismic = seismicVolume(dims);
+    std::vector<float> blob(dims.count());
+    for (std::int64_t k = 0; k < dims.inlines; ++k) {
+        for (std::int64_t j = 0; j < dims.crosslines; ++j) {
+            for (std::int64_t i = 0; i < dims.samples; ++i) {
+                const double r2 =
+                    std::pow(i - 24.0, 2) + std::pow(j - 20.0, 2) + std::pow(k - 16.0, 2);
+                blob[static_cast<std::size_t>((k * dims.crosslines + j) * dims.samples + i)] =
+                    static_cast<float>(1.5 * std::exp(-r2 / (2.0 * 12.0 * 12.0)));
+            }
+        }
+    }
+    const auto smooth = volume::Volume::fromSamples(dims, std::move(blob));
+    const TransferFunction transfer = seismicTransfer();
+    const Camera camera = obliqueCamera(dims);
+    // Bounds on RMSE (1/255) against the fine reference: {step, seismic, smooth}.
+    const double bounds[][3] = {{1.0 / 64.0, 1.0, 1.0},
+                                {0.25, 1.0, 1.0},
+                                {1.0, 3.0, 1.0},
+                                {4.0, 35.0, 2.0},
+                                {16.0, 120.0, 30.0}};
+    for (const auto* volume : {&seismic, &smooth}) {
+        const bool isSmooth = volume == &smooth;
+        const Image fine = renderReference(*volume, {}, camera, transfer, 48, 48);
+        RayCaster caster(*volume, {});
+        for (const auto& bound : bounds) {
+            RenderOptions options;
+            options.sampleDistance = bound[0];
+            const Image image = caster.render(camera, transfer, 48, 48, options);
+            for (float v : image.rgba) {
+                ASSERT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0001f) << bound[0];
+            }
+            ReferenceOptions sameSteps;
+            sameSteps.stepVoxels = bound[0];
+            const Image same = renderReference(*volume, {}, camera, transfer, 48, 48, sameSteps);
+            const ImageError toFine = compareImages(image, fine);
+            const ImageError toSame = compareImages(image, same);
+            std::printf(
+                "%s, sample distance %g: RMSE %.3f (max %.1f) to the fine reference, "
+                "%.3f (max %.1f) to the reference at the same steps\n",
+                isSmooth ? "smooth" : "seismic", bound[0], toFine.rmse, toFine.maxDifference,
+                toSame.rmse, toSame.maxDifference);
+            EXPECT_LT(toFine.rmse, bound[isSmooth ? 2 : 1]) << "sample distance " << bound[0];
+            EXPECT_LT(toSame.rmse, 1.0) << "sample distance " << bound[0];
+        }
+    }
+}
+
+TEST(RayCaster, CroppingRendersOnlyTheBoxLikeACopyOfIt) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    const Camera camera = obliqueCamera(dims);
+    const IndexBox box{{6.0, 8.0, 3.0}, {40.0, 30.0, 28.0}};
+    // The same samples as a volume of their own, placed where they lie.
+    const volume::Dims part{35, 23, 26};
+    std::vector<float> samples;
+    for (std::int64_t k = 3; k <= 28; ++k) {
+        for (std::int64_t j = 8; j <= 30; ++j) {
+            for (std::int64_t i = 6; i <= 40; ++i) {
+                samples.push_back(volume.at(i, j, k));
+            }
+        }
+    }
+    const auto copy = volume::Volume::fromSamples(part, std::move(samples));
+    RayCaster whole(volume, {});
+    RayCaster cropped(copy, {{6.0, 8.0, 3.0}, {1.0, 1.0, 1.0}});
+    RenderOptions options;
+    options.quantization = Quantization::Float;
+    options.crop = box;
+    const Image image = whole.render(camera, transfer, 48, 48, options);
+    options.crop.reset();
+    const Image expected = cropped.render(camera, transfer, 48, 48, options);
+    // The same rays and samples: only the code mapping (each volume's own range) differs.
+    EXPECT_LT(compareImages(image, expected).rmse, 0.3);
+    EXPECT_LT(compareImages(image, expected).maxDifference, 2.0);
+    // And the reference crops the same way.
+    ReferenceOptions exact;
+    exact.crop = box;
+    const Image reference = renderReference(volume, {}, camera, transfer, 48, 48, exact);
+    EXPECT_LT(compareImages(image, reference).rmse, 1.0);
+    // Not the uncropped picture.
+    EXPECT_GT(compareImages(image, whole.render(camera, transfer, 48, 48)).rmse, 5.0);
+    // A box outside the volume, or turned inside out by the clamping, draws nothing.
+    options.crop = IndexBox{{50.0, 0.0, 0.0}, {60.0, 10.0, 10.0}};
+    const Image nothing = whole.render(camera, transfer, 16, 16, options);
+    for (float v : nothing.rgba) {
+        ASSERT_EQ(v, 0.0f);
+    }
 }
 
 TEST(RayCaster, InteractiveLevelOfDetailFitsTheBudget) {
