@@ -43,13 +43,7 @@ constexpr int kHistogramBins = 512;
 // the volume is about 0.6 times as deep as it is wide, as interpreters usually look at it.
 scene::Scene::Options sceneOptions(const workarea::Manifest& m) {
     scene::Scene::Options options;
-    const double width =
-        std::max(std::abs(static_cast<double>(m.inlines.last - m.inlines.first)),
-                 std::abs(static_cast<double>(m.crosslines.last - m.crosslines.first)));
-    const double depthMs = (m.samples.count - 1) * m.samples.intervalUs / 1000.0;
-    if (width > 0.0 && depthMs > 0.0) {
-        options.verticalScale = 0.6 * width / depthMs;
-    }
+    options.verticalScale = 0.6 * scene::SurveyFrame::automaticVerticalScale(m);
     return options;
 }
 
