@@ -62,12 +62,12 @@
 #include <thread>
 #include <vector>
 
-#include "seisview/scene/OsmesaContext.h"
 #include "seisview/render/Camera.h"
 #include "seisview/render/Image.h"
 #include "seisview/render/RayCaster.h"
 #include "seisview/render/Reference.h"
 #include "seisview/render/TransferFunction.h"
+#include "seisview/scene/OsmesaContext.h"
 #include "seisview/segy/Synthetic.h"
 #include "seisview/volume/Volume.h"
 

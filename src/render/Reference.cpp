@@ -59,11 +59,6 @@ IndexBox renderedBox(const volume::Dims& dims, const std::optional<IndexBox>& cr
     return box;
 }
 
-bool intersectVolume(const Ray& ray, const Placement& placement, const volume::Dims& dims,
-                     double& entry, double& exit) {
-    return intersectBox(ray, placement, renderedBox(dims, std::nullopt), entry, exit);
-}
-
 double trilinear(const volume::Volume& volume, const Vec3& p) {
     const volume::Dims& d = volume.dims();
     const std::int64_t size[3] = {d.samples, d.crosslines, d.inlines};

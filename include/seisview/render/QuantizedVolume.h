@@ -49,9 +49,6 @@ class QuantizedVolume {
     double maximum() const { return mapping_.maximum(); }
     std::uint64_t nonFiniteCount() const { return nonFinite_; }
 
-    std::uint16_t code(std::uint64_t index) const {
-        return bits_ == 8 ? codes8_[index] : codes16_[index];
-    }
     const std::uint8_t* codes8() const { return codes8_.get(); }
     const std::uint16_t* codes16() const { return codes16_.get(); }
 

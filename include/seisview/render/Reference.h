@@ -48,13 +48,9 @@ struct RenderReport {
 IndexBox renderedBox(const volume::Dims& dims, const std::optional<IndexBox>& crop);
 
 /// The ray parameters where a ray is inside `box`; false when it misses (or the box is empty).
+/// `exit` may equal `entry` for a box of zero thickness.
 bool intersectBox(const Ray& ray, const Placement& placement, const IndexBox& box, double& entry,
                   double& exit);
-
-/// The ray parameters where a ray is inside the volume's box (voxel points 0 .. n-1 on each
-/// axis); false when it misses. `exit` may equal `entry` for a box of zero thickness.
-bool intersectVolume(const Ray& ray, const Placement& placement, const volume::Dims& dims,
-                     double& entry, double& exit);
 
 /// Renders width x height pixels. A depth image (same size) ends each ray at its distance.
 Image renderReference(const volume::Volume& volume, const Placement& placement,
