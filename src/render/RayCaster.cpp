@@ -331,6 +331,9 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
         runTemplate.table = table.entries.data();
         runTemplate.tableShift = table.shift;
         runTemplate.threshold = threshold;
+        runTemplate.skipTransparent =
+            detail::widestTransparentCodes(table.entries.data(), table.entries.size(), table.shift,
+                                           runTemplate.transparentLow, runTemplate.transparentSpan);
     }
 
     const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {

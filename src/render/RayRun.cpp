@@ -20,19 +20,25 @@ constexpr int kFraction = 16;
 constexpr std::uint32_t kUnit = 1u << kFraction;
 constexpr std::uint64_t kHalf = kUnit >> 1;
 
-// Composites up to `count` classified samples, front to back: the table is indexed by the
-// code's position among its entries and interpolated by the fraction. Returns how many samples it
-// took: fewer when the opacity reached the threshold.
-SEISVIEW_ALWAYS_INLINE int compositeBatch(const RunInputs& in, const std::uint32_t* code, int count,
-                                          float color[4]) {
-    // The colour in locals: through the pointer, every sample would store and reload it.
-    float r = color[0];
-    float g = color[1];
-    float b = color[2];
-    float a = color[3];
-    int taken = 0;
-    while (taken < count) {
-        const std::uint32_t position = code[taken] >> in.tableShift;  // 16.16, in entries
+// The colour being composited, in locals: through a pointer, every sample would store and
+// reload it.
+struct Composite {
+    float r;
+    float g;
+    float b;
+    float a;
+
+    explicit Composite(const float color[4]) : r(color[0]), g(color[1]), b(color[2]), a(color[3]) {}
+    void store(float color[4]) const {
+        color[0] = r;
+        color[1] = g;
+        color[2] = b;
+        color[3] = a;
+    }
+    // One classified sample, front to back: the table is indexed by the code's position among
+    // its entries and interpolated by the fraction.
+    SEISVIEW_ALWAYS_INLINE void add(const RunInputs& in, std::uint32_t code) {
+        const std::uint32_t position = code >> in.tableShift;  // 16.16, in entries
         const float* e0 = in.table[position >> kFraction].data();
         const float* e1 = in.table[(position >> kFraction) + 1].data();
         const float f = static_cast<float>(position & (kUnit - 1)) * (1.0f / kUnit);
@@ -41,15 +47,30 @@ SEISVIEW_ALWAYS_INLINE int compositeBatch(const RunInputs& in, const std::uint32
         g += remaining * (e0[1] + (e1[1] - e0[1]) * f);
         b += remaining * (e0[2] + (e1[2] - e0[2]) * f);
         a += remaining * (e0[3] + (e1[3] - e0[3]) * f);
-        ++taken;
-        if (a >= in.threshold) {
+    }
+};
+
+SEISVIEW_ALWAYS_INLINE bool classifiesTransparent(const RunInputs& in, std::uint32_t code) {
+    return in.skipTransparent && code - in.transparentLow <= in.transparentSpan;
+}
+
+// Composites up to `count` samples. Returns how many it took: fewer when the opacity reached
+// the threshold.
+SEISVIEW_ALWAYS_INLINE int compositeBatch(const RunInputs& in, const std::uint32_t* code, int count,
+                                          float color[4]) {
+    Composite c(color);
+    int taken = 0;
+    while (taken < count) {
+        const std::uint32_t sample = code[taken++];
+        if (classifiesTransparent(in, sample)) {
+            continue;
+        }
+        c.add(in, sample);
+        if (c.a >= in.threshold) {
             break;
         }
     }
-    color[0] = r;
-    color[1] = g;
-    color[2] = b;
-    color[3] = a;
+    c.store(color);
     return taken;
 }
 
@@ -214,6 +235,48 @@ SEISVIEW_AVX2 inline void interpolateUpTo(const RunInputs& in, std::int64_t k,
     }
 }
 
+// Which of the batch's first `count` samples do not classify to zero, a bit each.
+SEISVIEW_AVX2 inline std::uint32_t visibleSamples(const RunInputs& in, const std::uint32_t* code,
+                                                  int count) {
+    const std::uint32_t all = count >= 32 ? 0xFFFFFFFFu : (1u << count) - 1u;
+    if (!in.skipTransparent) {
+        return all;
+    }
+    const __m256i low = _mm256_set1_epi32(static_cast<int>(in.transparentLow));
+    const __m256i span = _mm256_set1_epi32(static_cast<int>(in.transparentSpan));
+    std::uint32_t transparent = 0;
+    for (int lane = 0; lane < kBatch; lane += 8) {
+        const __m256i offset =
+            _mm256_sub_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(code + lane)), low);
+        // offset <= span, unsigned: max(offset, span) == span.
+        const __m256i inside = _mm256_cmpeq_epi32(_mm256_max_epu32(offset, span), span);
+        transparent |= static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(inside)))
+                       << lane;
+    }
+    return ~transparent & all;
+}
+
+// compositeBatch, visiting only the samples that add something: their bits, lowest first.
+SEISVIEW_AVX2 inline int compositeVisible(const RunInputs& in, const std::uint32_t* code, int count,
+                                          float color[4]) {
+    std::uint32_t visible = visibleSamples(in, code, count);
+    if (visible == 0) {
+        return count;
+    }
+    Composite c(color);
+    while (visible != 0) {
+        const int i = __builtin_ctz(visible);
+        visible &= visible - 1;
+        c.add(in, code[i]);
+        if (c.a >= in.threshold) {
+            c.store(color);
+            return i + 1;
+        }
+    }
+    c.store(color);
+    return count;
+}
+
 template <typename Code>
 SEISVIEW_AVX2 std::int64_t runAvx2(const RunInputs& in, std::int64_t k, std::int64_t end,
                                    float color[4]) {
@@ -230,7 +293,7 @@ SEISVIEW_AVX2 std::int64_t runAvx2(const RunInputs& in, std::int64_t k, std::int
         if (count == kBatch && k + kBatch < end) {
             interpolateUpTo<Code>(in, k + kBatch, end - k - kBatch, codes[1 - current]);
         }
-        const int taken = compositeBatch(in, codes[current], count, color);
+        const int taken = compositeVisible(in, codes[current], count, color);
         k += taken;
         if (taken < kBatch || k >= end) {
             return k;  // the threshold reached, or the run's end
@@ -250,6 +313,38 @@ SEISVIEW_AVX2 void interpolateAvx2(const RunInputs& in, std::int64_t k, std::uin
 bool fitsFastRun(std::int64_t samples, std::int64_t crosslines, std::int64_t inlines) {
     constexpr std::int64_t kLimit = std::int64_t{1} << (31 - kFraction);
     return samples < kLimit && crosslines < kLimit && inlines < kLimit;
+}
+
+bool widestTransparentCodes(const std::array<float, 4>* entries, std::size_t count, int shift,
+                            std::uint32_t& low, std::uint32_t& span) {
+    std::size_t bestFirst = 0;
+    std::size_t bestLast = 0;
+    for (std::size_t i = 0; i < count;) {
+        if (entries[i][3] > 0.0f) {
+            ++i;
+            continue;
+        }
+        std::size_t last = i;
+        while (last + 1 < count && !(entries[last + 1][3] > 0.0f)) {
+            ++last;
+        }
+        if (last - i > bestLast - bestFirst) {
+            bestFirst = i;
+            bestLast = last;
+        }
+        i = last + 1;
+    }
+    if (bestLast == bestFirst) {
+        return false;
+    }
+    // Positions (16.16, in entries) from bestFirst to exactly bestLast read only transparent
+    // entries: at bestLast itself the entry above has weight zero.
+    const std::uint64_t first = std::uint64_t{bestFirst} << (kFraction + shift);
+    const std::uint64_t last = std::min<std::uint64_t>(
+        (((std::uint64_t{bestLast} << kFraction) + 1) << shift) - 1, 0xFFFFFFFFu);
+    low = static_cast<std::uint32_t>(first);
+    span = static_cast<std::uint32_t>(last - first);
+    return true;
 }
 
 bool vectorRunAvailable() {

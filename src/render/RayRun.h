@@ -4,6 +4,7 @@
 // codes in batches and composited front to back. Internal to the render layer.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace seisview::render::detail {
@@ -24,6 +25,13 @@ struct RunInputs {
     const std::array<float, 4>* table = nullptr;  // premultiplied classification by code
     int tableShift = 0;                           // entry i of the table is code i << tableShift
     float threshold = 1.0f;                       // early ray termination opacity
+    // Codes c (16.16) with c - transparentLow <= transparentSpan (unsigned) classify to exactly
+    // zero: both table entries they read are transparent. The run composites only the others,
+    // which changes nothing (they would add zeros) and saves most of the compositing where a
+    // transfer function hides the amplitudes around zero.
+    bool skipTransparent = false;
+    std::uint32_t transparentLow = 0;
+    std::uint32_t transparentSpan = 0;
 };
 
 /// Codes past the last sample that a quantised copy keeps, zeroed, so that a pair of
@@ -47,6 +55,11 @@ std::int64_t compositeRunPortable(const RunInputs& in, std::int64_t k, std::int6
 /// Sixteen samples a batch (two AVX2 vectors): measured 17 % faster than eight, the same as 32.
 constexpr int kBatch = 16;
 void interpolateCodes(const RunInputs& in, std::int64_t k, bool vector, std::uint32_t* code);
+/// The widest range of 16.16 codes that classify to exactly zero with this table (every entry
+/// they read is transparent; entry i stands for code i << shift), as the run's transparentLow
+/// and transparentSpan; false where no two neighbouring entries are transparent.
+bool widestTransparentCodes(const std::array<float, 4>* entries, std::size_t count, int shift,
+                            std::uint32_t& low, std::uint32_t& span);
 /// Whether this CPU runs the AVX2 version.
 bool vectorRunAvailable();
 

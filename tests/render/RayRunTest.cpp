@@ -94,6 +94,83 @@ TEST(RayRun, VectorRunEqualsPortableRun) {
     }
 }
 
+TEST(RayRun, SkippingTransparentCodesChangesNothing) {
+    // About 38 % of the random codes classify to zero: entries 20000 .. 45000 transparent for
+    // 16-bit codes, 90 .. 187 for 8-bit ones.
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int bits : {8, 16}) {
+        Fixture f(37, 29, 23, 17);
+        const std::size_t first = bits == 8 ? 90 : 20000;
+        const std::size_t last = bits == 8 ? 187 : 45000;
+        for (std::size_t i = first; i <= last; ++i) {
+            f.table[i] = {0.0f, 0.0f, 0.0f, 0.0f};
+        }
+        for (int trial = 0; trial < 200; ++trial) {
+            double start[3];
+            double step[3];
+            for (int a = 0; a < 3; ++a) {
+                start[a] = unit(random) * static_cast<double>(f.n[a] - 1);
+                step[a] = (unit(random) - 0.5) * 0.6;
+            }
+            const RunInputs all = f.inputs(bits, start, step);
+            RunInputs skipping = all;
+            ASSERT_TRUE(widestTransparentCodes(f.table.data(), f.table.size(), 0,
+                                               skipping.transparentLow, skipping.transparentSpan));
+            skipping.skipTransparent = true;
+            const std::int64_t end = 1 + trial % 90;
+            float reference[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            const std::int64_t k = compositeRunPortable(all, 0, end, reference);
+            const auto check = [&](float color[4], std::int64_t taken, const char* run) {
+                ASSERT_EQ(taken, k) << run << " bits " << bits << " trial " << trial;
+                for (int c = 0; c < 4; ++c) {
+                    ASSERT_EQ(color[c], reference[c]) << run << " bits " << bits;
+                }
+            };
+            float portable[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            check(portable, compositeRunPortable(skipping, 0, end, portable), "portable");
+            float vector[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            check(vector, compositeRunVector(skipping, 0, end, vector), "vector");
+        }
+    }
+}
+
+TEST(RayRun, TransparentCodesAreExactlyThoseReadingOnlyTransparentEntries) {
+    // Entries 100 .. 300 of 1025 transparent (and a shorter stretch elsewhere), each entry
+    // standing for 16 codes: the range must end where a code first reads an opaque entry.
+    std::vector<std::array<float, 4>> table(1025, {0.1f, 0.1f, 0.1f, 0.2f});
+    for (std::size_t i = 100; i <= 300; ++i) {
+        table[i] = {0.0f, 0.0f, 0.0f, 0.0f};
+    }
+    for (std::size_t i = 600; i <= 610; ++i) {
+        table[i] = {0.0f, 0.0f, 0.0f, 0.0f};
+    }
+    const int shift = 4;
+    std::uint32_t low = 0;
+    std::uint32_t span = 0;
+    ASSERT_TRUE(widestTransparentCodes(table.data(), table.size(), shift, low, span));
+    const auto readsOnlyTransparent = [&](std::uint64_t code) {
+        const std::uint64_t position = code >> shift;  // 16.16, in entries
+        const std::uint64_t below = position >> kFractionBits;
+        const bool fraction = (position & (kOne - 1)) != 0;
+        return table[below][3] == 0.0f && (!fraction || table[below + 1][3] == 0.0f);
+    };
+    const std::uint64_t first = low;
+    const std::uint64_t last = first + span;
+    EXPECT_EQ(first, std::uint64_t{100} << (kFractionBits + shift));
+    EXPECT_FALSE(readsOnlyTransparent(first - 1));
+    EXPECT_TRUE(readsOnlyTransparent(first));
+    EXPECT_TRUE(readsOnlyTransparent(last));
+    EXPECT_FALSE(readsOnlyTransparent(last + 1));
+    for (std::uint64_t code = first; code <= last; code += 4099) {
+        ASSERT_TRUE(readsOnlyTransparent(code)) << code;
+    }
+    // No two neighbouring transparent entries: nothing to skip.
+    std::vector<std::array<float, 4>> opaque(64, {0.1f, 0.1f, 0.1f, 0.2f});
+    opaque[10] = {0.0f, 0.0f, 0.0f, 0.0f};
+    EXPECT_FALSE(widestTransparentCodes(opaque.data(), opaque.size(), 0, low, span));
+}
+
 // The code a direct evaluation gives: fixedPosition on each axis, then the same rounding.
 std::uint32_t directCode(const Fixture& f, const double p[3]) {
     AxisPosition pos[3];
