@@ -3,6 +3,7 @@ add_library(seisview_render
   Camera.cpp
   QuantizedVolume.cpp
   RayCaster.cpp
+  EmptySpace.cpp
   RayRun.cpp
   ThreadPool.cpp
   Image.cpp

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "EmptySpace.h"
 #include "RayRun.h"
 
 namespace seisview::render {
@@ -88,6 +89,21 @@ struct RayCaster::Grid {
     std::vector<float> low;               // lowest code of each block
     std::vector<float> high;              // highest code
     std::vector<std::uint8_t> nonFinite;  // a block touching NaN or infinity
+
+    // The distances for the last set of transparent blocks a render used: an opacity function
+    // being edited changes it, a camera turning around the volume does not.
+    mutable std::mutex distanceMutex;
+    mutable std::vector<std::uint8_t> lastTransparent;
+    mutable std::vector<std::uint8_t> lastDistance;
+
+    std::vector<std::uint8_t> distances(const std::vector<std::uint8_t>& transparent) const {
+        const std::lock_guard<std::mutex> lock(distanceMutex);
+        if (transparent != lastTransparent) {
+            lastDistance = detail::blockDistances(transparent, blocks);
+            lastTransparent = transparent;
+        }
+        return lastDistance;
+    }
 
     std::int64_t blockIndex(std::int64_t bx, std::int64_t by, std::int64_t bz) const {
         return (bz * blocks[1] + by) * blocks[0] + bx;
@@ -288,6 +304,8 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             transparent[b] = table.transparentBetween(g.low[b], g.high[b]);
         }
     }
+    // How many blocks around each transparent one are transparent too: what a ray may leap.
+    const std::vector<std::uint8_t> distance = g.distances(transparent);
 
     const double isd = std::max(1.0, options.imageSampleDistance);
     const int rayWidth = std::max(1, static_cast<int>(std::ceil(width / isd)));
@@ -404,15 +422,65 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 bool inside = true;
                 while (transparent[b]) {
                     ++r.blocksLeapt;
-                    const int a = blockEnd[0] <= blockEnd[1] ? (blockEnd[0] <= blockEnd[2] ? 0 : 2)
-                                                             : (blockEnd[1] <= blockEnd[2] ? 1 : 2);
-                    leaveAt = blockEnd[a];
-                    block[a] += d[a] > 0.0 ? 1 : -1;
-                    if (leaveAt >= exit || block[a] < 0 || block[a] >= g.blocks[a]) {
+                    const std::int64_t reach = distance[b];
+                    if (reach <= 1) {
+                        // A neighbour is visible: on to the next block.
+                        const int a = blockEnd[0] <= blockEnd[1]
+                                          ? (blockEnd[0] <= blockEnd[2] ? 0 : 2)
+                                          : (blockEnd[1] <= blockEnd[2] ? 1 : 2);
+                        leaveAt = blockEnd[a];
+                        block[a] += d[a] > 0.0 ? 1 : -1;
+                        if (leaveAt >= exit || block[a] < 0 || block[a] >= g.blocks[a]) {
+                            inside = false;
+                            break;
+                        }
+                        blockEnd[a] += blockDelta[a];
+                        b = g.blockIndex(block[0], block[1], block[2]);
+                        continue;
+                    }
+                    // Every block within reach - 1 of this one is transparent: leave that cube
+                    // at once, then find the block the ray has come to.
+                    int leaving = 0;
+                    leaveAt = std::numeric_limits<double>::infinity();
+                    for (int a = 0; a < 3; ++a) {
+                        if (d[a] == 0.0) {
+                            continue;
+                        }
+                        const std::int64_t face =
+                            d[a] > 0.0 ? block[a] + reach : block[a] - reach + 1;
+                        const double at =
+                            (static_cast<double>(face * blockSize) - o[a]) * inverse[a];
+                        if (at < leaveAt) {
+                            leaveAt = at;
+                            leaving = a;
+                        }
+                    }
+                    if (leaveAt >= exit) {
                         inside = false;
                         break;
                     }
-                    blockEnd[a] += blockDelta[a];
+                    for (int a = 0; a < 3; ++a) {
+                        if (a == leaving) {
+                            block[a] += d[a] > 0.0 ? reach : -reach;
+                        } else {
+                            const double p = std::clamp(o[a] + d[a] * leaveAt, 0.0,
+                                                        static_cast<double>(n[a] - 1));
+                            block[a] =
+                                std::min(static_cast<std::int64_t>(p) / blockSize, g.blocks[a] - 1);
+                        }
+                    }
+                    if (block[leaving] < 0 || block[leaving] >= g.blocks[leaving]) {
+                        inside = false;
+                        break;
+                    }
+                    for (int a = 0; a < 3; ++a) {
+                        blockEnd[a] =
+                            d[a] == 0.0 ? std::numeric_limits<double>::infinity()
+                                        : (static_cast<double>(
+                                               (d[a] > 0.0 ? block[a] + 1 : block[a]) * blockSize) -
+                                           o[a]) *
+                                              inverse[a];
+                    }
                     b = g.blockIndex(block[0], block[1], block[2]);
                 }
                 k = inside ? std::clamp<std::int64_t>(firstSampleFrom(leaveAt), k + 1, total)

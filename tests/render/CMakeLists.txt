@@ -1,4 +1,4 @@
-add_executable(render_tests BigVolumeTest.cpp RayCasterTest.cpp RayRunTest.cpp ReferenceTest.cpp
+add_executable(render_tests BigVolumeTest.cpp EmptySpaceTest.cpp RayCasterTest.cpp RayRunTest.cpp ReferenceTest.cpp
                             TransferFunctionTest.cpp)
 # RayRunTest reaches the ray caster's internal hot loop (src/render/RayRun.h).
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)

@@ -108,19 +108,28 @@ TEST(RayCaster, EmptySpaceSkippingChangesNothingButTheWork) {
     sparse.opacity.addPoint(1.2, 0.0);
     sparse.opacity.addPoint(1.6, 0.8);  // only the strongest peaks show
     RayCaster caster(volume, {});
-    for (int block : {8, 16}) {
-        RenderOptions skip;
-        skip.blockSize = block;
-        RenderOptions every = skip;
-        every.emptySpaceSkipping = false;
-        RenderReport skipped;
-        RenderReport full;
-        const Image a = caster.render(obliqueCamera(dims), sparse, 48, 48, skip, nullptr, &skipped);
-        const Image b = caster.render(obliqueCamera(dims), sparse, 48, 48, every, nullptr, &full);
-        EXPECT_EQ(a.rgba, b.rgba) << "block " << block;
-        EXPECT_GT(skipped.blocksLeapt, 0u);
-        EXPECT_EQ(full.blocksLeapt, 0u);
-        EXPECT_LT(skipped.samples, full.samples / 2) << "block " << block;
+    // Small blocks make wide empty cubes around the spot that rays leap at once; the cameras
+    // look along every sign of every axis.
+    Camera behind = obliqueCamera(dims);
+    behind.position = behind.focalPoint * 2.0 - behind.position;
+    Camera alongAxis = obliqueCamera(dims);
+    alongAxis.position = alongAxis.focalPoint + Vec3{0.0, 0.0, 90.0};
+    alongAxis.viewUp = {0.0, 1.0, 0.0};
+    for (int block : {2, 4, 8, 16}) {
+        for (const Camera& camera : {obliqueCamera(dims), behind, alongAxis}) {
+            RenderOptions skip;
+            skip.blockSize = block;
+            RenderOptions every = skip;
+            every.emptySpaceSkipping = false;
+            RenderReport skipped;
+            RenderReport full;
+            const Image a = caster.render(camera, sparse, 48, 48, skip, nullptr, &skipped);
+            const Image b = caster.render(camera, sparse, 48, 48, every, nullptr, &full);
+            EXPECT_EQ(a.rgba, b.rgba) << "block " << block;
+            EXPECT_GT(skipped.blocksLeapt, 0u);
+            EXPECT_EQ(full.blocksLeapt, 0u);
+            EXPECT_LT(skipped.samples, full.samples / 2) << "block " << block;
+        }
     }
 }
 
