@@ -4,8 +4,7 @@
 
 namespace seisview::render {
 
-RayGenerator::RayGenerator(const Camera& camera, int width, int height)
-    : camera_(camera), width_(width), height_(height) {
+RayGenerator::RayGenerator(const Camera& camera, int width, int height) : camera_(camera) {
     forward_ = normalized(camera.focalPoint - camera.position);
     right_ = normalized(cross(forward_, camera.viewUp));
     up_ = cross(right_, forward_);
@@ -14,11 +13,13 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height)
     halfHeight_ =
         camera.parallel ? camera.parallelScale : std::tan(camera.viewAngleDeg * pi / 360.0);
     halfWidth_ = halfHeight_ * aspect;
+    perColumn_ = 2.0 / width;
+    perRow_ = 2.0 / height;
 }
 
 Ray RayGenerator::ray(double column, double row) const {
-    const double u = (2.0 * (column + 0.5) / width_ - 1.0) * halfWidth_;
-    const double v = (2.0 * (row + 0.5) / height_ - 1.0) * halfHeight_;
+    const double u = ((column + 0.5) * perColumn_ - 1.0) * halfWidth_;
+    const double v = ((row + 0.5) * perRow_ - 1.0) * halfHeight_;
     if (camera_.parallel) {
         return {camera_.position + right_ * u + up_ * v, forward_};
     }

@@ -354,25 +354,44 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                                            runTemplate.transparentLow, runTemplate.transparentSpan);
     }
 
+    double perSpacing[3];
+    for (int a = 0; a < 3; ++a) {
+        perSpacing[a] = 1.0 / placement_.spacing[a];
+    }
+    const bool boxEmpty =
+        !(box.lo[0] <= box.hi[0] && box.lo[1] <= box.hi[1] && box.lo[2] <= box.hi[2]);
     const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {
         ++r.rays;
-        double entry;
-        double exit;
-        if (!intersectBox(ray, placement_, box, entry, exit)) {
+        if (boxEmpty) {
             return;
         }
-        entry = std::max(entry, 0.0);
-        exit = std::min(exit, limit);
+        // The ray in index space, and where it enters and leaves the box (a slab test through
+        // the inverse directions, which the block stepping below needs as well).
+        double o[3];
+        double d[3];
+        double inverse[3];
+        double entry = 0.0;
+        double exit = limit;
+        for (int a = 0; a < 3; ++a) {
+            o[a] = (ray.origin[a] - placement_.origin[a]) * perSpacing[a];
+            d[a] = ray.direction[a] * perSpacing[a];
+            if (d[a] == 0.0) {
+                inverse[a] = std::numeric_limits<double>::infinity();
+                if (!(o[a] >= box.lo[a] && o[a] <= box.hi[a])) {
+                    return;
+                }
+                continue;
+            }
+            inverse[a] = 1.0 / d[a];
+            const double t0 = (box.lo[a] - o[a]) * inverse[a];
+            const double t1 = (box.hi[a] - o[a]) * inverse[a];
+            entry = std::max(entry, std::min(t0, t1));
+            exit = std::min(exit, std::max(t0, t1));
+        }
         if (!(exit > entry)) {
             return;
         }
         ++r.raysHit;
-        double o[3];
-        double d[3];
-        for (int a = 0; a < 3; ++a) {
-            o[a] = (ray.origin[a] - placement_.origin[a]) / placement_.spacing[a];
-            d[a] = ray.direction[a] / placement_.spacing[a];
-        }
         // Segments of dt from the entry, each sampled at its middle; the last one may be shorter.
         const double span = exit - entry;
         const auto whole = static_cast<std::int64_t>(std::floor(span / dt));
@@ -384,10 +403,8 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                              : entry + static_cast<double>(whole) * dt + 0.5 * rest;
         };
         std::int64_t k = 0;
-        double inverse[3];
         double blockDelta[3];
         for (int a = 0; a < 3; ++a) {
-            inverse[a] = d[a] != 0.0 ? 1.0 / d[a] : std::numeric_limits<double>::infinity();
             blockDelta[a] = static_cast<double>(blockSize) * std::fabs(inverse[a]);
         }
         const double perSample = 1.0 / dt;

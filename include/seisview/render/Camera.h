@@ -36,8 +36,8 @@ class RayGenerator {
     Vec3 up_;
     double halfWidth_;  // of the image plane at distance 1 (perspective) or in world units
     double halfHeight_;
-    int width_;
-    int height_;
+    double perColumn_;  // 2 / width: the image plane's -1 .. 1 per pixel
+    double perRow_;
 };
 
 }  // namespace seisview::render
