@@ -1,7 +1,7 @@
 // The ray caster's inner loop alone (src/render/RayRun.h): samples per second of the portable
-// and the AVX2 run along long oblique rays through a 64^3 volume of random codes, with weak
-// opacities so that no ray ends early. What a frame costs beyond this is the ray set-up, the
-// leaps and the tiles.
+// and the vector runs (AVX2, AVX-512) along long oblique rays through a 64^3 volume of random
+// codes, with weak opacities so that no ray ends early. What a frame costs beyond this is the ray
+// set-up, the leaps and the tiles.
 
 #include <benchmark/benchmark.h>
 
@@ -50,8 +50,12 @@ struct RunFixture {
     }
 };
 
-template <bool Vector>
+template <seisview::render::detail::RunKind Kind>
 void BM_RayRun(benchmark::State& state) {
+    if (!seisview::render::detail::runAvailable(Kind)) {
+        state.SkipWithError("this CPU lacks this version of the run");
+        return;
+    }
     RunFixture f;
     std::int64_t samples = 0;
     std::uint64_t ray = 0;
@@ -65,17 +69,17 @@ void BM_RayRun(benchmark::State& state) {
         f.in.step[1] = 0.2;
         f.in.step[2] = 0.35;
         float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-        const std::int64_t end =
-            Vector ? seisview::render::detail::compositeRunVector(f.in, 0, 160, color)
-                   : seisview::render::detail::compositeRunPortable(f.in, 0, 160, color);
+        const std::int64_t end = seisview::render::detail::compositeRun(Kind, f.in, 0, 160, color);
         benchmark::DoNotOptimize(color);
         samples += end;
     }
     state.counters["samples/s"] =
         benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RayRun<false>)->Name("RayRun/portable");
-BENCHMARK(BM_RayRun<true>)->Name("RayRun/avx2");
+using seisview::render::detail::RunKind;
+BENCHMARK(BM_RayRun<RunKind::Portable>)->Name("RayRun/portable");
+BENCHMARK(BM_RayRun<RunKind::Avx2>)->Name("RayRun/avx2");
+BENCHMARK(BM_RayRun<RunKind::Avx512>)->Name("RayRun/avx512");
 
 }  // namespace
 

@@ -333,6 +333,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const bool fastRun =
         codes != nullptr && detail::fitsFastRun(dims.samples, dims.crosslines, dims.inlines);
     detail::RunInputs runTemplate;
+    const detail::RunKind runKind = detail::fastestRun();
     if (fastRun) {
         runTemplate.bits = codes->bits();
         runTemplate.codes = codes->bits() == 8 ? static_cast<const void*>(codes->codes8())
@@ -529,7 +530,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 // The batched, vectorised run for the whole segments; the shorter last one
                 // and blocks touching non-finite samples take the general loop below.
                 const std::int64_t before = k;
-                k = detail::compositeRunVector(run, k, std::min(end, whole), color);
+                k = detail::compositeRun(runKind, run, k, std::min(end, whole), color);
                 r.samples += static_cast<std::uint64_t>(k - before);
             }
             for (; k < end && color[3] < threshold; ++k) {

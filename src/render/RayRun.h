@@ -42,25 +42,33 @@ constexpr std::uint64_t kCodePadding = 8;
 /// every axis.
 bool fitsFastRun(std::int64_t samples, std::int64_t crosslines, std::int64_t inlines);
 
+/// The versions of the run: each computes the same integers and the same colours.
+enum class RunKind {
+    Portable,
+    Avx2,    // eight lanes, 32-bit gathers of neighbouring code pairs
+    Avx512,  // sixteen lanes: a whole batch a vector
+};
+/// Whether this CPU runs `kind`.
+bool runAvailable(RunKind kind);
+/// The fastest version this CPU runs: what the ray caster uses.
+RunKind fastestRun();
+const char* runName(RunKind kind);
+
 /// Composites samples [k, end) into `color` (premultiplied RGBA), stopping after the sample at
-/// which the opacity reaches the threshold. Returns the index of the next sample. The vector
-/// run (AVX2, where the CPU has it and the batch's offsets fit 32 bits) computes the same
-/// integers as the portable one.
-std::int64_t compositeRunVector(const RunInputs& in, std::int64_t k, std::int64_t end,
-                                float color[4]);
-std::int64_t compositeRunPortable(const RunInputs& in, std::int64_t k, std::int64_t end,
-                                  float color[4]);
-/// The 16.16 fixed-point codes of samples k .. k + kBatch - 1, by the vector run where `vector`
-/// is asked for and available, else by the portable one: what the runs composite.
+/// which the opacity reaches the threshold. Returns the index of the next sample. A vector
+/// version whose 32-bit gather offsets cannot hold a batch's span of the volume, or that the
+/// CPU lacks, falls back to the next one down.
+std::int64_t compositeRun(RunKind kind, const RunInputs& in, std::int64_t k, std::int64_t end,
+                          float color[4]);
+/// The 16.16 fixed-point codes of samples k .. k + kBatch - 1 by `kind` (with the same
+/// fallback): what the runs composite.
 /// Sixteen samples a batch (two AVX2 vectors): measured 17 % faster than eight, the same as 32.
 constexpr int kBatch = 16;
-void interpolateCodes(const RunInputs& in, std::int64_t k, bool vector, std::uint32_t* code);
+void interpolateCodes(RunKind kind, const RunInputs& in, std::int64_t k, std::uint32_t* code);
 /// The widest range of 16.16 codes that classify to exactly zero with this table (every entry
 /// they read is transparent; entry i stands for code i << shift), as the run's transparentLow
 /// and transparentSpan; false where no two neighbouring entries are transparent.
 bool widestTransparentCodes(const std::array<float, 4>* entries, std::size_t count, int shift,
                             std::uint32_t& low, std::uint32_t& span);
-/// Whether this CPU runs the AVX2 version.
-bool vectorRunAvailable();
 
 }  // namespace seisview::render::detail

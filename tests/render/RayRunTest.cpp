@@ -62,32 +62,57 @@ struct Fixture {
     }
 };
 
-TEST(RayRun, VectorRunEqualsPortableRun) {
-    if (!vectorRunAvailable()) {
+// The vector versions this CPU runs (each test skips where there is none).
+std::vector<RunKind> vectorRuns() {
+    std::vector<RunKind> kinds;
+    for (const RunKind kind : {RunKind::Avx2, RunKind::Avx512}) {
+        if (runAvailable(kind)) {
+            kinds.push_back(kind);
+        }
+    }
+    return kinds;
+}
+
+TEST(RayRun, TheFastestRunIsOneThisCpuRuns) {
+    EXPECT_TRUE(runAvailable(RunKind::Portable));
+    EXPECT_TRUE(runAvailable(fastestRun())) << runName(fastestRun());
+    const std::vector<RunKind> vectors = vectorRuns();
+    if (!vectors.empty()) {
+        EXPECT_EQ(fastestRun(), vectors.back());
+    }
+}
+
+TEST(RayRun, VectorRunsEqualThePortableRun) {
+    if (vectorRuns().empty()) {
         GTEST_SKIP() << "this CPU has no AVX2: only the portable run exists";
     }
-    std::mt19937 random(3);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    for (const auto& shape : {std::array<std::int64_t, 3>{37, 29, 23}, {1, 17, 9}, {12, 1, 1}}) {
-        const Fixture f(shape[0], shape[1], shape[2], 11);
-        for (int bits : {8, 16}) {
-            for (int trial = 0; trial < 300; ++trial) {
-                double start[3];
-                double step[3];
-                for (int a = 0; a < 3; ++a) {
-                    start[a] = unit(random) * static_cast<double>(shape[a] - 1);
-                    step[a] = (unit(random) - 0.5) * (trial % 3 == 0 ? 4.0 : 0.6);
-                }
-                const RunInputs in = f.inputs(bits, start, step);
-                const std::int64_t first = trial % 5;
-                const std::int64_t end = first + 1 + trial % 70;
-                float portable[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-                float vector[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-                const std::int64_t a = compositeRunPortable(in, first, end, portable);
-                const std::int64_t b = compositeRunVector(in, first, end, vector);
-                ASSERT_EQ(a, b) << "bits " << bits << " trial " << trial;
-                for (int c = 0; c < 4; ++c) {
-                    ASSERT_EQ(portable[c], vector[c]) << "bits " << bits << " trial " << trial;
+    for (const RunKind kind : vectorRuns()) {
+        SCOPED_TRACE(runName(kind));
+        std::mt19937 random(3);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        for (const auto& shape :
+             {std::array<std::int64_t, 3>{37, 29, 23}, {1, 17, 9}, {12, 1, 1}}) {
+            const Fixture f(shape[0], shape[1], shape[2], 11);
+            for (int bits : {8, 16}) {
+                for (int trial = 0; trial < 300; ++trial) {
+                    double start[3];
+                    double step[3];
+                    for (int a = 0; a < 3; ++a) {
+                        start[a] = unit(random) * static_cast<double>(shape[a] - 1);
+                        step[a] = (unit(random) - 0.5) * (trial % 3 == 0 ? 4.0 : 0.6);
+                    }
+                    const RunInputs in = f.inputs(bits, start, step);
+                    const std::int64_t first = trial % 5;
+                    const std::int64_t end = first + 1 + trial % 70;
+                    float portable[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+                    float vector[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+                    const std::int64_t a =
+                        compositeRun(RunKind::Portable, in, first, end, portable);
+                    const std::int64_t b = compositeRun(kind, in, first, end, vector);
+                    ASSERT_EQ(a, b) << "bits " << bits << " trial " << trial;
+                    for (int c = 0; c < 4; ++c) {
+                        ASSERT_EQ(portable[c], vector[c]) << "bits " << bits << " trial " << trial;
+                    }
                 }
             }
         }
@@ -120,17 +145,17 @@ TEST(RayRun, SkippingTransparentCodesChangesNothing) {
             skipping.skipTransparent = true;
             const std::int64_t end = 1 + trial % 90;
             float reference[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            const std::int64_t k = compositeRunPortable(all, 0, end, reference);
+            const std::int64_t k = compositeRun(RunKind::Portable, all, 0, end, reference);
             const auto check = [&](float color[4], std::int64_t taken, const char* run) {
                 ASSERT_EQ(taken, k) << run << " bits " << bits << " trial " << trial;
                 for (int c = 0; c < 4; ++c) {
                     ASSERT_EQ(color[c], reference[c]) << run << " bits " << bits;
                 }
             };
-            float portable[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            check(portable, compositeRunPortable(skipping, 0, end, portable), "portable");
-            float vector[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            check(vector, compositeRunVector(skipping, 0, end, vector), "vector");
+            for (const RunKind kind : {RunKind::Portable, RunKind::Avx2, RunKind::Avx512}) {
+                float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+                check(color, compositeRun(kind, skipping, 0, end, color), runName(kind));
+            }
         }
     }
 }
@@ -210,9 +235,9 @@ TEST(RayRun, PositionsAreExactFarFromTheOrigin) {
             double step[3] = {0.0, 0.0, 0.0};
             step[axis] = 1.0 / 65536.0;  // the batch's samples one weight step apart
             const RunInputs in = f.inputs(16, start, step);
-            for (bool vector : {false, true}) {
+            for (const RunKind kind : {RunKind::Portable, RunKind::Avx2, RunKind::Avx512}) {
                 std::uint32_t codes[kBatch];
-                interpolateCodes(in, 0, vector, codes);
+                interpolateCodes(kind, in, 0, codes);
                 for (int i = 0; i < kBatch; ++i) {
                     double p[3] = {start[0], start[1], start[2]};
                     p[axis] += static_cast<double>(i) * step[axis];
@@ -220,8 +245,8 @@ TEST(RayRun, PositionsAreExactFarFromTheOrigin) {
                     ASSERT_EQ(exact.index, 3990 + (fraction + i + 1) / 65536);
                     ASSERT_EQ(exact.weight, (fraction + i + 1) % 65536);
                     EXPECT_EQ(codes[i], directCode(f, p))
-                        << "axis " << axis << " fraction " << fraction << " lane " << i
-                        << (vector ? " (vector)" : " (portable)");
+                        << "axis " << axis << " fraction " << fraction << " lane " << i << " ("
+                        << runName(kind) << ")";
                 }
             }
         }
