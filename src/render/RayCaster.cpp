@@ -361,6 +361,18 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     }
     const bool boxEmpty =
         !(box.lo[0] <= box.hi[0] && box.lo[1] <= box.hi[1] && box.lo[2] <= box.hi[2]);
+    // The block of a clamped position: a shift for the usual power-of-two block sizes, where a
+    // 64-bit division would cost a sparse frame's rays several of them each.
+    int blockShift = -1;
+    for (int shift = 0; shift < 31; ++shift) {
+        if (blockSize == 1 << shift) {
+            blockShift = shift;
+        }
+    }
+    const auto blockOf = [blockShift, blockSize](double clamped) {
+        const auto voxel = static_cast<std::int64_t>(clamped);
+        return blockShift >= 0 ? voxel >> blockShift : voxel / blockSize;
+    };
     const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {
         ++r.rays;
         if (boxEmpty) {
@@ -424,7 +436,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             double blockEnd[3];  // ray parameter where it leaves the block along each axis
             for (int a = 0; a < 3; ++a) {
                 const double p = std::clamp(o[a] + d[a] * t, 0.0, static_cast<double>(n[a] - 1));
-                block[a] = std::min(static_cast<std::int64_t>(p) / blockSize, g.blocks[a] - 1);
+                block[a] = std::min(blockOf(p), g.blocks[a] - 1);
                 blockEnd[a] =
                     d[a] == 0.0
                         ? std::numeric_limits<double>::infinity()
@@ -483,8 +495,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                         } else {
                             const double p = std::clamp(o[a] + d[a] * leaveAt, 0.0,
                                                         static_cast<double>(n[a] - 1));
-                            block[a] =
-                                std::min(static_cast<std::int64_t>(p) / blockSize, g.blocks[a] - 1);
+                            block[a] = std::min(blockOf(p), g.blocks[a] - 1);
                         }
                     }
                     if (block[leaving] < 0 || block[leaving] >= g.blocks[leaving]) {
