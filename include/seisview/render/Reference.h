@@ -40,7 +40,7 @@ struct RenderReport {
     std::uint64_t samples = 0;           // interpolated samples classified
     std::uint64_t nonFiniteSamples = 0;  // samples touching NaN or infinity: transparent
     std::uint64_t raysEndedEarly = 0;    // by the termination opacity
-    std::uint64_t blocksLeapt = 0;       // transparent blocks skipped whole
+    std::uint64_t blocksLeapt = 0;       // leaps over a transparent block or an empty cube of them
     std::vector<double> threadSeconds;   // busy time of each worker
 };
 
