@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "RayRun.h"
+#include "seisview/render/RayCaster.h"
 
 namespace {
 
@@ -80,6 +81,36 @@ using seisview::render::detail::RunKind;
 BENCHMARK(BM_RayRun<RunKind::Portable>)->Name("RayRun/portable");
 BENCHMARK(BM_RayRun<RunKind::Avx2>)->Name("RayRun/avx2");
 BENCHMARK(BM_RayRun<RunKind::Avx512>)->Name("RayRun/avx512");
+
+// What a frame costs beyond its samples: 512^2 rays through a 256^3 volume whose every block is
+// transparent, so that each ray is set up, enters the box and leaps to its exit.
+void BM_EmptyFrame(benchmark::State& state) {
+    using namespace seisview;
+    const volume::Dims dims{256, 256, 256};
+    std::vector<float> samples(dims.count());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        samples[i] = static_cast<float>((i * 2654435761u) % 1000) / 1000.0f;
+    }
+    render::RayCaster caster(volume::Volume::fromSamples(dims, std::move(samples)), {});
+    render::TransferFunction transfer;
+    transfer.color.addPoint(0.0, 1.0, 1.0, 1.0);
+    transfer.opacity.addPoint(0.0, 0.0);
+    transfer.opacity.addPoint(2.0, 0.0);
+    transfer.opacity.addPoint(3.0, 1.0);  // above every sample: nothing shows
+    render::Camera camera;
+    camera.focalPoint = {127.5, 127.5, 127.5};
+    camera.position = {-250.0, -420.0, 480.0};
+    camera.viewUp = {0.0, 0.0, 1.0};
+    render::RenderReport report;
+    for (auto _ : state) {
+        report = {};
+        benchmark::DoNotOptimize(caster.render(camera, transfer, 512, 512, {}, nullptr, &report));
+    }
+    state.counters["rays hit"] = static_cast<double>(report.raysHit);
+    state.counters["leaps/ray"] =
+        static_cast<double>(report.blocksLeapt) / static_cast<double>(report.raysHit);
+}
+BENCHMARK(BM_EmptyFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
