@@ -17,13 +17,4 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height) : camera
     perRow_ = 2.0 / height;
 }
 
-Ray RayGenerator::ray(double column, double row) const {
-    const double u = ((column + 0.5) * perColumn_ - 1.0) * halfWidth_;
-    const double v = ((row + 0.5) * perRow_ - 1.0) * halfHeight_;
-    if (camera_.parallel) {
-        return {camera_.position + right_ * u + up_ * v, forward_};
-    }
-    return {camera_.position, normalized(forward_ + right_ * u + up_ * v)};
-}
-
 }  // namespace seisview::render

@@ -26,8 +26,16 @@ class RayGenerator {
   public:
     RayGenerator(const Camera& camera, int width, int height);
     /// The ray through the centre of pixel (column, row), row 0 at the bottom. Sub-pixel
-    /// positions are allowed (column + 0.5 is the pixel's right edge).
-    Ray ray(double column, double row) const;
+    /// positions are allowed (column + 0.5 is the pixel's right edge). Inline: ray casters
+    /// call it for every ray.
+    Ray ray(double column, double row) const {
+        const double u = ((column + 0.5) * perColumn_ - 1.0) * halfWidth_;
+        const double v = ((row + 0.5) * perRow_ - 1.0) * halfHeight_;
+        if (camera_.parallel) {
+            return {camera_.position + right_ * u + up_ * v, forward_};
+        }
+        return {camera_.position, normalized(forward_ + right_ * u + up_ * v)};
+    }
 
   private:
     Camera camera_;
