@@ -306,6 +306,33 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     }
     // How many blocks around each transparent one are transparent too: what a ray may leap.
     const std::vector<std::uint8_t> distance = g.distances(transparent);
+    // The box around the blocks that are not transparent, in index coordinates: a ray that
+    // misses it sees nothing, one that hits it need not look before or after it.
+    IndexBox visible{{0.0, 0.0, 0.0}, {-1.0, -1.0, -1.0}};
+    {
+        std::int64_t lowest[3] = {g.blocks[0], g.blocks[1], g.blocks[2]};
+        std::int64_t highest[3] = {-1, -1, -1};
+        for (std::int64_t bz = 0; bz < g.blocks[2]; ++bz) {
+            for (std::int64_t by = 0; by < g.blocks[1]; ++by) {
+                for (std::int64_t bx = 0; bx < g.blocks[0]; ++bx) {
+                    if (transparent[static_cast<std::size_t>(g.blockIndex(bx, by, bz))]) {
+                        continue;
+                    }
+                    const std::int64_t at[3] = {bx, by, bz};
+                    for (int a = 0; a < 3; ++a) {
+                        lowest[a] = std::min(lowest[a], at[a]);
+                        highest[a] = std::max(highest[a], at[a]);
+                    }
+                }
+            }
+        }
+        if (highest[0] >= 0) {
+            for (int a = 0; a < 3; ++a) {
+                visible.lo[a] = static_cast<double>(lowest[a] * g.block);
+                visible.hi[a] = static_cast<double>((highest[a] + 1) * g.block);
+            }
+        }
+    }
 
     const double isd = std::max(1.0, options.imageSampleDistance);
     const int rayWidth = std::max(1, static_cast<int>(std::ceil(width / isd)));
@@ -415,22 +442,43 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             return k < whole ? entry + (static_cast<double>(k) + 0.5) * dt
                              : entry + static_cast<double>(whole) * dt + 0.5 * rest;
         };
-        std::int64_t k = 0;
+        // Samples keep their places from the box's entry; those outside the visible box are
+        // not looked at.
+        double visibleEntry = entry;
+        double visibleExit = exit;
+        for (int a = 0; a < 3; ++a) {
+            if (d[a] == 0.0) {
+                if (!(o[a] >= visible.lo[a] && o[a] <= visible.hi[a])) {
+                    visibleExit = -1.0;
+                }
+                continue;
+            }
+            const double t0 = (visible.lo[a] - o[a]) * inverse[a];
+            const double t1 = (visible.hi[a] - o[a]) * inverse[a];
+            visibleEntry = std::max(visibleEntry, std::min(t0, t1));
+            visibleExit = std::min(visibleExit, std::max(t0, t1));
+        }
+        if (!(visibleExit > visibleEntry)) {
+            return;
+        }
+        const double perSample = 1.0 / dt;
+        // The index of the first sample at or past ray parameter t.
+        const auto firstSampleFrom = [&](double t) {
+            return static_cast<std::int64_t>(std::ceil((t - entry) * perSample - 0.5));
+        };
+        std::int64_t k = std::clamp<std::int64_t>(firstSampleFrom(visibleEntry) - 1, 0, total);
+        const std::int64_t stop =
+            std::clamp<std::int64_t>(firstSampleFrom(visibleExit) + 1, k, total);
         double blockDelta[3];
         for (int a = 0; a < 3; ++a) {
             blockDelta[a] = static_cast<double>(blockSize) * std::fabs(inverse[a]);
         }
-        const double perSample = 1.0 / dt;
         detail::RunInputs run = runTemplate;
         for (int a = 0; a < 3; ++a) {
             run.start[a] = o[a] + d[a] * (entry + 0.5 * dt);
             run.step[a] = d[a] * dt;
         }
-        // The index of the first sample at or past ray parameter t.
-        const auto firstSampleFrom = [&](double t) {
-            return static_cast<std::int64_t>(std::ceil((t - entry) * perSample - 0.5));
-        };
-        while (k < total && color[3] < threshold) {
+        while (k < stop && color[3] < threshold) {
             const double t = sampleAt(k);
             std::int64_t block[3];
             double blockEnd[3];  // ray parameter where it leaves the block along each axis
@@ -512,8 +560,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                     }
                     b = g.blockIndex(block[0], block[1], block[2]);
                 }
-                k = inside ? std::clamp<std::int64_t>(firstSampleFrom(leaveAt), k + 1, total)
-                           : total;
+                k = inside ? std::clamp<std::int64_t>(firstSampleFrom(leaveAt), k + 1, stop) : stop;
                 continue;
             }
             const bool checkFinite = g.nonFinite[b] != 0;
@@ -536,7 +583,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             }
             const double blockExit = std::min(exit, runExit);
             const std::int64_t end =
-                std::clamp<std::int64_t>(firstSampleFrom(blockExit), k + 1, total);
+                std::clamp<std::int64_t>(firstSampleFrom(blockExit), k + 1, stop);
             if (fastRun && !checkFinite && k < whole) {
                 // The batched, vectorised run for the whole segments; the shorter last one
                 // and blocks touching non-finite samples take the general loop below.
@@ -636,7 +683,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 }
             }
         }
-        if (color[3] >= threshold && k < total) {
+        if (color[3] >= threshold && k < stop) {
             ++r.raysEndedEarly;
         }
         for (int c = 0; c < 4; ++c) {

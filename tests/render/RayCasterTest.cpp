@@ -274,8 +274,11 @@ TEST(RayCaster, OpacityAllZeroAllOneAndAStep) {
     for (float v : empty.rgba) {
         ASSERT_EQ(v, 0.0f);
     }
-    EXPECT_EQ(report.samples, 0u);  // every block leapt
-    EXPECT_GT(report.blocksLeapt, 0u);
+    // Nothing is visible: every ray ends at the (empty) box around the visible blocks, before
+    // it takes a sample or leaps a block.
+    EXPECT_EQ(report.samples, 0u);
+    EXPECT_EQ(report.blocksLeapt, 0u);
+    EXPECT_GT(report.raysHit, 0u);
 
     // With opaque samples the first sample decides the pixel, so the caster samples where the
     // reference does (segments of 1/16 voxel, sampled in their middle).
