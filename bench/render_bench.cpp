@@ -1082,9 +1082,9 @@ int run(const Options& options) {
                     const double fixedCost = secondsSince(at);
                     std::snprintf(
                         notes, sizeof notes,
-                        "%.1f M samples, %.1f k blocks leapt, %.0f%% of rays ended early, "
-                        "busy %.0f/%.0f ms (busiest/mean thread), 1x1 frame %.1f ms",
-                        report.samples / 1e6, report.blocksLeapt / 1e3,
+                        "%.1f M samples, %.1f k blocks leapt, %.1f k runs, %.0f%% of rays ended "
+                        "early, busy %.0f/%.0f ms (busiest/mean thread), 1x1 frame %.1f ms",
+                        report.samples / 1e6, report.blocksLeapt / 1e3, report.runs / 1e3,
                         report.raysHit ? 100.0 * report.raysEndedEarly / report.raysHit : 0.0,
                         busiest * 1e3,
                         total * 1e3 / std::max<std::size_t>(1, report.threadSeconds.size()),

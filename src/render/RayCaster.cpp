@@ -588,6 +588,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 // The batched, vectorised run for the whole segments; the shorter last one
                 // and blocks touching non-finite samples take the general loop below.
                 const std::int64_t before = k;
+                ++r.runs;
                 k = detail::compositeRun(runKind, run, k, std::min(end, whole), color);
                 r.samples += static_cast<std::uint64_t>(k - before);
             }
@@ -723,6 +724,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             report->nonFiniteSamples += r.nonFiniteSamples;
             report->raysEndedEarly += r.raysEndedEarly;
             report->blocksLeapt += r.blocksLeapt;
+            report->runs += r.runs;
             report->threadSeconds.push_back(r.threadSeconds[0]);
         }
     }
