@@ -4,6 +4,7 @@
 # rendering").
 set(app_headers
   ${PROJECT_SOURCE_DIR}/include/seisview/app/AmplitudeHistogram.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/ColorBarWidget.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/ConvertJob.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/CreateWorkAreaDialog.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/ErrorMessage.h
@@ -17,6 +18,7 @@ set(app_headers
 add_library(seisview_app
   ${app_headers}
   AmplitudeHistogram.cpp
+  ColorBarWidget.cpp
   ConvertJob.cpp
   CreateWorkAreaDialog.cpp
   ErrorMessage.cpp

@@ -235,6 +235,7 @@ void MainWindow::setupViews() {
                     return;
                 }
                 d_->scene->setTransferPreset(preset);
+                d_->slices->setVolumeColorMap({preset.colorMap, d_->transfer->range()});
                 if (dragging) {
                     d_->view3d->renderInteractive();
                 } else {
@@ -415,6 +416,7 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
                                 d_->histogram.high, d_->histogram.counts);
     d_->view2d->setWorkArea(d_->area);
     if (d_->scene != nullptr) {
+        d_->slices->setVolumeColorMap({d_->transfer->preset().colorMap, d_->transfer->range()});
         d_->slices->setScene(d_->scene.get());
         d_->view3d->setScene(d_->scene.get());
         if (const auto inlineSlice = d_->scene->primarySlice(scene::SliceAxis::InLine)) {

@@ -17,6 +17,7 @@ namespace {
 
 const scene::SliceAxis kAxes[] = {scene::SliceAxis::InLine, scene::SliceAxis::CrossLine,
                                   scene::SliceAxis::TimeSlice};
+constexpr int kVolumeColorMap = -1;  // the colour combo's entry for the volume's map
 
 }  // namespace
 
@@ -63,6 +64,9 @@ SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
 void SlicesPanel::setScene(scene::Scene* scene) {
     scene_ = scene;
     setEnabled(scene_ != nullptr);
+    if (scene_ == nullptr) {
+        volumeColorMap_.reset();  // it was the last work area's clip
+    }
     if (scene_ != nullptr) {
         const QSignalBlocker blocker(volumeCheck_);
         volumeCheck_->setChecked(scene_->volumeVisible());
@@ -129,14 +133,21 @@ void SlicesPanel::addRow(scene::SliceId id) {
     opacity->setPrefix(tr("opacity "));
     opacity->setValue(scene_->sliceOpacity(id));
     auto* colorMap = new QComboBox(box);
+    colorMap->setObjectName(QString("sliceColorMap%1").arg(id));
+    colorMap->addItem(tr("volume's"), kVolumeColorMap);
+    colorMap->setItemData(0, tr("The transfer function's colour map, as it is edited"),
+                          Qt::ToolTipRole);
     for (const scene::ColorMapName map : scene::allColorMaps()) {
         colorMap->addItem(scene::colorMapName(map), static_cast<int>(map));
     }
-    colorMap->setCurrentIndex(colorMap->findData(static_cast<int>(scene_->sliceColorMap(id).name)));
+    colorMap->setCurrentIndex(0);
+    if (volumeColorMap_) {
+        scene_->setSliceColorMap(id, *volumeColorMap_);
+    }
     grid->addWidget(opacity, 2, 0, 1, 2);
     grid->addWidget(colorMap, 2, 2, 1, 2);
     rowsLayout_->insertWidget(rowsLayout_->count() - 1, box);
-    rows_[id] = Row{box, position, slider};
+    rows_[id] = Row{box, position, slider, colorMap};
 
     connect(position, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this, id](double value) {
@@ -162,9 +173,15 @@ void SlicesPanel::addRow(scene::SliceId id) {
                 emit sceneChanged();
             });
     connect(colorMap, qOverload<int>(&QComboBox::activated), this, [this, id, colorMap](int) {
-        scene::ColorMap map = scene_->sliceColorMap(id);
-        map.name = static_cast<scene::ColorMapName>(colorMap->currentData().toInt());
-        scene_->setSliceColorMap(id, map);
+        const int choice = colorMap->currentData().toInt();
+        Row& row = rows_.at(id);
+        row.followsVolume = choice == kVolumeColorMap;
+        if (row.followsVolume && volumeColorMap_) {
+            scene_->setSliceColorMap(id, *volumeColorMap_);
+        } else if (!row.followsVolume) {
+            scene_->setSliceColorMap(
+                id, {static_cast<scene::ColorMapName>(choice), scene_->sliceColorMap(id).range});
+        }
         emit sliceChanged(id);
         emit sceneChanged();
     });
@@ -208,6 +225,29 @@ void SlicesPanel::updateBox() {
     } else {
         scene_->setVolumeBox(std::nullopt);
     }
+}
+
+void SlicesPanel::setVolumeColorMap(const scene::ColorMap& map) {
+    volumeColorMap_ = map;
+    if (scene_ == nullptr) {
+        return;
+    }
+    for (const auto& [id, row] : rows_) {
+        if (row.followsVolume) {
+            scene_->setSliceColorMap(id, map);
+            emit sliceChanged(id);
+        }
+    }
+}
+
+bool SlicesPanel::followsVolumeColorMap(scene::SliceId id) const {
+    const auto it = rows_.find(id);
+    return it != rows_.end() && it->second.followsVolume;
+}
+
+QComboBox* SlicesPanel::colorMapCombo(scene::SliceId id) const {
+    const auto it = rows_.find(id);
+    return it == rows_.end() ? nullptr : it->second.colorMap;
 }
 
 QDoubleSpinBox* SlicesPanel::positionSpin(scene::SliceId id) const {

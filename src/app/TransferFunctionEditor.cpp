@@ -15,6 +15,7 @@
 #include <cmath>
 #include <exception>
 
+#include "seisview/app/ColorBarWidget.h"
 #include "seisview/app/ErrorMessage.h"
 
 namespace seisview::app {
@@ -22,12 +23,6 @@ namespace {
 
 constexpr int kHistogramBins = 128;
 constexpr double kGrabRadius = 7.0;  // pixels
-constexpr int kColorBarHeight = 12;
-
-QColor toQColor(const render::Rgb& rgb) {
-    return QColor::fromRgbF(std::clamp(rgb.r, 0.0, 1.0), std::clamp(rgb.g, 0.0, 1.0),
-                            std::clamp(rgb.b, 0.0, 1.0));
-}
 
 }  // namespace
 
@@ -47,8 +42,8 @@ void OpacityCurveWidget::setPoints(std::vector<std::pair<double, double>> points
     update();
 }
 
-void OpacityCurveWidget::setColorMap(scene::ColorMapName map) {
-    colorMap_ = map;
+void OpacityCurveWidget::setColorMap(scene::ColorStops stops) {
+    colorMap_ = std::move(stops);
     update();
 }
 
@@ -58,8 +53,7 @@ void OpacityCurveWidget::setHistogram(std::vector<std::uint64_t> counts) {
 }
 
 QRectF OpacityCurveWidget::plotRect() const {
-    return QRectF(kGrabRadius, kGrabRadius, width() - 2 * kGrabRadius,
-                  height() - 2 * kGrabRadius - kColorBarHeight - 2);
+    return QRectF(kGrabRadius, kGrabRadius, width() - 2 * kGrabRadius, height() - 2 * kGrabRadius);
 }
 
 QPointF OpacityCurveWidget::toWidget(double fraction, double opacity) const {
@@ -95,13 +89,6 @@ void OpacityCurveWidget::paintEvent(QPaintEvent*) {
     painter.drawLine(toWidget(0.0, 0.0), toWidget(0.0, 1.0));
     painter.setPen(palette().mid().color());
     painter.drawRect(r);
-
-    // The colour map under the plot.
-    const QRectF bar(r.left(), r.bottom() + 2, r.width(), kColorBarHeight);
-    for (int x = 0; x < static_cast<int>(bar.width()); ++x) {
-        painter.setPen(toQColor(scene::colorAt(colorMap_, x / std::max(bar.width() - 1, 1.0))));
-        painter.drawLine(QPointF(bar.left() + x, bar.top()), QPointF(bar.left() + x, bar.bottom()));
-    }
 
     painter.setRenderHint(QPainter::Antialiasing);
     QPainterPath curve;
@@ -214,6 +201,7 @@ TransferFunctionEditor::TransferFunctionEditor(QWidget* parent) : QWidget(parent
     for (const scene::ColorMapName map : scene::allColorMaps()) {
         colorMapCombo_->addItem(scene::colorMapName(map), static_cast<int>(map));
     }
+    colorMapCombo_->setPlaceholderText(tr("custom"));  // shown once the stops are edited
     form->addRow(tr("Colour map"), colorMapCombo_);
     clipSpin_ = new QDoubleSpinBox(this);
     clipSpin_->setRange(50.0, 100.0);
@@ -224,6 +212,9 @@ TransferFunctionEditor::TransferFunctionEditor(QWidget* parent) : QWidget(parent
     layout->addLayout(form);
     curve_ = new OpacityCurveWidget(this);
     layout->addWidget(curve_, 1);
+    colorBar_ = new ColorBarWidget(this);
+    colorBar_->setHorizontalMargin(kGrabRadius);  // lines up with the curve's plot
+    layout->addWidget(colorBar_);
     rangeLabel_ = new QLabel(this);
     layout->addWidget(rangeLabel_);
     auto* buttons = new QHBoxLayout;
@@ -238,9 +229,15 @@ TransferFunctionEditor::TransferFunctionEditor(QWidget* parent) : QWidget(parent
         changed(false);
     });
     connect(colorMapCombo_, qOverload<int>(&QComboBox::activated), this, [this](int) {
-        preset_.colorMap = static_cast<scene::ColorMapName>(colorMapCombo_->currentData().toInt());
-        curve_->setColorMap(preset_.colorMap);
+        preset_.colorMap = scene::colorStops(
+            static_cast<scene::ColorMapName>(colorMapCombo_->currentData().toInt()));
+        showColorMap();
         changed(false);
+    });
+    connect(colorBar_, &ColorBarWidget::stopsEdited, this, [this](bool dragging) {
+        preset_.colorMap = colorBar_->stops();
+        showColorMap(false);
+        changed(dragging);
     });
     connect(clipSpin_, &QDoubleSpinBox::editingFinished, this, [this] {
         if (clipSpin_->value() != preset_.clipPercentile) {
@@ -272,10 +269,19 @@ void TransferFunctionEditor::showPreset() {
         presetCombo_->setCurrentIndex(-1);
         presetCombo_->setPlaceholderText(QString::fromStdString(preset_.name));
     }
-    colorMapCombo_->setCurrentIndex(colorMapCombo_->findData(static_cast<int>(preset_.colorMap)));
     clipSpin_->setValue(preset_.clipPercentile);
-    curve_->setColorMap(preset_.colorMap);
     curve_->setPoints(preset_.opacity);
+    showColorMap();
+}
+
+void TransferFunctionEditor::showColorMap(bool resetBar) {
+    const auto named = scene::namedColorMap(preset_.colorMap);
+    colorMapCombo_->setCurrentIndex(named ? colorMapCombo_->findData(static_cast<int>(*named))
+                                          : -1);  // -1 shows "custom"
+    curve_->setColorMap(preset_.colorMap);
+    if (resetBar) {
+        colorBar_->setStops(preset_.colorMap);
+    }
 }
 
 void TransferFunctionEditor::setAmplitudes(const workarea::Statistics& statistics, double low,

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace seisview::scene {
 
@@ -30,23 +32,16 @@ constexpr std::array<render::Rgb, 3> kSeismic = {
 constexpr std::array<render::Rgb, 2> kGrey = {{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}}};
 
 template <std::size_t N>
-render::Rgb interpolate(const std::array<render::Rgb, N>& points, double fraction) {
-    const double f = std::clamp(fraction, 0.0, 1.0) * static_cast<double>(N - 1);
-    const auto i = std::min(static_cast<std::size_t>(f), N - 2);
-    const double w = f - static_cast<double>(i);
-    const render::Rgb& a = points[i];
-    const render::Rgb& b = points[i + 1];
-    return {a.r + (b.r - a.r) * w, a.g + (b.g - a.g) * w, a.b + (b.b - a.b) * w};
+ColorStops evenlySpaced(const std::array<render::Rgb, N>& colors) {
+    ColorStops stops;
+    for (std::size_t i = 0; i < N; ++i) {
+        stops.push_back({static_cast<double>(i) / static_cast<double>(N - 1), colors[i]});
+    }
+    return stops;
 }
 
-template <std::size_t N>
-void addPoints(render::ColorFunction& function, const std::array<render::Rgb, N>& points,
-               const AmplitudeRange& range) {
-    for (std::size_t i = 0; i < N; ++i) {
-        const double x = range.low + (range.high - range.low) * static_cast<double>(i) /
-                                         static_cast<double>(N - 1);
-        function.addPoint(x, points[i].r, points[i].g, points[i].b);
-    }
+bool inUnitRange(double value) {
+    return value >= 0.0 && value <= 1.0;  // false for NaN
 }
 
 }  // namespace
@@ -100,30 +95,97 @@ AmplitudeRange defaultAmplitudeRange(const workarea::Statistics& statistics, dou
     return {-clip, clip};
 }
 
-render::Rgb colorAt(ColorMapName name, double fraction) {
+bool operator==(const ColorStop& a, const ColorStop& b) {
+    return a.fraction == b.fraction && a.color.r == b.color.r && a.color.g == b.color.g &&
+           a.color.b == b.color.b;
+}
+
+bool operator!=(const ColorStop& a, const ColorStop& b) {
+    return !(a == b);
+}
+
+ColorStops colorStops(ColorMapName name) {
     switch (name) {
         case ColorMapName::Seismic:
-            return interpolate(kSeismic, fraction);
+            return evenlySpaced(kSeismic);
         case ColorMapName::Grey:
-            return interpolate(kGrey, fraction);
+            return evenlySpaced(kGrey);
         case ColorMapName::Viridis:
-            return interpolate(kViridis, fraction);
+            return evenlySpaced(kViridis);
+    }
+    return evenlySpaced(kSeismic);
+}
+
+std::optional<ColorMapName> namedColorMap(const ColorStops& stops) {
+    for (const ColorMapName name : allColorMaps()) {
+        if (colorStops(name) == stops) {
+            return name;
+        }
+    }
+    return std::nullopt;
+}
+
+std::string colorStopsProblem(const ColorStops& stops) {
+    if (stops.size() < 2) {
+        return "a colour map needs at least two stops";
+    }
+    for (std::size_t i = 0; i < stops.size(); ++i) {
+        const ColorStop& stop = stops[i];
+        const std::string where = "stop " + std::to_string(i) + ": ";
+        if (!inUnitRange(stop.fraction)) {
+            return where + "fraction outside [0, 1]";
+        }
+        if (!inUnitRange(stop.color.r) || !inUnitRange(stop.color.g) ||
+            !inUnitRange(stop.color.b)) {
+            return where + "colour components outside [0, 1]";
+        }
+        if (i > 0 && !(stop.fraction > stops[i - 1].fraction)) {
+            return where + "fraction not above the previous stop's";
+        }
+    }
+    if (stops.front().fraction != 0.0 || stops.back().fraction != 1.0) {
+        return "the first stop must be at fraction 0 and the last at 1";
     }
     return {};
 }
 
+ColorMap::ColorMap(ColorMapName name, AmplitudeRange amplitudes)
+    : stops(colorStops(name)), range(amplitudes) {}
+
+ColorMap::ColorMap(ColorStops initialStops, AmplitudeRange amplitudes)
+    : stops(std::move(initialStops)), range(amplitudes) {}
+
+render::Rgb colorAt(const ColorStops& stops, double fraction) {
+    if (stops.empty()) {
+        return {};
+    }
+    const double f = std::clamp(fraction, stops.front().fraction, stops.back().fraction);
+    // The first stop at or beyond f; interpolate from the one before it.
+    const auto upper =
+        std::lower_bound(stops.begin(), stops.end(), f,
+                         [](const ColorStop& stop, double value) { return stop.fraction < value; });
+    if (upper == stops.begin()) {
+        return upper->color;
+    }
+    const ColorStop& a = *(upper - 1);
+    const ColorStop& b = *upper;
+    if (!(b.fraction > a.fraction)) {
+        return b.color;  // not a valid map; no division by zero
+    }
+    const double w = (f - a.fraction) / (b.fraction - a.fraction);
+    return {a.color.r + (b.color.r - a.color.r) * w, a.color.g + (b.color.g - a.color.g) * w,
+            a.color.b + (b.color.b - a.color.b) * w};
+}
+
+render::Rgb colorAt(ColorMapName name, double fraction) {
+    return colorAt(colorStops(name), fraction);
+}
+
 render::ColorFunction colorFunction(const ColorMap& map) {
     render::ColorFunction function;
-    switch (map.name) {
-        case ColorMapName::Seismic:
-            addPoints(function, kSeismic, map.range);
-            break;
-        case ColorMapName::Grey:
-            addPoints(function, kGrey, map.range);
-            break;
-        case ColorMapName::Viridis:
-            addPoints(function, kViridis, map.range);
-            break;
+    for (const ColorStop& stop : map.stops) {
+        const double x = map.range.low + (map.range.high - map.range.low) * stop.fraction;
+        function.addPoint(x, stop.color.r, stop.color.g, stop.color.b);
     }
     return function;
 }
@@ -136,7 +198,7 @@ vtkLookupTable* newLookupTable(const ColorMap& map) {
     table->SetScaleToLinear();
     for (int i = 0; i < kEntries; ++i) {
         // Entry i covers [low + i w, low + (i + 1) w): its colour is that of the bin's centre.
-        const render::Rgb c = colorAt(map.name, (i + 0.5) / kEntries);
+        const render::Rgb c = colorAt(map.stops, (i + 0.5) / kEntries);
         table->SetTableValue(i, c.r, c.g, c.b, 1.0);
     }
     table->UseBelowRangeColorOff();

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -17,9 +18,31 @@ TransferPreset preset(std::string name, ColorMapName map,
                       std::vector<std::pair<double, double>> opacity) {
     TransferPreset p;
     p.name = std::move(name);
-    p.colorMap = map;
+    p.colorMap = colorStops(map);
     p.opacity = std::move(opacity);
     return p;
+}
+
+template <typename Fail>
+ColorStops colorStopsFromJson(const nlohmann::json& array, const Fail& fail) {
+    if (!array.is_array()) {
+        throw fail("color_stops", "must be an array of [fraction, r, g, b]");
+    }
+    ColorStops stops;
+    for (std::size_t i = 0; i < array.size(); ++i) {
+        const nlohmann::json& stop = array[i];
+        if (!stop.is_array() || stop.size() != 4 ||
+            !std::all_of(stop.begin(), stop.end(), [](const auto& v) { return v.is_number(); })) {
+            throw fail("color_stops[" + std::to_string(i) + "]",
+                       "must be four numbers [fraction, r, g, b]");
+        }
+        stops.push_back({stop[0].get<double>(),
+                         {stop[1].get<double>(), stop[2].get<double>(), stop[3].get<double>()}});
+    }
+    if (const std::string problem = colorStopsProblem(stops); !problem.empty()) {
+        throw fail("color_stops", "is not a colour map: " + problem);
+    }
+    return stops;
 }
 
 }  // namespace
@@ -50,7 +73,13 @@ std::optional<TransferPreset> builtInPreset(const std::string& name) {
 std::string toJson(const TransferPreset& preset) {
     nlohmann::ordered_json j;
     j["name"] = preset.name;
-    j["color_map"] = colorMapName(preset.colorMap);
+    const auto named = namedColorMap(preset.colorMap);
+    j["color_map"] = named ? colorMapName(*named) : "custom";
+    nlohmann::ordered_json stops = nlohmann::ordered_json::array();
+    for (const ColorStop& stop : preset.colorMap) {
+        stops.push_back({stop.fraction, stop.color.r, stop.color.g, stop.color.b});
+    }
+    j["color_stops"] = stops;
     j["clip_percentile"] = preset.clipPercentile;
     nlohmann::ordered_json points = nlohmann::ordered_json::array();
     for (const auto& [x, a] : preset.opacity) {
@@ -81,14 +110,16 @@ TransferPreset transferPresetFromJson(const std::string& text, const std::string
         }
         p.name = j["name"].get<std::string>();
     }
-    if (j.contains("color_map")) {
+    if (j.contains("color_stops")) {
+        p.colorMap = colorStopsFromJson(j["color_stops"], fail);
+    } else if (j.contains("color_map")) {
         const auto map = j["color_map"].is_string()
                              ? colorMapFromName(j["color_map"].get<std::string>())
                              : std::nullopt;
         if (!map) {
             throw fail("color_map", "must be \"seismic\", \"grey\" or \"viridis\"");
         }
-        p.colorMap = *map;
+        p.colorMap = colorStops(*map);
     }
     if (j.contains("clip_percentile")) {
         if (!j["clip_percentile"].is_number() || !(j["clip_percentile"].get<double>() > 50.0) ||

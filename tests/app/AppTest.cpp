@@ -5,12 +5,16 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkImageProperty.h>
+#include <vtkImageSlice.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkProp3D.h>
 #include <vtkRenderer.h>
+#include <vtkScalarsToColors.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <QApplication>
+#include <QColorDialog>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -28,11 +32,13 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTreeWidget>
 
 #include <cmath>
 #include <exception>
 
+#include "seisview/app/ColorBarWidget.h"
 #include "seisview/app/CreateWorkAreaDialog.h"
 #include "seisview/app/ErrorMessage.h"
 #include "seisview/app/HeadersPanel.h"
@@ -86,6 +92,7 @@ class AppTest : public QObject {
     void headersStepThroughTraces();
     void sliceSpinBoxMovesSliceInScene();
     void transferEditorChangesMapperTables();
+    void editingColourStopsRecoloursVolumeAndSlices();
     void conversionFromDialogCompletes();
     void cancelledConversionLeavesNothing();
     void brokenSegyShowsErrorAndWindowStaysUsable();
@@ -282,7 +289,7 @@ void AppTest::transferEditorChangesMapperTables() {
     editor->setPreset(*scene::builtInPreset("transparent"));
     editor->load(saved);
     QCOMPARE(editor->preset().opacity, edited.opacity);
-    QCOMPARE(editor->preset().colorMap, scene::ColorMapName::Grey);
+    QCOMPARE(editor->preset().colorMap, scene::colorStops(scene::ColorMapName::Grey));
     property->GetRGBTransferFunction()->GetColor(range.low, rgb);
     QVERIFY(rgb[0] < 0.05);
     // A broken file is refused with its name; the editor keeps what it had.
@@ -299,6 +306,139 @@ void AppTest::transferEditorChangesMapperTables() {
         QVERIFY2(QString(e.what()).contains("broken.json"), e.what());
     }
     QCOMPARE(editor->preset().opacity, edited.opacity);
+}
+
+namespace {
+
+render::Rgb volumeColorAt(scene::Scene* scene, double amplitude) {
+    double rgb[3];
+    scene->volumeProp()->GetProperty()->GetRGBTransferFunction()->GetColor(amplitude, rgb);
+    return {rgb[0], rgb[1], rgb[2]};
+}
+
+render::Rgb sliceColorAt(scene::Scene* scene, scene::SliceId id, double amplitude) {
+    double rgb[3];
+    vtkImageSlice::SafeDownCast(scene->sliceProp(id))
+        ->GetProperty()
+        ->GetLookupTable()
+        ->GetColor(amplitude, rgb);
+    return {rgb[0], rgb[1], rgb[2]};
+}
+
+bool near(const render::Rgb& a, const render::Rgb& b, double tolerance) {
+    return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
+           std::abs(a.b - b.b) <= tolerance;
+}
+
+QString text(const render::Rgb& c) {
+    return QString("(%1, %2, %3)").arg(c.r).arg(c.g).arg(c.b);
+}
+
+// Answers the colour dialog a double click opens (modal: it runs its own event loop).
+void chooseInColorDialog(const QColor& color) {
+    auto* timer = new QTimer;
+    QObject::connect(timer, &QTimer::timeout, [timer, color] {
+        for (QWidget* widget : QApplication::topLevelWidgets()) {
+            if (auto* dialog = qobject_cast<QColorDialog*>(widget); dialog && dialog->isVisible()) {
+                dialog->setCurrentColor(color);
+                dialog->accept();
+                timer->stop();
+                timer->deleteLater();
+                return;
+            }
+        }
+    });
+    timer->start(20);
+}
+
+}  // namespace
+
+void AppTest::editingColourStopsRecoloursVolumeAndSlices() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::TransferFunctionEditor* editor = window->transferEditor();
+    app::ColorBarWidget* bar = editor->colorBar();
+    window->findChild<QDockWidget*>("transferDock")
+        ->raise();  // the editor in view, as a user has it
+    QTRY_VERIFY(bar->isVisible() && bar->width() > 150);
+    const scene::AmplitudeRange range = editor->range();
+    const auto amplitudeAt = [&range](double fraction) {
+        return range.low + fraction * (range.high - range.low);
+    };
+    const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
+    const auto timeSlice = scene->primarySlice(scene::SliceAxis::TimeSlice);
+    QVERIFY(inlineSlice && timeSlice);
+    // The time slice keeps a map of its own; the others follow the volume's.
+    QComboBox* timeMaps = window->slicesPanel()->colorMapCombo(*timeSlice);
+    timeMaps->setCurrentIndex(timeMaps->findText("seismic"));
+    emit timeMaps->activated(timeMaps->currentIndex());
+    QVERIFY(!window->slicesPanel()->followsVolumeColorMap(*timeSlice));
+    QVERIFY(window->slicesPanel()->followsVolumeColorMap(*inlineSlice));
+    const QImage before2d = window->view2d()->sliceImage();
+
+    // The bar's width may change as layouts run (the colour dialog's event loop): positions are
+    // worked out when used.
+    const auto at = [bar](double fraction) {
+        return QPoint(static_cast<int>(std::lround(bar->toWidgetX(fraction))), bar->height() / 3);
+    };
+    // A click on the bar at a quarter adds a stop of the colour already there.
+    const QPoint quarter = at(0.25);
+    const render::Rgb seismicAtQuarter =
+        volumeColorAt(scene, amplitudeAt(bar->fractionAt(quarter.x())));
+    QTest::mouseClick(bar, Qt::LeftButton, {}, quarter);
+    QCOMPARE(bar->stops().size(), std::size_t{4});
+    QCOMPARE(bar->stopNear(quarter), 1);
+    const double fraction = bar->stops()[1].fraction;
+    QVERIFY(std::abs(fraction - 0.25) < 0.01);
+    QVERIFY(near(volumeColorAt(scene, amplitudeAt(fraction)), seismicAtQuarter, 0.01));
+    QCOMPARE(editor->colorMapCombo()->currentIndex(), -1);  // "custom"
+
+    // A double click on it chooses its colour: green, in the volume's colour function and in the
+    // lookup table of the slices that follow it, not in the time slice's.
+    chooseInColorDialog(QColor(0, 255, 0));
+    QTest::mouseDClick(bar, Qt::LeftButton, {}, at(fraction));
+    const render::Rgb green{0.0, 1.0, 0.0};
+    QVERIFY2(near(bar->stops()[1].color, green, 1e-3), qPrintable(text(bar->stops()[1].color)));
+    const render::Rgb volumeColor = volumeColorAt(scene, amplitudeAt(fraction));
+    QVERIFY2(near(volumeColor, green, 1e-3), qPrintable(text(volumeColor)));
+    const render::Rgb sliceColor = sliceColorAt(scene, *inlineSlice, amplitudeAt(fraction));
+    QVERIFY2(near(sliceColor, green, 0.02), qPrintable(text(sliceColor)));
+    QVERIFY(near(sliceColorAt(scene, *timeSlice, amplitudeAt(fraction)), seismicAtQuarter, 0.02));
+    QVERIFY(window->view2d()->sliceImage() != before2d);  // the 2-D view shows the inline slice
+
+    // Dragged to 0.4: green is there now.
+    const QPoint to = at(0.4);
+    QTest::mousePress(bar, Qt::LeftButton, {}, at(fraction));
+    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(bar, &move);
+    QTest::mouseRelease(bar, Qt::LeftButton, {}, to);
+    QCOMPARE(bar->stops().size(), std::size_t{4});
+    const double moved = bar->stops()[1].fraction;
+    QVERIFY2(std::abs(moved - 0.4) < 0.01, qPrintable(QString::number(moved)));
+    QVERIFY(near(volumeColorAt(scene, amplitudeAt(moved)), green, 1e-3));
+    QVERIFY(near(sliceColorAt(scene, *inlineSlice, amplitudeAt(moved)), green, 0.02));
+
+    // Saved and loaded: the same stops, shown as custom.
+    const QString saved = dir_.filePath("stops.json");
+    editor->save(saved);
+    const scene::ColorStops edited = editor->preset().colorMap;
+    editor->setPreset(*scene::builtInPreset("grey-strong"));
+    editor->load(saved);
+    QCOMPARE(editor->preset().colorMap, edited);
+    QCOMPARE(bar->stops(), edited);
+    QCOMPARE(editor->colorMapCombo()->currentIndex(), -1);
+    QVERIFY(near(volumeColorAt(scene, amplitudeAt(moved)), green, 1e-3));
+
+    // The ends stay; Delete removes the stop clicked last, and seismic is back.
+    QTest::mouseClick(bar, Qt::RightButton, {}, at(0.0));
+    QCOMPARE(bar->stops().size(), std::size_t{4});
+    QTest::mouseClick(bar, Qt::LeftButton, {}, at(moved));
+    QCOMPARE(bar->selectedStop(), 1);
+    QTest::keyClick(bar, Qt::Key_Delete);
+    QCOMPARE(bar->stops(), scene::colorStops(scene::ColorMapName::Seismic));
+    QCOMPARE(editor->colorMapCombo()->currentText(), QString("seismic"));
+    QVERIFY(near(sliceColorAt(scene, *inlineSlice, amplitudeAt(fraction)), seismicAtQuarter, 0.02));
 }
 
 void AppTest::conversionFromDialogCompletes() {
@@ -723,13 +863,16 @@ void AppTest::settingsPersistBetweenRuns() {
         QVERIFY(window != nullptr);
         window->transferEditor()->presetCombo()->setCurrentIndex(1);
         emit window->transferEditor()->presetCombo()->activated(1);
+        window->transferEditor()->colorBar()->setStopColor(1, {0.0, 1.0, 0.0});  // a stop edited
         window->close();
     }
     const QString presetName = QString::fromStdString(scene::builtInPresets().at(1).name);
     QSettings settings;
     QCOMPARE(settings.value("workAreas/last").toString(), QFileInfo(workArea_).absoluteFilePath());
     app::MainWindow again;
-    QCOMPARE(QString::fromStdString(again.transferEditor()->preset().name), presetName);
+    QCOMPARE(QString::fromStdString(again.transferEditor()->preset().name), presetName + "-edited");
+    QCOMPARE(again.transferEditor()->preset().colorMap.at(1).color.g, 1.0);
+    QCOMPARE(again.transferEditor()->preset().colorMap.at(1).color.r, 0.0);
     QCOMPARE(again.workAreaPanel()->recent().value(0), QFileInfo(workArea_).absoluteFilePath());
 }
 

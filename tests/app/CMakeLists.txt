@@ -12,6 +12,7 @@ set(app_test_functions
   headersStepThroughTraces
   sliceSpinBoxMovesSliceInScene
   transferEditorChangesMapperTables
+  editingColourStopsRecoloursVolumeAndSlices
   conversionFromDialogCompletes
   cancelledConversionLeavesNothing
   brokenSegyShowsErrorAndWindowStaysUsable

@@ -107,7 +107,7 @@ TEST(TransferPresets, BuiltInsMapOntoTheRange) {
 TEST(TransferPresets, JsonRoundTrip) {
     TransferPreset p;
     p.name = "mine";
-    p.colorMap = ColorMapName::Viridis;
+    p.colorMap = colorStops(ColorMapName::Viridis);
     p.clipPercentile = 99.5;
     p.opacity = {{-1.0, 0.5}, {0.25, 0.0}, {1.0, 0.75}};
     p.unitDistanceVoxels = 3.0;
@@ -116,7 +116,7 @@ TEST(TransferPresets, JsonRoundTrip) {
     saveTransferPreset(p, path);
     const TransferPreset q = loadTransferPreset(path);
     EXPECT_EQ(q.name, "mine");
-    EXPECT_EQ(q.colorMap, ColorMapName::Viridis);
+    EXPECT_EQ(namedColorMap(q.colorMap), ColorMapName::Viridis);
     EXPECT_DOUBLE_EQ(q.clipPercentile, 99.5);
     EXPECT_EQ(q.opacity, p.opacity);
     EXPECT_DOUBLE_EQ(q.unitDistanceVoxels, 3.0);
@@ -146,7 +146,66 @@ TEST(TransferPresets, MalformedJsonIsRefusedWithTheKey) {
     expectRefused(R"({"opacity": [[0, 0.5], [1]]})", "opacity[1]");
     expectRefused(R"({"opacity": [[0, 0.5]], "color_map": "jet"})", "color_map");
     expectRefused(R"({"opacity": [[0, 0.5]], "clip_percentile": 20})", "clip_percentile");
+    expectRefused(R"({"opacity": [[0, 0.5]], "color_stops": 3})", "color_stops");
+    expectRefused(R"({"opacity": [[0, 0.5]], "color_stops": [[0, 1, 1, 1], [1, 0, 0]]})",
+                  "color_stops[1]");
+    expectRefused(R"({"opacity": [[0, 0.5]], "color_stops": [[0, 1, 1, 1], [0.5, 0, 0, 0]]})",
+                  "color_stops");
     expectRefused(R"({"opacity": [[0, 0.5]], "unit_distance_voxels": 0})", "unit_distance_voxels");
+}
+
+TEST(ColorMaps, NamedMapsAreTheirStops) {
+    for (const ColorMapName name : allColorMaps()) {
+        const ColorStops stops = colorStops(name);
+        EXPECT_EQ(colorStopsProblem(stops), "") << colorMapName(name);
+        EXPECT_EQ(namedColorMap(stops), name);
+    }
+    ColorStops edited = colorStops(ColorMapName::Grey);
+    edited.back().color.g = 0.5;
+    EXPECT_FALSE(namedColorMap(edited));
+}
+
+TEST(ColorMaps, EditedStopsChangeTheColoursBetweenThem) {
+    // Grey with a red stop inserted at 0.25: red there, linear to black and to white around it.
+    ColorStops stops = colorStops(ColorMapName::Grey);
+    stops.insert(stops.begin() + 1, {0.25, {1.0, 0.0, 0.0}});
+    ASSERT_EQ(colorStopsProblem(stops), "");
+    expectColor(colorAt(stops, 0.25), 1.0, 0.0, 0.0);
+    expectColor(colorAt(stops, 0.125), 0.5, 0.0, 0.0);
+    expectColor(colorAt(stops, 0.625), 1.0, 0.5, 0.5);
+    const ColorMap map(stops, {-4.0, 4.0});
+    const render::ColorFunction f = colorFunction(map);
+    ASSERT_EQ(f.points().size(), 3u);
+    expectColor(f.evaluate(-2.0), 1.0, 0.0, 0.0);  // fraction 0.25 of [-4, 4]
+    auto table = vtkSmartPointer<vtkLookupTable>::Take(newLookupTable(map));
+    double rgb[3];
+    table->GetColor(-2.0, rgb);
+    EXPECT_NEAR(rgb[0], 1.0, 0.02);
+    EXPECT_NEAR(rgb[1], 0.0, 0.02);
+}
+
+TEST(ColorMaps, StopsThatAreNoMapAreNamed) {
+    EXPECT_NE(colorStopsProblem({{0.0, {}}}), "");
+    EXPECT_NE(colorStopsProblem({{0.0, {}}, {0.9, {}}}).find("first stop"), std::string::npos);
+    EXPECT_NE(colorStopsProblem({{0.0, {}}, {0.5, {}}, {0.5, {}}, {1.0, {}}}).find("stop 2"),
+              std::string::npos);
+    EXPECT_NE(colorStopsProblem({{0.0, {1.5, 0.0, 0.0}}, {1.0, {}}}).find("stop 0"),
+              std::string::npos);
+}
+
+TEST(TransferPresets, EditedColourStopsRoundTripThroughJson) {
+    TransferPreset p = *builtInPreset("seismic-strong");
+    p.colorMap.insert(p.colorMap.begin() + 1, {0.3, {0.2, 0.7, 0.1}});
+    p.colorMap.back().color = {0.0, 0.25, 0.5};
+    const std::string text = toJson(p);
+    EXPECT_NE(text.find("\"custom\""), std::string::npos) << text;
+    const TransferPreset q = transferPresetFromJson(text, "edited.json");
+    EXPECT_EQ(q.colorMap, p.colorMap);
+    EXPECT_FALSE(namedColorMap(q.colorMap));
+    // A file from before the stops (a named map only) still loads, as that map.
+    const TransferPreset old =
+        transferPresetFromJson(R"({"color_map": "grey", "opacity": [[0, 0.5]]})", "old.json");
+    EXPECT_EQ(old.colorMap, colorStops(ColorMapName::Grey));
 }
 
 TEST(TransferPresets, MissingFileNamesIt) {

@@ -109,7 +109,7 @@ TEST(Scene, ThreeSlicesThroughTheMiddle) {
     EXPECT_DOUBLE_EQ(scene.slicePosition(t), 4.0 * (kSamples / 2));
     EXPECT_TRUE(scene.sliceVisible(il));
     EXPECT_EQ(scene.sliceOpacity(il), 1.0);
-    EXPECT_EQ(scene.sliceColorMap(il).name, ColorMapName::Seismic);
+    EXPECT_EQ(namedColorMap(scene.sliceColorMap(il).stops), ColorMapName::Seismic);
     EXPECT_DOUBLE_EQ(scene.sliceColorMap(il).range.high, scene.amplitudeRange().high);
     EXPECT_DOUBLE_EQ(scene.sliceColorMap(il).range.low, -scene.amplitudeRange().high);
 }

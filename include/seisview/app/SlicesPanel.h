@@ -1,14 +1,17 @@
 #pragma once
 // The controls of the scene's slices: for each, its position in survey units (line number or ms)
-// by spin box or slider, shown or hidden, its opacity and colour map, removal; slices added per
+// by spin box or slider, shown or hidden, its opacity and colour map (a named one, or the
+// volume's, which it then follows as the transfer function is edited), removal; slices added per
 // axis; the volume on or off and limited to the box between the slices.
 
 #include <QWidget>
 #include <map>
+#include <optional>
 
 #include "seisview/scene/Scene.h"
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QSlider;
 class QVBoxLayout;
@@ -32,6 +35,12 @@ class SlicesPanel : public QWidget {
     /// Adds a slice through the middle of `axis` (what the Add buttons do).
     scene::SliceId addSlice(scene::SliceAxis axis);
 
+    /// The volume's colour map (the transfer function's stops over its clip): the slices that
+    /// use it (all, until another map is chosen for one) take it now and whenever it changes.
+    void setVolumeColorMap(const scene::ColorMap& map);
+    bool followsVolumeColorMap(scene::SliceId id) const;
+    QComboBox* colorMapCombo(scene::SliceId id) const;
+
   signals:
     /// Something in the scene changed: render it.
     void sceneChanged();
@@ -45,6 +54,8 @@ class SlicesPanel : public QWidget {
         QWidget* widget;
         QDoubleSpinBox* position;
         QSlider* slider;
+        QComboBox* colorMap;
+        bool followsVolume = true;
     };
     void rebuild();
     void addRow(scene::SliceId id);
@@ -55,6 +66,7 @@ class SlicesPanel : public QWidget {
     QCheckBox* volumeCheck_;
     QCheckBox* boxCheck_;
     std::map<scene::SliceId, Row> rows_;
+    std::optional<scene::ColorMap> volumeColorMap_;
 };
 
 }  // namespace seisview::app

@@ -1,8 +1,9 @@
 #pragma once
 // The transfer function editor: the work area's amplitude histogram under the opacity curve,
 // whose points are dragged (a click on empty space adds one, a right click or a double click
-// removes one), the colour map chosen from a list, the amplitude clip, the built-in presets, and
-// saving and loading as JSON. It edits a scene::TransferPreset (opacity over fractions of the
+// removes one), the colour map under it as a bar of editable stops (ColorBarWidget) that starts
+// from a named map chosen from a list, the amplitude clip, the built-in presets, and saving and
+// loading as JSON. It edits a scene::TransferPreset (opacity over fractions of the
 // clip) and says so on every change, so that the views follow as the user drags.
 
 #include <QWidget>
@@ -18,8 +19,10 @@ class QLabel;
 
 namespace seisview::app {
 
-/// The canvas: histogram, opacity curve and its points, colour bar. Coordinates: x is a fraction
-/// of the clip, -1..1; y the opacity, 0..1.
+class ColorBarWidget;
+
+/// The canvas: histogram, opacity curve and its points (in the colour map's colours). Coordinates:
+/// x is a fraction of the clip, -1..1; y the opacity, 0..1.
 class OpacityCurveWidget : public QWidget {
     Q_OBJECT
   public:
@@ -27,7 +30,7 @@ class OpacityCurveWidget : public QWidget {
 
     void setPoints(std::vector<std::pair<double, double>> points);
     const std::vector<std::pair<double, double>>& points() const { return points_; }
-    void setColorMap(scene::ColorMapName map);
+    void setColorMap(scene::ColorStops stops);
     /// Counts in equal bins over [-1, 1] of the clip.
     void setHistogram(std::vector<std::uint64_t> counts);
     const std::vector<std::uint64_t>& histogram() const { return histogram_; }
@@ -57,7 +60,7 @@ class OpacityCurveWidget : public QWidget {
 
     std::vector<std::pair<double, double>> points_;
     std::vector<std::uint64_t> histogram_;
-    scene::ColorMapName colorMap_ = scene::ColorMapName::Seismic;
+    scene::ColorStops colorMap_ = scene::colorStops(scene::ColorMapName::Seismic);
     int dragged_ = -1;
 };
 
@@ -85,6 +88,7 @@ class TransferFunctionEditor : public QWidget {
     OpacityCurveWidget* curve() const { return curve_; }
     QComboBox* presetCombo() const { return presetCombo_; }
     QComboBox* colorMapCombo() const { return colorMapCombo_; }
+    ColorBarWidget* colorBar() const { return colorBar_; }
 
   signals:
     /// The preset changed; `dragging` while a point is being dragged (views may render coarsely).
@@ -92,6 +96,8 @@ class TransferFunctionEditor : public QWidget {
 
   private:
     void showPreset();
+    /// The colour map's name (or "custom") and colours; `resetBar` false while the bar edits.
+    void showColorMap(bool resetBar = true);
     void rebinHistogram();
     void changed(bool dragging);
 
@@ -101,6 +107,7 @@ class TransferFunctionEditor : public QWidget {
     double histogramHigh_ = 0.0;
     std::vector<std::uint64_t> counts_;
     OpacityCurveWidget* curve_;
+    ColorBarWidget* colorBar_;
     QComboBox* presetCombo_;
     QComboBox* colorMapCombo_;
     QDoubleSpinBox* clipSpin_;

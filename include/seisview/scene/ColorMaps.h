@@ -1,5 +1,7 @@
 #pragma once
-// Colour maps geoscientists know, and the amplitude range they span by default.
+// Colour maps: lists of colour stops (fraction of the amplitude range -> RGB, linear in
+// between), editable; the maps geoscientists know are named presets that give the first stops.
+// And the amplitude range a map spans by default.
 
 #include <optional>
 #include <string>
@@ -23,6 +25,27 @@ const char* colorMapName(ColorMapName name);
 std::optional<ColorMapName> colorMapFromName(const std::string& name);
 std::vector<ColorMapName> allColorMaps();
 
+struct ColorStop {
+    double fraction = 0.0;  // of the amplitude range, 0..1
+    render::Rgb color;
+};
+bool operator==(const ColorStop& a, const ColorStop& b);
+bool operator!=(const ColorStop& a, const ColorStop& b);
+
+/// Sorted by strictly increasing fraction, the first at 0 and the last at 1, colours in [0, 1]
+/// (what isValidColorStops checks).
+using ColorStops = std::vector<ColorStop>;
+
+/// The named map's stops.
+ColorStops colorStops(ColorMapName name);
+/// The named map whose stops these are, if any (an edited map is none).
+std::optional<ColorMapName> namedColorMap(const ColorStops& stops);
+/// Empty when the stops are a colour map; else why not (e.g. "stop 2: fraction not above stop
+/// 1's").
+std::string colorStopsProblem(const ColorStops& stops);
+/// The smallest gap between two stops' fractions (kept when dragging, so that no two coincide).
+inline constexpr double kMinimumStopGap = 1e-3;
+
 struct AmplitudeRange {
     double low = -1.0;
     double high = 1.0;
@@ -34,13 +57,19 @@ struct AmplitudeRange {
 AmplitudeRange defaultAmplitudeRange(const workarea::Statistics& statistics, double percent = 99.0);
 
 struct ColorMap {
-    ColorMapName name = ColorMapName::Seismic;
+    ColorMap() = default;
+    ColorMap(ColorMapName name, AmplitudeRange amplitudes);
+    ColorMap(ColorStops initialStops, AmplitudeRange amplitudes);
+
+    ColorStops stops = colorStops(ColorMapName::Seismic);
     AmplitudeRange range;
 };
 
-/// The map's colour at a fraction 0..1 of its range.
+/// The stops' colour at a fraction 0..1 of the range (clamped), linear between stops.
+render::Rgb colorAt(const ColorStops& stops, double fraction);
 render::Rgb colorAt(ColorMapName name, double fraction);
-/// The colour map as a piecewise-linear function over the amplitude range (clamped outside).
+/// The colour map as a piecewise-linear function (a point per stop) over the amplitude range
+/// (clamped outside).
 render::ColorFunction colorFunction(const ColorMap& map);
 /// A 256-entry lookup table over the range, opaque, clamping outside it (VTK's behaviour).
 /// The caller owns the returned reference (Delete, or hand it to a vtkSmartPointer with Take).

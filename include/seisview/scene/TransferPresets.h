@@ -1,9 +1,13 @@
 #pragma once
 // Transfer-function presets for seismic volumes, independent of a survey's amplitudes: opacity
 // points are given as fractions of the amplitude clip (x = -1 is the negative clip, +1 the
-// positive), and the colour comes from a colour map over the clip. Saved and loaded as JSON:
-//   {"name": "...", "color_map": "seismic", "clip_percentile": 99,
-//    "opacity": [[-1, 0.6], [-0.3, 0], [0.3, 0], [1, 0.6]], "unit_distance_voxels": 1}
+// positive), and the colour comes from a colour map (its stops) over the clip. Saved and loaded
+// as JSON:
+//   {"name": "...", "color_map": "seismic", "color_stops": [[0, 1, 0, 0], [0.5, 1, 1, 1], ...],
+//    "clip_percentile": 99, "opacity": [[-1, 0.6], [-0.3, 0], [0.3, 0], [1, 0.6]],
+//    "unit_distance_voxels": 1}
+// "color_stops" ([fraction, r, g, b], all 0..1) win over "color_map", which names the preset the
+// stops are ("custom" once edited); files without stops take the named map's.
 
 #include <optional>
 #include <string>
@@ -17,7 +21,7 @@ namespace seisview::scene {
 
 struct TransferPreset {
     std::string name;
-    ColorMapName colorMap = ColorMapName::Seismic;
+    ColorStops colorMap = colorStops(ColorMapName::Seismic);
     double clipPercentile = 99.0;  // the amplitude range: defaultAmplitudeRange(stats, this)
     std::vector<std::pair<double, double>> opacity;  // (fraction of the clip, opacity 0..1)
     double unitDistanceVoxels = 1.0;  // scalar opacity unit distance, in smallest voxel spacings
