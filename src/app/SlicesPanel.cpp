@@ -35,9 +35,10 @@ SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
     layout->addLayout(addRowLayout);
     volumeCheck_ = new QCheckBox(tr("Volume rendering"), this);
     volumeCheck_->setChecked(true);
-    boxCheck_ = new QCheckBox(tr("Only between the slices"), this);
+    boxCheck_ = new QCheckBox(tr("Only between the bounding slices"), this);
     boxCheck_->setToolTip(
-        tr("Render the volume only in the box between the slices of each axis that has two"));
+        tr("Render the volume only in the box between the slices checked \"bounds volume\", "
+           "on each axis that has two of them"));
     layout->addWidget(volumeCheck_);
     layout->addWidget(boxCheck_);
     auto* scroll = new QScrollArea(this);
@@ -144,10 +145,17 @@ void SlicesPanel::addRow(scene::SliceId id) {
     if (volumeColorMap_) {
         scene_->setSliceColorMap(id, *volumeColorMap_);
     }
+    auto* bounds = new QCheckBox(tr("bounds volume"), box);
+    bounds->setObjectName(QString("sliceBounds%1").arg(id));
+    bounds->setToolTip(
+        tr("With \"Only between the bounding slices\" on, the volume is rendered "
+           "between this slice and the other bounding ones of its axis"));
+    bounds->setChecked(true);
     grid->addWidget(opacity, 2, 0, 1, 2);
     grid->addWidget(colorMap, 2, 2, 1, 2);
+    grid->addWidget(bounds, 3, 0, 1, 4);
     rowsLayout_->insertWidget(rowsLayout_->count() - 1, box);
-    rows_[id] = Row{box, position, slider, colorMap};
+    rows_[id] = Row{box, position, slider, colorMap, bounds};
 
     connect(position, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this, id](double value) {
@@ -185,6 +193,12 @@ void SlicesPanel::addRow(scene::SliceId id) {
         emit sliceChanged(id);
         emit sceneChanged();
     });
+    connect(bounds, &QCheckBox::toggled, this, [this] {
+        if (boxCheck_->isChecked()) {
+            updateBox();
+            emit sceneChanged();
+        }
+    });
     connect(toView2d, &QToolButton::clicked, this, [this, id] { emit showIn2d(id); });
     connect(remove, &QToolButton::clicked, this, [this, id] {
         scene_->removeSlice(id);
@@ -221,7 +235,12 @@ void SlicesPanel::updateBox() {
         return;
     }
     if (boxCheck_->isChecked()) {
-        scene_->setVolumeBoxBetweenSlices(scene_->slices());
+        const std::vector<scene::SliceId> chosen = boundingSlices();
+        if (chosen.empty()) {
+            scene_->setVolumeBox(std::nullopt);  // nothing bounds it: the whole volume
+        } else {
+            scene_->setVolumeBoxBetweenSlices(chosen);
+        }
     } else {
         scene_->setVolumeBox(std::nullopt);
     }
@@ -238,6 +257,21 @@ void SlicesPanel::setVolumeColorMap(const scene::ColorMap& map) {
             emit sliceChanged(id);
         }
     }
+}
+
+QCheckBox* SlicesPanel::boundsCheck(scene::SliceId id) const {
+    const auto it = rows_.find(id);
+    return it == rows_.end() ? nullptr : it->second.bounds;
+}
+
+std::vector<scene::SliceId> SlicesPanel::boundingSlices() const {
+    std::vector<scene::SliceId> chosen;
+    for (const auto& [id, row] : rows_) {
+        if (row.bounds->isChecked()) {
+            chosen.push_back(id);
+        }
+    }
+    return chosen;
 }
 
 bool SlicesPanel::followsVolumeColorMap(scene::SliceId id) const {

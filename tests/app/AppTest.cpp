@@ -14,6 +14,7 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <QApplication>
+#include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDir>
@@ -93,6 +94,7 @@ class AppTest : public QObject {
     void sliceSpinBoxMovesSliceInScene();
     void transferEditorChangesMapperTables();
     void editingColourStopsRecoloursVolumeAndSlices();
+    void volumeBoxSpansTheChosenSlices();
     void conversionFromDialogCompletes();
     void cancelledConversionLeavesNothing();
     void brokenSegyShowsErrorAndWindowStaysUsable();
@@ -439,6 +441,47 @@ void AppTest::editingColourStopsRecoloursVolumeAndSlices() {
     QCOMPARE(bar->stops(), scene::colorStops(scene::ColorMapName::Seismic));
     QCOMPARE(editor->colorMapCombo()->currentText(), QString("seismic"));
     QVERIFY(near(sliceColorAt(scene, *inlineSlice, amplitudeAt(fraction)), seismicAtQuarter, 0.02));
+}
+
+void AppTest::volumeBoxSpansTheChosenSlices() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::SlicesPanel* panel = window->slicesPanel();
+    // Three inline slices at indices 4, 10 and 17 (inlines 108, 120, 134).
+    const auto first = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(first.has_value());
+    const scene::SliceId second = panel->addSlice(scene::SliceAxis::InLine);
+    const scene::SliceId third = panel->addSlice(scene::SliceAxis::InLine);
+    panel->positionSlider(*first)->setValue(4);
+    panel->positionSlider(second)->setValue(17);
+    panel->positionSlider(third)->setValue(10);
+    QCOMPARE(scene->sliceIndex(third), std::int64_t{10});
+    // The one at 4 does not bound the volume; the box is on: inlines 10..17, the rest whole (one
+    // crossline and one time slice bound nothing).
+    QTest::mouseClick(panel->boundsCheck(*first), Qt::LeftButton);
+    QVERIFY(!panel->boundsCheck(*first)->isChecked());
+    QVERIFY(!scene->volumeBox().has_value());  // the box is still off
+    QTest::mouseClick(panel->boxCheck(), Qt::LeftButton);
+    QVERIFY(panel->boxCheck()->isChecked());
+    const scene::SurveyFrame& frame = scene->frame();
+    auto box = scene->volumeBox();
+    QVERIFY(box.has_value());
+    QCOMPARE(box->inlines, (std::array<std::int64_t, 2>{10, 17}));
+    QCOMPARE(box->crosslines, (std::array<std::int64_t, 2>{0, frame.crosslines.count - 1}));
+    QCOMPARE(box->samples, (std::array<std::int64_t, 2>{0, frame.samples.count - 1}));
+    // It follows the chosen slices as they move, not the other one.
+    panel->positionSlider(third)->setValue(12);
+    panel->positionSlider(*first)->setValue(2);
+    QCOMPARE(scene->volumeBox()->inlines, (std::array<std::int64_t, 2>{12, 17}));
+    // Choosing the first again widens the box to it; unchoosing all renders the whole volume.
+    QTest::mouseClick(panel->boundsCheck(*first), Qt::LeftButton);
+    QCOMPARE(scene->volumeBox()->inlines, (std::array<std::int64_t, 2>{2, 17}));
+    for (const scene::SliceId id : scene->slices()) {
+        panel->boundsCheck(id)->setChecked(false);
+    }
+    QVERIFY(!scene->volumeBox().has_value());
+    window->view3d()->renderNow();  // and it still renders
 }
 
 void AppTest::conversionFromDialogCompletes() {

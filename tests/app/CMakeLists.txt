@@ -13,6 +13,7 @@ set(app_test_functions
   sliceSpinBoxMovesSliceInScene
   transferEditorChangesMapperTables
   editingColourStopsRecoloursVolumeAndSlices
+  volumeBoxSpansTheChosenSlices
   conversionFromDialogCompletes
   cancelledConversionLeavesNothing
   brokenSegyShowsErrorAndWindowStaysUsable

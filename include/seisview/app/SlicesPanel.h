@@ -2,11 +2,13 @@
 // The controls of the scene's slices: for each, its position in survey units (line number or ms)
 // by spin box or slider, shown or hidden, its opacity and colour map (a named one, or the
 // volume's, which it then follows as the transfer function is edited), removal; slices added per
-// axis; the volume on or off and limited to the box between the slices.
+// axis; the volume on or off and limited to the box between the slices chosen to bound it (a
+// check per slice).
 
 #include <QWidget>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "seisview/scene/Scene.h"
 
@@ -32,6 +34,9 @@ class SlicesPanel : public QWidget {
     QSlider* positionSlider(scene::SliceId id) const;
     QCheckBox* volumeCheck() const { return volumeCheck_; }
     QCheckBox* boxCheck() const { return boxCheck_; }
+    /// Whether the slice bounds the volume when boxCheck() is on (all do until unchecked).
+    QCheckBox* boundsCheck(scene::SliceId id) const;
+    std::vector<scene::SliceId> boundingSlices() const;
     /// Adds a slice through the middle of `axis` (what the Add buttons do).
     scene::SliceId addSlice(scene::SliceAxis axis);
 
@@ -55,6 +60,7 @@ class SlicesPanel : public QWidget {
         QDoubleSpinBox* position;
         QSlider* slider;
         QComboBox* colorMap;
+        QCheckBox* bounds;
         bool followsVolume = true;
     };
     void rebuild();
