@@ -139,8 +139,12 @@ bool SceneView3D::event(QEvent* event) {
     if (scene_ != nullptr && (type == QEvent::MouseButtonPress || type == QEvent::MouseMove ||
                               type == QEvent::MouseButtonRelease)) {
         auto* mouse = static_cast<QMouseEvent*>(event);
+        // A left press on a slice grabs it (Ctrl too, as before); Shift (pan) and Alt (rotate)
+        // go to the camera wherever they start.
+        const Qt::KeyboardModifiers modifiers =
+            mouse->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier | Qt::AltModifier);
         if (event->type() == QEvent::MouseButtonPress && mouse->button() == Qt::LeftButton &&
-            (mouse->modifiers() & Qt::ControlModifier)) {
+            (modifiers == Qt::NoModifier || modifiers == Qt::ControlModifier)) {
             const auto display = toDisplay(mouse->pos());
             const auto pick = scene_->pick(display[0], display[1]);
             if (pick && pick->slice) {

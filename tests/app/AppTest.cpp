@@ -789,16 +789,40 @@ void AppTest::draggingSliceMovesIt() {
         view->describe(grabbed).startsWith(QString("inline %1,").arg(frame.inlineNumber(start))),
         qPrintable(view->describe(grabbed)));
 
-    // Ctrl + left drag, as the user does it: the slice follows the cursor along its normal.
+    // A left drag that starts on the slice, no modifier: the slice follows the cursor along its
+    // normal, and the camera stays.
+    vtkCamera* camera = renderer->GetActiveCamera();
+    double cameraBefore[3];
+    camera->GetPosition(cameraBefore);
     const QPoint to = inWidget(renderer, frame.worldOf(sample, crossline, start - 5), view);
-    QTest::mousePress(view, Qt::LeftButton, Qt::ControlModifier, grabbed);
-    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::ControlModifier);
+    QTest::mousePress(view, Qt::LeftButton, {}, grabbed);
+    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(view, &move);
-    QTest::mouseRelease(view, Qt::LeftButton, Qt::ControlModifier, to);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, to);
     QCOMPARE(scene->sliceIndex(*id), start - 5);
+    double cameraAfter[3];
+    camera->GetPosition(cameraAfter);
+    QCOMPARE(std::hypot(cameraAfter[0] - cameraBefore[0], cameraAfter[1] - cameraBefore[1],
+                        cameraAfter[2] - cameraBefore[2]),
+             0.0);
     // The spin box and the 2-D view follow.
     QCOMPARE(window->slicesPanel()->positionSpin(*id)->value(), frame.inlineNumber(start - 5));
     QCOMPARE(window->view2d()->index(), start - 5);
+
+    // A left drag that starts off the slices rotates the camera and moves no slice.
+    const QPoint empty(8, 8);
+    QVERIFY2(view->describe(empty).isEmpty(), qPrintable(view->describe(empty)));
+    QTest::mousePress(view, Qt::LeftButton, {}, empty);
+    for (int step = 1; step <= 4; ++step) {
+        QMouseEvent rotate(QEvent::MouseMove, empty + QPoint(15 * step, 10 * step), Qt::NoButton,
+                           Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &rotate);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, {}, empty + QPoint(60, 40));
+    camera->GetPosition(cameraAfter);
+    QVERIFY(std::hypot(cameraAfter[0] - cameraBefore[0], cameraAfter[1] - cameraBefore[1],
+                       cameraAfter[2] - cameraBefore[2]) > 1e-3);
+    QCOMPARE(scene->sliceIndex(*id), start - 5);
 }
 
 void AppTest::cameraDragRendersCoarseThenRefines() {
@@ -809,15 +833,17 @@ void AppTest::cameraDragRendersCoarseThenRefines() {
     double before[3];
     camera->GetPosition(before);
     QSignalSpy frames(view, &app::SceneView3D::frameRendered);
-    const QPoint centre(view->width() / 2, view->height() / 2);
-    QTest::mousePress(view, Qt::LeftButton, {}, centre);
+    // Off the slices (a press on one would drag it), near the view's corner.
+    const QPoint pressed(12, 12);
+    QVERIFY(view->describe(pressed).isEmpty());
+    QTest::mousePress(view, Qt::LeftButton, {}, pressed);
     for (int step = 1; step <= 5; ++step) {
-        QMouseEvent move(QEvent::MouseMove, centre + QPoint(12 * step, 4 * step), Qt::NoButton,
+        QMouseEvent move(QEvent::MouseMove, pressed + QPoint(12 * step, 4 * step), Qt::NoButton,
                          Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(view, &move);
         QTest::qWait(30);
     }
-    QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(60, 20));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, pressed + QPoint(60, 20));
     QTRY_VERIFY_WITH_TIMEOUT(!frames.isEmpty() && !frames.back().at(1).toBool(), kWait);
     double after[3];
     camera->GetPosition(after);

@@ -1,7 +1,8 @@
 #pragma once
 // The 3-D view: the scene's renderer in a QVTKOpenGLNativeWidget (GLX under Qt). The left button
-// rotates, the middle pans, the wheel and the right button zoom (VTK's trackball camera);
-// Ctrl + left drags a slice along its normal. While the camera moves the scene renders with its
+// pressed on a slice drags it along its normal; pressed elsewhere (or with Alt) it rotates, the
+// middle button (or Shift + left) pans, the wheel and the right button zoom (VTK's trackball
+// camera). While the camera moves the scene renders with its
 // interactive level of detail and refines when the mouse is released. Each frame's time and what
 // lies under the cursor are reported.
 
