@@ -244,7 +244,10 @@ Geometry inferGeometry(const std::vector<std::int32_t>& il, const std::vector<st
     return g;
 }
 
-Geometry inferGeometry(const SegyFile& file, const KeyBytes& keys) {
+ScanCancelled::ScanCancelled(const std::string& path)
+    : std::runtime_error(path + ": the scan was cancelled") {}
+
+Geometry inferGeometry(const SegyFile& file, const KeyBytes& keys, const Progress& progress) {
     const int headerBytes = static_cast<int>(kTraceHeaderBytes) * (1 + file.extraTraceHeaders());
     for (const auto& [name, byte] :
          {std::pair{"inline", keys.inlineByte}, std::pair{"crossline", keys.crosslineByte},
@@ -262,12 +265,24 @@ Geometry inferGeometry(const SegyFile& file, const KeyBytes& keys) {
     std::vector<std::int32_t> xl(static_cast<std::size_t>(n));
     std::vector<std::int32_t> off(static_cast<std::size_t>(n));
     const Endian e = file.endian();
+    // Often enough to stop within milliseconds, rarely enough to cost nothing.
+    constexpr std::int64_t kTracesPerReport = 4096;
+    const auto report = [&](std::int64_t done) {
+        if (progress &&
+            !progress(n > 0 ? static_cast<double>(done) / static_cast<double>(n) : 1.0)) {
+            throw ScanCancelled(file.path());
+        }
+    };
     for (std::int64_t t = 0; t < n; ++t) {
+        if (t % kTracesPerReport == 0) {
+            report(t);
+        }
         const std::uint8_t* header = file.traceHeader(t);
         il[t] = static_cast<std::int32_t>(loadU32(header + keys.inlineByte - 1, e));
         xl[t] = static_cast<std::int32_t>(loadU32(header + keys.crosslineByte - 1, e));
         off[t] = static_cast<std::int32_t>(loadU32(header + keys.offsetByte - 1, e));
     }
+    report(n);
     Geometry g = inferGeometry(il, xl, off);
     if (!g.structured() && n > 0) {
         g.unstructuredReason += " (inline at byte " + std::to_string(keys.inlineByte) +

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "TestSupport.h"
 #include "TestSurveys.h"
 #include "seisview/segy/Error.h"
@@ -174,6 +176,46 @@ TEST(Geometry, ReadFromFilesWithOtherKeyBytes) {
     expectAxis(g.inlines, 1, 3, 1, 3);
     expectAxis(g.crosslines, 1, 2, 1, 2);
     EXPECT_THROW(inferGeometry(file, {238, 193, 37}), SegyError);
+}
+
+TEST(Geometry, ScanReportsProgressAndStopsWhenCancelled) {
+    TempDir dir;
+    const auto path = dir / "progress.sgy";
+    segy::WriterOptions options;
+    options.samples = 2;
+    segy::SegyWriter writer(path.string(), options);
+    const float samples[2] = {1, 2};
+    constexpr int kInlines = 100;
+    constexpr int kCrosslines = 100;  // 10000 traces: reports at 0, 4096, 8192 and the end
+    for (int il = 1; il <= kInlines; ++il) {
+        for (int xl = 1; xl <= kCrosslines; ++xl) {
+            TraceHeaderBytes header = writer.makeTraceHeader();
+            header.set(tracebyte::kInline, 4, il);
+            header.set(tracebyte::kCrossline, 4, xl);
+            writer.writeTrace(header, samples);
+        }
+    }
+    writer.finish();
+    const SegyFile file(path.string());
+    std::vector<double> heard;
+    const Geometry g = inferGeometry(file, {}, [&heard](double fraction) {
+        heard.push_back(fraction);
+        return true;
+    });
+    EXPECT_EQ(g.sorting, Sorting::Inline);
+    ASSERT_GE(heard.size(), 3u);
+    EXPECT_DOUBLE_EQ(heard.front(), 0.0);
+    EXPECT_DOUBLE_EQ(heard.back(), 1.0);
+    EXPECT_TRUE(std::is_sorted(heard.begin(), heard.end()));
+    // Cancelled at the second report: the scan stops there, naming the file.
+    int calls = 0;
+    try {
+        (void)inferGeometry(file, {}, [&calls](double) { return ++calls < 2; });
+        ADD_FAILURE() << "a cancelled scan returned";
+    } catch (const ScanCancelled& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(calls, 2);
 }
 
 TEST(Geometry, SharedFilesWithMissingTraces) {

@@ -4,10 +4,12 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "seisview/segy/HeaderFields.h"
+#include "seisview/segy/Progress.h"
 
 namespace seisview::segy {
 
@@ -68,9 +70,18 @@ struct Geometry {
     std::vector<std::int64_t> traceIndexGrid;
 };
 
+/// Thrown by inferGeometry when its progress callback returned false.
+class ScanCancelled : public std::runtime_error {
+  public:
+    explicit ScanCancelled(const std::string& path);
+};
+
 /// Reads every trace header's keys through the map and infers the geometry. Throws SegyError when
-/// a key byte lies outside the trace header.
-Geometry inferGeometry(const SegyFile& file, const KeyBytes& keys = {});
+/// a key byte lies outside the trace header. Reading the headers of a big file on disk is the
+/// slow part (a page per trace): `progress` hears the fraction of them read, every few thousand
+/// traces, from the calling thread; returning false stops the scan with ScanCancelled.
+Geometry inferGeometry(const SegyFile& file, const KeyBytes& keys = {},
+                       const Progress& progress = {});
 
 /// The same inference over keys already read (one entry per trace), for tests and other sources.
 Geometry inferGeometry(const std::vector<std::int32_t>& inlines,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "seisview/segy/ByteOrder.h"
+#include "seisview/segy/Progress.h"
 #include "seisview/segy/SampleFormat.h"
 
 namespace seisview::segy {
@@ -51,9 +52,6 @@ class SyntheticModel {
     float scale_ = 1.0f;
     float offset_ = 0.0f;
 };
-
-/// Progress of a long operation: fraction done in [0, 1]. Returning false cancels it.
-using Progress = std::function<bool(double)>;
 
 /// Writes the survey to `path` (inline-sorted). Throws std::runtime_error on I/O failure or
 /// cancel, leaving no file behind.
