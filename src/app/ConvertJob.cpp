@@ -8,13 +8,17 @@
 
 namespace seisview::app {
 
-ScanOutcome scanSegy(const QString& path, const segy::OpenOptions& open,
-                     const segy::KeyBytes& keys) {
+ScanOutcome scanSegy(const QString& path, const segy::OpenOptions& open, const segy::KeyBytes& keys,
+                     const segy::Progress& progress) {
     ScanOutcome outcome;
+    std::shared_ptr<const segy::SegyFile> file;
     try {
-        auto file = std::make_shared<const segy::SegyFile>(path.toStdString(), open);
-        outcome.geometry = segy::inferGeometry(*file, keys);
+        file = std::make_shared<const segy::SegyFile>(path.toStdString(), open);
+        outcome.geometry = segy::inferGeometry(*file, keys, progress);
         outcome.file = std::move(file);
+    } catch (const segy::ScanCancelled&) {
+        outcome.cancelled = true;
+        outcome.headersOnly = std::move(file);  // its headers are whole: the panel shows them
     } catch (const std::exception& e) {
         outcome.error = messageOf(e);
         segy::OpenOptions headers = open;
@@ -34,11 +38,27 @@ ScanJob::ScanJob(QObject* parent) : QObject(parent) {
             [this] { emit finished(watcher_.result()); });
 }
 
+ScanJob::~ScanJob() {
+    // The worker calls back into this object: stop it before the object goes.
+    cancelRequested_ = true;
+    watcher_.waitForFinished();
+}
+
 void ScanJob::start(const QString& path, const segy::OpenOptions& open,
                     const segy::KeyBytes& keys) {
-    watcher_.waitForFinished();  // a scan still running is short; its result is dropped
-    watcher_.setFuture(
-        QtConcurrent::run([path, open, keys] { return scanSegy(path, open, keys); }));
+    // A scan still running is replaced: stopped promptly through its callback, and its outcome
+    // dropped (setFuture discards the old future's pending signals).
+    cancelRequested_ = true;
+    watcher_.waitForFinished();
+    cancelRequested_ = false;
+    watcher_.setFuture(QtConcurrent::run([this, path, open, keys] {
+        const auto report = [this](double fraction) {
+            QMetaObject::invokeMethod(
+                this, [this, fraction] { emit progress(fraction); }, Qt::QueuedConnection);
+            return !cancelRequested_.load();
+        };
+        return scanSegy(path, open, keys, report);
+    }));
 }
 
 ConvertJob::ConvertJob(QObject* parent) : QObject(parent) {

@@ -73,6 +73,14 @@ CreateWorkAreaDialog::CreateWorkAreaDialog(QWidget* parent)
         }
     });
     connect(d_->ui.scanButton, &QPushButton::clicked, this, &CreateWorkAreaDialog::rescan);
+    connect(d_->ui.cancelScanButton, &QPushButton::clicked, this,
+            &CreateWorkAreaDialog::cancelScan);
+    connect(&d_->scanJob, &ScanJob::progress, this, [this](double fraction) {
+        if (scanning()) {
+            d_->ui.statusLabel->setText(
+                tr("Scanning %1… %2 %").arg(source()).arg(fraction * 100.0, 0, 'f', 0));
+        }
+    });
     connect(d_->convertButton, &QPushButton::clicked, this, &CreateWorkAreaDialog::convert);
     connect(&d_->scanJob, &ScanJob::finished, this, &CreateWorkAreaDialog::showScan);
     connect(&d_->convertJob, &ConvertJob::finished, this, &CreateWorkAreaDialog::onConverted);
@@ -132,13 +140,24 @@ void CreateWorkAreaDialog::rescan() {
     d_->convertButton->setEnabled(false);
     d_->ui.foundTable->setRowCount(0);
     d_->ui.statusLabel->setText(tr("Scanning %1…").arg(source()));
+    d_->ui.cancelScanButton->setEnabled(true);
     d_->scanJob.start(source(), openOptions(), keyBytes());
+}
+
+void CreateWorkAreaDialog::cancelScan() {
+    d_->scanJob.cancel();
 }
 
 void CreateWorkAreaDialog::showScan(const ScanOutcome& outcome) {
     d_->scan = outcome;
+    d_->ui.cancelScanButton->setEnabled(false);
     QTableWidget* table = d_->ui.foundTable;
     table->setRowCount(0);
+    if (outcome.cancelled) {
+        d_->ui.statusLabel->setText(tr("Scan cancelled: scan again to convert."));
+        emit scanFinished(false);
+        return;
+    }
     if (outcome.file == nullptr) {
         d_->ui.statusLabel->setText(outcome.error);
         showError(this, tr("Scan"), outcome.error);
@@ -249,6 +268,14 @@ const ScanOutcome& CreateWorkAreaDialog::lastScan() const {
 
 QPushButton* CreateWorkAreaDialog::convertButton() const {
     return d_->convertButton;
+}
+
+QPushButton* CreateWorkAreaDialog::cancelScanButton() const {
+    return d_->ui.cancelScanButton;
+}
+
+QString CreateWorkAreaDialog::statusText() const {
+    return d_->ui.statusLabel->text();
 }
 
 QProgressDialog* CreateWorkAreaDialog::progressDialog() const {

@@ -20,12 +20,14 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -97,6 +99,7 @@ class AppTest : public QObject {
     void volumeBoxSpansTheChosenSlices();
     void conversionFromDialogCompletes();
     void cancelledConversionLeavesNothing();
+    void scanCancelsPromptlyAndDialogStaysUsable();
     void brokenSegyShowsErrorAndWindowStaysUsable();
     void screenshotShowsSlicesAndVolume();
     void draggingSliceMovesIt();
@@ -533,6 +536,66 @@ void AppTest::cancelledConversionLeavesNothing() {
     QCOMPARE(left, QStringList{"tiny"});
     QVERIFY(dialog->isVisible());  // the user can try again
     QVERIFY(findBox(dialog, app::kErrorBoxName) == nullptr);
+}
+
+void AppTest::scanCancelsPromptlyAndDialogStaysUsable() {
+    // 600 000 traces (one int8 sample each, 145 MB): reading their headers takes a while.
+    const QString big = dir_.filePath("big.sgy");
+    segy::SyntheticSpec spec;
+    spec.inlines = 750;
+    spec.crosslines = 800;
+    spec.samples = 1;
+    spec.format = segy::SampleFormat::Int8;
+    segy::writeSyntheticSurvey(big.toStdString(), spec);
+    const auto removeBig = qScopeGuard([&big] { QFile::remove(big); });
+
+    app::MainWindow window;
+    window.show();
+    app::CreateWorkAreaDialog* dialog = window.createWorkArea();
+    // Shown and painted first: the times below are the scan's, not the first paint's.
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(QTest::qWaitForWindowExposed(dialog));
+    QTest::qWait(50);
+    QSignalSpy scanned(dialog, &app::CreateWorkAreaDialog::scanFinished);
+    dialog->setSource(big);
+    QVERIFY(dialog->scanning());
+    QVERIFY(dialog->cancelScanButton()->isEnabled());
+    QElapsedTimer clock;
+    clock.start();
+    QTest::mouseClick(dialog->cancelScanButton(), Qt::LeftButton);
+    QVERIFY(scanned.wait(kWait));
+    const qint64 cancelledMs = clock.elapsed();
+    QCOMPARE(scanned.front().front().toBool(), false);
+    QVERIFY(dialog->lastScan().cancelled);
+    QVERIFY(dialog->lastScan().file == nullptr);
+    QVERIFY2(dialog->statusText().contains("cancelled"), qPrintable(dialog->statusText()));
+    QVERIFY(findBox(dialog, app::kErrorBoxName) == nullptr);  // a cancel is no error
+    QVERIFY(!dialog->convertButton()->isEnabled());
+    QVERIFY(!dialog->cancelScanButton()->isEnabled());
+    QVERIFY(dialog->isVisible());
+    // The headers of the file, opened before the scan, still show.
+    QCOMPARE(window.headersPanel()->textView()->toPlainText().split('\n').size(), 40);
+
+    // The whole scan, for comparison: the cancel came back in well under half of it (most of
+    // that is the dialog repainting; the scan itself stops at its first report).
+    scanned.clear();
+    clock.restart();
+    dialog->rescan();
+    QVERIFY(scanned.wait(kWait));
+    const qint64 wholeMs = clock.elapsed();
+    QCOMPARE(scanned.front().front().toBool(), true);
+    QCOMPARE(dialog->lastScan().geometry.traceCount, std::int64_t{750 * 800});
+    QVERIFY2(
+        cancelledMs * 2 < wholeMs,
+        qPrintable(
+            QString("cancelled after %1 ms, the whole scan %2 ms").arg(cancelledMs).arg(wholeMs)));
+
+    // And the dialog carries on with another file.
+    scanned.clear();
+    dialog->setSource(survey_);
+    QVERIFY(scanned.wait(kWait));
+    QCOMPARE(scanned.front().front().toBool(), true);
+    QVERIFY(dialog->convertButton()->isEnabled());
 }
 
 void AppTest::brokenSegyShowsErrorAndWindowStaysUsable() {

@@ -16,6 +16,7 @@ set(app_test_functions
   volumeBoxSpansTheChosenSlices
   conversionFromDialogCompletes
   cancelledConversionLeavesNothing
+  scanCancelsPromptlyAndDialogStaysUsable
   brokenSegyShowsErrorAndWindowStaysUsable
   screenshotShowsSlicesAndVolume
   draggingSliceMovesIt

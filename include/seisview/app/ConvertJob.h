@@ -23,25 +23,33 @@ struct ScanOutcome {
     /// can be read (they often tell why: a wrong format code, a wrong sample count).
     std::shared_ptr<const segy::SegyFile> headersOnly;
     segy::Geometry geometry;
-    QString error;  // the segy layer's message
+    QString error;           // the segy layer's message
+    bool cancelled = false;  // then headersOnly is the file, opened but not scanned
 };
 
-/// Opens `path` and infers its geometry (the same calls `seis scan` makes). Never throws.
-ScanOutcome scanSegy(const QString& path, const segy::OpenOptions& open,
-                     const segy::KeyBytes& keys);
+/// Opens `path` and infers its geometry (the same calls `seis scan` makes), telling `progress`
+/// the fraction of trace headers read (false cancels). Never throws.
+ScanOutcome scanSegy(const QString& path, const segy::OpenOptions& open, const segy::KeyBytes& keys,
+                     const segy::Progress& progress = {});
 
-/// One scan on a worker thread; finished() carries the outcome.
+/// One scan on a worker thread, with progress and cancel; finished() carries the outcome.
 class ScanJob : public QObject {
     Q_OBJECT
   public:
     explicit ScanJob(QObject* parent = nullptr);
+    ~ScanJob() override;
+    /// Starts a scan; one still running is cancelled first (its outcome is dropped).
     void start(const QString& path, const segy::OpenOptions& open, const segy::KeyBytes& keys);
+    /// Stops the scan within a few thousand trace headers; finished() reports it cancelled.
+    void cancel() { cancelRequested_ = true; }
     bool running() const { return watcher_.isRunning(); }
   signals:
+    void progress(double fraction);
     void finished(const seisview::app::ScanOutcome& outcome);
 
   private:
     QFutureWatcher<ScanOutcome> watcher_;
+    std::atomic<bool> cancelRequested_{false};
 };
 
 struct ConvertOutcome {

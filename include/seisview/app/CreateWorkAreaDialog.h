@@ -1,8 +1,9 @@
 #pragma once
-// Making a work area from a SEG-Y file: the file is scanned in the background and what was found
-// is shown (line ranges, samples, format, byte order, sorting, missing traces); the byte locations,
-// byte order and format can be changed and the scan run again; then the conversion runs on a
-// worker thread behind a progress dialog that can cancel it.
+// Making a work area from a SEG-Y file: the file is scanned in the background (with progress, and
+// a button that cancels it) and what was found is shown (line ranges, samples, format, byte order,
+// sorting, missing traces); the byte locations, byte order and format can be changed and the scan
+// run again; then the conversion runs on a worker thread behind a progress dialog that can cancel
+// it.
 
 #include <QDialog>
 #include <memory>
@@ -30,6 +31,8 @@ class CreateWorkAreaDialog : public QDialog {
 
     /// Scans the source again with the options shown.
     void rescan();
+    /// Stops the scan (what Cancel scan does); scanFinished(false) follows, lastScan() cancelled.
+    void cancelScan();
     /// Starts the conversion with the options shown (what the Convert button does).
     void convert();
 
@@ -38,6 +41,8 @@ class CreateWorkAreaDialog : public QDialog {
     /// The last scan's outcome (its file is null before the first scan and after a failure).
     const ScanOutcome& lastScan() const;
     QPushButton* convertButton() const;
+    QPushButton* cancelScanButton() const;
+    QString statusText() const;
     /// The progress dialog of the conversion in progress, or null.
     QProgressDialog* progressDialog() const;
 
