@@ -1,9 +1,11 @@
 #include "seisview/render/QuantizedVolume.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 #if defined(__linux__)
@@ -51,12 +53,53 @@ namespace {
 // Whole-volume passes in chunks of 2^20 samples, on the pool's threads where there is one.
 constexpr std::uint64_t kChunk = std::uint64_t{1} << 20;
 
-void forEachChunk(std::uint64_t n, ThreadPool* pool,
+// Counts the chunks of the construction's passes for its progress callback, and remembers a
+// cancel: the chunks after it are skipped.
+class ChunkProgress {
+  public:
+    ChunkProgress(const QuantizeProgress& progress, std::uint64_t totalChunks)
+        : progress_(progress), total_(std::max<std::uint64_t>(totalChunks, 1)) {}
+    bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
+    void chunkDone() {
+        if (!progress_) {
+            return;
+        }
+        const std::lock_guard<std::mutex> lock(mutex_);  // one call at a time
+        ++done_;
+        if (!cancelled_ && !progress_(static_cast<double>(done_) / static_cast<double>(total_))) {
+            cancelled_ = true;
+        }
+    }
+    void throwIfCancelled() const {
+        if (cancelled()) {
+            throw QuantizationCancelled();
+        }
+    }
+
+  private:
+    const QuantizeProgress& progress_;
+    std::uint64_t total_;
+    std::uint64_t done_ = 0;
+    std::mutex mutex_;
+    std::atomic<bool> cancelled_{false};
+};
+
+std::uint64_t chunkCount(std::uint64_t n) {
+    return (n + kChunk - 1) / kChunk;
+}
+
+void forEachChunk(std::uint64_t n, ThreadPool* pool, ChunkProgress* progress,
                   const std::function<void(std::uint64_t, std::uint64_t, unsigned)>& chunk) {
-    const auto chunks = static_cast<std::int64_t>((n + kChunk - 1) / kChunk);
+    const auto chunks = static_cast<std::int64_t>(chunkCount(n));
     const auto run = [&](std::int64_t c, unsigned worker) {
+        if (progress != nullptr && progress->cancelled()) {
+            return;
+        }
         const std::uint64_t first = static_cast<std::uint64_t>(c) * kChunk;
         chunk(first, std::min(n, first + kChunk), worker);
+        if (progress != nullptr) {
+            progress->chunkDone();
+        }
     };
     if (pool != nullptr) {
         pool->run(chunks, run);
@@ -67,16 +110,15 @@ void forEachChunk(std::uint64_t n, ThreadPool* pool,
     }
 }
 
-}  // namespace
-
-CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool) {
+CodeMapping codeMappingOf(const volume::Volume& volume, int bits, ThreadPool* pool,
+                          ChunkProgress* progress) {
     const std::uint64_t n = volume.dims().count();
     const float* data = volume.data();
     const volume::Volume::SequentialPass pass(volume);
     const unsigned workers = pool != nullptr ? pool->size() : 1;
     std::vector<float> lowest(workers, std::numeric_limits<float>::infinity());
     std::vector<float> highest(workers, -std::numeric_limits<float>::infinity());
-    forEachChunk(n, pool, [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
+    forEachChunk(n, pool, progress, [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
         // Branch-free, in float (exact: the extremes are floats).
         float lo = lowest[worker];
         float hi = highest[worker];
@@ -101,6 +143,12 @@ CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool
     return mapping;
 }
 
+}  // namespace
+
+CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool) {
+    return codeMappingOf(volume, bits, pool, nullptr);
+}
+
 double CodeMapping::codeOf(double value) const {
     if (scale == 0.0) {
         return 1.0;
@@ -108,13 +156,16 @@ double CodeMapping::codeOf(double value) const {
     return std::clamp(1.0 + (value - offset) / scale, 1.0, static_cast<double>(maxCode));
 }
 
-QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadPool* pool)
+QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadPool* pool,
+                                 const QuantizeProgress& progress)
     : dims_(volume.dims()), bits_(bits) {
     if (bits != 8 && bits != 16) {
         throw std::invalid_argument("quantisation is 8 or 16 bits");
     }
-    mapping_ = codeMapping(volume, bits, pool);
     const std::uint64_t n = dims_.count();
+    ChunkProgress chunks(progress, 2 * chunkCount(n));  // two passes
+    mapping_ = codeMappingOf(volume, bits, pool, &chunks);
+    chunks.throwIfCancelled();
     const float* data = volume.data();
     const double inverse = mapping_.scale > 0.0 ? 1.0 / mapping_.scale : 0.0;
     const volume::Volume::SequentialPass pass(volume);
@@ -129,21 +180,23 @@ QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadP
         adviseHugePages(out, (n + detail::kCodePadding) * sizeof(Code));
         std::fill(out + n, out + n + detail::kCodePadding, Code{0});
         const double top = static_cast<double>(maxCode());
-        forEachChunk(n, pool, [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
-            std::uint64_t bad = 0;
-            for (std::uint64_t i = first; i < end; ++i) {
-                const float v = data[i];
-                const bool finite = std::fabs(v) <= std::numeric_limits<float>::max();
-                bad += finite ? 0 : 1;
-                // Rounded to nearest (x >= 0 for a finite value), clamped: 1 .. maxCode; 0
-                // for NaN and infinities.
-                const double x =
-                    finite ? (static_cast<double>(v) - mapping_.offset) * inverse : 0.0;
-                const double code = std::min(1.0 + std::floor(x + 0.5), top);
-                out[i] = finite ? static_cast<Code>(code) : Code{0};
-            }
-            nonFinite[worker] += bad;
-        });
+        forEachChunk(
+            n, pool, &chunks, [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
+                std::uint64_t bad = 0;
+                for (std::uint64_t i = first; i < end; ++i) {
+                    const float v = data[i];
+                    const bool finite = std::fabs(v) <= std::numeric_limits<float>::max();
+                    bad += finite ? 0 : 1;
+                    // Rounded to nearest (x >= 0 for a finite value), clamped: 1 .. maxCode; 0
+                    // for NaN and infinities.
+                    const double x =
+                        finite ? (static_cast<double>(v) - mapping_.offset) * inverse : 0.0;
+                    const double code = std::min(1.0 + std::floor(x + 0.5), top);
+                    out[i] = finite ? static_cast<Code>(code) : Code{0};
+                }
+                nonFinite[worker] += bad;
+            });
+        chunks.throwIfCancelled();
     };
     if (bits == 8) {
         quantize(codes8_);

@@ -179,13 +179,21 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
     return fast;
 }
 
-const QuantizedVolume& RayCaster::quantized(int bits) {
+const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& progress) {
     std::lock_guard<std::mutex> lock(cacheMutex_);
     auto& slot = quantized_[bits];
     if (!slot) {
-        slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_);
+        slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_, progress);
     }
     return *slot;
+}
+
+void RayCaster::prepare(Quantization quantization, int blockSize,
+                        const QuantizeProgress& progress) {
+    if (quantization != Quantization::Float) {
+        (void)quantized(quantization == Quantization::Bits8 ? 8 : 16, progress);
+    }
+    (void)grid(quantization, blockSize);
 }
 
 const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize) {

@@ -4,7 +4,9 @@
 // volume and quantisation, and kept by the ray caster.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "seisview/volume/Volume.h"
@@ -35,11 +37,22 @@ class ThreadPool;
 /// where one is given).
 CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool = nullptr);
 
+/// Progress of making a quantised copy: the fraction done, 0..1 (both passes over the volume).
+/// Called after each chunk of 2^20 samples, from the pool's threads but never two at once;
+/// returning false stops the construction with QuantizationCancelled.
+using QuantizeProgress = std::function<bool(double)>;
+
+class QuantizationCancelled : public std::runtime_error {
+  public:
+    QuantizationCancelled() : std::runtime_error("the quantisation of the volume was cancelled") {}
+};
+
 class QuantizedVolume {
   public:
     /// `bits` is 8 or 16. Finite samples map linearly onto codes 1 .. 2^bits - 1 over their
     /// range (a constant volume maps to code 1); NaN and infinities to code 0.
-    QuantizedVolume(const volume::Volume& volume, int bits, ThreadPool* pool = nullptr);
+    QuantizedVolume(const volume::Volume& volume, int bits, ThreadPool* pool = nullptr,
+                    const QuantizeProgress& progress = {});
 
     const volume::Dims& dims() const { return dims_; }
     int bits() const { return bits_; }

@@ -63,8 +63,12 @@ class RayCaster {
     RenderOptions interactiveOptions(const RenderOptions& still, double stillSeconds,
                                      double budgetSeconds) const;
 
-    /// The quantised copy, made on first use and kept.
-    const QuantizedVolume& quantized(int bits);
+    /// The quantised copy, made on first use and kept (`progress`: see QuantizeProgress; a
+    /// cancelled copy is not kept).
+    const QuantizedVolume& quantized(int bits, const QuantizeProgress& progress = {});
+    /// Makes now what the first render with these settings would: the quantised copy (with
+    /// progress and cancel) and the min-max grid. Safe on another thread than render's.
+    void prepare(Quantization quantization, int blockSize, const QuantizeProgress& progress = {});
 
   private:
     struct Grid;
