@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -54,10 +55,12 @@ struct ImprovedVolumeMapper::Internals {
     vtkMTimeType sourceTime = 0;
     volume::Volume source;
 
-    // Where the ray caster places it.
+    // Where the ray caster places it. Shared with a preparation running on another thread.
     render::Placement placement;
-    std::unique_ptr<render::RayCaster> caster;
+    std::shared_ptr<render::RayCaster> caster;
     int casterThreads = -1;
+    // Whether the caster has made its quantised copy and min-max grid (a frame or a preparation).
+    std::shared_ptr<std::atomic<bool>> casterPrepared;
 
     vtkVolumeProperty* property = nullptr;
     vtkMTimeType propertyTime = 0;
@@ -91,40 +94,85 @@ void ImprovedVolumeMapper::ReleaseGraphicsResources(vtkWindow* window) {
     }
 }
 
+volume::Dims ImprovedVolumeMapper::SyncSource() {
+    Internals& in = *internals_;
+    vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
+    if (input == nullptr) {
+        throw std::invalid_argument("no input");
+    }
+    vtkDataArray* scalars = input->GetPointData()->GetScalars();
+    auto* floats = vtkFloatArray::SafeDownCast(scalars);
+    if (floats == nullptr || floats->GetNumberOfComponents() != 1) {
+        throw std::invalid_argument("the input is not one-component float image data");
+    }
+    int dimensions[3];
+    input->GetDimensions(dimensions);
+    const volume::Dims dims{dimensions[0], dimensions[1], dimensions[2]};
+    if (!dims.valid() || floats->GetNumberOfTuples() != static_cast<vtkIdType>(dims.count())) {
+        throw std::invalid_argument("the input's scalars do not fill its dimensions");
+    }
+    const float* data = floats->GetPointer(0);
+    if (data != in.sourceData || floats->GetMTime() != in.sourceTime) {
+        const auto over = volumeOverArray(data);
+        if (over && over->dims().samples == dims.samples &&
+            over->dims().crosslines == dims.crosslines && over->dims().inlines == dims.inlines) {
+            in.source = *over;
+        } else {
+            in.source =
+                volume::Volume::fromSamples(dims, std::vector<float>(data, data + dims.count()));
+        }
+        in.sourceData = data;
+        in.sourceTime = floats->GetMTime();
+        in.caster.reset();
+    }
+    return dims;
+}
+
+void ImprovedVolumeMapper::SyncCaster(const render::Placement& placement) {
+    Internals& in = *internals_;
+    if (in.caster == nullptr || !samePlacement(placement, in.placement) ||
+        in.casterThreads != NumberOfThreads) {
+        in.caster = std::make_shared<render::RayCaster>(
+            in.source, placement, static_cast<unsigned>(std::max(0, NumberOfThreads)));
+        in.placement = placement;
+        in.casterThreads = NumberOfThreads;
+        in.casterPrepared = std::make_shared<std::atomic<bool>>(false);
+    }
+}
+
+std::function<void(const render::QuantizeProgress&)> ImprovedVolumeMapper::GetPreparation(
+    vtkVolume* prop) {
+    SyncSource();
+    auto* input = vtkImageData::SafeDownCast(GetInput());
+    double origin[3];
+    double spacing[3];
+    int extent[6];
+    input->GetOrigin(origin);
+    input->GetSpacing(spacing);
+    input->GetExtent(extent);
+    const double firstPoint[3] = {origin[0] + extent[0] * spacing[0],
+                                  origin[1] + extent[2] * spacing[1],
+                                  origin[2] + extent[4] * spacing[2]};
+    // The placement depends on the prop's matrix alone; any camera does.
+    SyncCaster(placedView(prop->GetMatrix(), firstPoint, spacing, render::Camera{}).placement);
+    if (internals_->casterPrepared->load()) {
+        return {};
+    }
+    return [caster = internals_->caster,
+            prepared = internals_->casterPrepared](const render::QuantizeProgress& progress) {
+        // What the frames ask for: RenderOptions' quantisation and block size.
+        const render::RenderOptions frame;
+        caster->prepare(frame.quantization, frame.blockSize, progress);
+        *prepared = true;
+    };
+}
+
 void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
     lastError_.clear();
     try {
         Internals& in = *internals_;
+        const volume::Dims dims = SyncSource();
         vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
-        if (input == nullptr) {
-            throw std::invalid_argument("no input");
-        }
-        vtkDataArray* scalars = input->GetPointData()->GetScalars();
-        auto* floats = vtkFloatArray::SafeDownCast(scalars);
-        if (floats == nullptr || floats->GetNumberOfComponents() != 1) {
-            throw std::invalid_argument("the input is not one-component float image data");
-        }
-        int dimensions[3];
-        input->GetDimensions(dimensions);
-        const volume::Dims dims{dimensions[0], dimensions[1], dimensions[2]};
-        if (!dims.valid() || floats->GetNumberOfTuples() != static_cast<vtkIdType>(dims.count())) {
-            throw std::invalid_argument("the input's scalars do not fill its dimensions");
-        }
-        const float* data = floats->GetPointer(0);
-        if (data != in.sourceData || floats->GetMTime() != in.sourceTime) {
-            const auto over = volumeOverArray(data);
-            if (over && over->dims().samples == dims.samples &&
-                over->dims().crosslines == dims.crosslines &&
-                over->dims().inlines == dims.inlines) {
-                in.source = *over;
-            } else {
-                in.source = volume::Volume::fromSamples(
-                    dims, std::vector<float>(data, data + dims.count()));
-            }
-            in.sourceData = data;
-            in.sourceTime = floats->GetMTime();
-            in.caster.reset();
-        }
 
         // The part to render: VTK's sub-volume cropping, planes in the image data's coordinates,
         // handed to the ray caster as a box of index coordinates (no copy).
@@ -162,13 +210,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         vtkCamera* camera = renderer->GetActiveCamera();
         const render::Camera worldCamera = cameraOf(camera);
         const PlacedView view = placedView(prop->GetMatrix(), firstPoint, spacing, worldCamera);
-        if (in.caster == nullptr || !samePlacement(view.placement, in.placement) ||
-            in.casterThreads != NumberOfThreads) {
-            in.caster = std::make_unique<render::RayCaster>(
-                in.source, view.placement, static_cast<unsigned>(std::max(0, NumberOfThreads)));
-            in.placement = view.placement;
-            in.casterThreads = NumberOfThreads;
-        }
+        SyncCaster(view.placement);
 
         vtkVolumeProperty* property = prop->GetProperty();
         if (property != in.property || property->GetMTime() != in.propertyTime ||
@@ -231,6 +273,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         }
         lastImage_ = in.caster->render(view.camera, in.transfer, width, height, options,
                                        depthPointer, &lastReport_);
+        *in.casterPrepared = true;
         if (view.mirrored) {
             flipColumns(lastImage_);
             flipColumns(depth);

@@ -509,6 +509,14 @@ void Scene::setRendererKind(RendererKind kind) {
 RendererKind Scene::rendererKind() const {
     return impl_->kind;
 }
+std::function<void(const render::QuantizeProgress&)> Scene::volumePreparation() {
+    Impl& s = *impl_;
+    if (s.kind != RendererKind::Improved || s.improved == nullptr) {
+        return {};
+    }
+    return s.improved->GetPreparation(s.volume.GetPointer());
+}
+
 vtkVolume* Scene::volumeProp() const {
     return impl_->volume;
 }

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
+#include <vector>
 
 #include "SceneTestSupport.h"
 #include "seisview/render/RayCaster.h"
@@ -182,6 +184,41 @@ void expectBrightSpotAt(Shown& s, RendererKind kind, const std::array<double, 3>
     if (kind == RendererKind::Improved) {
         EXPECT_TRUE(s.improved()->GetLastError().empty()) << s.improved()->GetLastError();
     }
+}
+
+TEST(SceneRender, VolumePreparedOnAnotherThreadDrawsTheSameFrame) {
+    Shown prepared;
+    auto job = prepared.scene.volumePreparation();
+    ASSERT_TRUE(job);
+    std::vector<double> heard;
+    std::thread worker([&job, &heard] {
+        job([&heard](double fraction) {
+            heard.push_back(fraction);
+            return true;
+        });
+    });
+    worker.join();
+    ASSERT_FALSE(heard.empty());
+    EXPECT_DOUBLE_EQ(heard.back(), 1.0);
+    EXPECT_FALSE(prepared.scene.volumePreparation()) << "nothing is left to prepare";
+    Shown direct;
+    const render::Image expected = direct.frame();
+    const render::Image actual = prepared.frame();
+    ASSERT_GT(test::meanRgb(actual), 0.0);
+    EXPECT_EQ(actual.rgba, expected.rgba);
+    EXPECT_FALSE(direct.scene.volumePreparation()) << "a frame prepares as well";
+}
+
+TEST(SceneRender, CancelledPreparationLeavesTheWorkForTheFirstFrame) {
+    Shown s;
+    auto job = s.scene.volumePreparation();
+    ASSERT_TRUE(job);
+    EXPECT_THROW(job([](double) { return false; }), render::QuantizationCancelled);
+    EXPECT_TRUE(s.scene.volumePreparation());
+    EXPECT_GT(test::meanRgb(s.frame()), 0.0);
+    EXPECT_FALSE(s.scene.volumePreparation());
+    s.scene.setRendererKind(RendererKind::VtkFixed);
+    EXPECT_FALSE(s.scene.volumePreparation()) << "VTK's mappers have nothing to prepare";
 }
 
 TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {

@@ -11,11 +11,14 @@
 
 #include <vtkVolumeMapper.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "seisview/render/Image.h"
+#include "seisview/render/QuantizedVolume.h"
 #include "seisview/render/Reference.h"
+#include "seisview/volume/Volume.h"
 
 namespace seisview::scene {
 
@@ -54,6 +57,15 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     vtkSetMacro(NumberOfThreads, int);
     vtkGetMacro(NumberOfThreads, int);
 
+    /// The work this mapper's first frame of `prop` would do before casting a ray (the ray
+    /// caster's quantised copy and min-max grid: seconds for a big survey), as a function for
+    /// another thread: it holds the ray caster and touches no VTK object; its callback hears the
+    /// fraction done and may return false to stop it (render::QuantizationCancelled). Empty when
+    /// that is done already (by a frame or a preparation). Call on the rendering thread; throws
+    /// std::invalid_argument for input this mapper cannot render. A frame rendered while the
+    /// work runs waits for it.
+    std::function<void(const render::QuantizeProgress&)> GetPreparation(vtkVolume* prop);
+
     /// What the last frame did: interactive or still, its report, its time, its image
     /// (premultiplied RGBA, rows from the bottom, the viewport's size) and its ray lengths.
     bool GetLastFrameInteractive() const { return lastInteractive_; }
@@ -78,6 +90,11 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     int NumberOfThreads = 0;
 
   private:
+    /// The input as a volume (no copy where it can); a new one drops the caster.
+    volume::Dims SyncSource();
+    /// A ray caster for the source at this placement (a new one when it changed).
+    void SyncCaster(const render::Placement& placement);
+
     ImprovedVolumeMapper(const ImprovedVolumeMapper&) = delete;
     void operator=(const ImprovedVolumeMapper&) = delete;
 

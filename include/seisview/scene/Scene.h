@@ -7,10 +7,12 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "seisview/render/QuantizedVolume.h"
 #include "seisview/render/TransferFunction.h"
 #include "seisview/scene/ColorMaps.h"
 #include "seisview/scene/SurveyFrame.h"
@@ -125,6 +127,12 @@ class Scene {
     void setRendererKind(RendererKind kind);
     RendererKind rendererKind() const;
     vtkVolume* volumeProp() const;
+    /// What the improved renderer's first frame of the volume would build before casting a ray
+    /// (the quantised copy and the min-max grid: seconds for a big survey), as a function to run
+    /// on a worker thread meanwhile: it touches no VTK object, and its callback hears the
+    /// fraction done and may return false to stop it (render::QuantizationCancelled). Empty
+    /// when that is built already or another renderer is chosen.
+    std::function<void(const render::QuantizeProgress&)> volumePreparation();
 
     /// The transfer function every renderer gets (converted to a vtkVolumeProperty).
     void setTransferFunction(const render::TransferFunction& transfer);
