@@ -9,11 +9,15 @@
 #include <QFutureWatcher>
 #include <QInputDialog>
 #include <QLabel>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolButton>
 #include <QtConcurrent>
+#include <atomic>
 #include <exception>
+#include <functional>
 
 #include "seisview/app/AmplitudeHistogram.h"
 #include "seisview/app/CreateWorkAreaDialog.h"
@@ -29,6 +33,11 @@
 
 namespace seisview::app {
 namespace {
+
+struct PreparationOutcome {
+    bool cancelled = false;
+    QString error;
+};
 
 struct OpenOutcome {
     std::shared_ptr<const volume::OpenWorkArea> area;
@@ -92,6 +101,12 @@ struct MainWindow::Private {
     QLabel* cursorLabel = nullptr;
     QActionGroup* renderers = nullptr;
     std::optional<scene::SliceId> slice2d;
+    // The volume's first-frame work on a worker thread, with its progress in the status bar.
+    QFutureWatcher<PreparationOutcome> prepareWatcher;
+    std::atomic<bool> prepareCancel{false};
+    bool prepareAbandoned = false;  // its outcome no longer matters (another work area)
+    QProgressBar* prepareBar = nullptr;
+    QToolButton* prepareCancelButton = nullptr;
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_unique<Private>()) {
@@ -148,6 +163,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
 
 MainWindow::~MainWindow() {
     d_->openWatcher.waitForFinished();
+    abandonVolumePreparation();
     // The views hold the scene's renderer: let go of it before the scene goes.
     d_->view3d->setScene(nullptr);
     d_->slices->setScene(nullptr);
@@ -165,6 +181,23 @@ void MainWindow::setupViews() {
     d_->cursorLabel->setObjectName("underCursor");
     statusBar()->addPermanentWidget(d_->cursorLabel);
     statusBar()->addPermanentWidget(d_->frameLabel);
+    d_->prepareBar = new QProgressBar(this);
+    d_->prepareBar->setObjectName("volumePreparationProgress");
+    d_->prepareBar->setRange(0, 100);
+    d_->prepareBar->setFormat(tr("Preparing the volume %p%"));
+    d_->prepareBar->setMaximumWidth(220);
+    d_->prepareCancelButton = new QToolButton(this);
+    d_->prepareCancelButton->setObjectName("cancelVolumePreparation");
+    d_->prepareCancelButton->setText(tr("Cancel"));
+    d_->prepareCancelButton->setToolTip(tr("Stop preparing the volume rendering; it stays off"));
+    statusBar()->addPermanentWidget(d_->prepareBar);
+    statusBar()->addPermanentWidget(d_->prepareCancelButton);
+    d_->prepareBar->hide();
+    d_->prepareCancelButton->hide();
+    connect(d_->prepareCancelButton, &QToolButton::clicked, this,
+            &MainWindow::cancelVolumePreparation);
+    connect(&d_->prepareWatcher, &QFutureWatcher<PreparationOutcome>::finished, this,
+            &MainWindow::onVolumePrepared);
 
     d_->renderers = new QActionGroup(this);
     const std::pair<QAction*, scene::RendererKind> renderers[] = {
@@ -207,6 +240,7 @@ void MainWindow::setupViews() {
             &TransferFunctionEditor::saveWithDialog);
 
     connect(d_->slices, &SlicesPanel::sceneChanged, this, render3d);
+    connect(d_->slices, &SlicesPanel::volumeSwitched, this, &MainWindow::showVolume);
     const auto follow2d = [this](scene::SliceId id) {
         if (d_->slice2d == id) {
             showSliceIn2d(id);
@@ -281,12 +315,113 @@ void MainWindow::setRenderer(scene::RendererKind kind) {
     if (d_->scene == nullptr) {
         return;
     }
+    abandonVolumePreparation();  // it was the improved renderer's
     try {
         d_->scene->setRendererKind(kind);
     } catch (const std::exception& e) {
         showError(this, tr("Renderer"), messageOf(e));
     }
+    if (d_->ui.actionShowVolume->isChecked()) {
+        showVolume(true);  // prepared first where the improved renderer's first frame is big
+    } else {
+        d_->view3d->renderNow();
+    }
+}
+
+void MainWindow::showVolume(bool on) {
+    if (d_->scene == nullptr) {
+        return;
+    }
+    if (!on) {
+        abandonVolumePreparation();
+        d_->scene->setVolumeVisible(false);
+        d_->view3d->renderNow();
+        return;
+    }
+    if (preparingVolume()) {
+        return;  // on its way
+    }
+    std::function<void(const render::QuantizeProgress&)> job;
+    try {
+        job = d_->scene->volumePreparation();
+    } catch (const std::exception& e) {
+        showError(this, tr("Volume rendering"), messageOf(e));
+    }
+    if (!job || d_->scene->workArea().volume.dims().count() < kPrepareInBackgroundSamples) {
+        // Nothing to prepare, or little: the first frame does it at once.
+        d_->scene->setVolumeVisible(true);
+        d_->view3d->renderNow();
+        emit volumeShown();
+        return;
+    }
+    d_->scene->setVolumeVisible(false);  // until its first frame is ready
+    d_->prepareCancel = false;
+    d_->prepareAbandoned = false;
+    d_->prepareBar->setValue(0);
+    d_->prepareBar->show();
+    d_->prepareCancelButton->show();
+    QProgressBar* bar = d_->prepareBar;
+    std::atomic<bool>* cancel = &d_->prepareCancel;  // outlives the job: abandoning waits for it
+    d_->prepareWatcher.setFuture(QtConcurrent::run([job = std::move(job), bar, cancel] {
+        PreparationOutcome outcome;
+        try {
+            job([bar, cancel](double fraction) {
+                QMetaObject::invokeMethod(
+                    bar, [bar, fraction] { bar->setValue(static_cast<int>(fraction * 100.0)); },
+                    Qt::QueuedConnection);
+                return !cancel->load();
+            });
+        } catch (const render::QuantizationCancelled&) {
+            outcome.cancelled = true;
+        } catch (const std::exception& e) {
+            outcome.error = messageOf(e);
+        }
+        return outcome;
+    }));
+}
+
+bool MainWindow::preparingVolume() const {
+    return d_->prepareWatcher.isRunning();
+}
+
+void MainWindow::cancelVolumePreparation() {
+    d_->prepareCancel = true;  // onVolumePrepared turns the volume off
+}
+
+void MainWindow::abandonVolumePreparation() {
+    if (!d_->prepareWatcher.isRunning()) {
+        return;
+    }
+    d_->prepareAbandoned = true;
+    d_->prepareCancel = true;
+    d_->prepareWatcher.waitForFinished();  // stops within a chunk of 2^20 samples
+    d_->prepareBar->hide();
+    d_->prepareCancelButton->hide();
+}
+
+void MainWindow::onVolumePrepared() {
+    if (d_->prepareAbandoned) {
+        return;
+    }
+    d_->prepareBar->hide();
+    d_->prepareCancelButton->hide();
+    const PreparationOutcome outcome = d_->prepareWatcher.result();
+    if (d_->scene == nullptr) {
+        return;
+    }
+    if (outcome.cancelled || !outcome.error.isEmpty()) {
+        if (!outcome.error.isEmpty()) {
+            showError(this, tr("Volume rendering"), outcome.error);
+        } else {
+            statusBar()->showMessage(tr("Volume rendering cancelled"), 5000);
+        }
+        d_->ui.actionShowVolume->setChecked(false);  // the check follows; the window as it was
+        emit volumePreparationCancelled();
+        return;
+    }
+    d_->scene->setVolumeVisible(true);
     d_->view3d->renderNow();
+    emit volumeShown();
 }
 
 void MainWindow::export3d(const QString& path, const QSize& size) {
@@ -387,6 +522,7 @@ HeadersPanel* MainWindow::headersPanel() const {
 }
 
 void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) {
+    abandonVolumePreparation();
     d_->view3d->setScene(nullptr);
     d_->slices->setScene(nullptr);
     d_->view2d->setWorkArea(nullptr);
@@ -407,7 +543,7 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         } else if (chosen == d_->ui.actionRendererGpu) {
             d_->scene->setRendererKind(scene::RendererKind::VtkGpu);
         }
-        d_->scene->setVolumeVisible(d_->ui.actionShowVolume->isChecked());
+        d_->scene->setVolumeVisible(false);  // showVolume below, once the views have the scene
     } catch (const std::exception& e) {
         d_->scene.reset();
         showError(this, tr("Open work area"), messageOf(e));
@@ -421,6 +557,9 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         d_->view3d->setScene(d_->scene.get());
         if (const auto inlineSlice = d_->scene->primarySlice(scene::SliceAxis::InLine)) {
             showSliceIn2d(*inlineSlice);
+        }
+        if (d_->ui.actionShowVolume->isChecked()) {
+            showVolume(true);
         }
     }
     const workarea::Manifest& m = d_->area->manifest;

@@ -49,12 +49,8 @@ SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
     scroll->setWidget(rows);
     layout->addWidget(scroll, 1);
 
-    connect(volumeCheck_, &QCheckBox::toggled, this, [this](bool on) {
-        if (scene_ != nullptr) {
-            scene_->setVolumeVisible(on);
-            emit sceneChanged();
-        }
-    });
+    // The window decides how the volume comes on (its first frame may be prepared elsewhere).
+    connect(volumeCheck_, &QCheckBox::toggled, this, &SlicesPanel::volumeSwitched);
     connect(boxCheck_, &QCheckBox::toggled, this, [this] {
         updateBox();
         emit sceneChanged();
@@ -69,8 +65,6 @@ void SlicesPanel::setScene(scene::Scene* scene) {
         volumeColorMap_.reset();  // it was the last work area's clip
     }
     if (scene_ != nullptr) {
-        const QSignalBlocker blocker(volumeCheck_);
-        volumeCheck_->setChecked(scene_->volumeVisible());
         boxCheck_->setChecked(false);
     }
     rebuild();

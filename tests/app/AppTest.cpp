@@ -25,6 +25,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QScopeGuard>
@@ -36,6 +37,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 
 #include <cmath>
@@ -51,6 +53,7 @@
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
 #include "seisview/app/WorkAreaPanel.h"
+#include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/segy/Error.h"
 #include "seisview/segy/Synthetic.h"
 #include "seisview/workarea/Converter.h"
@@ -107,6 +110,7 @@ class AppTest : public QObject {
     void view2dZoomsAndTellsWhatIsUnderTheCursor();
     void exportWritesPngsOfChosenSize();
     void settingsPersistBetweenRuns();
+    void bigVolumeIsPreparedOffTheGuiThread();
 
   private:
     /// A window with the tiny work area open.
@@ -1006,6 +1010,90 @@ void AppTest::settingsPersistBetweenRuns() {
     QCOMPARE(again.transferEditor()->preset().colorMap.at(1).color.g, 1.0);
     QCOMPARE(again.transferEditor()->preset().colorMap.at(1).color.r, 0.0);
     QCOMPARE(again.workAreaPanel()->recent().value(0), QFileInfo(workArea_).absoluteFilePath());
+}
+
+void AppTest::bigVolumeIsPreparedOffTheGuiThread() {
+    // 200 x 200 x 400 samples (64 MB): the first frame's quantised copy and min-max grid take a
+    // good part of a second. Not in the window's folder of work areas (other tests list it).
+    segy::SyntheticSpec spec;
+    spec.inlines = 200;
+    spec.crosslines = 200;
+    spec.samples = 400;
+    spec.format = segy::SampleFormat::Int16;
+    const QString source = dir_.filePath("big-volume.sgy");
+    const QString big = dir_.filePath("big-areas/big");
+    QVERIFY(QDir().mkpath(dir_.filePath("big-areas")));
+    segy::writeSyntheticSurvey(source.toStdString(), spec);
+    workarea::convertToWorkArea(source.toStdString(), big.toStdString());
+    QFile::remove(source);
+    QVERIFY(std::uint64_t{200} * 200 * 400 >= app::MainWindow::kPrepareInBackgroundSamples);
+
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    QSignalSpy shown(&window, &app::MainWindow::volumeShown);
+    QSignalSpy cancelled(&window, &app::MainWindow::volumePreparationCancelled);
+    auto* progress = window.findChild<QProgressBar*>("volumePreparationProgress");
+    auto* cancel = window.findChild<QToolButton*>("cancelVolumePreparation");
+    QVERIFY(progress != nullptr && cancel != nullptr);
+
+    // Opened with the volume on: the window is back in its event loop (a timer fires) while
+    // the volume is being prepared, and the volume is drawn once it is ready.
+    window.openPath(big);
+    QVERIFY(opened.wait(kWait));
+    scene::Scene* scene = window.scene();
+    QVERIFY(scene != nullptr);
+    QVERIFY(window.preparingVolume());
+    QVERIFY(!scene->volumeVisible());
+    QVERIFY(progress->isVisible() && cancel->isVisible());
+    bool timerFired = false;
+    bool preparingWhenFired = false;
+    QTimer::singleShot(0, &window, [&] {
+        timerFired = true;
+        preparingWhenFired = window.preparingVolume() && !scene->volumeVisible();
+    });
+    QVERIFY(shown.wait(kWait));
+    QVERIFY(timerFired);
+    QVERIFY2(preparingWhenFired, "the event loop ran only after the preparation");
+    QVERIFY(scene->volumeVisible());
+    QVERIFY(!window.preparingVolume());
+    QVERIFY(!progress->isVisible());
+    QCOMPARE(progress->value(), 100);
+    QVERIFY(!scene->volumePreparation());  // nothing left for the first frame to build
+    const auto* mapper =
+        scene::ImprovedVolumeMapper::SafeDownCast(scene->volumeProp()->GetMapper());
+    QVERIFY(mapper != nullptr);
+    QVERIFY(mapper->GetLastImage().width > 0);  // the volume was drawn
+    QVERIFY2(mapper->GetLastError().empty(), mapper->GetLastError().c_str());
+
+    // Opened again (a new scene, nothing prepared) and the preparation cancelled at once: the
+    // volume stays off, and the window carries on.
+    opened.clear();
+    window.openWorkArea(big);
+    QVERIFY(opened.wait(kWait));
+    scene = window.scene();
+    QVERIFY(window.preparingVolume());
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    QVERIFY(cancelled.wait(kWait));
+    QVERIFY(!window.preparingVolume());
+    QVERIFY(!scene->volumeVisible());
+    QVERIFY(!window.slicesPanel()->volumeCheck()->isChecked());
+    QVERIFY(!progress->isVisible());
+    QCOMPARE(shown.size(), 1);
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);  // a cancel is no error
+    const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(inlineSlice.has_value());
+    window.slicesPanel()->positionSlider(*inlineSlice)->setValue(7);
+    QCOMPARE(scene->sliceIndex(*inlineSlice), std::int64_t{7});
+    QVERIFY(scene->volumePreparation());  // nothing was kept half made
+    // Switched on again, it is prepared again and shown.
+    window.slicesPanel()->volumeCheck()->setChecked(true);
+    QVERIFY(window.preparingVolume());
+    QVERIFY(shown.wait(kWait));
+    QVERIFY(scene->volumeVisible());
+    workarea::deleteWorkArea(big.toStdString());
 }
 
 int main(int argc, char** argv) {

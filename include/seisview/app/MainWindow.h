@@ -4,6 +4,7 @@
 // folder, the recent work areas and the transfer function persist in QSettings.
 
 #include <QMainWindow>
+#include <cstdint>
 #include <memory>
 
 #include "seisview/scene/Scene.h"
@@ -44,6 +45,16 @@ class MainWindow : public QMainWindow {
     std::optional<scene::SliceId> sliceIn2d() const;
     void setRenderer(scene::RendererKind kind);
 
+    /// Volumes of at least this many samples have the improved renderer's first-frame work (the
+    /// quantised copy and min-max grid) done on a worker thread, with progress and Cancel in the
+    /// status bar, the volume shown when it is ready; smaller ones have it in their first frame.
+    static constexpr std::uint64_t kPrepareInBackgroundSamples = 4'000'000;
+    /// Switches the volume rendering on (preparing it first where it is big) or off.
+    void showVolume(bool on);
+    bool preparingVolume() const;
+    /// What the status bar's Cancel does: the preparation stops, the volume stays off.
+    void cancelVolumePreparation();
+
     /// The 3-D view or the 2-D slice as PNG at `size`; throws std::runtime_error naming the file.
     void export3d(const QString& path, const QSize& size);
     void export2d(const QString& path, const QSize& size);
@@ -58,6 +69,10 @@ class MainWindow : public QMainWindow {
   signals:
     void workAreaOpened(const QString& folder);
     void openFailed(const QString& message);
+    /// The volume rendering is on and drawn (after its preparation, where it had one).
+    void volumeShown();
+    /// Its preparation was cancelled (or failed): the volume is off.
+    void volumePreparationCancelled();
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -69,6 +84,8 @@ class MainWindow : public QMainWindow {
     void updateRecentMenu();
     void setupViews();
     void askExport(bool threeD);
+    void abandonVolumePreparation();
+    void onVolumePrepared();
 
     struct Private;
     std::unique_ptr<Private> d_;

@@ -49,6 +49,8 @@ class SlicesPanel : public QWidget {
   signals:
     /// Something in the scene changed: render it.
     void sceneChanged();
+    /// The volume check was switched: the user wants the volume rendering on or off.
+    void volumeSwitched(bool on);
     void sliceMoved(scene::SliceId id);
     void sliceChanged(scene::SliceId id);  // colour map or opacity
     void sliceRemoved(scene::SliceId id);
