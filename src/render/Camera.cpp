@@ -17,8 +17,8 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height)
 }
 
 Ray RayGenerator::ray(double column, double row) const {
-    const double u = (2.0 * (column + 0.5) / width_ - 1.0) * halfWidth_;
-    const double v = (2.0 * (row + 0.5) / height_ - 1.0) * halfHeight_;
+    const double u = (2.0 * (column + 0.5) / width_ - 1.0 + camera_.windowCenterX) * halfWidth_;
+    const double v = (2.0 * (row + 0.5) / height_ - 1.0 + camera_.windowCenterY) * halfHeight_;
     if (camera_.parallel) {
         return {camera_.position + right_ * u + up_ * v, forward_};
     }

@@ -14,6 +14,10 @@ struct Camera {
     double viewAngleDeg = 30.0;  // vertical, perspective projection
     bool parallel = false;
     double parallelScale = 1.0;  // half the height of the view, parallel projection
+    /// vtkCamera's window centre: the image is centred on this point of the view, in units of
+    /// its half width and half height (VTK's tiled rendering draws each tile so).
+    double windowCenterX = 0.0;
+    double windowCenterY = 0.0;
 };
 
 struct Ray {

@@ -1,0 +1,73 @@
+// A camera's window centre: a tile of a larger image, as VTK's tiled rendering sets it up.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seisview/render/Camera.h"
+
+namespace seisview::render {
+namespace {
+
+void expectSameRay(const Ray& a, const Ray& b) {
+    EXPECT_NEAR(a.origin.x, b.origin.x, 1e-9);
+    EXPECT_NEAR(a.origin.y, b.origin.y, 1e-9);
+    EXPECT_NEAR(a.origin.z, b.origin.z, 1e-9);
+    EXPECT_NEAR(a.direction.x, b.direction.x, 1e-12);
+    EXPECT_NEAR(a.direction.y, b.direction.y, 1e-12);
+    EXPECT_NEAR(a.direction.z, b.direction.z, 1e-12);
+}
+
+// The tile (x, y) of a 2 x 2 tiling of a 2w x 2h image, as vtkWindowToImageFilter makes it: the
+// view angle (or parallel scale) halved, the window centre moved to the tile's centre.
+Camera tileCamera(const Camera& whole, int x, int y) {
+    Camera tile = whole;
+    const double pi = 3.14159265358979323846;
+    tile.viewAngleDeg =
+        2.0 * std::atan(std::tan(whole.viewAngleDeg * pi / 360.0) / 2.0) * 360.0 / (2.0 * pi);
+    tile.parallelScale = whole.parallelScale / 2.0;
+    tile.windowCenterX = x == 0 ? -1.0 : 1.0;
+    tile.windowCenterY = y == 0 ? -1.0 : 1.0;
+    return tile;
+}
+
+TEST(CameraWindowCenter, ATileCastsTheRaysOfItsPartOfTheWholeImage) {
+    for (const bool parallel : {false, true}) {
+        SCOPED_TRACE(parallel ? "parallel" : "perspective");
+        Camera whole;
+        whole.position = {3.0, -40.0, 12.0};
+        whole.focalPoint = {5.0, 2.0, -1.0};
+        whole.viewUp = {0.0, 0.0, 1.0};
+        whole.viewAngleDeg = 35.0;
+        whole.parallel = parallel;
+        whole.parallelScale = 7.5;
+        constexpr int kWidth = 12;  // of a tile
+        constexpr int kHeight = 8;
+        const RayGenerator wholeRays(whole, 2 * kWidth, 2 * kHeight);
+        for (int ty = 0; ty < 2; ++ty) {
+            for (int tx = 0; tx < 2; ++tx) {
+                const RayGenerator tileRays(tileCamera(whole, tx, ty), kWidth, kHeight);
+                for (int row : {0, 3, kHeight - 1}) {
+                    for (int column : {0, 5, kWidth - 1}) {
+                        SCOPED_TRACE(testing::Message() << "tile " << tx << "," << ty << " pixel "
+                                                        << column << "," << row);
+                        expectSameRay(tileRays.ray(column, row),
+                                      wholeRays.ray(tx * kWidth + column, ty * kHeight + row));
+                    }
+                }
+            }
+        }
+    }
+}
+
+TEST(CameraWindowCenter, ZeroIsTheUsualCentredView) {
+    Camera camera;
+    const RayGenerator rays(camera, 4, 4);
+    const Ray centre = rays.ray(1.5, 1.5);  // between the middle four pixels
+    EXPECT_NEAR(centre.direction.x, 0.0, 1e-12);
+    EXPECT_NEAR(centre.direction.y, 0.0, 1e-12);
+    EXPECT_NEAR(centre.direction.z, -1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace seisview::render
