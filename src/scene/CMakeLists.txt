@@ -7,7 +7,8 @@ add_library(seisview_scene
   Scene.cpp
   SurveyFrame.cpp
   TransferPresets.cpp
-  VtkBridge.cpp)
+  VtkBridge.cpp
+  WindowCapture.cpp)
 add_library(seisview::scene ALIAS seisview_scene)
 target_include_directories(seisview_scene PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seisview_scene

@@ -142,6 +142,9 @@ render::Camera cameraOf(vtkCamera* camera) {
     c.viewAngleDeg = camera->GetViewAngle();
     c.parallel = camera->GetParallelProjection() != 0;
     c.parallelScale = camera->GetParallelScale();
+    const double* windowCenter = camera->GetWindowCenter();  // a tile of a larger picture
+    c.windowCenterX = windowCenter[0];
+    c.windowCenterY = windowCenter[1];
     return c;
 }
 
@@ -244,6 +247,9 @@ PlacedView placedView(const vtkMatrix4x4* propMatrix, const double imageOrigin[3
     view.camera.position = toFrame(mirror(worldCamera.position), true);
     view.camera.focalPoint = toFrame(mirror(worldCamera.focalPoint), true);
     view.camera.viewUp = toFrame(mirror(worldCamera.viewUp), false);
+    if (mirrored) {
+        view.camera.windowCenterX = -worldCamera.windowCenterX;  // its picture is flipped back
+    }
     return view;
 }
 

@@ -20,6 +20,7 @@
 #include "seisview/scene/OffscreenWindow.h"
 #include "seisview/scene/Scene.h"
 #include "seisview/scene/VtkBridge.h"
+#include "seisview/scene/WindowCapture.h"
 
 namespace seisview::scene {
 namespace {
@@ -183,6 +184,50 @@ void expectBrightSpotAt(Shown& s, RendererKind kind, const std::array<double, 3>
     }
     if (kind == RendererKind::Improved) {
         EXPECT_TRUE(s.improved()->GetLastError().empty()) << s.improved()->GetLastError();
+    }
+}
+
+// Nearest-neighbour upscaling: what a scaled still of the view gives.
+render::Image upscaled(const render::Image& image, int scale) {
+    render::Image out(image.width * scale, image.height * scale);
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < out.width; ++x) {
+            std::copy_n(image.pixel(x / scale, y / scale), 4, out.pixel(x, y));
+        }
+    }
+    return out;
+}
+
+TEST(SceneRender, TwiceTheSizeByTilesIsADirectRenderOfThatSize) {
+    volume::OpenWorkArea decreasing = test::syntheticWorkArea();
+    decreasing.manifest.inlines = {146, 100, -2, kInlines};  // a mirroring matrix
+    for (const bool mirrored : {false, true}) {
+        SCOPED_TRACE(mirrored ? "decreasing inlines" : "increasing inlines");
+        const auto workArea = [&] { return mirrored ? decreasing : test::syntheticWorkArea(); };
+        Shown view(workArea());
+        Shown twice(workArea(), sceneOptions(), 2 * kWidth, 2 * kHeight);
+        // The view as the user sees it (an OSMesa window's first frame sets its buffer's size),
+        // then the export at twice its size.
+        const render::Image still = upscaled(view.frame(), 2);
+        const render::Image tiled = captureWindow(view.window.window(), 2);
+        const render::Image direct = twice.frame();
+        ASSERT_EQ(tiled.width, direct.width);
+        ASSERT_EQ(tiled.height, direct.height);
+        ASSERT_GT(test::meanRgb(direct), 0.05);
+        const render::ImageError error = render::compareImages(tiled, direct);
+        // A still of the view, scaled up: how far a picture that is not rendered anew is.
+        const render::ImageError scaled = render::compareImages(still, direct);
+        if (error.rmse > 1.5) {
+            test::writeFailure(mirrored ? "tiled-mirrored" : "tiled", tiled, &direct);
+        }
+        // A slice's edge may rasterise a pixel differently next to a tile's border; the
+        // volume, everywhere else, is the same.
+        EXPECT_LT(error.rmse, 1.5) << "max difference " << error.maxDifference;
+        EXPECT_LT(error.shareOffBy2, 0.002);
+        EXPECT_LT(error.rmse, 0.2 * scaled.rmse) << "the scaled still is off by " << scaled.rmse;
+        EXPECT_TRUE(view.improved()->GetLastError().empty()) << view.improved()->GetLastError();
+        // And the view draws its own size again afterwards.
+        EXPECT_EQ(render::compareImages(upscaled(view.frame(), 2), still).rmse, 0.0);
     }
 }
 

@@ -35,7 +35,7 @@ void applyTransfer(const render::TransferFunction& transfer, vtkVolumeProperty* 
 /// non-linear midpoints or sharpness, several components).
 render::TransferFunction transferOf(vtkVolumeProperty* property);
 
-/// The VTK camera as a render::Camera (same world).
+/// The VTK camera as a render::Camera (same world), its window centre too (tiled rendering).
 render::Camera cameraOf(vtkCamera* camera);
 
 /// Ray lengths from a renderer's depth buffer (window depths 0..1, rows from the bottom, the
