@@ -9,7 +9,10 @@
 #include <vtkRenderer.h>
 #include <QMouseEvent>
 
+#include <algorithm>
 #include <cmath>
+
+#include "seisview/scene/WindowCapture.h"
 
 namespace seisview::app {
 namespace {
@@ -192,15 +195,45 @@ QImage SceneView3D::renderImage(const QSize& size) {
     if (size.isEmpty()) {
         return {};
     }
-    // A still frame at the view's own resolution, scaled and cut to the size asked for. (VTK's
-    // tiled rendering, vtkWindowToImageFilter with a scale, puts the ray-cast image of the volume
-    // mappers in every tile: it cannot make a larger picture of this scene.)
     if (scene_ != nullptr) {
         scene_->setInteractive(false);
     }
-    const QImage frame = grabFramebuffer();
+    // Up to the view's size, a still frame of it; larger, the scene rendered again at the
+    // smallest whole multiple of the view's size that covers `size` (VTK's tiled rendering, which
+    // our mapper follows tile by tile). Either is then scaled and cut to `size`.
+    const double ratio = devicePixelRatioF();
+    const QSize pixels(static_cast<int>(std::lround(width() * ratio)),
+                       static_cast<int>(std::lround(height() * ratio)));
+    const int scale =
+        pixels.isEmpty()
+            ? 1
+            : static_cast<int>(std::ceil(std::max(size.width() / double(pixels.width()),
+                                                  size.height() / double(pixels.height())) -
+                                         1e-9));
+    QImage frame;
+    if (scale <= 1) {
+        frame = grabFramebuffer();
+    } else {
+        makeCurrent();
+        const render::Image picture = scene::captureWindow(renderWindow(), scale);
+        doneCurrent();
+        frame = QImage(picture.width, picture.height, QImage::Format_RGB32);
+        for (int y = 0; y < picture.height; ++y) {
+            auto* line = reinterpret_cast<QRgb*>(frame.scanLine(picture.height - 1 - y));
+            for (int x = 0; x < picture.width; ++x) {
+                const float* p = picture.pixel(x, y);
+                line[x] = qRgb(static_cast<int>(std::lround(p[0] * 255.0f)),
+                               static_cast<int>(std::lround(p[1] * 255.0f)),
+                               static_cast<int>(std::lround(p[2] * 255.0f)));
+            }
+        }
+        renderNow();  // the view itself, as it was
+    }
     if (frame.isNull()) {
         return {};
+    }
+    if (frame.size() == size) {
+        return frame;
     }
     const QImage scaled =
         frame.scaled(size, Qt::KeepAspectRatioByExpanding, Qt::SmoothTransformation);

@@ -968,7 +968,8 @@ void AppTest::exportWritesPngsOfChosenSize() {
     window->export3d(png3d, {320, 200});
     window->export2d(png2d, {300, 240});
     QCOMPARE(QImage(png3d).size(), QSize(320, 200));
-    // Larger than the view: the same picture (scaled back down, it matches the view's frame).
+    // Larger than the view (rendered again at twice its size, then cut to 1.5 times): the same
+    // picture, scaled back down it matches the view's frame, and the view is as it was.
     const QSize viewSize = window->view3d()->size();
     const QSize big(viewSize.width() * 3 / 2, viewSize.height() * 3 / 2);
     const QString pngBig = dir_.filePath("view-big.png");

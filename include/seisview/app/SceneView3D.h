@@ -29,7 +29,9 @@ class SceneView3D : public QVTKOpenGLNativeWidget {
     void renderNow();
     /// Renders a frame at the interactive level of detail (while something is being dragged).
     void renderInteractive();
-    /// A still frame of the view scaled to `size` pixels (cut to its aspect ratio).
+    /// A still frame at `size` pixels (cut to its aspect ratio): larger than the view, the scene
+    /// rendered again at a whole multiple of the view's size (scene::captureWindow), not a
+    /// stretched frame.
     QImage renderImage(const QSize& size);
     double lastFrameSeconds() const { return lastFrameSeconds_; }
     /// What is under a widget position (Qt's coordinates, origin top left), or empty.
