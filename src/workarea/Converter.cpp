@@ -342,7 +342,23 @@ static ConvertResult convert(const std::string& source, const std::string& targe
         throw segy::SegyError(file.path(), "holds no traces after its headers",
                               file.firstTraceOffset());
     }
-    const segy::Geometry geometry = segy::inferGeometry(file, options.keys);
+    const segy::Geometry geometry = [&] {
+        // Reported (and cancellable) while the trace headers are read, every 100 ms at most.
+        auto lastReport = start - std::chrono::seconds(1);
+        const auto scanProgress = [&](double) {
+            const auto now = std::chrono::steady_clock::now();
+            if (!progress || now - lastReport < std::chrono::milliseconds(100)) {
+                return true;
+            }
+            lastReport = now;
+            return progress({0.0, 0, std::chrono::duration<double>(now - start).count(), true});
+        };
+        try {
+            return segy::inferGeometry(file, options.keys, scanProgress);
+        } catch (const segy::ScanCancelled&) {
+            throw ConversionCancelled(fs::absolute(target).string(), "conversion cancelled");
+        }
+    }();
     if (!geometry.structured()) {
         throw WorkAreaError(source, "is unstructured: " + geometry.unstructuredReason +
                                         ". A work area holds a 3-D post-stack survey");

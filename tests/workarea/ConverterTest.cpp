@@ -257,6 +257,33 @@ TEST(Convert, CancelLeavesNothingBehind) {
     EXPECT_TRUE(partialFolders(dir.path()).empty());
 }
 
+TEST(Convert, TheScanIsReportedFirstAndCanBeCancelled) {
+    TempDir dir;
+    segy::writeSyntheticSurvey((dir / "s.sgy").string(), smallSpec());
+    std::vector<bool> scanning;
+    convertToWorkArea((dir / "s.sgy").string(), (dir / "wa").string(), {},
+                      [&](const ConvertProgress& p) {
+                          scanning.push_back(p.scanning);
+                          EXPECT_TRUE(!p.scanning || p.fraction == 0.0);
+                          return true;
+                      });
+    ASSERT_GE(scanning.size(), 2u);
+    EXPECT_TRUE(scanning.front()) << "the first report comes while the headers are read";
+    EXPECT_FALSE(scanning.back());
+    EXPECT_TRUE(std::is_sorted(scanning.rbegin(), scanning.rend())) << "scan reports come first";
+    // Cancelled there: nothing written, nothing left.
+    bool cancelledWhileScanning = false;
+    EXPECT_THROW(convertToWorkArea((dir / "s.sgy").string(), (dir / "wb").string(), {},
+                                   [&](const ConvertProgress& p) {
+                                       cancelledWhileScanning = p.scanning;
+                                       return false;
+                                   }),
+                 ConversionCancelled);
+    EXPECT_TRUE(cancelledWhileScanning);
+    EXPECT_FALSE(fs::exists(dir / "wb"));
+    EXPECT_TRUE(partialFolders(dir.path()).empty());
+}
+
 TEST(Convert, ProgressRisesToOne) {
     TempDir dir;
     segy::writeSyntheticSurvey((dir / "s.sgy").string(), smallSpec());

@@ -27,9 +27,11 @@ struct ConvertProgress {
     double fraction = 0.0;        // of the traces done
     std::uint64_t bytesRead = 0;  // of the source
     double seconds = 0.0;         // since the conversion started
+    bool scanning = false;        // still reading the trace headers (nothing converted yet)
 };
 
-/// Called from the converting thread about ten times a second; returning false cancels.
+/// Called from the converting thread about ten times a second, from the start of the scan of the
+/// trace headers on (a big file's scan takes a while too); returning false cancels.
 using ConvertCallback = std::function<bool(const ConvertProgress&)>;
 
 struct ConvertResult {
