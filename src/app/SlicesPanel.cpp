@@ -17,6 +17,7 @@ namespace {
 
 const scene::SliceAxis kAxes[] = {scene::SliceAxis::InLine, scene::SliceAxis::CrossLine,
                                   scene::SliceAxis::TimeSlice};
+constexpr int kVolumeColorMap = -1;  // the colour combo's entry for the volume's map
 
 }  // namespace
 
@@ -34,9 +35,10 @@ SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
     layout->addLayout(addRowLayout);
     volumeCheck_ = new QCheckBox(tr("Volume rendering"), this);
     volumeCheck_->setChecked(true);
-    boxCheck_ = new QCheckBox(tr("Only between the slices"), this);
+    boxCheck_ = new QCheckBox(tr("Only between the bounding slices"), this);
     boxCheck_->setToolTip(
-        tr("Render the volume only in the box between the slices of each axis that has two"));
+        tr("Render the volume only in the box between the slices checked \"bounds volume\", "
+           "on each axis that has two of them"));
     layout->addWidget(volumeCheck_);
     layout->addWidget(boxCheck_);
     auto* scroll = new QScrollArea(this);
@@ -47,12 +49,8 @@ SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
     scroll->setWidget(rows);
     layout->addWidget(scroll, 1);
 
-    connect(volumeCheck_, &QCheckBox::toggled, this, [this](bool on) {
-        if (scene_ != nullptr) {
-            scene_->setVolumeVisible(on);
-            emit sceneChanged();
-        }
-    });
+    // The window decides how the volume comes on (its first frame may be prepared elsewhere).
+    connect(volumeCheck_, &QCheckBox::toggled, this, &SlicesPanel::volumeSwitched);
     connect(boxCheck_, &QCheckBox::toggled, this, [this] {
         updateBox();
         emit sceneChanged();
@@ -63,9 +61,10 @@ SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
 void SlicesPanel::setScene(scene::Scene* scene) {
     scene_ = scene;
     setEnabled(scene_ != nullptr);
+    if (scene_ == nullptr) {
+        volumeColorMap_.reset();  // it was the last work area's clip
+    }
     if (scene_ != nullptr) {
-        const QSignalBlocker blocker(volumeCheck_);
-        volumeCheck_->setChecked(scene_->volumeVisible());
         boxCheck_->setChecked(false);
     }
     rebuild();
@@ -129,14 +128,28 @@ void SlicesPanel::addRow(scene::SliceId id) {
     opacity->setPrefix(tr("opacity "));
     opacity->setValue(scene_->sliceOpacity(id));
     auto* colorMap = new QComboBox(box);
+    colorMap->setObjectName(QString("sliceColorMap%1").arg(id));
+    colorMap->addItem(tr("volume's"), kVolumeColorMap);
+    colorMap->setItemData(0, tr("The transfer function's colour map, as it is edited"),
+                          Qt::ToolTipRole);
     for (const scene::ColorMapName map : scene::allColorMaps()) {
         colorMap->addItem(scene::colorMapName(map), static_cast<int>(map));
     }
-    colorMap->setCurrentIndex(colorMap->findData(static_cast<int>(scene_->sliceColorMap(id).name)));
+    colorMap->setCurrentIndex(0);
+    if (volumeColorMap_) {
+        scene_->setSliceColorMap(id, *volumeColorMap_);
+    }
+    auto* bounds = new QCheckBox(tr("bounds volume"), box);
+    bounds->setObjectName(QString("sliceBounds%1").arg(id));
+    bounds->setToolTip(
+        tr("With \"Only between the bounding slices\" on, the volume is rendered "
+           "between this slice and the other bounding ones of its axis"));
+    bounds->setChecked(true);
     grid->addWidget(opacity, 2, 0, 1, 2);
     grid->addWidget(colorMap, 2, 2, 1, 2);
+    grid->addWidget(bounds, 3, 0, 1, 4);
     rowsLayout_->insertWidget(rowsLayout_->count() - 1, box);
-    rows_[id] = Row{box, position, slider};
+    rows_[id] = Row{box, position, slider, colorMap, bounds};
 
     connect(position, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this, id](double value) {
@@ -162,11 +175,23 @@ void SlicesPanel::addRow(scene::SliceId id) {
                 emit sceneChanged();
             });
     connect(colorMap, qOverload<int>(&QComboBox::activated), this, [this, id, colorMap](int) {
-        scene::ColorMap map = scene_->sliceColorMap(id);
-        map.name = static_cast<scene::ColorMapName>(colorMap->currentData().toInt());
-        scene_->setSliceColorMap(id, map);
+        const int choice = colorMap->currentData().toInt();
+        Row& row = rows_.at(id);
+        row.followsVolume = choice == kVolumeColorMap;
+        if (row.followsVolume && volumeColorMap_) {
+            scene_->setSliceColorMap(id, *volumeColorMap_);
+        } else if (!row.followsVolume) {
+            scene_->setSliceColorMap(
+                id, {static_cast<scene::ColorMapName>(choice), scene_->sliceColorMap(id).range});
+        }
         emit sliceChanged(id);
         emit sceneChanged();
+    });
+    connect(bounds, &QCheckBox::toggled, this, [this] {
+        if (boxCheck_->isChecked()) {
+            updateBox();
+            emit sceneChanged();
+        }
     });
     connect(toView2d, &QToolButton::clicked, this, [this, id] { emit showIn2d(id); });
     connect(remove, &QToolButton::clicked, this, [this, id] {
@@ -204,10 +229,53 @@ void SlicesPanel::updateBox() {
         return;
     }
     if (boxCheck_->isChecked()) {
-        scene_->setVolumeBoxBetweenSlices(scene_->slices());
+        const std::vector<scene::SliceId> chosen = boundingSlices();
+        if (chosen.empty()) {
+            scene_->setVolumeBox(std::nullopt);  // nothing bounds it: the whole volume
+        } else {
+            scene_->setVolumeBoxBetweenSlices(chosen);
+        }
     } else {
         scene_->setVolumeBox(std::nullopt);
     }
+}
+
+void SlicesPanel::setVolumeColorMap(const scene::ColorMap& map) {
+    volumeColorMap_ = map;
+    if (scene_ == nullptr) {
+        return;
+    }
+    for (const auto& [id, row] : rows_) {
+        if (row.followsVolume) {
+            scene_->setSliceColorMap(id, map);
+            emit sliceChanged(id);
+        }
+    }
+}
+
+QCheckBox* SlicesPanel::boundsCheck(scene::SliceId id) const {
+    const auto it = rows_.find(id);
+    return it == rows_.end() ? nullptr : it->second.bounds;
+}
+
+std::vector<scene::SliceId> SlicesPanel::boundingSlices() const {
+    std::vector<scene::SliceId> chosen;
+    for (const auto& [id, row] : rows_) {
+        if (row.bounds->isChecked()) {
+            chosen.push_back(id);
+        }
+    }
+    return chosen;
+}
+
+bool SlicesPanel::followsVolumeColorMap(scene::SliceId id) const {
+    const auto it = rows_.find(id);
+    return it != rows_.end() && it->second.followsVolume;
+}
+
+QComboBox* SlicesPanel::colorMapCombo(scene::SliceId id) const {
+    const auto it = rows_.find(id);
+    return it == rows_.end() ? nullptr : it->second.colorMap;
 }
 
 QDoubleSpinBox* SlicesPanel::positionSpin(scene::SliceId id) const {

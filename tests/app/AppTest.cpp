@@ -5,22 +5,30 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkImageProperty.h>
+#include <vtkImageSlice.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkProp3D.h>
 #include <vtkRenderer.h>
+#include <vtkScalarsToColors.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <QApplication>
+#include <QCheckBox>
+#include <QColorDialog>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -28,11 +36,14 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 
 #include <cmath>
 #include <exception>
 
+#include "seisview/app/ColorBarWidget.h"
 #include "seisview/app/CreateWorkAreaDialog.h"
 #include "seisview/app/ErrorMessage.h"
 #include "seisview/app/HeadersPanel.h"
@@ -42,6 +53,7 @@
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
 #include "seisview/app/WorkAreaPanel.h"
+#include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/segy/Error.h"
 #include "seisview/segy/Synthetic.h"
 #include "seisview/workarea/Converter.h"
@@ -86,8 +98,11 @@ class AppTest : public QObject {
     void headersStepThroughTraces();
     void sliceSpinBoxMovesSliceInScene();
     void transferEditorChangesMapperTables();
+    void editingColourStopsRecoloursVolumeAndSlices();
+    void volumeBoxSpansTheChosenSlices();
     void conversionFromDialogCompletes();
     void cancelledConversionLeavesNothing();
+    void scanCancelsPromptlyAndDialogStaysUsable();
     void brokenSegyShowsErrorAndWindowStaysUsable();
     void screenshotShowsSlicesAndVolume();
     void draggingSliceMovesIt();
@@ -95,6 +110,7 @@ class AppTest : public QObject {
     void view2dZoomsAndTellsWhatIsUnderTheCursor();
     void exportWritesPngsOfChosenSize();
     void settingsPersistBetweenRuns();
+    void bigVolumeIsPreparedOffTheGuiThread();
 
   private:
     /// A window with the tiny work area open.
@@ -282,7 +298,7 @@ void AppTest::transferEditorChangesMapperTables() {
     editor->setPreset(*scene::builtInPreset("transparent"));
     editor->load(saved);
     QCOMPARE(editor->preset().opacity, edited.opacity);
-    QCOMPARE(editor->preset().colorMap, scene::ColorMapName::Grey);
+    QCOMPARE(editor->preset().colorMap, scene::colorStops(scene::ColorMapName::Grey));
     property->GetRGBTransferFunction()->GetColor(range.low, rgb);
     QVERIFY(rgb[0] < 0.05);
     // A broken file is refused with its name; the editor keeps what it had.
@@ -299,6 +315,180 @@ void AppTest::transferEditorChangesMapperTables() {
         QVERIFY2(QString(e.what()).contains("broken.json"), e.what());
     }
     QCOMPARE(editor->preset().opacity, edited.opacity);
+}
+
+namespace {
+
+render::Rgb volumeColorAt(scene::Scene* scene, double amplitude) {
+    double rgb[3];
+    scene->volumeProp()->GetProperty()->GetRGBTransferFunction()->GetColor(amplitude, rgb);
+    return {rgb[0], rgb[1], rgb[2]};
+}
+
+render::Rgb sliceColorAt(scene::Scene* scene, scene::SliceId id, double amplitude) {
+    double rgb[3];
+    vtkImageSlice::SafeDownCast(scene->sliceProp(id))
+        ->GetProperty()
+        ->GetLookupTable()
+        ->GetColor(amplitude, rgb);
+    return {rgb[0], rgb[1], rgb[2]};
+}
+
+bool near(const render::Rgb& a, const render::Rgb& b, double tolerance) {
+    return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
+           std::abs(a.b - b.b) <= tolerance;
+}
+
+QString text(const render::Rgb& c) {
+    return QString("(%1, %2, %3)").arg(c.r).arg(c.g).arg(c.b);
+}
+
+// Answers the colour dialog a double click opens (modal: it runs its own event loop).
+void chooseInColorDialog(const QColor& color) {
+    auto* timer = new QTimer;
+    QObject::connect(timer, &QTimer::timeout, [timer, color] {
+        for (QWidget* widget : QApplication::topLevelWidgets()) {
+            if (auto* dialog = qobject_cast<QColorDialog*>(widget); dialog && dialog->isVisible()) {
+                dialog->setCurrentColor(color);
+                dialog->accept();
+                timer->stop();
+                timer->deleteLater();
+                return;
+            }
+        }
+    });
+    timer->start(20);
+}
+
+}  // namespace
+
+void AppTest::editingColourStopsRecoloursVolumeAndSlices() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::TransferFunctionEditor* editor = window->transferEditor();
+    app::ColorBarWidget* bar = editor->colorBar();
+    window->findChild<QDockWidget*>("transferDock")
+        ->raise();  // the editor in view, as a user has it
+    QTRY_VERIFY(bar->isVisible() && bar->width() > 150);
+    const scene::AmplitudeRange range = editor->range();
+    const auto amplitudeAt = [&range](double fraction) {
+        return range.low + fraction * (range.high - range.low);
+    };
+    const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
+    const auto timeSlice = scene->primarySlice(scene::SliceAxis::TimeSlice);
+    QVERIFY(inlineSlice && timeSlice);
+    // The time slice keeps a map of its own; the others follow the volume's.
+    QComboBox* timeMaps = window->slicesPanel()->colorMapCombo(*timeSlice);
+    timeMaps->setCurrentIndex(timeMaps->findText("seismic"));
+    emit timeMaps->activated(timeMaps->currentIndex());
+    QVERIFY(!window->slicesPanel()->followsVolumeColorMap(*timeSlice));
+    QVERIFY(window->slicesPanel()->followsVolumeColorMap(*inlineSlice));
+    const QImage before2d = window->view2d()->sliceImage();
+
+    // The bar's width may change as layouts run (the colour dialog's event loop): positions are
+    // worked out when used.
+    const auto at = [bar](double fraction) {
+        return QPoint(static_cast<int>(std::lround(bar->toWidgetX(fraction))), bar->height() / 3);
+    };
+    // A click on the bar at a quarter adds a stop of the colour already there.
+    const QPoint quarter = at(0.25);
+    const render::Rgb seismicAtQuarter =
+        volumeColorAt(scene, amplitudeAt(bar->fractionAt(quarter.x())));
+    QTest::mouseClick(bar, Qt::LeftButton, {}, quarter);
+    QCOMPARE(bar->stops().size(), std::size_t{4});
+    QCOMPARE(bar->stopNear(quarter), 1);
+    const double fraction = bar->stops()[1].fraction;
+    QVERIFY(std::abs(fraction - 0.25) < 0.01);
+    QVERIFY(near(volumeColorAt(scene, amplitudeAt(fraction)), seismicAtQuarter, 0.01));
+    QCOMPARE(editor->colorMapCombo()->currentIndex(), -1);  // "custom"
+
+    // A double click on it chooses its colour: green, in the volume's colour function and in the
+    // lookup table of the slices that follow it, not in the time slice's.
+    chooseInColorDialog(QColor(0, 255, 0));
+    QTest::mouseDClick(bar, Qt::LeftButton, {}, at(fraction));
+    const render::Rgb green{0.0, 1.0, 0.0};
+    QVERIFY2(near(bar->stops()[1].color, green, 1e-3), qPrintable(text(bar->stops()[1].color)));
+    const render::Rgb volumeColor = volumeColorAt(scene, amplitudeAt(fraction));
+    QVERIFY2(near(volumeColor, green, 1e-3), qPrintable(text(volumeColor)));
+    const render::Rgb sliceColor = sliceColorAt(scene, *inlineSlice, amplitudeAt(fraction));
+    QVERIFY2(near(sliceColor, green, 0.02), qPrintable(text(sliceColor)));
+    QVERIFY(near(sliceColorAt(scene, *timeSlice, amplitudeAt(fraction)), seismicAtQuarter, 0.02));
+    QVERIFY(window->view2d()->sliceImage() != before2d);  // the 2-D view shows the inline slice
+
+    // Dragged to 0.4: green is there now.
+    const QPoint to = at(0.4);
+    QTest::mousePress(bar, Qt::LeftButton, {}, at(fraction));
+    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(bar, &move);
+    QTest::mouseRelease(bar, Qt::LeftButton, {}, to);
+    QCOMPARE(bar->stops().size(), std::size_t{4});
+    const double moved = bar->stops()[1].fraction;
+    QVERIFY2(std::abs(moved - 0.4) < 0.01, qPrintable(QString::number(moved)));
+    QVERIFY(near(volumeColorAt(scene, amplitudeAt(moved)), green, 1e-3));
+    QVERIFY(near(sliceColorAt(scene, *inlineSlice, amplitudeAt(moved)), green, 0.02));
+
+    // Saved and loaded: the same stops, shown as custom.
+    const QString saved = dir_.filePath("stops.json");
+    editor->save(saved);
+    const scene::ColorStops edited = editor->preset().colorMap;
+    editor->setPreset(*scene::builtInPreset("grey-strong"));
+    editor->load(saved);
+    QCOMPARE(editor->preset().colorMap, edited);
+    QCOMPARE(bar->stops(), edited);
+    QCOMPARE(editor->colorMapCombo()->currentIndex(), -1);
+    QVERIFY(near(volumeColorAt(scene, amplitudeAt(moved)), green, 1e-3));
+
+    // The ends stay; Delete removes the stop clicked last, and seismic is back.
+    QTest::mouseClick(bar, Qt::RightButton, {}, at(0.0));
+    QCOMPARE(bar->stops().size(), std::size_t{4});
+    QTest::mouseClick(bar, Qt::LeftButton, {}, at(moved));
+    QCOMPARE(bar->selectedStop(), 1);
+    QTest::keyClick(bar, Qt::Key_Delete);
+    QCOMPARE(bar->stops(), scene::colorStops(scene::ColorMapName::Seismic));
+    QCOMPARE(editor->colorMapCombo()->currentText(), QString("seismic"));
+    QVERIFY(near(sliceColorAt(scene, *inlineSlice, amplitudeAt(fraction)), seismicAtQuarter, 0.02));
+}
+
+void AppTest::volumeBoxSpansTheChosenSlices() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::SlicesPanel* panel = window->slicesPanel();
+    // Three inline slices at indices 4, 10 and 17 (inlines 108, 120, 134).
+    const auto first = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(first.has_value());
+    const scene::SliceId second = panel->addSlice(scene::SliceAxis::InLine);
+    const scene::SliceId third = panel->addSlice(scene::SliceAxis::InLine);
+    panel->positionSlider(*first)->setValue(4);
+    panel->positionSlider(second)->setValue(17);
+    panel->positionSlider(third)->setValue(10);
+    QCOMPARE(scene->sliceIndex(third), std::int64_t{10});
+    // The one at 4 does not bound the volume; the box is on: inlines 10..17, the rest whole (one
+    // crossline and one time slice bound nothing).
+    QTest::mouseClick(panel->boundsCheck(*first), Qt::LeftButton);
+    QVERIFY(!panel->boundsCheck(*first)->isChecked());
+    QVERIFY(!scene->volumeBox().has_value());  // the box is still off
+    QTest::mouseClick(panel->boxCheck(), Qt::LeftButton);
+    QVERIFY(panel->boxCheck()->isChecked());
+    const scene::SurveyFrame& frame = scene->frame();
+    auto box = scene->volumeBox();
+    QVERIFY(box.has_value());
+    QCOMPARE(box->inlines, (std::array<std::int64_t, 2>{10, 17}));
+    QCOMPARE(box->crosslines, (std::array<std::int64_t, 2>{0, frame.crosslines.count - 1}));
+    QCOMPARE(box->samples, (std::array<std::int64_t, 2>{0, frame.samples.count - 1}));
+    // It follows the chosen slices as they move, not the other one.
+    panel->positionSlider(third)->setValue(12);
+    panel->positionSlider(*first)->setValue(2);
+    QCOMPARE(scene->volumeBox()->inlines, (std::array<std::int64_t, 2>{12, 17}));
+    // Choosing the first again widens the box to it; unchoosing all renders the whole volume.
+    QTest::mouseClick(panel->boundsCheck(*first), Qt::LeftButton);
+    QCOMPARE(scene->volumeBox()->inlines, (std::array<std::int64_t, 2>{2, 17}));
+    for (const scene::SliceId id : scene->slices()) {
+        panel->boundsCheck(id)->setChecked(false);
+    }
+    QVERIFY(!scene->volumeBox().has_value());
+    window->view3d()->renderNow();  // and it still renders
 }
 
 void AppTest::conversionFromDialogCompletes() {
@@ -350,6 +540,66 @@ void AppTest::cancelledConversionLeavesNothing() {
     QCOMPARE(left, QStringList{"tiny"});
     QVERIFY(dialog->isVisible());  // the user can try again
     QVERIFY(findBox(dialog, app::kErrorBoxName) == nullptr);
+}
+
+void AppTest::scanCancelsPromptlyAndDialogStaysUsable() {
+    // 600 000 traces (one int8 sample each, 145 MB): reading their headers takes a while.
+    const QString big = dir_.filePath("big.sgy");
+    segy::SyntheticSpec spec;
+    spec.inlines = 750;
+    spec.crosslines = 800;
+    spec.samples = 1;
+    spec.format = segy::SampleFormat::Int8;
+    segy::writeSyntheticSurvey(big.toStdString(), spec);
+    const auto removeBig = qScopeGuard([&big] { QFile::remove(big); });
+
+    app::MainWindow window;
+    window.show();
+    app::CreateWorkAreaDialog* dialog = window.createWorkArea();
+    // Shown and painted first: the times below are the scan's, not the first paint's.
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(QTest::qWaitForWindowExposed(dialog));
+    QTest::qWait(50);
+    QSignalSpy scanned(dialog, &app::CreateWorkAreaDialog::scanFinished);
+    dialog->setSource(big);
+    QVERIFY(dialog->scanning());
+    QVERIFY(dialog->cancelScanButton()->isEnabled());
+    QElapsedTimer clock;
+    clock.start();
+    QTest::mouseClick(dialog->cancelScanButton(), Qt::LeftButton);
+    QVERIFY(scanned.wait(kWait));
+    const qint64 cancelledMs = clock.elapsed();
+    QCOMPARE(scanned.front().front().toBool(), false);
+    QVERIFY(dialog->lastScan().cancelled);
+    QVERIFY(dialog->lastScan().file == nullptr);
+    QVERIFY2(dialog->statusText().contains("cancelled"), qPrintable(dialog->statusText()));
+    QVERIFY(findBox(dialog, app::kErrorBoxName) == nullptr);  // a cancel is no error
+    QVERIFY(!dialog->convertButton()->isEnabled());
+    QVERIFY(!dialog->cancelScanButton()->isEnabled());
+    QVERIFY(dialog->isVisible());
+    // The headers of the file, opened before the scan, still show.
+    QCOMPARE(window.headersPanel()->textView()->toPlainText().split('\n').size(), 40);
+
+    // The whole scan, for comparison: the cancel came back in well under half of it (most of
+    // that is the dialog repainting; the scan itself stops at its first report).
+    scanned.clear();
+    clock.restart();
+    dialog->rescan();
+    QVERIFY(scanned.wait(kWait));
+    const qint64 wholeMs = clock.elapsed();
+    QCOMPARE(scanned.front().front().toBool(), true);
+    QCOMPARE(dialog->lastScan().geometry.traceCount, std::int64_t{750 * 800});
+    QVERIFY2(
+        cancelledMs * 2 < wholeMs,
+        qPrintable(
+            QString("cancelled after %1 ms, the whole scan %2 ms").arg(cancelledMs).arg(wholeMs)));
+
+    // And the dialog carries on with another file.
+    scanned.clear();
+    dialog->setSource(survey_);
+    QVERIFY(scanned.wait(kWait));
+    QCOMPARE(scanned.front().front().toBool(), true);
+    QVERIFY(dialog->convertButton()->isEnabled());
 }
 
 void AppTest::brokenSegyShowsErrorAndWindowStaysUsable() {
@@ -606,16 +856,40 @@ void AppTest::draggingSliceMovesIt() {
         view->describe(grabbed).startsWith(QString("inline %1,").arg(frame.inlineNumber(start))),
         qPrintable(view->describe(grabbed)));
 
-    // Ctrl + left drag, as the user does it: the slice follows the cursor along its normal.
+    // A left drag that starts on the slice, no modifier: the slice follows the cursor along its
+    // normal, and the camera stays.
+    vtkCamera* camera = renderer->GetActiveCamera();
+    double cameraBefore[3];
+    camera->GetPosition(cameraBefore);
     const QPoint to = inWidget(renderer, frame.worldOf(sample, crossline, start - 5), view);
-    QTest::mousePress(view, Qt::LeftButton, Qt::ControlModifier, grabbed);
-    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::ControlModifier);
+    QTest::mousePress(view, Qt::LeftButton, {}, grabbed);
+    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(view, &move);
-    QTest::mouseRelease(view, Qt::LeftButton, Qt::ControlModifier, to);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, to);
     QCOMPARE(scene->sliceIndex(*id), start - 5);
+    double cameraAfter[3];
+    camera->GetPosition(cameraAfter);
+    QCOMPARE(std::hypot(cameraAfter[0] - cameraBefore[0], cameraAfter[1] - cameraBefore[1],
+                        cameraAfter[2] - cameraBefore[2]),
+             0.0);
     // The spin box and the 2-D view follow.
     QCOMPARE(window->slicesPanel()->positionSpin(*id)->value(), frame.inlineNumber(start - 5));
     QCOMPARE(window->view2d()->index(), start - 5);
+
+    // A left drag that starts off the slices rotates the camera and moves no slice.
+    const QPoint empty(8, 8);
+    QVERIFY2(view->describe(empty).isEmpty(), qPrintable(view->describe(empty)));
+    QTest::mousePress(view, Qt::LeftButton, {}, empty);
+    for (int step = 1; step <= 4; ++step) {
+        QMouseEvent rotate(QEvent::MouseMove, empty + QPoint(15 * step, 10 * step), Qt::NoButton,
+                           Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &rotate);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, {}, empty + QPoint(60, 40));
+    camera->GetPosition(cameraAfter);
+    QVERIFY(std::hypot(cameraAfter[0] - cameraBefore[0], cameraAfter[1] - cameraBefore[1],
+                       cameraAfter[2] - cameraBefore[2]) > 1e-3);
+    QCOMPARE(scene->sliceIndex(*id), start - 5);
 }
 
 void AppTest::cameraDragRendersCoarseThenRefines() {
@@ -626,15 +900,17 @@ void AppTest::cameraDragRendersCoarseThenRefines() {
     double before[3];
     camera->GetPosition(before);
     QSignalSpy frames(view, &app::SceneView3D::frameRendered);
-    const QPoint centre(view->width() / 2, view->height() / 2);
-    QTest::mousePress(view, Qt::LeftButton, {}, centre);
+    // Off the slices (a press on one would drag it), near the view's corner.
+    const QPoint pressed(12, 12);
+    QVERIFY(view->describe(pressed).isEmpty());
+    QTest::mousePress(view, Qt::LeftButton, {}, pressed);
     for (int step = 1; step <= 5; ++step) {
-        QMouseEvent move(QEvent::MouseMove, centre + QPoint(12 * step, 4 * step), Qt::NoButton,
+        QMouseEvent move(QEvent::MouseMove, pressed + QPoint(12 * step, 4 * step), Qt::NoButton,
                          Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(view, &move);
         QTest::qWait(30);
     }
-    QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(60, 20));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, pressed + QPoint(60, 20));
     QTRY_VERIFY_WITH_TIMEOUT(!frames.isEmpty() && !frames.back().at(1).toBool(), kWait);
     double after[3];
     camera->GetPosition(after);
@@ -692,7 +968,8 @@ void AppTest::exportWritesPngsOfChosenSize() {
     window->export3d(png3d, {320, 200});
     window->export2d(png2d, {300, 240});
     QCOMPARE(QImage(png3d).size(), QSize(320, 200));
-    // Larger than the view: the same picture (scaled back down, it matches the view's frame).
+    // Larger than the view (rendered again at twice its size, then cut to 1.5 times): the same
+    // picture, scaled back down it matches the view's frame, and the view is as it was.
     const QSize viewSize = window->view3d()->size();
     const QSize big(viewSize.width() * 3 / 2, viewSize.height() * 3 / 2);
     const QString pngBig = dir_.filePath("view-big.png");
@@ -723,14 +1000,101 @@ void AppTest::settingsPersistBetweenRuns() {
         QVERIFY(window != nullptr);
         window->transferEditor()->presetCombo()->setCurrentIndex(1);
         emit window->transferEditor()->presetCombo()->activated(1);
+        window->transferEditor()->colorBar()->setStopColor(1, {0.0, 1.0, 0.0});  // a stop edited
         window->close();
     }
     const QString presetName = QString::fromStdString(scene::builtInPresets().at(1).name);
     QSettings settings;
     QCOMPARE(settings.value("workAreas/last").toString(), QFileInfo(workArea_).absoluteFilePath());
     app::MainWindow again;
-    QCOMPARE(QString::fromStdString(again.transferEditor()->preset().name), presetName);
+    QCOMPARE(QString::fromStdString(again.transferEditor()->preset().name), presetName + "-edited");
+    QCOMPARE(again.transferEditor()->preset().colorMap.at(1).color.g, 1.0);
+    QCOMPARE(again.transferEditor()->preset().colorMap.at(1).color.r, 0.0);
     QCOMPARE(again.workAreaPanel()->recent().value(0), QFileInfo(workArea_).absoluteFilePath());
+}
+
+void AppTest::bigVolumeIsPreparedOffTheGuiThread() {
+    // 200 x 200 x 400 samples (64 MB): the first frame's quantised copy and min-max grid take a
+    // good part of a second. Not in the window's folder of work areas (other tests list it).
+    segy::SyntheticSpec spec;
+    spec.inlines = 200;
+    spec.crosslines = 200;
+    spec.samples = 400;
+    spec.format = segy::SampleFormat::Int16;
+    const QString source = dir_.filePath("big-volume.sgy");
+    const QString big = dir_.filePath("big-areas/big");
+    QVERIFY(QDir().mkpath(dir_.filePath("big-areas")));
+    segy::writeSyntheticSurvey(source.toStdString(), spec);
+    workarea::convertToWorkArea(source.toStdString(), big.toStdString());
+    QFile::remove(source);
+    QVERIFY(std::uint64_t{200} * 200 * 400 >= app::MainWindow::kPrepareInBackgroundSamples);
+
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    QSignalSpy shown(&window, &app::MainWindow::volumeShown);
+    QSignalSpy cancelled(&window, &app::MainWindow::volumePreparationCancelled);
+    auto* progress = window.findChild<QProgressBar*>("volumePreparationProgress");
+    auto* cancel = window.findChild<QToolButton*>("cancelVolumePreparation");
+    QVERIFY(progress != nullptr && cancel != nullptr);
+
+    // Opened with the volume on: the window is back in its event loop (a timer fires) while
+    // the volume is being prepared, and the volume is drawn once it is ready.
+    window.openPath(big);
+    QVERIFY(opened.wait(kWait));
+    scene::Scene* scene = window.scene();
+    QVERIFY(scene != nullptr);
+    QVERIFY(window.preparingVolume());
+    QVERIFY(!scene->volumeVisible());
+    QVERIFY(progress->isVisible() && cancel->isVisible());
+    bool timerFired = false;
+    bool preparingWhenFired = false;
+    QTimer::singleShot(0, &window, [&] {
+        timerFired = true;
+        preparingWhenFired = window.preparingVolume() && !scene->volumeVisible();
+    });
+    QVERIFY(shown.wait(kWait));
+    QVERIFY(timerFired);
+    QVERIFY2(preparingWhenFired, "the event loop ran only after the preparation");
+    QVERIFY(scene->volumeVisible());
+    QVERIFY(!window.preparingVolume());
+    QVERIFY(!progress->isVisible());
+    QCOMPARE(progress->value(), 100);
+    QVERIFY(!scene->volumePreparation());  // nothing left for the first frame to build
+    const auto* mapper =
+        scene::ImprovedVolumeMapper::SafeDownCast(scene->volumeProp()->GetMapper());
+    QVERIFY(mapper != nullptr);
+    QVERIFY(mapper->GetLastImage().width > 0);  // the volume was drawn
+    QVERIFY2(mapper->GetLastError().empty(), mapper->GetLastError().c_str());
+
+    // Opened again (a new scene, nothing prepared) and the preparation cancelled at once: the
+    // volume stays off, and the window carries on.
+    opened.clear();
+    window.openWorkArea(big);
+    QVERIFY(opened.wait(kWait));
+    scene = window.scene();
+    QVERIFY(window.preparingVolume());
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    QVERIFY(cancelled.wait(kWait));
+    QVERIFY(!window.preparingVolume());
+    QVERIFY(!scene->volumeVisible());
+    QVERIFY(!window.slicesPanel()->volumeCheck()->isChecked());
+    QVERIFY(!progress->isVisible());
+    QCOMPARE(shown.size(), 1);
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);  // a cancel is no error
+    const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(inlineSlice.has_value());
+    window.slicesPanel()->positionSlider(*inlineSlice)->setValue(7);
+    QCOMPARE(scene->sliceIndex(*inlineSlice), std::int64_t{7});
+    QVERIFY(scene->volumePreparation());  // nothing was kept half made
+    // Switched on again, it is prepared again and shown.
+    window.slicesPanel()->volumeCheck()->setChecked(true);
+    QVERIFY(window.preparingVolume());
+    QVERIFY(shown.wait(kWait));
+    QVERIFY(scene->volumeVisible());
+    workarea::deleteWorkArea(big.toStdString());
 }
 
 int main(int argc, char** argv) {

@@ -1,14 +1,19 @@
 #pragma once
 // The controls of the scene's slices: for each, its position in survey units (line number or ms)
-// by spin box or slider, shown or hidden, its opacity and colour map, removal; slices added per
-// axis; the volume on or off and limited to the box between the slices.
+// by spin box or slider, shown or hidden, its opacity and colour map (a named one, or the
+// volume's, which it then follows as the transfer function is edited), removal; slices added per
+// axis; the volume on or off and limited to the box between the slices chosen to bound it (a
+// check per slice).
 
 #include <QWidget>
 #include <map>
+#include <optional>
+#include <vector>
 
 #include "seisview/scene/Scene.h"
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QSlider;
 class QVBoxLayout;
@@ -29,12 +34,23 @@ class SlicesPanel : public QWidget {
     QSlider* positionSlider(scene::SliceId id) const;
     QCheckBox* volumeCheck() const { return volumeCheck_; }
     QCheckBox* boxCheck() const { return boxCheck_; }
+    /// Whether the slice bounds the volume when boxCheck() is on (all do until unchecked).
+    QCheckBox* boundsCheck(scene::SliceId id) const;
+    std::vector<scene::SliceId> boundingSlices() const;
     /// Adds a slice through the middle of `axis` (what the Add buttons do).
     scene::SliceId addSlice(scene::SliceAxis axis);
+
+    /// The volume's colour map (the transfer function's stops over its clip): the slices that
+    /// use it (all, until another map is chosen for one) take it now and whenever it changes.
+    void setVolumeColorMap(const scene::ColorMap& map);
+    bool followsVolumeColorMap(scene::SliceId id) const;
+    QComboBox* colorMapCombo(scene::SliceId id) const;
 
   signals:
     /// Something in the scene changed: render it.
     void sceneChanged();
+    /// The volume check was switched: the user wants the volume rendering on or off.
+    void volumeSwitched(bool on);
     void sliceMoved(scene::SliceId id);
     void sliceChanged(scene::SliceId id);  // colour map or opacity
     void sliceRemoved(scene::SliceId id);
@@ -45,6 +61,9 @@ class SlicesPanel : public QWidget {
         QWidget* widget;
         QDoubleSpinBox* position;
         QSlider* slider;
+        QComboBox* colorMap;
+        QCheckBox* bounds;
+        bool followsVolume = true;
     };
     void rebuild();
     void addRow(scene::SliceId id);
@@ -55,6 +74,7 @@ class SlicesPanel : public QWidget {
     QCheckBox* volumeCheck_;
     QCheckBox* boxCheck_;
     std::map<scene::SliceId, Row> rows_;
+    std::optional<scene::ColorMap> volumeColorMap_;
 };
 
 }  // namespace seisview::app

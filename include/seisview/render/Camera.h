@@ -14,6 +14,10 @@ struct Camera {
     double viewAngleDeg = 30.0;  // vertical, perspective projection
     bool parallel = false;
     double parallelScale = 1.0;  // half the height of the view, parallel projection
+    /// vtkCamera's window centre: the image is centred on this point of the view, in units of
+    /// its half width and half height (VTK's tiled rendering draws each tile so).
+    double windowCenterX = 0.0;
+    double windowCenterY = 0.0;
 };
 
 struct Ray {
@@ -29,8 +33,8 @@ class RayGenerator {
     /// positions are allowed (column + 0.5 is the pixel's right edge). Inline: ray casters
     /// call it for every ray.
     Ray ray(double column, double row) const {
-        const double u = ((column + 0.5) * perColumn_ - 1.0) * halfWidth_;
-        const double v = ((row + 0.5) * perRow_ - 1.0) * halfHeight_;
+        const double u = ((column + 0.5) * perColumn_ - 1.0 + camera_.windowCenterX) * halfWidth_;
+        const double v = ((row + 0.5) * perRow_ - 1.0 + camera_.windowCenterY) * halfHeight_;
         if (camera_.parallel) {
             return {camera_.position + right_ * u + up_ * v, forward_};
         }
