@@ -57,4 +57,15 @@ std::vector<std::uint8_t> toRgb8(const Image& image, float red, float green, flo
     return rgb;
 }
 
+Image fromOpaqueRgba8(const std::uint8_t* rgba, int width, int height) {
+    Image image(width, height);
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+        for (int c = 0; c < 3; ++c) {
+            image.rgba[i + c] = static_cast<float>(rgba[i + c]) / 255.0f;
+        }
+        image.rgba[i + 3] = 1.0f;
+    }
+    return image;
+}
+
 }  // namespace seisview::render

@@ -30,14 +30,7 @@ render::Image captureWindow(vtkRenderWindow* window, int scale) {
         picture->GetNumberOfScalarComponents() != 4) {
         throw std::runtime_error("could not read the render window's picture back");
     }
-    render::Image image(dimensions[0], dimensions[1]);
-    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-        for (int c = 0; c < 3; ++c) {
-            image.rgba[i + c] = static_cast<float>(pixels[i + c]) / 255.0f;
-        }
-        image.rgba[i + 3] = 1.0f;
-    }
-    return image;
+    return render::fromOpaqueRgba8(pixels, dimensions[0], dimensions[1]);
 }
 
 }  // namespace seisview::scene

@@ -45,4 +45,8 @@ ImageError compareImages(const Image& image, const Image& reference);
 /// (the order of PNG and PPM files).
 std::vector<std::uint8_t> toRgb8(const Image& image, float red, float green, float blue);
 
+/// An opaque picture read back from a render window (8-bit RGBA, rows from the bottom, alpha
+/// ignored) as an Image with alpha 1.
+Image fromOpaqueRgba8(const std::uint8_t* rgba, int width, int height);
+
 }  // namespace seisview::render

@@ -86,15 +86,7 @@ render::Image OffscreenWindow::image() const {
                                  std::to_string(pixels->GetNumberOfTuples()) + " pixels, not " +
                                  std::to_string(static_cast<long long>(w) * h));
     }
-    render::Image image(w, h);
-    const unsigned char* p = pixels->GetPointer(0);
-    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-        for (int c = 0; c < 3; ++c) {
-            image.rgba[i + c] = static_cast<float>(p[i + c]) / 255.0f;
-        }
-        image.rgba[i + 3] = 1.0f;
-    }
-    return image;
+    return render::fromOpaqueRgba8(pixels->GetPointer(0), w, h);
 }
 
 }  // namespace seisview::scene
