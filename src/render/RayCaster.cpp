@@ -316,7 +316,8 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const std::vector<std::uint8_t> distance = g.distances(transparent);
     // The box around the blocks that are not transparent, in index coordinates: a ray that
     // misses it sees nothing, one that hits it need not look before or after it.
-    IndexBox visible{{0.0, 0.0, 0.0}, {-1.0, -1.0, -1.0}};
+    IndexBox visible{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    bool anyVisible = false;
     {
         std::int64_t lowest[3] = {g.blocks[0], g.blocks[1], g.blocks[2]};
         std::int64_t highest[3] = {-1, -1, -1};
@@ -334,7 +335,8 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 }
             }
         }
-        if (highest[0] >= 0) {
+        anyVisible = highest[0] >= 0;
+        if (anyVisible) {
             for (int a = 0; a < 3; ++a) {
                 visible.lo[a] = static_cast<double>(lowest[a] * g.block);
                 visible.hi[a] = static_cast<double>((highest[a] + 1) * g.block);
@@ -466,7 +468,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             visibleEntry = std::max(visibleEntry, std::min(t0, t1));
             visibleExit = std::min(visibleExit, std::max(t0, t1));
         }
-        if (!(visibleExit > visibleEntry)) {
+        if (!anyVisible || !(visibleExit > visibleEntry)) {
             return;
         }
         const double perSample = 1.0 / dt;
