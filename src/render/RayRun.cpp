@@ -64,6 +64,28 @@ SEISVIEW_ALWAYS_INLINE bool classifiesTransparent(const RunInputs& in, std::uint
     return in.skipTransparent && code - in.transparentLow <= in.transparentSpan;
 }
 
+// Composites the samples of the batch whose bits are set in `visible`, lowest first, up to
+// `count`; the others add exact zeros. Returns how many samples it took: fewer than `count` when
+// the opacity reached the threshold.
+SEISVIEW_ALWAYS_INLINE int compositeLanes(const RunInputs& in, const std::uint32_t* code,
+                                          std::uint32_t visible, int count, float color[4]) {
+    if (visible == 0) {
+        return count;
+    }
+    Composite c(color);
+    while (visible != 0) {
+        const int i = __builtin_ctz(visible);
+        visible &= visible - 1;
+        c.add(in, code[i]);
+        if (c.a >= in.threshold) {
+            c.store(color);
+            return i + 1;
+        }
+    }
+    c.store(color);
+    return count;
+}
+
 // Composites up to `count` samples. Returns how many it took: fewer when the opacity reached
 // the threshold.
 SEISVIEW_ALWAYS_INLINE int compositeBatch(const RunInputs& in, const std::uint32_t* code, int count,
@@ -303,22 +325,7 @@ SEISVIEW_AVX2 inline std::uint32_t visibleSamples(const RunInputs& in, const std
 // compositeBatch, visiting only the samples that add something: their bits, lowest first.
 SEISVIEW_AVX2 inline int compositeVisible(const RunInputs& in, const std::uint32_t* code, int count,
                                           float color[4]) {
-    std::uint32_t visible = visibleSamples(in, code, count);
-    if (visible == 0) {
-        return count;
-    }
-    Composite c(color);
-    while (visible != 0) {
-        const int i = __builtin_ctz(visible);
-        visible &= visible - 1;
-        c.add(in, code[i]);
-        if (c.a >= in.threshold) {
-            c.store(color);
-            return i + 1;
-        }
-    }
-    c.store(color);
-    return count;
+    return compositeLanes(in, code, visibleSamples(in, code, count), count, color);
 }
 
 template <typename Code>
@@ -442,18 +449,7 @@ SEISVIEW_AVX512 inline int compositeVisible512(const RunInputs& in, __m512i batc
     }
     alignas(64) std::uint32_t code[16];
     _mm512_store_si512(code, batch);
-    Composite c(color);
-    while (visible != 0) {
-        const int i = __builtin_ctz(visible);
-        visible &= visible - 1;
-        c.add(in, code[i]);
-        if (c.a >= in.threshold) {
-            c.store(color);
-            return i + 1;
-        }
-    }
-    c.store(color);
-    return count;
+    return compositeLanes(in, code, visible, count, color);
 }
 
 template <typename Code>
