@@ -31,20 +31,24 @@ constexpr std::uint32_t kUnit = 1u << kFraction;
 constexpr std::uint64_t kHalf = kUnit >> 1;
 
 // The colour being composited, in locals: through a pointer, every sample would store and
-// reload it.
+// reload it. Kept as colour and transmittance (1 - opacity): from one sample to the next the
+// transmittance then takes one multiplication, where the opacity (a += (1 - a) alpha) takes a
+// subtraction, a multiplication and an addition.
 struct Composite {
     float r;
     float g;
     float b;
-    float a;
+    float transmittance;
 
-    explicit Composite(const float color[4]) : r(color[0]), g(color[1]), b(color[2]), a(color[3]) {}
+    explicit Composite(const float color[4])
+        : r(color[0]), g(color[1]), b(color[2]), transmittance(1.0f - color[3]) {}
     void store(float color[4]) const {
         color[0] = r;
         color[1] = g;
         color[2] = b;
-        color[3] = a;
+        color[3] = opacity();
     }
+    float opacity() const { return 1.0f - transmittance; }
     // One classified sample, front to back: the table is indexed by the code's position among
     // its entries and interpolated by the fraction.
     SEISVIEW_ALWAYS_INLINE void add(const RunInputs& in, std::uint32_t code) {
@@ -52,38 +56,16 @@ struct Composite {
         const float* e0 = in.table[position >> kFraction].data();
         const float* e1 = in.table[(position >> kFraction) + 1].data();
         const float f = static_cast<float>(position & (kUnit - 1)) * (1.0f / kUnit);
-        const float remaining = 1.0f - a;
-        r += remaining * (e0[0] + (e1[0] - e0[0]) * f);
-        g += remaining * (e0[1] + (e1[1] - e0[1]) * f);
-        b += remaining * (e0[2] + (e1[2] - e0[2]) * f);
-        a += remaining * (e0[3] + (e1[3] - e0[3]) * f);
+        const float alpha = e0[3] + (e1[3] - e0[3]) * f;
+        r += transmittance * (e0[0] + (e1[0] - e0[0]) * f);
+        g += transmittance * (e0[1] + (e1[1] - e0[1]) * f);
+        b += transmittance * (e0[2] + (e1[2] - e0[2]) * f);
+        transmittance *= 1.0f - alpha;
     }
 };
 
 SEISVIEW_ALWAYS_INLINE bool classifiesTransparent(const RunInputs& in, std::uint32_t code) {
     return in.skipTransparent && code - in.transparentLow <= in.transparentSpan;
-}
-
-// Composites the samples of the batch whose bits are set in `visible`, lowest first, up to
-// `count`; the others add exact zeros. Returns how many samples it took: fewer than `count` when
-// the opacity reached the threshold.
-SEISVIEW_ALWAYS_INLINE int compositeLanes(const RunInputs& in, const std::uint32_t* code,
-                                          std::uint32_t visible, int count, float color[4]) {
-    if (visible == 0) {
-        return count;
-    }
-    Composite c(color);
-    while (visible != 0) {
-        const int i = __builtin_ctz(visible);
-        visible &= visible - 1;
-        c.add(in, code[i]);
-        if (c.a >= in.threshold) {
-            c.store(color);
-            return i + 1;
-        }
-    }
-    c.store(color);
-    return count;
 }
 
 // Composites up to `count` samples. Returns how many it took: fewer when the opacity reached
@@ -98,7 +80,7 @@ SEISVIEW_ALWAYS_INLINE int compositeBatch(const RunInputs& in, const std::uint32
             continue;
         }
         c.add(in, sample);
-        if (c.a >= in.threshold) {
+        if (c.opacity() >= in.threshold) {
             break;
         }
     }
@@ -196,6 +178,53 @@ std::int64_t runPortable(const RunInputs& in, std::int64_t k, std::int64_t end, 
 
 #if SEISVIEW_AVX2_RUN
 #define SEISVIEW_AVX2 __attribute__((target("avx2")))
+
+// Composite with the colour's channels in one SSE vector: the same operations on each channel
+// in the same order, so the same colours, in half the instructions.
+struct CompositeSse {
+    __m128 rgb;            // the fourth lane is not used
+    __m128 transmittance;  // in every lane
+
+    explicit CompositeSse(const float color[4])
+        : rgb(_mm_loadu_ps(color)), transmittance(_mm_set1_ps(1.0f - color[3])) {}
+    void store(float color[4]) const {
+        _mm_storeu_ps(color, rgb);
+        color[3] = opacity();
+    }
+    float opacity() const { return 1.0f - _mm_cvtss_f32(transmittance); }
+    SEISVIEW_ALWAYS_INLINE void add(const RunInputs& in, std::uint32_t code) {
+        const std::uint32_t position = code >> in.tableShift;
+        const __m128 e0 = _mm_loadu_ps(in.table[position >> kFraction].data());
+        const __m128 e1 = _mm_loadu_ps(in.table[(position >> kFraction) + 1].data());
+        const __m128 f = _mm_set1_ps(static_cast<float>(position & (kUnit - 1)) * (1.0f / kUnit));
+        const __m128 sample = _mm_add_ps(e0, _mm_mul_ps(_mm_sub_ps(e1, e0), f));
+        rgb = _mm_add_ps(rgb, _mm_mul_ps(transmittance, sample));
+        const __m128 alpha = _mm_shuffle_ps(sample, sample, _MM_SHUFFLE(3, 3, 3, 3));
+        transmittance = _mm_mul_ps(transmittance, _mm_sub_ps(_mm_set1_ps(1.0f), alpha));
+    }
+};
+
+// Composites the samples of the batch whose bits are set in `visible`, lowest first, up to
+// `count`; the others add exact zeros. Returns how many samples it took: fewer than `count` when
+// the opacity reached the threshold.
+SEISVIEW_ALWAYS_INLINE int compositeLanes(const RunInputs& in, const std::uint32_t* code,
+                                          std::uint32_t visible, int count, float color[4]) {
+    if (visible == 0) {
+        return count;
+    }
+    CompositeSse c(color);
+    while (visible != 0) {
+        const int i = __builtin_ctz(visible);
+        visible &= visible - 1;
+        c.add(in, code[i]);
+        if (c.opacity() >= in.threshold) {
+            c.store(color);
+            return i + 1;
+        }
+    }
+    c.store(color);
+    return count;
+}
 
 // (a wa + b wb + 2^15) >> 16 in each 32-bit lane, through 64-bit products: the even lanes, then
 // the odd ones shifted down. The result fits 32 bits because wa + wb = 2^16.
