@@ -983,6 +983,9 @@ int run(const Options& options) {
                 o.blockSize = 4;
                 variants.push_back({"  (4^3 blocks)", o});
                 o = base;
+                o.blockSize = 8;
+                variants.push_back({"  (8^3 blocks)", o});
+                o = base;
                 o.blockSize = 16;
                 variants.push_back({"  (16^3 blocks)", o});
                 o = base;

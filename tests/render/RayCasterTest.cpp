@@ -100,6 +100,43 @@ volume::Volume brightSpotVolume(const volume::Dims& dims) {
     return volume::Volume::fromSamples(dims, std::move(samples));
 }
 
+TEST(RayCaster, BlockSizeFollowsTheTransferFunction) {
+    // A typical seismic function hides the amplitudes around zero, which every block spans:
+    // nothing to skip, so the coarse blocks (fewer block steps a ray). One that shows only a
+    // bright spot leaves most blocks transparent: the fine blocks, which skip more.
+    const volume::Dims dims{48, 40, 32};
+    const TransferFunction typical = seismicTransfer();
+    TransferFunction sparse = seismicTransfer();
+    sparse.opacity = {};
+    sparse.opacity.addPoint(1.2, 0.0);
+    sparse.opacity.addPoint(1.6, 0.8);
+    const Camera camera = obliqueCamera(dims);
+    const auto blockSizeOf = [&](RayCaster& caster, const TransferFunction& transfer,
+                                 RenderOptions options) {
+        RenderReport report;
+        const Image image = caster.render(camera, transfer, 40, 40, options, nullptr, &report);
+        return std::make_pair(report.blockSize, image.rgba);
+    };
+    RayCaster seismic(seismicVolume(dims), {});
+    RayCaster spot(brightSpotVolume(dims), {});
+    const auto [typicalBlock, typicalImage] = blockSizeOf(seismic, typical, {});
+    const auto [sparseBlock, sparseImage] = blockSizeOf(spot, sparse, {});
+    EXPECT_EQ(typicalBlock, 16);
+    EXPECT_EQ(sparseBlock, 8);
+    // The choice changes the work, never the image.
+    for (int block : {8, 16}) {
+        RenderOptions fixed;
+        fixed.blockSize = block;
+        EXPECT_EQ(blockSizeOf(seismic, typical, fixed).second, typicalImage) << block;
+        EXPECT_EQ(blockSizeOf(spot, sparse, fixed).second, sparseImage) << block;
+        EXPECT_EQ(blockSizeOf(spot, sparse, fixed).first, block);
+    }
+    // A function that hides nothing leaves nothing to skip either.
+    RenderOptions noSkipping;
+    noSkipping.emptySpaceSkipping = false;
+    EXPECT_EQ(blockSizeOf(spot, sparse, noSkipping).first, 16);
+}
+
 TEST(RayCaster, EmptySpaceSkippingChangesNothingButTheWork) {
     const volume::Dims dims{48, 40, 32};
     const auto volume = brightSpotVolume(dims);
@@ -115,7 +152,7 @@ TEST(RayCaster, EmptySpaceSkippingChangesNothingButTheWork) {
     Camera alongAxis = obliqueCamera(dims);
     alongAxis.position = alongAxis.focalPoint + Vec3{0.0, 0.0, 90.0};
     alongAxis.viewUp = {0.0, 1.0, 0.0};
-    for (int block : {2, 4, 8, 16}) {
+    for (int block : {2, 4, 8, 16, 24}) {  // 16 and 24 merged from the 8^3 grid
         for (const Camera& camera : {obliqueCamera(dims), behind, alongAxis}) {
             RenderOptions skip;
             skip.blockSize = block;

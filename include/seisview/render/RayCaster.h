@@ -19,7 +19,10 @@ struct RenderOptions {
     double sampleDistance = 0.0;       // world units along the ray; 0: half the smallest spacing
     double imageSampleDistance = 1.0;  // >= 1: one ray per this many pixels, filled in between
     double terminationOpacity = 0.99;  // a ray ends when its opacity reaches this
-    int blockSize = 8;                 // of the min-max grid: 8 or 16 voxels
+    /// Of the min-max grid, in voxels (at least 2). 0, the default: chosen for the transfer
+    /// function, 16 where fewer than a tenth of the 8^3 blocks are transparent (skipping could
+    /// save little there, and a ray steps through an eighth as many blocks), else 8.
+    int blockSize = 0;
     Quantization quantization = Quantization::Bits16;
     bool emptySpaceSkipping = true;
     /// Renders only the part of the volume inside this box (VTK's sub-volume cropping): rays

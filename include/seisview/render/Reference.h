@@ -42,6 +42,7 @@ struct RenderReport {
     std::uint64_t raysEndedEarly = 0;    // by the termination opacity
     std::uint64_t blocksLeapt = 0;       // leaps over a transparent block or an empty cube of them
     std::uint64_t runs = 0;              // stretches of visible blocks sampled in one go
+    int blockSize = 0;                   // of the min-max grid the ray caster used (0: none)
     std::vector<double> threadSeconds;   // busy time of each worker
 };
 
