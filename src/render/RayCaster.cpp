@@ -402,9 +402,14 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const RayGenerator rays(camera, width, height);
     const int tilesX = (rayWidth + kTile - 1) / kTile;
     const int tilesY = (rayHeight + kTile - 1) / kTile;
-    std::vector<RenderReport> reports(pool_.size());
+    // A report a worker, each on cache lines of its own: the counters change every run, and
+    // neighbouring reports sharing a line cost each worker its line at every change.
+    struct alignas(64) WorkerReport {
+        RenderReport counts;
+    };
+    std::vector<WorkerReport> reports(pool_.size());
     for (auto& r : reports) {
-        r.threadSeconds.assign(1, 0.0);
+        r.counts.threadSeconds.assign(1, 0.0);
     }
 
     const std::int64_t n[3] = {dims.samples, dims.crosslines, dims.inlines};
@@ -755,7 +760,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
 
     pool_.run(static_cast<std::int64_t>(tilesX) * tilesY, [&](std::int64_t tile, unsigned worker) {
         const auto started = std::chrono::steady_clock::now();
-        RenderReport& r = reports[worker];
+        RenderReport& r = reports[worker].counts;
         const int x0 = static_cast<int>(tile % tilesX) * kTile;
         const int y0 = static_cast<int>(tile / tilesX) * kTile;
         for (int y = y0; y < std::min(y0 + kTile, rayHeight); ++y) {
@@ -779,7 +784,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     if (report != nullptr) {
         *report = {};
         report->blockSize = g.block;
-        for (const RenderReport& r : reports) {
+        for (const auto& [r] : reports) {
             report->rays += r.rays;
             report->raysHit += r.raysHit;
             report->samples += r.samples;
