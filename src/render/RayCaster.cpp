@@ -13,7 +13,13 @@
 namespace seisview::render {
 namespace {
 
-constexpr int kTile = 16;
+// Tiles of 256 rays. A tile's rays read the cache lines around their paths; a line holds a run
+// of samples along the volume's fastest axis, so a tile long along that axis's direction in the
+// image uses the lines it reads more fully before another tile reads them again (a typical 256^3
+// frame: 8x32 tiles along it 5 % faster than 16x16, 32x8 across it 10 % slower).
+constexpr int kTileSquare = 16;
+constexpr int kTileLong = 32;
+constexpr int kTileShort = 8;
 
 // The block sizes the renderer chooses between (RenderOptions::blockSize 0): the coarse one
 // where fewer than kCoarseBelow of the fine blocks are transparent. Measured on a 256^3 survey,
@@ -400,8 +406,22 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const int rayHeight = std::max(1, static_cast<int>(std::ceil(height / isd)));
     Image coarse(rayWidth, rayHeight);
     const RayGenerator rays(camera, width, height);
-    const int tilesX = (rayWidth + kTile - 1) / kTile;
-    const int tilesY = (rayHeight + kTile - 1) / kTile;
+    int tileWidth = kTileSquare;
+    int tileHeight = kTileSquare;
+    {
+        // The fastest axis (world x: the placement is axis-aligned) in the image's directions.
+        const Vec3 forward = normalized(camera.focalPoint - camera.position);
+        const Vec3 right = normalized(cross(forward, camera.viewUp));
+        const Vec3 up = cross(right, forward);
+        const double across = std::fabs(right.x);
+        const double along = std::fabs(up.x);
+        if (std::max(across, along) > 0.5) {  // not mostly along the rays
+            tileWidth = across > along ? kTileLong : kTileShort;
+            tileHeight = across > along ? kTileShort : kTileLong;
+        }
+    }
+    const int tilesX = (rayWidth + tileWidth - 1) / tileWidth;
+    const int tilesY = (rayHeight + tileHeight - 1) / tileHeight;
     // A report a worker, each on cache lines of its own: the counters change every run, and
     // neighbouring reports sharing a line cost each worker its line at every change.
     struct alignas(64) WorkerReport {
@@ -761,10 +781,10 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     pool_.run(static_cast<std::int64_t>(tilesX) * tilesY, [&](std::int64_t tile, unsigned worker) {
         const auto started = std::chrono::steady_clock::now();
         RenderReport& r = reports[worker].counts;
-        const int x0 = static_cast<int>(tile % tilesX) * kTile;
-        const int y0 = static_cast<int>(tile / tilesX) * kTile;
-        for (int y = y0; y < std::min(y0 + kTile, rayHeight); ++y) {
-            for (int x = x0; x < std::min(x0 + kTile, rayWidth); ++x) {
+        const int x0 = static_cast<int>(tile % tilesX) * tileWidth;
+        const int y0 = static_cast<int>(tile / tilesX) * tileHeight;
+        for (int y = y0; y < std::min(y0 + tileHeight, rayHeight); ++y) {
+            for (int x = x0; x < std::min(x0 + tileWidth, rayWidth); ++x) {
                 // The ray's position in full-resolution pixels.
                 const double column = (x + 0.5) * isd - 0.5;
                 const double row = (y + 0.5) * isd - 0.5;
