@@ -13,12 +13,13 @@
 namespace seisview::render {
 namespace {
 
-// Tiles of 256 rays. A tile's rays read the cache lines around their paths; a line holds a run
-// of samples along the volume's fastest axis, so a tile long along that axis's direction in the
-// image uses the lines it reads more fully before another tile reads them again (a typical 256^3
-// frame: 8x32 tiles along it 5 % faster than 16x16, 32x8 across it 10 % slower).
+// A tile's rays read the cache lines around their paths; a line holds a run of samples along
+// the volume's fastest axis, so a tile long along that axis's direction in the image uses the
+// lines it reads more fully before another tile reads them again. Typical 256^3 frames, against
+// 16x16 tiles: 8x128 along the axis 7-13 % faster at 1024^2 and 512^2, 32x8 across it 10 %
+// slower (8x32 along it: 5 %). Square tiles where the axis runs mostly along the rays.
 constexpr int kTileSquare = 16;
-constexpr int kTileLong = 32;
+constexpr int kTileLong = 128;
 constexpr int kTileShort = 8;
 
 // The block sizes the renderer chooses between (RenderOptions::blockSize 0): the coarse one
