@@ -342,8 +342,8 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const Quantization q = options.quantization;
     const QuantizedVolume* codes =
         q == Quantization::Float ? nullptr : &quantized(q == Quantization::Bits8 ? 8 : 16);
-    const Grid* fine = &grid(q, kFineBlock);
-    const Classification table = classify(transfer, fine->mapping, dt);
+    const Grid* chosen = &grid(q, options.blockSize == 0 ? kFineBlock : options.blockSize);
+    const Classification table = classify(transfer, chosen->mapping, dt);
     // Transparent blocks for this opacity function: O(blocks) with the prefix counts.
     const auto transparentBlocks = [&](const Grid& grid) {
         std::vector<std::uint8_t> transparent(grid.low.size(), 0);
@@ -355,19 +355,14 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
         }
         return transparent;
     };
-    std::vector<std::uint8_t> transparent;
-    const Grid* chosen = fine;
+    std::vector<std::uint8_t> transparent = transparentBlocks(*chosen);
     if (options.blockSize == 0) {
-        transparent = transparentBlocks(*fine);
         const auto skippable = std::count(transparent.begin(), transparent.end(), 1);
         if (static_cast<double>(skippable) <
             kCoarseBelow * static_cast<double>(transparent.size())) {
             chosen = &grid(q, kCoarseBlock);
             transparent = transparentBlocks(*chosen);
         }
-    } else {
-        chosen = &grid(q, options.blockSize);
-        transparent = transparentBlocks(*chosen);
     }
     const Grid& g = *chosen;
     // How many blocks around each transparent one are transparent too: what a ray may leap.
