@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include <unistd.h>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -205,6 +211,156 @@ QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadP
     }
     for (std::uint64_t count : nonFinite) {
         nonFinite_ += count;
+    }
+}
+
+}  // namespace seisview::render
+
+// The cache file: a header of fixed fields in this machine's (little-endian) byte order, the
+// key, then the codes with their zeroed padding, as the copy holds them.
+namespace seisview::render {
+namespace {
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the cache format is little-endian");
+constexpr char kCacheMagic[8] = {'S', 'V', 'Q', 'C', 'O', 'D', 'E', '1'};
+// Read and written in chunks, with progress and cancel between them.
+constexpr std::uint64_t kCacheChunkBytes = std::uint64_t{1} << 24;
+
+template <typename T>
+void put(std::string& bytes, const T& value) {
+    bytes.append(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+template <typename T>
+bool get(std::istream& in, T& value) {
+    return static_cast<bool>(in.read(reinterpret_cast<char*>(&value), sizeof(T)));
+}
+
+std::string cacheHeader(const volume::Dims& dims, int bits, const CodeMapping& mapping,
+                        std::uint64_t nonFinite, const std::string& key) {
+    std::string bytes(kCacheMagic, sizeof(kCacheMagic));
+    put(bytes, static_cast<std::uint32_t>(bits));
+    put(bytes, mapping.maxCode);
+    put(bytes, dims.samples);
+    put(bytes, dims.crosslines);
+    put(bytes, dims.inlines);
+    put(bytes, mapping.offset);
+    put(bytes, mapping.scale);
+    put(bytes, nonFinite);
+    put(bytes, static_cast<std::uint64_t>(key.size()));
+    bytes += key;
+    return bytes;
+}
+
+}  // namespace
+
+std::unique_ptr<QuantizedVolume> QuantizedVolume::readCache(const std::string& file,
+                                                            const std::string& key,
+                                                            const volume::Dims& dims, int bits,
+                                                            const QuantizeProgress& progress) {
+    if (bits != 8 && bits != 16) {
+        throw std::invalid_argument("quantisation is 8 or 16 bits");
+    }
+    std::ifstream in(file, std::ios::binary);
+    char magic[sizeof(kCacheMagic)] = {};
+    std::uint32_t storedBits = 0;
+    CodeMapping mapping;
+    volume::Dims stored{};
+    std::uint64_t nonFinite = 0;
+    std::uint64_t keyLength = 0;
+    if (!in.read(magic, sizeof(magic)) || !std::equal(magic, magic + sizeof(magic), kCacheMagic) ||
+        !get(in, storedBits) || !get(in, mapping.maxCode) || !get(in, stored.samples) ||
+        !get(in, stored.crosslines) || !get(in, stored.inlines) || !get(in, mapping.offset) ||
+        !get(in, mapping.scale) || !get(in, nonFinite) || !get(in, keyLength)) {
+        return nullptr;  // missing, or not a cache this seisview wrote
+    }
+    const auto expectedMaxCode = static_cast<std::uint32_t>((1u << bits) - 1u);
+    if (storedBits != static_cast<std::uint32_t>(bits) || mapping.maxCode != expectedMaxCode ||
+        stored.samples != dims.samples || stored.crosslines != dims.crosslines ||
+        stored.inlines != dims.inlines || keyLength != key.size() ||
+        !(std::isfinite(mapping.offset) && std::isfinite(mapping.scale) && mapping.scale >= 0.0)) {
+        return nullptr;
+    }
+    std::string storedKey(key.size(), '\0');
+    if (!in.read(storedKey.data(), static_cast<std::streamsize>(storedKey.size())) ||
+        storedKey != key) {
+        return nullptr;  // built from another volume, or from this one before it changed
+    }
+    const std::uint64_t n = dims.count();
+    const std::uint64_t codeBytes =
+        (n + detail::kCodePadding) * static_cast<std::uint64_t>(bits / 8);
+    std::error_code error;
+    const std::uint64_t header = cacheHeader(dims, bits, mapping, nonFinite, key).size();
+    if (std::filesystem::file_size(file, error) != header + codeBytes || error) {
+        return nullptr;  // truncated or extended
+    }
+    auto copy = std::unique_ptr<QuantizedVolume>(new QuantizedVolume(dims, bits));
+    copy->mapping_ = mapping;
+    copy->nonFinite_ = nonFinite;
+    copy->fromCache_ = true;
+    const auto read = [&](auto& storage) {
+        using Code = std::remove_reference_t<decltype(storage[0])>;
+        storage.reset(new Code[n + detail::kCodePadding]);
+        adviseHugePages(storage.get(), codeBytes);
+        char* out = reinterpret_cast<char*>(storage.get());
+        for (std::uint64_t done = 0; done < codeBytes;) {
+            const std::uint64_t chunk = std::min(kCacheChunkBytes, codeBytes - done);
+            if (!in.read(out + done, static_cast<std::streamsize>(chunk))) {
+                return false;
+            }
+            done += chunk;
+            if (progress && !progress(static_cast<double>(done) / static_cast<double>(codeBytes))) {
+                throw QuantizationCancelled();
+            }
+        }
+        // The runs read past the last code: the padding is zero whatever the file says.
+        std::fill(storage.get() + n, storage.get() + n + detail::kCodePadding, Code{0});
+        return true;
+    };
+    const bool whole = bits == 8 ? read(copy->codes8_) : read(copy->codes16_);
+    return whole ? std::move(copy) : nullptr;
+}
+
+void QuantizedVolume::writeCache(const std::string& file, const std::string& key) const {
+    namespace fs = std::filesystem;
+    const fs::path target(file);
+    std::error_code error;
+    if (target.has_parent_path()) {
+        fs::create_directories(target.parent_path(), error);
+        if (error) {
+            throw std::runtime_error(target.parent_path().string() +
+                                     ": cannot make the cache folder: " + error.message());
+        }
+    }
+    // A name of this process's own, so that two writers never share a temporary file.
+    static std::atomic<unsigned> writes{0};
+    fs::path temporary = target;
+    temporary += ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(writes++);
+    const std::string header = cacheHeader(dims_, bits_, mapping_, nonFinite_, key);
+    const char* codes = bits_ == 8 ? reinterpret_cast<const char*>(codes8_.get())
+                                   : reinterpret_cast<const char*>(codes16_.get());
+    const std::uint64_t codeBytes =
+        (dims_.count() + detail::kCodePadding) * static_cast<std::uint64_t>(bits_ / 8);
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out.write(header.data(), static_cast<std::streamsize>(header.size()));
+        for (std::uint64_t done = 0; out && done < codeBytes;) {
+            const std::uint64_t chunk = std::min(kCacheChunkBytes, codeBytes - done);
+            out.write(codes + done, static_cast<std::streamsize>(chunk));
+            done += chunk;
+        }
+        out.close();
+        if (!out) {
+            fs::remove(temporary, error);
+            throw std::runtime_error(file + ": cannot write the quantised copy's cache");
+        }
+    }
+    fs::rename(temporary, target, error);
+    if (error) {
+        const std::string reason = error.message();
+        fs::remove(temporary, error);
+        throw std::runtime_error(file +
+                                 ": cannot put the quantised copy's cache in place: " + reason);
     }
 }
 

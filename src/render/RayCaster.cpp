@@ -4,8 +4,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "EmptySpace.h"
 #include "RayRun.h"
@@ -187,7 +189,16 @@ RayCaster::RayCaster(volume::Volume volume, Placement placement, unsigned thread
     }
 }
 
-RayCaster::~RayCaster() = default;
+RayCaster::~RayCaster() {
+    finishCacheWrites();
+}
+
+void RayCaster::finishCacheWrites() {
+    std::lock_guard<std::mutex> lock(writerMutex_);
+    if (cacheWriter_.joinable()) {
+        cacheWriter_.join();
+    }
+}
 
 RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double stillSeconds,
                                             double budgetSeconds) const {
@@ -213,10 +224,42 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
 const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& progress) {
     std::lock_guard<std::mutex> lock(cacheMutex_);
     auto& slot = quantized_[bits];
+    if (slot) {
+        return *slot;
+    }
+    const auto& cache = volume_.derivedCache();
+    if (!cache) {
+        slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_, progress);
+        return *slot;
+    }
+    const std::string file =
+        (std::filesystem::path(cache->folder) / ("quantized-" + std::to_string(bits) + ".bin"))
+            .string();
+    slot = QuantizedVolume::readCache(file, cache->key, volume_.dims(), bits, progress);
     if (!slot) {
         slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_, progress);
+        // Written while the first frames render (a copy of a large survey takes seconds to
+        // write); the copy lives as long as the caster, which waits for the write.
+        std::lock_guard<std::mutex> writing(writerMutex_);
+        if (cacheWriter_.joinable()) {
+            cacheWriter_.join();
+        }
+        cacheWriter_ = std::thread([this, copy = slot.get(), file, key = cache->key] {
+            try {
+                copy->writeCache(file, key);
+            } catch (const std::exception& e) {
+                // The cache only saves time: a work area that cannot take it still renders.
+                const std::lock_guard<std::mutex> problem(problemMutex_);
+                cacheProblem_ = e.what();
+            }
+        });
     }
     return *slot;
+}
+
+std::string RayCaster::cacheProblem() const {
+    std::lock_guard<std::mutex> lock(problemMutex_);
+    return cacheProblem_;
 }
 
 void RayCaster::prepare(Quantization quantization, int blockSize,

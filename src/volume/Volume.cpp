@@ -48,6 +48,12 @@ Volume Volume::fromSamples(const Dims& dims, std::vector<float> samples) {
     return v;
 }
 
+Volume Volume::withDerivedCache(DerivedCache cache) const {
+    Volume volume = *this;
+    volume.derivedCache_ = std::move(cache);
+    return volume;
+}
+
 Volume Volume::mapFile(const std::string& path, std::uint64_t offset, const Dims& dims) {
     if (!dims.valid()) {
         throw VolumeError(path + ": a volume of " + std::to_string(dims.samples) + " x " +

@@ -38,6 +38,20 @@ OpenWorkArea openWorkArea(const std::string& folder) {
                                                       std::to_string(dims.count()) +
                                                       " samples the manifest describes");
     }
+    // Derived copies live in the work area's cache folder, keyed by the volume file as it is
+    // now: a file converted again (or touched) has another size or time, and the caches
+    // built from the old one are not used.
+    std::error_code error;
+    const auto modified = std::filesystem::last_write_time(volumePath, error);
+    const auto size = std::filesystem::file_size(volumePath, error);
+    if (!error) {
+        area.volume = area.volume.withDerivedCache(
+            {(base / kDerivedCacheFolder).string(),
+             m.volume.path + " " + std::to_string(size) + " bytes, modified " +
+                 std::to_string(modified.time_since_epoch().count()) + ", samples at " +
+                 std::to_string(m.volume.offset) + ", " + std::to_string(dims.samples) + " x " +
+                 std::to_string(dims.crosslines) + " x " + std::to_string(dims.inlines)});
+    }
     const auto maskPath = base / m.traceMaskPath;
     std::ifstream mask(maskPath, std::ios::binary);
     area.traceMask.assign(std::istreambuf_iterator<char>(mask), std::istreambuf_iterator<char>());

@@ -1,6 +1,6 @@
 add_executable(render_tests BigVolumeTest.cpp CameraWindowCenterTest.cpp EmptySpaceTest.cpp
-                            QuantizeProgressTest.cpp RayCasterTest.cpp RayRunTest.cpp ReferenceTest.cpp
-                            TransferFunctionTest.cpp)
+                            QuantizeProgressTest.cpp QuantizedCacheTest.cpp RayCasterTest.cpp
+                            RayRunTest.cpp ReferenceTest.cpp TransferFunctionTest.cpp)
 # RayRunTest reaches the ray caster's internal hot loop (src/render/RayRun.h).
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 target_link_libraries(render_tests PRIVATE seisview::render seisview_test_support GTest::gtest_main)

@@ -7,8 +7,10 @@
 #include <unistd.h>
 
 #include <cfloat>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -111,6 +113,29 @@ TEST(Convert, HolesAreFilledWithZeroAndRecorded) {
     EXPECT_EQ(area.traceMask[1 * 5 + 2], 0);
     EXPECT_EQ(area.traceMask[3 * 5 + 4], 0);
     EXPECT_EQ(std::count(area.traceMask.begin(), area.traceMask.end(), 1), 18);
+}
+
+TEST(Convert, AnOpenedWorkAreaCachesDerivedCopiesInItsCacheFolder) {
+    TempDir dir;
+    segy::writeSyntheticSurvey((dir / "s.sgy").string(), smallSpec());
+    const std::string wa = (dir / "wa").string();
+    const Manifest m = convertToWorkArea((dir / "s.sgy").string(), wa).manifest;
+    const volume::OpenWorkArea area = volume::openWorkArea(wa);
+    ASSERT_TRUE(area.volume.derivedCache().has_value());
+    EXPECT_EQ(std::filesystem::path(area.volume.derivedCache()->folder),
+              dir / "wa" / volume::kDerivedCacheFolder);
+    const std::string key = area.volume.derivedCache()->key;
+    EXPECT_NE(key.find(m.volume.path), std::string::npos) << key;
+    // Opened again, the same key: the caches stay good.
+    EXPECT_EQ(volume::openWorkArea(wa).volume.derivedCache()->key, key);
+    // The volume file written again (here: its time changed), another key: caches built from
+    // the old samples are not used.
+    const auto volumeFile = dir / "wa" / m.volume.path;
+    std::filesystem::last_write_time(
+        volumeFile, std::filesystem::last_write_time(volumeFile) + std::chrono::seconds(5));
+    EXPECT_NE(volume::openWorkArea(wa).volume.derivedCache()->key, key);
+    // Nothing was written by opening: the cache folder appears with the first cache.
+    EXPECT_FALSE(std::filesystem::exists(dir / "wa" / volume::kDerivedCacheFolder));
 }
 
 TEST(Convert, DecreasingLinesKeepTheirFileOrder) {

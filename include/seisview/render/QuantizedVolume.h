@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "seisview/volume/Volume.h"
@@ -65,11 +66,28 @@ class QuantizedVolume {
     const std::uint8_t* codes8() const { return codes8_.get(); }
     const std::uint16_t* codes16() const { return codes16_.get(); }
 
+    /// Reads the copy that writeCache left in `file` for these dimensions, bits and key: null
+    /// where the file is missing, stale (another key or shape) or not what writeCache writes
+    /// (truncated, foreign). Progress and cancel as for the constructor (one pass).
+    static std::unique_ptr<QuantizedVolume> readCache(const std::string& file,
+                                                      const std::string& key,
+                                                      const volume::Dims& dims, int bits,
+                                                      const QuantizeProgress& progress = {});
+    /// Writes the copy and `key` to `file` (its folder made where missing) through a temporary
+    /// file renamed into place: a crash leaves the old file or none, never half of one. Throws
+    /// std::runtime_error naming the file.
+    void writeCache(const std::string& file, const std::string& key) const;
+    /// Whether this copy was read from a cache rather than made from the volume.
+    bool fromCache() const { return fromCache_; }
+
   private:
+    QuantizedVolume(const volume::Dims& dims, int bits) : dims_(dims), bits_(bits) {}
+
     volume::Dims dims_;
     int bits_;
     CodeMapping mapping_;
     std::uint64_t nonFinite_ = 0;
+    bool fromCache_ = false;
     std::unique_ptr<std::uint8_t[]> codes8_;
     std::unique_ptr<std::uint16_t[]> codes16_;
 };

@@ -8,6 +8,8 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
+#include <thread>
 
 #include "seisview/render/QuantizedVolume.h"
 #include "seisview/render/Reference.h"
@@ -67,8 +69,15 @@ class RayCaster {
                                      double budgetSeconds) const;
 
     /// The quantised copy, made on first use and kept (`progress`: see QuantizeProgress; a
-    /// cancelled copy is not kept).
+    /// cancelled copy is not kept). Where the volume has a derived cache (a work area's), the
+    /// copy is read from it when it is current, else made and written there on a thread of its
+    /// own while rendering goes on.
     const QuantizedVolume& quantized(int bits, const QuantizeProgress& progress = {});
+    /// Waits for the write to the derived cache under way, if any (the destructor does too).
+    void finishCacheWrites();
+    /// Why the last finished write to the volume's derived cache failed (the copy is used all
+    /// the same); empty where none did.
+    std::string cacheProblem() const;
     /// Makes now what the first render with these settings would: the quantised copy (with
     /// progress and cancel) and the min-max grid. Safe on another thread than render's.
     void prepare(Quantization quantization, int blockSize, const QuantizeProgress& progress = {});
@@ -82,7 +91,11 @@ class RayCaster {
     volume::Volume volume_;
     Placement placement_;
     ThreadPool pool_;
-    std::mutex cacheMutex_;
+    mutable std::mutex cacheMutex_;
+    std::mutex writerMutex_;
+    std::thread cacheWriter_;
+    mutable std::mutex problemMutex_;
+    std::string cacheProblem_;
     std::map<int, std::unique_ptr<QuantizedVolume>> quantized_;
     std::map<std::pair<int, int>, std::unique_ptr<Grid>> grids_;
 };

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +31,14 @@ struct Dims {
     bool valid() const;
 };
 
+/// Where representations derived from a volume (the ray caster's quantised copy) may be kept
+/// between runs, and what says they were built from it: a cache whose key differs is stale.
+struct DerivedCache {
+    std::string folder;  // made on the first write; may be deleted at any time
+    std::string key;     // the source's identity (for a work area: its volume file's size,
+                         // modification time, data offset and dimensions)
+};
+
 class Volume {
   public:
     Volume() = default;
@@ -42,6 +51,12 @@ class Volume {
     const float* data() const { return data_; }
     bool isMapped() const { return mapping_ != nullptr; }
     bool empty() const { return data_ == nullptr; }
+
+    /// Where derived representations of these samples may be cached; none for a volume that
+    /// nothing on disk stands behind.
+    const std::optional<DerivedCache>& derivedCache() const { return derivedCache_; }
+    /// The same samples, with their derived representations cached at `cache`.
+    Volume withDerivedCache(DerivedCache cache) const;
 
     std::uint64_t index(std::int64_t sample, std::int64_t crossline,
                         std::int64_t inlineIndex) const {
@@ -83,6 +98,7 @@ class Volume {
     const float* data_ = nullptr;
     std::shared_ptr<const std::vector<float>> memory_;
     std::shared_ptr<const Mapping> mapping_;
+    std::optional<DerivedCache> derivedCache_;
 };
 
 }  // namespace seisview::volume

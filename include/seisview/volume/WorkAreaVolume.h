@@ -16,8 +16,12 @@ struct OpenWorkArea {
     std::vector<std::uint8_t> traceMask;  // crossline fastest; 1 where a trace was present
 };
 
-/// Opens a work area: reads the manifest and the trace mask and maps the volume. Reads no
-/// samples. Throws workarea::WorkAreaError or VolumeError naming the file.
+/// The folder of a work area that holds caches of derived representations (see DerivedCache).
+constexpr const char* kDerivedCacheFolder = "cache";
+
+/// Opens a work area: reads the manifest and the trace mask and maps the volume (with its
+/// derived cache in the work area's cache folder). Reads no samples. Throws
+/// workarea::WorkAreaError or VolumeError naming the file.
 OpenWorkArea openWorkArea(const std::string& folder);
 
 }  // namespace seisview::volume
