@@ -12,12 +12,11 @@
 #include <string>
 #include <type_traits>
 
-#include <unistd.h>
-
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
 
+#include "CacheFile.h"
 #include "RayRun.h"
 #include "seisview/render/ThreadPool.h"
 
@@ -322,46 +321,19 @@ std::unique_ptr<QuantizedVolume> QuantizedVolume::readCache(const std::string& f
 }
 
 void QuantizedVolume::writeCache(const std::string& file, const std::string& key) const {
-    namespace fs = std::filesystem;
-    const fs::path target(file);
-    std::error_code error;
-    if (target.has_parent_path()) {
-        fs::create_directories(target.parent_path(), error);
-        if (error) {
-            throw std::runtime_error(target.parent_path().string() +
-                                     ": cannot make the cache folder: " + error.message());
-        }
-    }
-    // A name of this process's own, so that two writers never share a temporary file.
-    static std::atomic<unsigned> writes{0};
-    fs::path temporary = target;
-    temporary += ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(writes++);
     const std::string header = cacheHeader(dims_, bits_, mapping_, nonFinite_, key);
     const char* codes = bits_ == 8 ? reinterpret_cast<const char*>(codes8_.get())
                                    : reinterpret_cast<const char*>(codes16_.get());
     const std::uint64_t codeBytes =
         (dims_.count() + detail::kCodePadding) * static_cast<std::uint64_t>(bits_ / 8);
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    detail::writeFileAtomically(file, "the quantised copy's cache", [&](std::ostream& out) {
         out.write(header.data(), static_cast<std::streamsize>(header.size()));
         for (std::uint64_t done = 0; out && done < codeBytes;) {
             const std::uint64_t chunk = std::min(kCacheChunkBytes, codeBytes - done);
             out.write(codes + done, static_cast<std::streamsize>(chunk));
             done += chunk;
         }
-        out.close();
-        if (!out) {
-            fs::remove(temporary, error);
-            throw std::runtime_error(file + ": cannot write the quantised copy's cache");
-        }
-    }
-    fs::rename(temporary, target, error);
-    if (error) {
-        const std::string reason = error.message();
-        fs::remove(temporary, error);
-        throw std::runtime_error(file +
-                                 ": cannot put the quantised copy's cache in place: " + reason);
-    }
+    });
 }
 
 }  // namespace seisview::render

@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <thread>
 
+#include "CacheFile.h"
 #include "EmptySpace.h"
 #include "RayRun.h"
 
@@ -221,6 +223,97 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
     return fast;
 }
 
+namespace {
+
+// The grid cache file: magic, then fixed fields in this machine's (little-endian) byte order,
+// the key, then the blocks' lowest codes, highest codes (float32) and non-finite flags.
+constexpr char kGridMagic[8] = {'S', 'V', 'G', 'R', 'I', 'D', '0', '1'};
+
+template <typename T>
+void putValue(std::ostream& out, const T& value) {
+    out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+template <typename T>
+bool getValue(std::istream& in, T& value) {
+    return static_cast<bool>(in.read(reinterpret_cast<char*>(&value), sizeof(T)));
+}
+
+}  // namespace
+
+std::unique_ptr<RayCaster::Grid> RayCaster::readGrid(const std::string& file,
+                                                     const std::string& key,
+                                                     Quantization quantization, int blockSize,
+                                                     const volume::Dims& dims,
+                                                     const QuantizedVolume* codes) {
+    std::ifstream in(file, std::ios::binary);
+    char magic[sizeof(kGridMagic)] = {};
+    std::int32_t storedQuantization = -1;
+    std::int32_t storedBlock = 0;
+    auto g = std::make_unique<Grid>();
+    std::uint64_t keyLength = 0;
+    if (!in.read(magic, sizeof(magic)) || !std::equal(magic, magic + sizeof(magic), kGridMagic) ||
+        !getValue(in, storedQuantization) || !getValue(in, storedBlock) ||
+        !getValue(in, g->blocks[0]) || !getValue(in, g->blocks[1]) || !getValue(in, g->blocks[2]) ||
+        !getValue(in, g->mapping.offset) || !getValue(in, g->mapping.scale) ||
+        !getValue(in, g->mapping.maxCode) || !getValue(in, keyLength) || keyLength != key.size()) {
+        return nullptr;
+    }
+    std::string storedKey(key.size(), '\0');
+    if (!in.read(storedKey.data(), static_cast<std::streamsize>(storedKey.size())) ||
+        storedKey != key || storedQuantization != static_cast<std::int32_t>(quantization) ||
+        storedBlock != blockSize) {
+        return nullptr;
+    }
+    const std::int64_t n[3] = {dims.samples, dims.crosslines, dims.inlines};
+    for (int a = 0; a < 3; ++a) {
+        if (g->blocks[a] != std::max<std::int64_t>(1, (n[a] - 1 + blockSize - 1) / blockSize)) {
+            return nullptr;
+        }
+    }
+    // Its codes must mean what the quantised copy's mean.
+    if (codes != nullptr && (g->mapping.offset != codes->mapping().offset ||
+                             g->mapping.scale != codes->mapping().scale ||
+                             g->mapping.maxCode != codes->mapping().maxCode)) {
+        return nullptr;
+    }
+    const auto count = static_cast<std::size_t>(g->blocks[0] * g->blocks[1] * g->blocks[2]);
+    g->block = blockSize;
+    g->low.resize(count);
+    g->high.resize(count);
+    g->nonFinite.resize(count);
+    in.read(reinterpret_cast<char*>(g->low.data()), static_cast<std::streamsize>(count * 4));
+    in.read(reinterpret_cast<char*>(g->high.data()), static_cast<std::streamsize>(count * 4));
+    in.read(reinterpret_cast<char*>(g->nonFinite.data()), static_cast<std::streamsize>(count));
+    if (!in || in.peek() != std::char_traits<char>::eof()) {
+        return nullptr;  // cut short, or longer than a grid of this shape
+    }
+    return g;
+}
+
+void RayCaster::writeGrid(const std::string& file, const std::string& key,
+                          Quantization quantization, const Grid& g) {
+    detail::writeFileAtomically(file, "the min-max grid's cache", [&](std::ostream& out) {
+        out.write(kGridMagic, sizeof(kGridMagic));
+        putValue(out, static_cast<std::int32_t>(quantization));
+        putValue(out, static_cast<std::int32_t>(g.block));
+        for (const std::int64_t blocks : g.blocks) {
+            putValue(out, blocks);
+        }
+        putValue(out, g.mapping.offset);
+        putValue(out, g.mapping.scale);
+        putValue(out, g.mapping.maxCode);
+        putValue(out, static_cast<std::uint64_t>(key.size()));
+        out.write(key.data(), static_cast<std::streamsize>(key.size()));
+        out.write(reinterpret_cast<const char*>(g.low.data()),
+                  static_cast<std::streamsize>(g.low.size() * 4));
+        out.write(reinterpret_cast<const char*>(g.high.data()),
+                  static_cast<std::streamsize>(g.high.size() * 4));
+        out.write(reinterpret_cast<const char*>(g.nonFinite.data()),
+                  static_cast<std::streamsize>(g.nonFinite.size()));
+    });
+}
+
 const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& progress) {
     std::lock_guard<std::mutex> lock(cacheMutex_);
     auto& slot = quantized_[bits];
@@ -283,6 +376,33 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
     if (slot) {
         return *slot;
     }
+    // Grids made by a pass over the volume are kept in its derived cache (merged ones cost
+    // O(blocks) and are not), and read back while their key holds.
+    const auto& cache = volume_.derivedCache();
+    const bool cacheable = cache.has_value() && fine == nullptr;
+    const std::string file = cacheable ? (std::filesystem::path(cache->folder) /
+                                          ("grid-" + std::string(quantizationName(quantization)) +
+                                           "-" + std::to_string(blockSize) + ".bin"))
+                                             .string()
+                                       : std::string();
+    if (cacheable) {
+        slot = readGrid(file, cache->key, quantization, blockSize, volume_.dims(), codes);
+        if (slot) {
+            return *slot;
+        }
+    }
+    const auto keep = [&](std::unique_ptr<Grid> made) -> const Grid& {
+        if (cacheable) {
+            try {
+                writeGrid(file, cache->key, quantization, *made);
+            } catch (const std::exception& e) {
+                const std::lock_guard<std::mutex> problem(problemMutex_);
+                cacheProblem_ = e.what();
+            }
+        }
+        slot = std::move(made);
+        return *slot;
+    };
     auto g = std::make_unique<Grid>();
     g->block = blockSize;
     const volume::Dims& d = volume_.dims();
@@ -328,8 +448,7 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
             codes->bits() == 8 ? reduceBlocks(codes->codes8(), n, bz, *g)
                                : reduceBlocks(codes->codes16(), n, bz, *g);
         });
-        slot = std::move(g);
-        return *slot;
+        return keep(std::move(g));
     }
     for (std::int64_t bz = 0; bz < g->blocks[2]; ++bz) {
         for (std::int64_t by = 0; by < g->blocks[1]; ++by) {
@@ -362,8 +481,7 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
             }
         }
     }
-    slot = std::move(g);
-    return *slot;
+    return keep(std::move(g));
 }
 
 Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, int width,

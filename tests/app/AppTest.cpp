@@ -42,6 +42,8 @@
 
 #include <cmath>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 
 #include "seisview/app/ColorBarWidget.h"
 #include "seisview/app/CreateWorkAreaDialog.h"
@@ -1069,8 +1071,16 @@ void AppTest::bigVolumeIsPreparedOffTheGuiThread() {
     QVERIFY(mapper->GetLastImage().width > 0);  // the volume was drawn
     QVERIFY2(mapper->GetLastError().empty(), mapper->GetLastError().c_str());
 
-    // Opened again (a new scene, nothing prepared) and the preparation cancelled at once: the
-    // volume stays off, and the window carries on.
+    // The copy and the grid were kept in the work area's cache for the next time it opens.
+    const std::filesystem::path cache = std::filesystem::path(big.toStdString()) / "cache";
+    QTRY_VERIFY_WITH_TIMEOUT(std::filesystem::exists(cache / "quantized-16.bin"), kWait);
+    QVERIFY(std::filesystem::exists(cache / "grid-16-bit-8.bin"));
+
+    // Opened again (a new scene, nothing prepared) with no cache to read back (a file stands
+    // where its folder would be) and the preparation cancelled at once: the volume stays off,
+    // and the window carries on.
+    std::filesystem::remove_all(cache);
+    std::ofstream(cache) << "not a folder";
     opened.clear();
     window.openWorkArea(big);
     QVERIFY(opened.wait(kWait));

@@ -167,6 +167,60 @@ TEST(QuantizedCache, TheRayCasterKeepsItsCopyInTheVolumesCache) {
     EXPECT_TRUE(fourth.quantized(16).fromCache());
 }
 
+TEST(QuantizedCache, TheMinMaxGridIsKeptThereToo) {
+    TempDir dir;
+    const volume::Dims dims{30, 24, 20};
+    const volume::Volume volume =
+        sampleVolume(dims).withDerivedCache({(dir / "cache").string(), "survey"});
+    const Camera camera = cameraFor(dims);
+    // Transparent for |amplitude| < 50, so that a block holding only amplitude 0 is.
+    TransferFunction transfer = visibleTransfer();
+    transfer.opacity = {};
+    transfer.opacity.addPoint(-100.0, 0.3);
+    transfer.opacity.addPoint(-50.0, 0.0);
+    transfer.opacity.addPoint(50.0, 0.0);
+    transfer.opacity.addPoint(100.0, 0.3);
+    RenderOptions fine;
+    fine.blockSize = 8;
+    Image made;
+    double transparentCode = 0.0;
+    {
+        RayCaster first(volume, {});
+        made = first.render(camera, transfer, 40, 40, fine);
+        transparentCode = first.quantized(16).mapping().codeOf(0.0);
+    }
+    ASSERT_NE(made.rgba, std::vector<float>(made.rgba.size(), 0.0f));
+    const auto gridFile = dir / "cache" / "grid-16-bit-8.bin";
+    ASSERT_TRUE(std::filesystem::exists(gridFile));
+    {
+        RayCaster second(volume, {});
+        EXPECT_EQ(second.render(camera, transfer, 40, 40, fine).rgba, made.rgba);
+    }
+    // The grid is read, not made: one whose blocks all hold only the transparent amplitude 0
+    // hides the whole volume.
+    std::ifstream gridIn(gridFile, std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(gridIn)),
+                            std::istreambuf_iterator<char>());
+    gridIn.close();
+    const std::size_t blocks = 4 * 3 * 3;                  // ceil(29/8) x ceil(23/8) x ceil(19/8)
+    const std::size_t ranges = bytes.size() - 9 * blocks;  // lows and highs, then the flags
+    for (std::size_t b = 0; b < 2 * blocks; ++b) {
+        const auto code = static_cast<float>(transparentCode);
+        std::memcpy(bytes.data() + ranges + 4 * b, &code, 4);
+    }
+    std::ofstream(gridFile, std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    {
+        RayCaster tampered(volume, {});
+        const Image hidden = tampered.render(camera, transfer, 40, 40, fine);
+        EXPECT_EQ(hidden.rgba, std::vector<float>(hidden.rgba.size(), 0.0f));
+    }
+    // Cut short, it is not used: made again, the same image as at first.
+    std::filesystem::resize_file(gridFile, bytes.size() - 1);
+    RayCaster again(volume, {});
+    EXPECT_EQ(again.render(camera, transfer, 40, 40, fine).rgba, made.rgba);
+}
+
 TEST(QuantizedCache, ACacheThatCannotBeWrittenDoesNotStopRendering) {
     TempDir dir;
     std::ofstream(dir / "taken") << "a file where the cache folder would go";

@@ -87,6 +87,13 @@ class RayCaster {
     const Grid& grid(Quantization quantization, int blockSize);
     template <typename Code>
     static void reduceBlocks(const Code* codes, const std::int64_t n[3], std::int64_t bz, Grid& g);
+    /// The grid that writeGrid left in `file` for this key, quantisation, block size and shape
+    /// (and, with codes, their mapping); null where it is missing, stale or not whole.
+    static std::unique_ptr<Grid> readGrid(const std::string& file, const std::string& key,
+                                          Quantization quantization, int blockSize,
+                                          const volume::Dims& dims, const QuantizedVolume* codes);
+    static void writeGrid(const std::string& file, const std::string& key,
+                          Quantization quantization, const Grid& g);
 
     volume::Volume volume_;
     Placement placement_;

@@ -1,0 +1,47 @@
+#include "CacheFile.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace seisview::render::detail {
+
+void writeFileAtomically(const std::string& file, const std::string& what,
+                         const std::function<void(std::ostream&)>& write) {
+    namespace fs = std::filesystem;
+    const fs::path target(file);
+    std::error_code error;
+    if (target.has_parent_path()) {
+        fs::create_directories(target.parent_path(), error);
+        if (error) {
+            throw std::runtime_error(target.parent_path().string() +
+                                     ": cannot make the cache folder: " + error.message());
+        }
+    }
+    // A name of this process's own, so that two writers never share a temporary file.
+    static std::atomic<unsigned> writes{0};
+    fs::path temporary = target;
+    temporary += ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(writes++);
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        if (out) {
+            write(out);
+        }
+        out.close();
+        if (!out) {
+            fs::remove(temporary, error);
+            throw std::runtime_error(file + ": cannot write " + what);
+        }
+    }
+    fs::rename(temporary, target, error);
+    if (error) {
+        const std::string reason = error.message();
+        fs::remove(temporary, error);
+        throw std::runtime_error(file + ": cannot put " + what + " in place: " + reason);
+    }
+}
+
+}  // namespace seisview::render::detail
