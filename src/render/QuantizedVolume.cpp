@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -225,30 +226,21 @@ constexpr char kCacheMagic[8] = {'S', 'V', 'Q', 'C', 'O', 'D', 'E', '1'};
 // Read and written in chunks, with progress and cancel between them.
 constexpr std::uint64_t kCacheChunkBytes = std::uint64_t{1} << 24;
 
-template <typename T>
-void put(std::string& bytes, const T& value) {
-    bytes.append(reinterpret_cast<const char*>(&value), sizeof(T));
-}
-
-template <typename T>
-bool get(std::istream& in, T& value) {
-    return static_cast<bool>(in.read(reinterpret_cast<char*>(&value), sizeof(T)));
-}
-
 std::string cacheHeader(const volume::Dims& dims, int bits, const CodeMapping& mapping,
                         std::uint64_t nonFinite, const std::string& key) {
-    std::string bytes(kCacheMagic, sizeof(kCacheMagic));
-    put(bytes, static_cast<std::uint32_t>(bits));
-    put(bytes, mapping.maxCode);
-    put(bytes, dims.samples);
-    put(bytes, dims.crosslines);
-    put(bytes, dims.inlines);
-    put(bytes, mapping.offset);
-    put(bytes, mapping.scale);
-    put(bytes, nonFinite);
-    put(bytes, static_cast<std::uint64_t>(key.size()));
-    bytes += key;
-    return bytes;
+    std::ostringstream bytes;
+    bytes.write(kCacheMagic, sizeof(kCacheMagic));
+    detail::writeValue(bytes, static_cast<std::uint32_t>(bits));
+    detail::writeValue(bytes, mapping.maxCode);
+    detail::writeValue(bytes, dims.samples);
+    detail::writeValue(bytes, dims.crosslines);
+    detail::writeValue(bytes, dims.inlines);
+    detail::writeValue(bytes, mapping.offset);
+    detail::writeValue(bytes, mapping.scale);
+    detail::writeValue(bytes, nonFinite);
+    detail::writeValue(bytes, static_cast<std::uint64_t>(key.size()));
+    bytes << key;
+    return bytes.str();
 }
 
 }  // namespace
@@ -268,9 +260,11 @@ std::unique_ptr<QuantizedVolume> QuantizedVolume::readCache(const std::string& f
     std::uint64_t nonFinite = 0;
     std::uint64_t keyLength = 0;
     if (!in.read(magic, sizeof(magic)) || !std::equal(magic, magic + sizeof(magic), kCacheMagic) ||
-        !get(in, storedBits) || !get(in, mapping.maxCode) || !get(in, stored.samples) ||
-        !get(in, stored.crosslines) || !get(in, stored.inlines) || !get(in, mapping.offset) ||
-        !get(in, mapping.scale) || !get(in, nonFinite) || !get(in, keyLength)) {
+        !detail::readValue(in, storedBits) || !detail::readValue(in, mapping.maxCode) ||
+        !detail::readValue(in, stored.samples) || !detail::readValue(in, stored.crosslines) ||
+        !detail::readValue(in, stored.inlines) || !detail::readValue(in, mapping.offset) ||
+        !detail::readValue(in, mapping.scale) || !detail::readValue(in, nonFinite) ||
+        !detail::readValue(in, keyLength)) {
         return nullptr;  // missing, or not a cache this seisview wrote
     }
     const auto expectedMaxCode = static_cast<std::uint32_t>((1u << bits) - 1u);

@@ -229,16 +229,6 @@ namespace {
 // the key, then the blocks' lowest codes, highest codes (float32) and non-finite flags.
 constexpr char kGridMagic[8] = {'S', 'V', 'G', 'R', 'I', 'D', '0', '1'};
 
-template <typename T>
-void putValue(std::ostream& out, const T& value) {
-    out.write(reinterpret_cast<const char*>(&value), sizeof(T));
-}
-
-template <typename T>
-bool getValue(std::istream& in, T& value) {
-    return static_cast<bool>(in.read(reinterpret_cast<char*>(&value), sizeof(T)));
-}
-
 }  // namespace
 
 std::unique_ptr<RayCaster::Grid> RayCaster::readGrid(const std::string& file,
@@ -253,10 +243,11 @@ std::unique_ptr<RayCaster::Grid> RayCaster::readGrid(const std::string& file,
     auto g = std::make_unique<Grid>();
     std::uint64_t keyLength = 0;
     if (!in.read(magic, sizeof(magic)) || !std::equal(magic, magic + sizeof(magic), kGridMagic) ||
-        !getValue(in, storedQuantization) || !getValue(in, storedBlock) ||
-        !getValue(in, g->blocks[0]) || !getValue(in, g->blocks[1]) || !getValue(in, g->blocks[2]) ||
-        !getValue(in, g->mapping.offset) || !getValue(in, g->mapping.scale) ||
-        !getValue(in, g->mapping.maxCode) || !getValue(in, keyLength) || keyLength != key.size()) {
+        !detail::readValue(in, storedQuantization) || !detail::readValue(in, storedBlock) ||
+        !detail::readValue(in, g->blocks[0]) || !detail::readValue(in, g->blocks[1]) ||
+        !detail::readValue(in, g->blocks[2]) || !detail::readValue(in, g->mapping.offset) ||
+        !detail::readValue(in, g->mapping.scale) || !detail::readValue(in, g->mapping.maxCode) ||
+        !detail::readValue(in, keyLength) || keyLength != key.size()) {
         return nullptr;
     }
     std::string storedKey(key.size(), '\0');
@@ -295,15 +286,15 @@ void RayCaster::writeGrid(const std::string& file, const std::string& key,
                           Quantization quantization, const Grid& g) {
     detail::writeFileAtomically(file, "the min-max grid's cache", [&](std::ostream& out) {
         out.write(kGridMagic, sizeof(kGridMagic));
-        putValue(out, static_cast<std::int32_t>(quantization));
-        putValue(out, static_cast<std::int32_t>(g.block));
+        detail::writeValue(out, static_cast<std::int32_t>(quantization));
+        detail::writeValue(out, static_cast<std::int32_t>(g.block));
         for (const std::int64_t blocks : g.blocks) {
-            putValue(out, blocks);
+            detail::writeValue(out, blocks);
         }
-        putValue(out, g.mapping.offset);
-        putValue(out, g.mapping.scale);
-        putValue(out, g.mapping.maxCode);
-        putValue(out, static_cast<std::uint64_t>(key.size()));
+        detail::writeValue(out, g.mapping.offset);
+        detail::writeValue(out, g.mapping.scale);
+        detail::writeValue(out, g.mapping.maxCode);
+        detail::writeValue(out, static_cast<std::uint64_t>(key.size()));
         out.write(key.data(), static_cast<std::streamsize>(key.size()));
         out.write(reinterpret_cast<const char*>(g.low.data()),
                   static_cast<std::streamsize>(g.low.size() * 4));
