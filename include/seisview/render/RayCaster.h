@@ -98,7 +98,7 @@ class RayCaster {
     volume::Volume volume_;
     Placement placement_;
     ThreadPool pool_;
-    mutable std::mutex cacheMutex_;
+    std::mutex cacheMutex_;
     std::mutex writerMutex_;
     std::thread cacheWriter_;
     mutable std::mutex problemMutex_;

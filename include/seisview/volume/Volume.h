@@ -31,8 +31,9 @@ struct Dims {
     bool valid() const;
 };
 
-/// Where representations derived from a volume (the ray caster's quantised copy) may be kept
-/// between runs, and what says they were built from it: a cache whose key differs is stale.
+/// Where representations derived from a volume (the ray caster's quantised copy and min-max
+/// grid) may be kept between runs, and what says they were built from it: a cache whose key
+/// differs is stale.
 struct DerivedCache {
     std::string folder;  // made on the first write; may be deleted at any time
     std::string key;     // the source's identity (for a work area: its volume file's size,
