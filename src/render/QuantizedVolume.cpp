@@ -283,7 +283,7 @@ std::unique_ptr<QuantizedVolume> QuantizedVolume::readCache(const std::string& f
     const std::uint64_t codeBytes =
         (n + detail::kCodePadding) * static_cast<std::uint64_t>(bits / 8);
     std::error_code error;
-    const std::uint64_t header = cacheHeader(dims, bits, mapping, nonFinite, key).size();
+    const auto header = static_cast<std::uint64_t>(in.tellg());  // the codes start here
     if (std::filesystem::file_size(file, error) != header + codeBytes || error) {
         return nullptr;  // truncated or extended
     }

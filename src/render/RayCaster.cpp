@@ -29,7 +29,7 @@ constexpr int kTileShort = 8;
 // The block sizes the renderer chooses between (RenderOptions::blockSize 0): the coarse one
 // where fewer than kCoarseBelow of the fine blocks are transparent. Measured on a 256^3 survey,
 // a typical seismic function leaves 1 % of 8^3 blocks transparent and renders 5-7 % faster on
-// 16^3 blocks; a sparse one leaves 90 % and renders 10-15 % slower on them.
+// 16^3 blocks; a sparse one leaves 90 % and renders 12-16 % slower on them.
 constexpr int kFineBlock = 8;
 constexpr int kCoarseBlock = 16;
 constexpr double kCoarseBelow = 0.1;
