@@ -21,3 +21,10 @@ if(SEISVIEW_WITH_VTK)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent Test)
   message(STATUS "seisview: VTK ${VTK_VERSION}, Qt ${Qt5_VERSION}")
 endif()
+# The borehole layer: Eigen for the kriging systems, nanoflann (header only, no CMake package in
+# Debian) for the neighbour search.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+# libcsv (Debian libcsv-dev, no CMake package) parses the borehole CSV files.
+find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(CSV_LIBRARY csv REQUIRED)

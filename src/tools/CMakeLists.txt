@@ -2,6 +2,8 @@
 add_library(seisview_tools
   ConvertCommand.cpp
   HeadersCommand.cpp
+  Interrupt.cpp
+  KrigeCommand.cpp
   ScanArguments.cpp
   ScanCommand.cpp
   ScanReport.cpp
@@ -11,6 +13,7 @@ add_library(seisview_tools
 target_include_directories(seisview_tools PUBLIC ${PROJECT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seisview_tools PUBLIC seisview::segy seisview::workarea seisview::volume
+                                            seisview::borehole
                                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # seis render: the scene layer offscreen. seisview_offscreen goes first on seis's link line

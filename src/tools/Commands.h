@@ -36,6 +36,8 @@ struct Console {
 void addSynthCommand(CLI::App& app, Action& action);
 void addConvertCommand(CLI::App& app, Action& action, const Console& console);
 void addWorkAreaCommands(CLI::App& app, Action& action);
+/// `seis krige` (KrigeCommand.cpp): borehole samples onto a grid, into a kriged work area.
+void addKrigeCommand(CLI::App& app, Action& action, const Console& console);
 void addScanCommand(CLI::App& app, Action& action);
 void addHeadersCommand(CLI::App& app, Action& action);
 /// `seis render` (RenderCommand.cpp): only where the scene layer and offscreen rendering are built.

@@ -1,10 +1,10 @@
-#include <csignal>
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "Commands.h"
+#include "Interrupt.h"
 #include "ScanReport.h"
 #include "seisview/tools/Seis.h"
 #include "seisview/workarea/Converter.h"
@@ -21,46 +21,12 @@ struct ConvertCommand {
     bool json = false;
 };
 
-// Ctrl-C cancels the conversion cleanly: the converter removes its temporary files.
-volatile std::sig_atomic_t interrupted = 0;
-void onInterrupt(int) {
-    interrupted = 1;
-}
-
-class InterruptGuard {
-  public:
-    InterruptGuard() {
-        interrupted = 0;
-        struct sigaction action {};
-        action.sa_handler = onInterrupt;
-        sigemptyset(&action.sa_mask);
-        sigaction(SIGINT, &action, &previousInt_);
-        sigaction(SIGTERM, &action, &previousTerm_);
-    }
-    ~InterruptGuard() {
-        sigaction(SIGINT, &previousInt_, nullptr);
-        sigaction(SIGTERM, &previousTerm_, nullptr);
-    }
-    InterruptGuard(const InterruptGuard&) = delete;
-    InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-  private:
-    struct sigaction previousInt_ {};
-    struct sigaction previousTerm_ {};
-};
-
-std::string progressLine(const workarea::ConvertProgress& p) {
-    std::ostringstream line;
+std::string convertProgressLine(const workarea::ConvertProgress& p) {
     const double megabytes = static_cast<double>(p.bytesRead) / 1e6;
-    const double rate = p.seconds > 0.0 ? megabytes / p.seconds : 0.0;
-    const double left = p.fraction > 0.0 ? p.seconds * (1.0 - p.fraction) / p.fraction : 0.0;
-    const int width = 30;
-    const int filled = static_cast<int>(p.fraction * width);
-    line << "\rconverting [" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
-         << std::setw(3) << static_cast<int>(p.fraction * 100.0) << "%  " << std::fixed
-         << std::setprecision(0) << std::setw(5) << rate << " MB/s  " << std::setw(4) << left
-         << " s left ";
-    return line.str();
+    std::ostringstream rate;
+    rate << std::fixed << std::setprecision(0) << std::setw(5)
+         << (p.seconds > 0.0 ? megabytes / p.seconds : 0.0) << " MB/s";
+    return progressLine("converting", p.fraction, p.seconds, rate.str());
 }
 
 }  // namespace
@@ -90,10 +56,10 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
             bool drew = false;
             const auto progress = [&](const workarea::ConvertProgress& p) {
                 if (console.errIsTerminal) {
-                    err << progressLine(p) << std::flush;
+                    err << convertProgressLine(p) << std::flush;
                     drew = true;
                 }
-                return interrupted == 0;
+                return !InterruptGuard::interrupted();
             };
             workarea::ConvertResult result;
             try {

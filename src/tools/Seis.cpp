@@ -18,6 +18,7 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     const Console console{errIsTerminal};
     addConvertCommand(app, action, console);
     addWorkAreaCommands(app, action);
+    addKrigeCommand(app, action, console);
 #ifdef SEISVIEW_WITH_RENDER_COMMAND
     addRenderCommand(app, action);
 #endif
@@ -40,7 +41,7 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             err << "seis: " << e.what() << "\n";
         }
         if (parsed.empty()) {
-            err << "usage: seis <synth|scan|headers|convert|info|list|delete|render> ...; see seis "
+            err << "usage: seis <synth|scan|headers|convert|krige|info|list|delete|render> ...; see seis "
                    "--help\n";
         }
         for (const CLI::App* command : parsed) {

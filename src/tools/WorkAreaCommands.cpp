@@ -2,6 +2,7 @@
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "Commands.h"
 #include "seisview/tools/Seis.h"
@@ -30,6 +31,58 @@ std::string absolutePath(const std::string& path) {
     return std::filesystem::absolute(path, ignored).lexically_normal().string();
 }
 
+bool isKriged(const workarea::Manifest& m) {
+    return m.kind == workarea::WorkAreaKind::Kriged;
+}
+
+// "x 0..950 m": where a grid axis's nodes lie.
+std::string gridAxisText(const workarea::GridAxis& a) {
+    std::ostringstream text;
+    text << a.name << " " << a.first << ".." << a.first + static_cast<double>(a.count - 1) * a.step;
+    if (!a.unit.empty()) {
+        text << " " << a.unit;
+    }
+    return text.str();
+}
+
+// The kriging description's "method", or "" when it names none.
+std::string krigingMethod(const workarea::Manifest& m) {
+    const auto kriging = nlohmann::json::parse(m.krigingJson, nullptr, false);
+    if (!kriging.is_object() || !kriging.contains("method") || !kriging["method"].is_string()) {
+        return "";
+    }
+    return kriging["method"].get<std::string>();
+}
+
+void printKrigedInfo(std::ostream& out, const std::string& path, const workarea::Manifest& m,
+                     const workarea::SourceStatus& source) {
+    const auto dims = m.dims();
+    const std::string method = krigingMethod(m);
+    const workarea::Statistics& s = m.statistics;
+    out << path << "\n"
+        << "  kind          kriged\n"
+        << "  grid          " << dims[0] << " x " << dims[1] << " x " << dims[2] << " over "
+        << gridAxisText(m.grid[0]) << ", " << gridAxisText(m.grid[1]) << ", "
+        << gridAxisText(m.grid[2]) << "\n"
+        << "  method        " << (method.empty() ? "not recorded" : method) << "\n"
+        << "  samples from  " << m.source.path << " (" << m.source.size << " bytes)\n"
+        << "  estimate      " << m.volume.array << ": min " << s.min << ", max " << s.max
+        << ", mean " << s.mean << ", rms " << s.rms << "\n";
+    for (const workarea::ExtraArray& a : m.arrays) {
+        out << "  array         " << a.name << " in " << a.path
+            << (a.description.empty() ? "" : ": " + a.description) << "\n";
+    }
+    for (const workarea::Formation& f : m.formations) {
+        out << "  formation     " << f.code << " " << f.name << "\n";
+    }
+    out << "  volume        " << m.volume.path << " at byte " << m.volume.offset << ", "
+        << m.volume.dtype << ", axes " << m.volume.axes[0] << ", " << m.volume.axes[1] << ", "
+        << m.volume.axes[2] << " (fastest first)\n";
+    if (source.changed) {
+        out << "  warning: " << source.description << "\n";
+    }
+}
+
 }  // namespace
 
 void addWorkAreaCommands(CLI::App& app, Action& action) {
@@ -49,6 +102,10 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
                 report["source"]["change"] = source.description;
                 report["bytes"] = workarea::workAreaBytes(info->path);
                 out << report.dump() << "\n";
+                return kSuccess;
+            }
+            if (isKriged(m)) {
+                printKrigedInfo(out, absolutePath(info->path), m, source);
                 return kSuccess;
             }
             const workarea::Statistics& s = m.statistics;
@@ -92,14 +149,31 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
                 const workarea::Manifest& m = entry.manifest;
                 const std::uint64_t bytes = workarea::workAreaBytes(entry.path);
                 const bool changed = workarea::checkSource(m).changed;
-                if (list->json) {
+                if (list->json && isKriged(m)) {
+                    const auto dims = m.dims();
                     areas.push_back({{"path", absolutePath(entry.path)},
+                                     {"kind", "kriged"},
+                                     {"shape", {dims[0], dims[1], dims[2]}},
+                                     {"bytes", bytes},
+                                     {"source", m.source.path},
+                                     {"source_changed", changed}});
+                } else if (list->json) {
+                    areas.push_back({{"path", absolutePath(entry.path)},
+                                     {"kind", "seismic"},
                                      {"inlines", m.inlines.count},
                                      {"crosslines", m.crosslines.count},
                                      {"samples", m.samples.count},
                                      {"bytes", bytes},
                                      {"source", m.source.path},
                                      {"source_changed", changed}});
+                } else if (isKriged(m)) {  // the grid as x x y x z, the estimate's method
+                    const auto dims = m.dims();
+                    const std::string method = krigingMethod(m);
+                    out << std::left << std::setw(40) << entry.path << std::right << std::setw(7)
+                        << dims[0] << " x " << std::setw(6) << dims[1] << " x " << std::setw(6)
+                        << dims[2] << std::setw(10) << (bytes >> 20) << " MiB  kriged"
+                        << (method.empty() ? "" : " (" + method + ")") << " from " << m.source.path
+                        << (changed ? "  (source changed)" : "") << "\n";
                 } else {
                     out << std::left << std::setw(40) << entry.path << std::right << std::setw(7)
                         << m.inlines.count << " x " << std::setw(6) << m.crosslines.count << " x "

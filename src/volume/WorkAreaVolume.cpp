@@ -6,38 +6,52 @@
 #include "seisview/workarea/WorkAreaError.h"
 
 namespace seisview::volume {
+namespace {
 
-OpenWorkArea openWorkArea(const std::string& folder) {
-    OpenWorkArea area;
-    area.path = folder;
-    area.manifest = workarea::readManifest(folder);
-    const workarea::Manifest& m = area.manifest;
-    if (m.volume.dtype != "float32" || m.volume.byteOrder != "little" ||
-        m.volume.axes != std::array<std::string, 3>{"sample", "crossline", "inline"}) {
-        throw workarea::WorkAreaError(folder, "the volume's layout (" + m.volume.dtype + ", " +
-                                                  m.volume.byteOrder +
-                                                  ") is not one this seisview reads");
-    }
-    const std::filesystem::path base(folder);
-    const std::string volumePath = (base / m.volume.path).string();
-    const Dims dims{m.samples.count, m.crosslines.count, m.inlines.count};
-    area.volume = Volume::mapFile(volumePath, m.volume.offset, dims);
-    // The VTK file's own byte count, just before the samples, must say the same.
-    std::ifstream vti(volumePath, std::ios::binary);
+// Maps the samples of a work area's .vti file, after checking that the VTK file's own byte
+// count, just before the samples, says what the manifest says.
+Volume mapVti(const std::string& path, std::uint64_t offset, const Dims& dims) {
+    Volume volume = Volume::mapFile(path, offset, dims);
+    std::ifstream vti(path, std::ios::binary);
     unsigned char count[8] = {};
-    if (m.volume.offset >= 8) {
-        vti.seekg(static_cast<std::streamoff>(m.volume.offset - 8));
+    if (offset >= 8) {
+        vti.seekg(static_cast<std::streamoff>(offset - 8));
         vti.read(reinterpret_cast<char*>(count), 8);
     }
     std::uint64_t bytes = 0;
     for (int i = 7; i >= 0; --i) {
         bytes = bytes << 8 | count[i];
     }
-    if (!vti || bytes != dims.count() * sizeof(float)) {
-        throw workarea::WorkAreaError(volumePath, "its appended data does not hold the " +
-                                                      std::to_string(dims.count()) +
-                                                      " samples the manifest describes");
+    if (offset < 8 || !vti || bytes != dims.count() * sizeof(float)) {
+        throw workarea::WorkAreaError(path, "its appended data does not hold the " +
+                                                std::to_string(dims.count()) +
+                                                " samples the manifest describes");
     }
+    return volume;
+}
+
+}  // namespace
+
+OpenWorkArea openWorkArea(const std::string& folder) {
+    OpenWorkArea area;
+    area.path = folder;
+    area.manifest = workarea::readManifest(folder);
+    const workarea::Manifest& m = area.manifest;
+    const bool kriged = m.kind == workarea::WorkAreaKind::Kriged;
+    const std::array<std::string, 3> axes =
+        kriged ? std::array<std::string, 3>{"x", "y", "z"}
+               : std::array<std::string, 3>{"sample", "crossline", "inline"};
+    if (m.volume.dtype != "float32" || m.volume.byteOrder != "little" || m.volume.axes != axes) {
+        throw workarea::WorkAreaError(
+            folder, "the volume's layout (" + m.volume.dtype + ", " + m.volume.byteOrder +
+                        ", axes " + m.volume.axes[0] + ", " + m.volume.axes[1] + ", " +
+                        m.volume.axes[2] + ") is not one this seisview reads");
+    }
+    const std::filesystem::path base(folder);
+    const std::string volumePath = (base / m.volume.path).string();
+    const auto d = m.dims();
+    const Dims dims{d[0], d[1], d[2]};  // fastest first, whatever the fields' names
+    area.volume = mapVti(volumePath, m.volume.offset, dims);
     // Derived copies live in the work area's cache folder, keyed by the volume file as it is
     // now: a file converted again (or touched) has another size or time, and the caches
     // built from the old one are not used.
@@ -52,11 +66,20 @@ OpenWorkArea openWorkArea(const std::string& folder) {
                  std::to_string(m.volume.offset) + ", " + std::to_string(dims.samples) + " x " +
                  std::to_string(dims.crosslines) + " x " + std::to_string(dims.inlines)});
     }
+    for (const workarea::ExtraArray& array : m.arrays) {
+        area.arrays.emplace_back(array.name,
+                                 mapVti((base / array.path).string(), array.offset, dims));
+    }
+    const std::uint64_t traces =
+        static_cast<std::uint64_t>(dims.crosslines) * static_cast<std::uint64_t>(dims.inlines);
+    if (kriged) {  // a grid has no missing traces, hence no mask file
+        area.traceMask.assign(traces, 1);
+        return area;
+    }
     const auto maskPath = base / m.traceMaskPath;
     std::ifstream mask(maskPath, std::ios::binary);
     area.traceMask.assign(std::istreambuf_iterator<char>(mask), std::istreambuf_iterator<char>());
-    if (area.traceMask.size() != static_cast<std::uint64_t>(m.crosslines.count) *
-                                     static_cast<std::uint64_t>(m.inlines.count)) {
+    if (area.traceMask.size() != traces) {
         throw workarea::WorkAreaError(maskPath.string(),
                                       "the trace mask does not match the survey's " +
                                           std::to_string(m.inlines.count) + " x " +

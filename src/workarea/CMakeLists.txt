@@ -1,10 +1,12 @@
-# workarea: the work area folder, its manifest and the SEG-Y converter. No VTK, no Qt.
+# workarea: the work area folder, its manifest, the atomic writer and the SEG-Y converter. No VTK,
+# no Qt.
 add_library(seisview_workarea
   AmplitudeTally.cpp
   Converter.cpp
   Manifest.cpp
   Vti.cpp
-  WorkArea.cpp)
+  WorkArea.cpp
+  WorkAreaWriter.cpp)
 add_library(seisview::workarea ALIAS seisview_workarea)
 target_include_directories(seisview_workarea PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seisview_workarea PUBLIC seisview::segy seisview_options

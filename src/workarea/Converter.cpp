@@ -1,110 +1,25 @@
 #include "seisview/workarea/Converter.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <stdio.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <sys/statvfs.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <ctime>
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <utility>
 
 #include "seisview/segy/Error.h"
 #include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Vti.h"
-#include "seisview/workarea/WorkArea.h"
+#include "seisview/workarea/WorkAreaWriter.h"
 
 namespace seisview::workarea {
 namespace fs = std::filesystem;
 namespace {
-
-constexpr const char* kPartialMarker = ".seisview-partial-";
-
-std::string errnoText() {
-    return std::strerror(errno);
-}
-
-// A file descriptor closed at the end of its scope.
-class FileHandle {
-  public:
-    explicit FileHandle(int fd) : fd_(fd) {}
-    ~FileHandle() {
-        if (fd_ >= 0) {
-            ::close(fd_);
-        }
-    }
-    FileHandle(const FileHandle&) = delete;
-    FileHandle& operator=(const FileHandle&) = delete;
-    int get() const { return fd_; }
-
-  private:
-    int fd_;
-};
-
-void fsyncPath(const fs::path& path) {
-    FileHandle fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-    if (fd.get() < 0 || ::fsync(fd.get()) != 0) {
-        throw WorkAreaError(path.string(), "cannot flush to disk: " + errnoText());
-    }
-}
-
-void writeAll(int fd, const void* data, std::size_t size, std::uint64_t offset,
-              const fs::path& path) {
-    const auto* bytes = static_cast<const char*>(data);
-    while (size > 0) {
-        const ssize_t written = ::pwrite(fd, bytes, size, static_cast<off_t>(offset));
-        if (written < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
-            throw WorkAreaError(path.string(), "cannot write: " + errnoText());
-        }
-        bytes += written;
-        size -= static_cast<std::size_t>(written);
-        offset += static_cast<std::uint64_t>(written);
-    }
-}
-
-void writeFileDurably(const fs::path& path, const std::string& content) {
-    FileHandle fd(::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
-    if (fd.get() < 0) {
-        throw WorkAreaError(path.string(), "cannot create: " + errnoText());
-    }
-    writeAll(fd.get(), content.data(), content.size(), 0, path);
-    if (::fsync(fd.get()) != 0) {
-        throw WorkAreaError(path.string(), "cannot flush to disk: " + errnoText());
-    }
-}
-
-// Temporary folders of conversions of the same target whose process is gone (killed, crashed).
-void removeStaleTemporaries(const fs::path& parent, const std::string& name) {
-    const std::string prefix = "." + name + kPartialMarker;
-    std::error_code error;
-    for (const auto& entry : fs::directory_iterator(parent, error)) {
-        const std::string file = entry.path().filename().string();
-        if (file.rfind(prefix, 0) != 0) {
-            continue;
-        }
-        const long pid = std::strtol(file.c_str() + prefix.size(), nullptr, 10);
-        if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-            fs::remove_all(entry.path(), error);
-        }
-    }
-}
 
 std::string utcNow() {
     const std::time_t now = std::time(nullptr);
@@ -332,33 +247,35 @@ bool runParallel(unsigned threads, Work work, const std::atomic<std::int64_t>& d
     return !cancelled;
 }
 
-}  // namespace
+using Clock = std::chrono::steady_clock;
 
-static ConvertResult convert(const std::string& source, const std::string& target,
-                             const ConvertOptions& options, const ConvertCallback& progress) {
-    const auto start = std::chrono::steady_clock::now();
-    const segy::SegyFile file(source, options.open);
-    if (file.traceCount() == 0) {
-        throw segy::SegyError(file.path(), "holds no traces after its headers",
-                              file.firstTraceOffset());
-    }
-    const segy::Geometry geometry = [&] {
-        // Reported (and cancellable) while the trace headers are read, every 100 ms at most.
-        auto lastReport = start - std::chrono::seconds(1);
-        const auto scanProgress = [&](double) {
-            const auto now = std::chrono::steady_clock::now();
-            if (!progress || now - lastReport < std::chrono::milliseconds(100)) {
-                return true;
-            }
-            lastReport = now;
-            return progress({0.0, 0, std::chrono::duration<double>(now - start).count(), true});
-        };
-        try {
-            return segy::inferGeometry(file, options.keys, scanProgress);
-        } catch (const segy::ScanCancelled&) {
-            throw ConversionCancelled(fs::absolute(target).string(), "conversion cancelled");
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Reads every trace header, reported (and cancellable) every 100 ms at most.
+segy::Geometry scanGeometry(const segy::SegyFile& file, const std::string& target,
+                            const ConvertOptions& options, const ConvertCallback& progress,
+                            Clock::time_point start) {
+    auto lastReport = start - std::chrono::seconds(1);
+    const auto scanProgress = [&](double) {
+        const auto now = Clock::now();
+        if (!progress || now - lastReport < std::chrono::milliseconds(100)) {
+            return true;
         }
-    }();
+        lastReport = now;
+        return progress({0.0, 0, std::chrono::duration<double>(now - start).count(), true});
+    };
+    try {
+        return segy::inferGeometry(file, options.keys, scanProgress);
+    } catch (const segy::ScanCancelled&) {
+        throw ConversionCancelled(fs::absolute(target).string(), "conversion cancelled");
+    }
+}
+
+// A work area holds a 3-D post-stack survey, nothing else.
+void refuseUnsuitable(const segy::Geometry& geometry, const std::string& source,
+                      const ConvertOptions& options) {
     if (!geometry.structured()) {
         throw WorkAreaError(source, "is unstructured: " + geometry.unstructuredReason +
                                         ". A work area holds a 3-D post-stack survey");
@@ -369,88 +286,36 @@ static ConvertResult convert(const std::string& source, const std::string& targe
                                         std::to_string(options.keys.offsetByte) +
                                         "). A work area holds a post-stack volume");
     }
+}
 
-    fs::path targetPath = fs::absolute(target).lexically_normal();
-    if (!targetPath.has_filename()) {  // "area/" or "area/.": the folder itself
-        targetPath = targetPath.parent_path();
-    }
-    const fs::path parent = targetPath.parent_path();
-    const std::string name = targetPath.filename().string();
-    if (name.empty() || name == "." || name == "..") {
-        throw WorkAreaError(target, "is not a name for a work area folder");
-    }
-    if (!fs::is_directory(parent)) {
-        throw WorkAreaError(parent.string(), "no such folder to create the work area in");
-    }
-    const bool replacing = fs::exists(targetPath);
-    if (replacing && !isWorkArea(targetPath.string())) {
-        throw WorkAreaError(targetPath.string(),
-                            "exists and is not a work area: choose another name");
-    }
-    if (replacing && !options.overwrite) {
-        throw WorkAreaError(targetPath.string(),
-                            "a work area exists here already: give --force to replace it");
-    }
-
-    const std::int64_t ns = file.samplesPerTrace();
-    const std::int64_t nxl = geometry.crosslines->count;
-    const std::int64_t nil = geometry.inlines->count;
-    const std::int64_t cells = nxl * nil;
-    const VtiLayout layout = vtiLayout(
-        {ns, nxl, nil},
+// Samples fastest, then crosslines, then inlines, placed in ms and line numbers.
+VtiLayout volumeLayout(const segy::SegyFile& file, const segy::Geometry& geometry) {
+    return vtiLayout(
+        {file.samplesPerTrace(), geometry.crosslines->count, geometry.inlines->count},
         {file.sampling().firstMs, static_cast<double>(geometry.crosslines->first),
          static_cast<double>(geometry.inlines->first)},
         {file.sampling().intervalUs / 1000.0, static_cast<double>(geometry.crosslines->step),
          static_cast<double>(geometry.inlines->step)},
         "amplitude");
+}
 
-    struct statvfs space {};
-    if (::statvfs(parent.c_str(), &space) == 0) {
-        const std::uint64_t free = static_cast<std::uint64_t>(space.f_bavail) * space.f_frsize;
-        const std::uint64_t needed =
-            layout.fileSize() + static_cast<std::uint64_t>(cells) + (1u << 20);
-        if (free < needed) {
-            throw WorkAreaError(parent.string(), "not enough free space: the work area needs " +
-                                                     std::to_string(needed >> 20) + " MiB, " +
-                                                     std::to_string(free >> 20) + " MiB are free");
-        }
-    }
+// What the pass over the traces found besides the samples.
+struct Decoded {
+    Tally total;
+    std::vector<std::uint8_t> mask;  // per position, crossline fastest: 1 where a trace was
+    std::optional<Coordinates> coordinates;
+};
 
-    removeStaleTemporaries(parent, name);
-    const fs::path temporary = parent / ("." + name + kPartialMarker + std::to_string(::getpid()));
-    if (::mkdir(temporary.c_str(), 0755) != 0) {
-        throw WorkAreaError(parent.string(), "cannot create the work area here: " + errnoText());
-    }
-    struct Cleanup {
-        fs::path path;
-        bool keep = false;
-        ~Cleanup() {
-            if (!keep) {
-                std::error_code ignored;
-                fs::remove_all(path, ignored);
-            }
-        }
-    } cleanup{temporary};
-
-    // The volume file: header, space for the samples (fallocate, so a full disk fails now),
-    // trailer.
-    const fs::path volumePath = temporary / kVolumeName;
-    FileHandle volume(::open(volumePath.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
-    if (volume.get() < 0) {
-        throw WorkAreaError(volumePath.string(), "cannot create: " + errnoText());
-    }
-    const int allocated = ::posix_fallocate(volume.get(), 0, static_cast<off_t>(layout.fileSize()));
-    if (allocated != 0) {
-        throw WorkAreaError(volumePath.string(), "cannot reserve " +
-                                                     std::to_string(layout.fileSize() >> 20) +
-                                                     " MiB: " + std::strerror(allocated));
-    }
-    writeAll(volume.get(), layout.header.data(), layout.header.size(), 0, volumePath);
-    writeAll(volume.get(), layout.trailer.data(), layout.trailer.size(),
-             layout.dataOffset + layout.dataBytes, volumePath);
-    // Decode: workers take chunks of traces in file order (the source is read front to back,
-    // whatever its sorting), decode them into their own buffer and write each run of traces that
-    // are neighbours in the volume with one pwrite. Missing positions stay zero (fallocate).
+// Workers take chunks of traces in file order (the source is read front to back, whatever its
+// sorting), decode them into their own buffer and write each run of traces that are neighbours
+// in the volume at once. Missing positions stay zero (the file is reserved zeroed). Returns
+// false when the callback cancelled.
+bool decodeTraces(const segy::SegyFile& file, const segy::Geometry& geometry,
+                  const ConvertOptions& options, const ConvertCallback& progress,
+                  Clock::time_point start, WorkAreaWriter::VolumeFile& volume, Decoded& decoded) {
+    const std::int64_t ns = file.samplesPerTrace();
+    const std::int64_t nxl = geometry.crosslines->count;
+    const std::int64_t cells = nxl * geometry.inlines->count;
     std::vector<std::int64_t> cellOfTrace(static_cast<std::size_t>(file.traceCount()), -1);
     for (std::int64_t cell = 0; cell < cells; ++cell) {
         if (geometry.traceIndexGrid[cell] >= 0) {
@@ -465,7 +330,7 @@ static ConvertResult convert(const std::string& source, const std::string& targe
     const unsigned threads = static_cast<unsigned>(
         std::clamp<std::int64_t>(options.threads != 0 ? options.threads : cores, 1,
                                  std::min<std::int64_t>(4 * cores, chunks)));
-    std::vector<std::uint8_t> mask(static_cast<std::size_t>(cells), 0);
+    decoded.mask.assign(static_cast<std::size_t>(cells), 0);
     std::vector<Tally> tallies(threads);
     std::atomic<std::int64_t> nextTrace{0};
     std::atomic<std::int64_t> doneTraces{0};
@@ -476,14 +341,8 @@ static ConvertResult convert(const std::string& source, const std::string& targe
         Tally& t = tallies[worker];
         std::vector<float> chunk(static_cast<std::size_t>(tracesPerChunk * ns));
         const auto writeRun = [&](std::int64_t firstSlot, std::int64_t slots, std::int64_t cell) {
-            const std::size_t bytes = static_cast<std::size_t>(slots * ns) * sizeof(float);
-            const std::uint64_t at =
-                layout.dataOffset + static_cast<std::uint64_t>(cell * ns) * sizeof(float);
-            writeAll(volume.get(), chunk.data() + firstSlot * ns, bytes, at, volumePath);
-            // Start writing it to disk now, while decoding goes on, rather than all in the
-            // final fsync (the kernel would otherwise wait for gigabytes of dirty pages).
-            ::sync_file_range(volume.get(), static_cast<off_t>(at), static_cast<off_t>(bytes),
-                              SYNC_FILE_RANGE_WRITE);
+            volume.write(static_cast<std::uint64_t>(cell * ns), chunk.data() + firstSlot * ns,
+                         static_cast<std::size_t>(slots * ns));
         };
         while (!stop.load(std::memory_order_relaxed)) {
             const std::int64_t first = nextTrace.fetch_add(tracesPerChunk);
@@ -506,7 +365,7 @@ static ConvertResult convert(const std::string& source, const std::string& targe
                     runStart = slot;
                 }
                 float* out = chunk.data() + slot * ns;
-                mask[cell] = 1;
+                decoded.mask[cell] = 1;
                 t.decode += file.readTrace(trace, out);
                 t.amplitudes.add(out, static_cast<std::size_t>(ns));
                 const auto [x, y] = traceCoordinates(file, trace, origin);
@@ -533,34 +392,18 @@ static ConvertResult convert(const std::string& source, const std::string& targe
     };
     if (!runParallel(threads, decodeWork, doneTraces, traces, stop, progress, file.traceStride(),
                      start)) {
-        throw ConversionCancelled(targetPath.string(), "conversion cancelled");
+        return false;
     }
-    // After the decoding, the remaining steps (statistics, flushing, the manifest) still take
-    // seconds on a large survey: a cancel is honoured until the work area is renamed into place.
-    const auto cancelIfAsked = [&] {
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (progress && !progress({1.0, file.fileSize(), seconds})) {
-            throw ConversionCancelled(targetPath.string(), "conversion cancelled");
-        }
-    };
-    cancelIfAsked();
-    Tally total;
     for (const Tally& t : tallies) {
-        total.add(t);
+        decoded.total.add(t);
     }
+    decoded.coordinates = fitCoordinates(decoded.total, geometry, origin);
+    return true;
+}
 
-    Statistics statistics = total.amplitudes.statistics();
-    statistics.overflowed = total.decode.overflowed;
-
-    cancelIfAsked();
-    if (::fsync(volume.get()) != 0) {
-        throw WorkAreaError(volumePath.string(), "cannot flush to disk: " + errnoText());
-    }
-
-    writeFileDurably(temporary / kTraceMaskName,
-                     std::string(reinterpret_cast<const char*>(mask.data()), mask.size()));
-
+Manifest makeManifest(const std::string& source, const segy::SegyFile& file,
+                      const segy::Geometry& geometry, const ConvertOptions& options,
+                      const VtiLayout& layout, const Decoded& decoded) {
     Manifest manifest;
     manifest.created = utcNow();
     std::error_code ignored;
@@ -577,78 +420,82 @@ static ConvertResult convert(const std::string& source, const std::string& targe
     manifest.volume.offset = layout.dataOffset;
     manifest.inlines = toAxis(*geometry.inlines);
     manifest.crosslines = toAxis(*geometry.crosslines);
-    manifest.samples = {ns, file.sampling().intervalUs, file.sampling().firstMs, "ms"};
-    manifest.coordinates = fitCoordinates(total, geometry, origin);
+    manifest.samples = {file.samplesPerTrace(), file.sampling().intervalUs, file.sampling().firstMs,
+                        "ms"};
+    manifest.coordinates = decoded.coordinates;
     manifest.missingTraces = geometry.missing.size();
     manifest.duplicateTraces = geometry.duplicates.size();
-    manifest.statistics = statistics;
-    writeFileDurably(temporary / kManifestName, toJson(manifest));
-    fsyncPath(temporary);
+    manifest.statistics = decoded.total.amplitudes.statistics();
+    manifest.statistics.overflowed = decoded.total.decode.overflowed;
+    return manifest;
+}
 
+// What the user should know about the survey as converted.
+std::vector<std::string> conversionWarnings(const segy::Geometry& geometry,
+                                            const Decoded& decoded) {
+    std::vector<std::string> warnings;
+    if (!geometry.duplicates.empty()) {
+        const segy::DuplicateTrace& d = geometry.duplicates.front();
+        warnings.push_back(std::to_string(geometry.duplicates.size()) +
+                           " duplicate traces were left out, the first trace at each "
+                           "position kept (the first duplicate: trace " +
+                           std::to_string(d.trace) + ", inline " + std::to_string(d.inlineNumber) +
+                           ", crossline " + std::to_string(d.crosslineNumber) + ")");
+    }
+    if (decoded.total.decode.overflowed > 0) {
+        warnings.push_back(std::to_string(decoded.total.decode.overflowed) +
+                           " samples were beyond float's range and are stored as +-3.4e38");
+    }
+    return warnings;
+}
+
+}  // namespace
+
+static ConvertResult convert(const std::string& source, const std::string& target,
+                             const ConvertOptions& options, const ConvertCallback& progress) {
+    const auto start = Clock::now();
+    const segy::SegyFile file(source, options.open);
+    if (file.traceCount() == 0) {
+        throw segy::SegyError(file.path(), "holds no traces after its headers",
+                              file.firstTraceOffset());
+    }
+    const segy::Geometry geometry = scanGeometry(file, target, options, progress, start);
+    refuseUnsuitable(geometry, source, options);
+
+    const VtiLayout layout = volumeLayout(file, geometry);
+    const auto cells = static_cast<std::uint64_t>(geometry.crosslines->count) *
+                       static_cast<std::uint64_t>(geometry.inlines->count);
+    WorkAreaWriter writer(target, options.overwrite, layout.fileSize() + cells + (1u << 20));
+    WorkAreaWriter::VolumeFile& volume = writer.addVolume(kVolumeName, layout);
+    Decoded decoded;
+    if (!decodeTraces(file, geometry, options, progress, start, volume, decoded)) {
+        throw ConversionCancelled(writer.targetPath(), "conversion cancelled");
+    }
+    // After the decoding, the remaining steps (statistics, flushing, the manifest) still take
+    // seconds on a large survey: a cancel is honoured until the work area is renamed into place.
+    const auto cancelIfAsked = [&] {
+        if (progress && !progress({1.0, file.fileSize(), secondsSince(start)})) {
+            throw ConversionCancelled(writer.targetPath(), "conversion cancelled");
+        }
+    };
     cancelIfAsked();
-    // Into place: a new name appears whole; an old work area is swapped out in one step.
-    // File systems without renameat2's flags (some network ones) get plain renames: the old work
-    // area moves aside first, so a crash between the two leaves it under the hidden name.
-    if (replacing) {
-        if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, targetPath.c_str(),
-                        RENAME_EXCHANGE) != 0) {
-            if (errno != EINVAL && errno != ENOSYS) {
-                throw WorkAreaError(targetPath.string(), "cannot replace: " + errnoText());
-            }
-            const fs::path aside =
-                parent / ("." + name + ".seisview-old-" + std::to_string(::getpid()));
-            if (::rename(targetPath.c_str(), aside.c_str()) != 0 ||
-                ::rename(temporary.c_str(), targetPath.c_str()) != 0) {
-                throw WorkAreaError(targetPath.string(), "cannot replace: " + errnoText());
-            }
-            cleanup.path = aside;
-        }
-        // The old work area now sits under a hidden name, which Cleanup removes.
-    } else {
-        if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, targetPath.c_str(),
-                        RENAME_NOREPLACE) != 0) {
-            if (errno != EINVAL && errno != ENOSYS) {
-                throw WorkAreaError(targetPath.string(), "cannot move into place: " + errnoText());
-            }
-            if (fs::exists(targetPath) || ::rename(temporary.c_str(), targetPath.c_str()) != 0) {
-                throw WorkAreaError(targetPath.string(),
-                                    "cannot move into place: " +
-                                        std::string(fs::exists(targetPath) ? "it appeared meanwhile"
-                                                                           : errnoText()));
-            }
-        }
-        cleanup.keep = true;
-    }
-    std::vector<std::string> lateWarnings;
-    try {
-        fsyncPath(parent);
-    } catch (const WorkAreaError& e) {  // the work area is in place; say what is not certain
-        lateWarnings.push_back(std::string(e.what()) +
-                               ": the work area is complete but its folder entry may not be on "
-                               "disk yet");
-    }
+    const Manifest manifest = makeManifest(source, file, geometry, options, layout, decoded);
+    cancelIfAsked();
+    volume.flush();
+    writer.addFile(kTraceMaskName, std::string(reinterpret_cast<const char*>(decoded.mask.data()),
+                                               decoded.mask.size()));
+    writer.addFile(kManifestName, toJson(manifest));
+    cancelIfAsked();
+    const std::vector<std::string> lateWarnings = writer.commit();
 
     ConvertResult result;
-    result.path = targetPath.string();
+    result.path = writer.targetPath();
     result.manifest = manifest;
     result.warnings = file.warnings();
     result.warnings.insert(result.warnings.end(), lateWarnings.begin(), lateWarnings.end());
-    if (!geometry.duplicates.empty()) {
-        const segy::DuplicateTrace& d = geometry.duplicates.front();
-        result.warnings.push_back(std::to_string(geometry.duplicates.size()) +
-                                  " duplicate traces were left out, the first trace at each "
-                                  "position kept (the first duplicate: trace " +
-                                  std::to_string(d.trace) + ", inline " +
-                                  std::to_string(d.inlineNumber) + ", crossline " +
-                                  std::to_string(d.crosslineNumber) + ")");
-    }
-    if (total.decode.overflowed > 0) {
-        result.warnings.push_back(std::to_string(total.decode.overflowed) +
-                                  " samples were beyond float's range and are stored as "
-                                  "+-3.4e38");
-    }
-    result.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::vector<std::string> warnings = conversionWarnings(geometry, decoded);
+    result.warnings.insert(result.warnings.end(), warnings.begin(), warnings.end());
+    result.seconds = secondsSince(start);
     if (progress) {
         progress({1.0, file.fileSize(), result.seconds});
     }

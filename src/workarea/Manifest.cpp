@@ -1,5 +1,7 @@
 #include "seisview/workarea/Manifest.h"
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -31,19 +33,165 @@ std::string percentileKey(double p) {
     return s.str();
 }
 
+constexpr std::array<const char*, 3> kGridAxes = {"x", "y", "z"};
+
+const char* kindName(WorkAreaKind kind) {
+    return kind == WorkAreaKind::Kriged ? "kriged" : "seismic";
+}
+
+ordered_json volumeJson(const Manifest& m) {
+    const auto dims = m.dims();
+    const std::array<std::string, 3> axes =
+        m.kind == WorkAreaKind::Kriged ? std::array<std::string, 3>{"x", "y", "z"} : m.volume.axes;
+    return {{"path", m.volume.path},
+            {"array", m.volume.array},
+            {"offset", m.volume.offset},
+            {"dtype", m.volume.dtype},
+            {"byte_order", m.volume.byteOrder},
+            {"axes", axes},
+            {"shape", {dims[0], dims[1], dims[2]}}};
+}
+
+ordered_json statisticsJson(const Statistics& s) {
+    ordered_json percentiles = ordered_json::object();
+    for (const auto& [p, v] : s.percentiles) {
+        percentiles[percentileKey(p)] = v;
+    }
+    return {{"min", s.min},
+            {"max", s.max},
+            {"mean", s.mean},
+            {"rms", s.rms},
+            {"percentiles", percentiles},
+            {"samples", s.samples},
+            {"non_finite", s.nonFinite},
+            {"overflowed", s.overflowed}};
+}
+
+// The kriged work area's own keys: the grid, the arrays beside the estimate, the formations
+// and what the kriging did.
+void writeKrigedJson(const Manifest& m, ordered_json& j) {
+    ordered_json grid;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const GridAxis& a = m.grid[i];
+        grid[kGridAxes[i]] = {{"first", a.first},
+                              {"step", a.step},
+                              {"count", a.count},
+                              {"last", a.first + static_cast<double>(a.count - 1) * a.step},
+                              {"unit", a.unit}};
+    }
+    j["grid"] = grid;
+    ordered_json arrays = ordered_json::array();
+    for (const ExtraArray& a : m.arrays) {
+        arrays.push_back({{"name", a.name},
+                          {"path", a.path},
+                          {"offset", a.offset},
+                          {"description", a.description}});
+    }
+    j["arrays"] = arrays;
+    ordered_json formations = ordered_json::array();
+    for (const Formation& f : m.formations) {
+        formations.push_back({{"code", f.code}, {"name", f.name}});
+    }
+    j["formations"] = formations;
+    ordered_json kriging = ordered_json::object();
+    if (!m.krigingJson.empty()) {
+        try {
+            kriging = ordered_json::parse(m.krigingJson);
+        } catch (const std::exception& e) {
+            throw WorkAreaError(kManifestName,
+                                std::string("the kriging description is not JSON: ") + e.what());
+        }
+        if (!kriging.is_object()) {
+            throw WorkAreaError(kManifestName, "the kriging description is not a JSON object");
+        }
+    }
+    j["kriging"] = kriging;
+}
+
+void readKrigedJson(const ordered_json& j, Manifest& m, const std::string& origin) {
+    const auto& grid = j.at("grid");
+    for (std::size_t i = 0; i < 3; ++i) {
+        const auto& a = grid.at(kGridAxes[i]);
+        GridAxis& axis = m.grid[i];
+        axis.name = kGridAxes[i];
+        axis.first = a.at("first").get<double>();
+        axis.step = a.at("step").get<double>();
+        axis.count = a.at("count").get<std::int64_t>();
+        axis.unit = a.value("unit", "");
+        if (!std::isfinite(axis.first) || !std::isfinite(axis.step) || axis.step == 0.0 ||
+            !std::isfinite(axis.first + static_cast<double>(axis.count - 1) * axis.step)) {
+            throw WorkAreaError(origin, std::string("the manifest's grid axis ") + kGridAxes[i] +
+                                            " (first " + std::to_string(axis.first) + ", step " +
+                                            std::to_string(axis.step) +
+                                            ") does not place its nodes");
+        }
+    }
+    for (const auto& a : j.at("arrays")) {
+        ExtraArray array;
+        array.name = a.at("name").get<std::string>();
+        array.path = a.at("path").get<std::string>();
+        array.offset = a.at("offset").get<std::uint64_t>();
+        array.description = a.value("description", "");
+        if (array.name.empty() || array.path.empty()) {
+            throw WorkAreaError(origin, "an array of the manifest has no name or no path");
+        }
+        m.arrays.push_back(array);
+    }
+    for (const auto& f : j.value("formations", ordered_json::array())) {
+        m.formations.push_back({f.at("code").get<int>(), f.at("name").get<std::string>()});
+    }
+    const auto& kriging = j.at("kriging");
+    if (!kriging.is_object()) {
+        throw WorkAreaError(origin, "the manifest's kriging description is not a JSON object");
+    }
+    m.krigingJson = kriging.dump();
+}
+
+void readSeismicJson(const ordered_json& j, Manifest& m) {
+    m.inlines = axisFrom(j.at("inline"));
+    m.crosslines = axisFrom(j.at("crossline"));
+    const auto& s = j.at("samples");
+    m.samples.count = s.at("count").get<std::int64_t>();
+    m.samples.intervalUs = s.at("interval_us").get<double>();
+    m.samples.firstMs = s.at("first_ms").get<double>();
+    m.samples.unit = s.value("unit", "ms");
+    if (!j.at("coordinates").is_null()) {
+        const auto& c = j.at("coordinates");
+        Coordinates coordinates;
+        const auto& corners = c.at("corners");
+        for (std::size_t i = 0; i < 4; ++i) {
+            coordinates.corners[i] = {corners.at(i).at("inline").get<std::int64_t>(),
+                                      corners.at(i).at("crossline").get<std::int64_t>(),
+                                      corners.at(i).at("x").get<double>(),
+                                      corners.at(i).at("y").get<double>()};
+        }
+        coordinates.rotationDeg = c.at("rotation_deg").get<double>();
+        coordinates.inlineSpacing = c.at("inline_spacing").get<double>();
+        coordinates.crosslineSpacing = c.at("crossline_spacing").get<double>();
+        coordinates.fitResidual = c.value("fit_residual", 0.0);
+        m.coordinates = coordinates;
+    }
+    m.missingTraces = j.at("missing_traces").get<std::uint64_t>();
+    m.duplicateTraces = j.value("duplicate_traces", std::uint64_t{0});
+    m.traceMaskPath = j.at("trace_mask").at("path").get<std::string>();
+}
+
 }  // namespace
 
 std::string toJson(const Manifest& m) {
     ordered_json j;
     j["format_version"] = m.formatVersion;
+    j["kind"] = kindName(m.kind);
     j["created"] = m.created;
-    j["volume"] = {{"path", m.volume.path},
-                   {"array", m.volume.array},
-                   {"offset", m.volume.offset},
-                   {"dtype", m.volume.dtype},
-                   {"byte_order", m.volume.byteOrder},
-                   {"axes", m.volume.axes},
-                   {"shape", {m.samples.count, m.crosslines.count, m.inlines.count}}};
+    j["volume"] = volumeJson(m);
+    if (m.kind == WorkAreaKind::Kriged) {
+        writeKrigedJson(m, j);
+        j["statistics"] = statisticsJson(m.statistics);
+        j["source"] = {{"path", m.source.path},
+                       {"size", m.source.size},
+                       {"mtime_ns", m.source.modificationTimeNs}};
+        return j.dump(2) + "\n";
+    }
     j["inline"] = axisJson(m.inlines);
     j["crossline"] = axisJson(m.crosslines);
     j["samples"] = {{"count", m.samples.count},
@@ -73,18 +221,7 @@ std::string toJson(const Manifest& m) {
                        {"dtype", "uint8"},
                        {"axes", {"crossline", "inline"}},
                        {"present", 1}};
-    ordered_json percentiles;
-    for (const auto& [p, v] : m.statistics.percentiles) {
-        percentiles[percentileKey(p)] = v;
-    }
-    j["statistics"] = {{"min", m.statistics.min},
-                       {"max", m.statistics.max},
-                       {"mean", m.statistics.mean},
-                       {"rms", m.statistics.rms},
-                       {"percentiles", percentiles},
-                       {"samples", m.statistics.samples},
-                       {"non_finite", m.statistics.nonFinite},
-                       {"overflowed", m.statistics.overflowed}};
+    j["statistics"] = statisticsJson(m.statistics);
     j["source"] = {{"path", m.source.path},
                    {"size", m.source.size},
                    {"mtime_ns", m.source.modificationTimeNs},
@@ -110,6 +247,14 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
                                             " is not the one this seisview reads (" +
                                             std::to_string(kManifestFormatVersion) + ")");
         }
+        // Work areas written before kriging have no kind: they are seismic.
+        const std::string kind = j.value("kind", "seismic");
+        if (kind == "kriged") {
+            m.kind = WorkAreaKind::Kriged;
+        } else if (kind != "seismic") {
+            throw WorkAreaError(origin,
+                                "work area kind \"" + kind + "\" is not one this seisview reads");
+        }
         m.created = j.value("created", "");
         const auto& v = j.at("volume");
         m.volume.path = v.at("path").get<std::string>();
@@ -118,32 +263,11 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
         m.volume.dtype = v.at("dtype").get<std::string>();
         m.volume.byteOrder = v.value("byte_order", "little");
         m.volume.axes = v.at("axes").get<std::array<std::string, 3>>();
-        m.inlines = axisFrom(j.at("inline"));
-        m.crosslines = axisFrom(j.at("crossline"));
-        const auto& s = j.at("samples");
-        m.samples.count = s.at("count").get<std::int64_t>();
-        m.samples.intervalUs = s.at("interval_us").get<double>();
-        m.samples.firstMs = s.at("first_ms").get<double>();
-        m.samples.unit = s.value("unit", "ms");
-        if (!j.at("coordinates").is_null()) {
-            const auto& c = j.at("coordinates");
-            Coordinates coordinates;
-            const auto& corners = c.at("corners");
-            for (std::size_t i = 0; i < 4; ++i) {
-                coordinates.corners[i] = {corners.at(i).at("inline").get<std::int64_t>(),
-                                          corners.at(i).at("crossline").get<std::int64_t>(),
-                                          corners.at(i).at("x").get<double>(),
-                                          corners.at(i).at("y").get<double>()};
-            }
-            coordinates.rotationDeg = c.at("rotation_deg").get<double>();
-            coordinates.inlineSpacing = c.at("inline_spacing").get<double>();
-            coordinates.crosslineSpacing = c.at("crossline_spacing").get<double>();
-            coordinates.fitResidual = c.value("fit_residual", 0.0);
-            m.coordinates = coordinates;
+        if (m.kind == WorkAreaKind::Kriged) {
+            readKrigedJson(j, m, origin);
+        } else {
+            readSeismicJson(j, m);
         }
-        m.missingTraces = j.at("missing_traces").get<std::uint64_t>();
-        m.duplicateTraces = j.value("duplicate_traces", std::uint64_t{0});
-        m.traceMaskPath = j.at("trace_mask").at("path").get<std::string>();
         const auto& st = j.at("statistics");
         m.statistics.min = st.at("min").get<double>();
         m.statistics.max = st.at("max").get<double>();
@@ -159,7 +283,9 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
         m.source.path = src.at("path").get<std::string>();
         m.source.size = src.at("size").get<std::uint64_t>();
         m.source.modificationTimeNs = src.at("mtime_ns").get<std::int64_t>();
-        m.source.endian = src.value("endian", "big");
+        if (m.kind == WorkAreaKind::Seismic) {  // a kriged work area's samples are not SEG-Y
+            m.source.endian = src.value("endian", "big");
+        }
         m.source.format = src.value("format", 1);
         if (src.contains("scan_options")) {
             const auto& o = src.at("scan_options");
@@ -169,17 +295,19 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
             m.source.endianOption = o.value("endian", "auto");
             m.source.formatOption = o.value("format", "auto");
         }
-        std::uint64_t traces = 0;
+        const auto dims = m.dims();
+        std::uint64_t plane = 0;
         std::uint64_t samples = 0;
-        if (m.samples.count <= 0 || m.crosslines.count <= 0 || m.inlines.count <= 0 ||
-            __builtin_mul_overflow(static_cast<std::uint64_t>(m.crosslines.count),
-                                   static_cast<std::uint64_t>(m.inlines.count), &traces) ||
-            __builtin_mul_overflow(traces, static_cast<std::uint64_t>(m.samples.count), &samples) ||
+        if (dims[0] <= 0 || dims[1] <= 0 || dims[2] <= 0 ||
+            __builtin_mul_overflow(static_cast<std::uint64_t>(dims[1]),
+                                   static_cast<std::uint64_t>(dims[2]), &plane) ||
+            __builtin_mul_overflow(plane, static_cast<std::uint64_t>(dims[0]), &samples) ||
             samples > (std::uint64_t{1} << 60)) {
-            throw WorkAreaError(origin, "the manifest's axes (" + std::to_string(m.samples.count) +
-                                            " x " + std::to_string(m.crosslines.count) + " x " +
-                                            std::to_string(m.inlines.count) +
-                                            ") do not describe a volume");
+            throw WorkAreaError(origin, std::string("the manifest's ") +
+                                            (m.kind == WorkAreaKind::Kriged ? "grid" : "axes") +
+                                            " (" + std::to_string(dims[0]) + " x " +
+                                            std::to_string(dims[1]) + " x " +
+                                            std::to_string(dims[2]) + ") do not describe a volume");
         }
         return m;
     } catch (const WorkAreaError&) {

@@ -1122,4 +1122,136 @@ TEST(Convert, MissingTracesAreFilledWithZeroAndRecorded) {
     ASSERT_NO_FATAL_FAILURE(expectVolumeHoldsSource(workArea, info, source, 175));
 }
 
+// ---------------------------------------------------------------------------------------------
+// 11. A kriged work area, written here as docs/formats.md describes one (no seis command makes
+// one yet): info and list describe its grid, method and arrays.
+
+/// A raw-appended float32 VTK ImageData file of `count` samples of `value`, and where they start.
+std::uint64_t writeVti(const fs::path& path, const std::string& array, std::size_t count,
+                       float value) {
+    std::string text =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" "
+        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+        "  <ImageData WholeExtent=\"0 3 0 2 0 1\" Origin=\"500 1000 -50\" "
+        "Spacing=\"25 25 5\">\n    <Piece Extent=\"0 3 0 2 0 1\">\n"
+        "      <PointData Scalars=\"" +
+        array + "\">\n        <DataArray type=\"Float32\" Name=\"" + array +
+        "\" NumberOfComponents=\"1\" format=\"appended\" offset=\"0\"/>\n"
+        "      </PointData>\n    </Piece>\n  </ImageData>\n"
+        "  <AppendedData encoding=\"raw\">\n   _";
+    const std::uint64_t bytes = count * sizeof(float);
+    for (int i = 0; i < 8; ++i) {
+        text.push_back(static_cast<char>((bytes >> (8 * i)) & 0xff));
+    }
+    const std::uint64_t offset = text.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        text.append(reinterpret_cast<const char*>(&value), sizeof value);
+    }
+    text += "\n  </AppendedData>\n</VTKFile>\n";
+    writeFile(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+    return offset;
+}
+
+void writeKrigedWorkArea(const fs::path& folder, const fs::path& samples) {
+    struct stat info {};
+    ASSERT_EQ(::stat(samples.c_str(), &info), 0) << samples;
+    fs::create_directory(folder);
+    const std::uint64_t estimate = writeVti(folder / "volume.vti", "porosity", 24, 0.25f);
+    const std::uint64_t variance = writeVti(folder / "variance.vti", "variance", 24, 0.01f);
+    const auto axis = [](double first, double step, int count) {
+        return json{{"first", first},
+                    {"step", step},
+                    {"count", count},
+                    {"last", first + step * (count - 1)},
+                    {"unit", "m"}};
+    };
+    const json manifest = {
+        {"format_version", 1},
+        {"kind", "kriged"},
+        {"created", "2026-12-14T12:00:00Z"},
+        {"volume",
+         {{"path", "volume.vti"},
+          {"array", "porosity"},
+          {"offset", estimate},
+          {"dtype", "float32"},
+          {"byte_order", "little"},
+          {"axes", {"x", "y", "z"}},
+          {"shape", {4, 3, 2}}}},
+        {"grid", {{"x", axis(500, 25, 4)}, {"y", axis(1000, 25, 3)}, {"z", axis(-50, 5, 2)}}},
+        {"arrays",
+         {{{"name", "variance"},
+           {"path", "variance.vti"},
+           {"offset", variance},
+           {"description", "kriging variance"}}}},
+        {"formations", json::array()},
+        {"kriging", {{"method", "ordinary"}, {"variogram", {{"model", "spherical"}}}}},
+        {"statistics",
+         {{"min", 0.25},
+          {"max", 0.25},
+          {"mean", 0.25},
+          {"rms", 0.25},
+          {"percentiles", json::object()},
+          {"samples", 24},
+          {"non_finite", 0},
+          {"overflowed", 0}}},
+        {"source",
+         {{"path", samples.string()},
+          {"size", fs::file_size(samples)},
+          {"mtime_ns",
+           static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1000000000 + info.st_mtim.tv_nsec}}}};
+    const std::string text = manifest.dump(2);
+    writeFile(folder / "workarea.json", std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
+TEST(Info, DescribesAKrigedWorkArea) {
+    TempDir dir;
+    const fs::path samples = dir / "wells.csv";
+    writeFile(samples, {'x', ',', 'y', '\n'});
+    const fs::path workArea = dir / "areas" / "porosity";
+    fs::create_directory(dir / "areas");
+    ASSERT_NO_FATAL_FAILURE(writeKrigedWorkArea(workArea, samples));
+
+    const RunResult text = run({"info", workArea.string()});
+    ASSERT_TRUE(exitedWith(text, 0)) << text;
+    for (const char* says : {"kriged", "4 x 3 x 2", "x 500..575 m", "y 1000..1050 m",
+                             "z -50..-45 m", "ordinary", "variance", "kriging variance"}) {
+        EXPECT_NE(text.out.find(says), std::string::npos)
+            << "does not say " << says << ": " << text;
+    }
+    EXPECT_EQ(text.out.find("inlines"), std::string::npos) << text;
+
+    json info;
+    ASSERT_NO_FATAL_FAILURE(infoJson(workArea, info));
+    EXPECT_EQ(info["kind"], "kriged") << info;
+    EXPECT_EQ(info["volume"]["path"], "volume.vti") << info;
+    EXPECT_EQ(info["volume"]["array"], "porosity") << info;
+    EXPECT_EQ(info["volume"]["axes"], json({"x", "y", "z"})) << info;
+    EXPECT_EQ(info["volume"]["shape"], json({4, 3, 2})) << info;
+    EXPECT_EQ(info["grid"]["z"]["first"], -50.0) << info;
+    EXPECT_EQ(info["arrays"][0]["path"], "variance.vti") << info;
+    EXPECT_EQ(info["kriging"]["method"], "ordinary") << info;
+    EXPECT_EQ(info["kriging"]["variogram"]["model"], "spherical") << info;
+    EXPECT_EQ(info["source"]["changed"], false) << info;
+    EXPECT_FALSE(info.contains("inline")) << info;
+    EXPECT_FALSE(info.contains("trace_mask")) << info;
+    // volume.path and volume.array lead a reader to the estimate.
+    const std::vector<std::uint8_t> volume = readFile(workArea / "volume.vti");
+    const auto offset = info["volume"]["offset"].get<std::uint64_t>();
+    ASSERT_GE(offset, 8u);
+    EXPECT_EQ(littleEndian64(volume, offset - 8), 24u * 4u);
+    float first = 0.0f;
+    std::memcpy(&first, volume.data() + offset, sizeof first);
+    EXPECT_EQ(first, 0.25f);
+
+    json list;
+    ASSERT_NO_FATAL_FAILURE(listJson(dir / "areas", list));
+    ASSERT_EQ(list["work_areas"].size(), 1u) << list;
+    EXPECT_EQ(list["work_areas"][0]["kind"], "kriged") << list;
+    EXPECT_EQ(list["work_areas"][0]["shape"], json({4, 3, 2})) << list;
+    const RunResult listed = run({"list", (dir / "areas").string()});
+    ASSERT_TRUE(exitedWith(listed, 0)) << listed;
+    EXPECT_NE(listed.out.find("porosity"), std::string::npos) << listed;
+    EXPECT_NE(listed.out.find("kriged"), std::string::npos) << listed;
+}
+
 }  // namespace

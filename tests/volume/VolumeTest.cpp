@@ -4,9 +4,17 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
+#include <filesystem>
 #include <numeric>
 
 #include "TestSupport.h"
+#include "seisview/volume/WorkAreaVolume.h"
+#include "seisview/workarea/Manifest.h"
+#include "seisview/workarea/Vti.h"
+#include "seisview/workarea/WorkAreaError.h"
+#include "seisview/workarea/WorkAreaWriter.h"
 
 namespace seisview::volume {
 namespace {
@@ -108,6 +116,109 @@ TEST(Volume, MoreThan2To31SamplesAreIndexedIn64Bits) {
     EXPECT_EQ(v.inlineSlice(2047)[3 * 1024 + 5], -1.5f);
     const auto crossline = v.crosslineSlice(1023);
     EXPECT_EQ(crossline[2048 * 1024 + 1023], 42.0f);
+}
+
+// A kriged work area of 4 x 3 x 2 nodes as the kriging writes one: the estimate at (x, y, z) is
+// x + 10 y + 100 z, its variance beside it the negative of that.
+constexpr std::int64_t kNx = 4, kNy = 3, kNz = 2;
+
+float estimateAt(std::int64_t x, std::int64_t y, std::int64_t z) {
+    return static_cast<float>(x + 10 * y + 100 * z);
+}
+
+void writeKrigedWorkArea(const std::string& folder) {
+    const std::array<double, 3> first = {500.0, 1000.0, -50.0};
+    const std::array<double, 3> step = {25.0, 25.0, 5.0};
+    const workarea::VtiLayout estimateLayout =
+        workarea::vtiLayout({kNx, kNy, kNz}, first, step, "estimate");
+    const workarea::VtiLayout varianceLayout =
+        workarea::vtiLayout({kNx, kNy, kNz}, first, step, "variance");
+    std::vector<float> estimate;
+    for (std::int64_t z = 0; z < kNz; ++z) {
+        for (std::int64_t y = 0; y < kNy; ++y) {
+            for (std::int64_t x = 0; x < kNx; ++x) {
+                estimate.push_back(estimateAt(x, y, z));
+            }
+        }
+    }
+    std::vector<float> variance(estimate.size());
+    std::transform(estimate.begin(), estimate.end(), variance.begin(), [](float v) { return -v; });
+
+    workarea::WorkAreaWriter writer(folder, false, 0);
+    writer.addVolume(workarea::kVolumeName, estimateLayout)
+        .write(0, estimate.data(), estimate.size());
+    writer.addVolume("variance.vti", varianceLayout).write(0, variance.data(), variance.size());
+    workarea::Manifest m;
+    m.kind = workarea::WorkAreaKind::Kriged;
+    m.source.path = "/data/wells.csv";
+    m.volume.array = "estimate";
+    m.volume.offset = estimateLayout.dataOffset;
+    m.volume.axes = {"x", "y", "z"};
+    m.grid = {workarea::GridAxis{"x", first[0], step[0], kNx, "m"},
+              workarea::GridAxis{"y", first[1], step[1], kNy, "m"},
+              workarea::GridAxis{"z", first[2], step[2], kNz, "m"}};
+    m.arrays = {{"variance", "variance.vti", varianceLayout.dataOffset, "kriging variance"}};
+    m.krigingJson = R"({"method":"ordinary"})";
+    writer.addFile(workarea::kManifestName, workarea::toJson(m));
+    writer.commit();
+}
+
+TEST(WorkAreaVolume, AKrigedWorkAreaOpensWithItsArrays) {
+    test::TempDir dir;
+    const std::string folder = (dir / "kriged").string();
+    writeKrigedWorkArea(folder);
+    const OpenWorkArea area = openWorkArea(folder);
+    EXPECT_EQ(area.manifest.kind, workarea::WorkAreaKind::Kriged);
+    EXPECT_TRUE(area.volume.isMapped());
+    EXPECT_EQ(area.volume.dims().samples, kNx);  // fastest first, whatever the field's name
+    EXPECT_EQ(area.volume.dims().crosslines, kNy);
+    EXPECT_EQ(area.volume.dims().inlines, kNz);
+    ASSERT_EQ(area.arrays.size(), 1u);
+    EXPECT_EQ(area.arrays[0].first, "variance");
+    const Volume& variance = area.arrays[0].second;
+    EXPECT_EQ(variance.dims().count(), area.volume.dims().count());
+    for (std::int64_t z = 0; z < kNz; ++z) {
+        for (std::int64_t y = 0; y < kNy; ++y) {
+            for (std::int64_t x = 0; x < kNx; ++x) {
+                EXPECT_EQ(area.volume.at(x, y, z), estimateAt(x, y, z))
+                    << x << " " << y << " " << z;
+                EXPECT_EQ(variance.at(x, y, z), -estimateAt(x, y, z));
+            }
+        }
+    }
+    EXPECT_EQ(area.traceMask, std::vector<std::uint8_t>(kNy * kNz, 1)) << "every node is there";
+    EXPECT_FALSE(std::filesystem::exists(dir / "kriged" / workarea::kTraceMaskName));
+}
+
+TEST(WorkAreaVolume, ATruncatedArrayIsRefusedNamingItsFile) {
+    test::TempDir dir;
+    const std::string folder = (dir / "kriged").string();
+    writeKrigedWorkArea(folder);
+    const auto variance = dir / "kriged" / "variance.vti";
+    const auto whole = test::readFile(variance);
+    for (const std::size_t size : {whole.size() - 40, std::size_t{100}}) {
+        SCOPED_TRACE(size);
+        test::writeFile(variance, std::vector<std::uint8_t>(whole.begin(), whole.begin() + size));
+        try {
+            openWorkArea(folder);
+            ADD_FAILURE() << "opened with a truncated variance";
+        } catch (const std::exception& e) {  // VolumeError or WorkAreaError, naming the file
+            EXPECT_NE(std::string(e.what()).find(variance.string()), std::string::npos) << e.what();
+        }
+    }
+    // Whole again, but its VTK byte count says fewer samples than the manifest.
+    std::vector<std::uint8_t> lying = whole;
+    const auto manifest = workarea::readManifest(folder);
+    lying[manifest.arrays[0].offset - 8] -= 4;
+    test::writeFile(variance, lying);
+    try {
+        openWorkArea(folder);
+        ADD_FAILURE() << "opened with a variance whose byte count disagrees";
+    } catch (const workarea::WorkAreaError& e) {
+        EXPECT_NE(std::string(e.what()).find(variance.string()), std::string::npos) << e.what();
+    }
+    test::writeFile(variance, whole);
+    EXPECT_NO_THROW(openWorkArea(folder));
 }
 
 }  // namespace

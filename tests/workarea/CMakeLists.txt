@@ -2,6 +2,7 @@ add_executable(workarea_tests
   AmplitudeTallyTest.cpp
   ConverterTest.cpp
   ManifestTest.cpp
+  WorkAreaWriterTest.cpp
   ../segy/SegyioReference.cpp
   ../segy/TestSurveys.cpp)
 target_include_directories(workarea_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/segy)

@@ -1,7 +1,9 @@
 #pragma once
 // A work area opened for viewing: its manifest, its volume mapped read-only, its trace mask.
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seisview/volume/Volume.h"
@@ -12,15 +14,23 @@ namespace seisview::volume {
 struct OpenWorkArea {
     std::string path;
     workarea::Manifest manifest;
+    /// Indexed fastest first: (sample, crossline, inline) for a seismic work area, (x, y, z) for
+    /// a kriged one, whatever the names of Dims' fields say.
     Volume volume;
-    std::vector<std::uint8_t> traceMask;  // crossline fastest; 1 where a trace was present
+    /// Crossline fastest; 1 where a trace was present. All ones for a kriged work area (sized
+    /// dims[1] x dims[2]): every node has an estimate.
+    std::vector<std::uint8_t> traceMask;
+    /// A kriged work area's further arrays (variance, ...) by name, in the manifest's order, each
+    /// with the volume's dims.
+    std::vector<std::pair<std::string, Volume>> arrays;
 };
 
 /// The folder of a work area that holds caches of derived representations (see DerivedCache).
 constexpr const char* kDerivedCacheFolder = "cache";
 
-/// Opens a work area: reads the manifest and the trace mask and maps the volume (with its
-/// derived cache in the work area's cache folder). Reads no samples. Throws
+/// Opens a work area, seismic or kriged: reads the manifest and the trace mask and maps the
+/// volume (with its derived cache in the work area's cache folder) and any further arrays. Reads
+/// no samples. Throws
 /// workarea::WorkAreaError or VolumeError naming the file.
 OpenWorkArea openWorkArea(const std::string& folder);
 

@@ -84,22 +84,67 @@ struct Statistics {
     std::uint64_t samples = 0;     // finite samples counted (missing traces excluded)
 };
 
+/// What a work area holds: a survey converted from SEG-Y, or a grid interpolated from boreholes.
+enum class WorkAreaKind { Seismic, Kriged };
+
+/// A regular axis of a kriged grid, in the samples' own coordinates: node i at first + i * step.
+struct GridAxis {
+    std::string name;  // "x", "y" or "z"
+    double first = 0.0;
+    double step = 1.0;
+    std::int64_t count = 1;
+    std::string unit;  // the samples' unit ("m"), or empty when unknown
+};
+
+/// A further array beside the volume, in a .vti file of its own with the volume's shape.
+struct ExtraArray {
+    std::string name;         // "variance", "probability", ...
+    std::string path;         // relative to the work area
+    std::uint64_t offset = 0;  // byte offset of the first sample in the file
+    std::string description;  // for the user
+};
+
+/// A formation of a kriged work area: the code the volume holds for it, in stratigraphic order.
+struct Formation {
+    int code = 0;
+    std::string name;
+};
+
 struct Manifest {
     int formatVersion = kManifestFormatVersion;
+    WorkAreaKind kind = WorkAreaKind::Seismic;
     std::string created;  // UTC, ISO 8601
-    Source source;
+    Source source;        // for a kriged work area: the samples file (path, size, time)
     VolumeFile volume;
+    // Seismic work areas: the line and sample axes.
     LineAxis inlines;
     LineAxis crosslines;
     SampleAxis samples;
+    // Kriged work areas: the grid's axes x, y, z (fastest first), the arrays beside the estimate,
+    // the formation table (indicator kriging or coded formations) and what was done, as a JSON
+    // object in text (method, variogram, neighbourhood, fit, counts), written as it is.
+    std::array<GridAxis, 3> grid;
+    std::vector<ExtraArray> arrays;
+    std::vector<Formation> formations;
+    std::string krigingJson;
     std::optional<Coordinates> coordinates;
     std::uint64_t missingTraces = 0;
     std::uint64_t duplicateTraces = 0;           // left out: the first trace at a position is kept
     std::string traceMaskPath = kTraceMaskName;  // uint8 per trace, crossline fastest: 1 present
     Statistics statistics;
 
+    /// The volume's node counts, fastest first: (samples, crosslines, inlines) for a seismic
+    /// work area, (x, y, z) for a kriged one.
+    std::array<std::int64_t, 3> dims() const {
+        if (kind == WorkAreaKind::Kriged) {
+            return {grid[0].count, grid[1].count, grid[2].count};
+        }
+        return {samples.count, crosslines.count, inlines.count};
+    }
     std::uint64_t sampleCount() const {
-        return static_cast<std::uint64_t>(samples.count) * crosslines.count * inlines.count;
+        const auto d = dims();
+        return static_cast<std::uint64_t>(d[0]) * static_cast<std::uint64_t>(d[1]) *
+               static_cast<std::uint64_t>(d[2]);
     }
 };
 
