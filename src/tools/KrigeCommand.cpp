@@ -268,6 +268,11 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
         g.grid.count[i] = c.grid[i];
         g.grid.first[i] = bounds[2 * i];
         g.grid.last[i] = bounds[2 * i + 1];
+        if (c.bounds.empty() && c.grid[i] > 1 && !(bounds[2 * i + 1] > bounds[2 * i])) {
+            throw std::invalid_argument(c.samples + ": the samples do not spread along " +
+                                        std::string(1, "xyz"[i]) +
+                                        ": give --bounds, or one node along that axis");
+        }
     }
     options.overwrite = c.force;
     options.extraJson = extra.dump();

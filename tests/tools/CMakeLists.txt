@@ -1,4 +1,4 @@
-add_executable(tools_tests SeisCliTest.cpp WorkAreaCliTest.cpp SeisProcess.cpp)
+add_executable(tools_tests SeisCliTest.cpp WorkAreaCliTest.cpp KrigeCliTest.cpp SeisProcess.cpp)
 if(SEISVIEW_WITH_VTK AND SEISVIEW_HAVE_OFFSCREEN)
   target_sources(tools_tests PRIVATE RenderCliTest.cpp)
 endif()
