@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <exception>
 #include <filesystem>
 #include <limits>
 #include <mutex>
@@ -17,6 +16,7 @@
 #include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Vti.h"
 #include "seisview/workarea/WorkAreaWriter.h"
+#include "seisview/workarea/Workers.h"
 
 namespace seisview::borehole {
 namespace {
@@ -109,7 +109,6 @@ GriddingStats estimateGrid(const SampleSet& set, const GriddingOptions& options,
     std::atomic<std::int64_t> nextUnit{0};
     std::atomic<std::uint64_t> doneNodes{0};
     std::atomic<bool> stop{false};
-    std::exception_ptr failure;
     std::mutex mutex;
     GriddingStats stats;
     stats.nodes = grid.nodes();
@@ -172,58 +171,16 @@ GriddingStats estimateGrid(const SampleSet& set, const GriddingOptions& options,
         stats.systemsReused += estimator.systemsReused();
     };
 
-    std::vector<std::thread> pool;
-    std::atomic<unsigned> running{0};
-    const auto guarded = [&] {
-        try {
-            work();
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(mutex);
-            if (!failure) {
-                failure = std::current_exception();
-            }
-            stop = true;
-        }
-        --running;
-    };
-    try {
-        for (unsigned t = 0; t < threads; ++t) {
-            ++running;
-            try {
-                pool.emplace_back(guarded);
-            } catch (...) {
-                --running;
-                throw;
-            }
-        }
-        auto lastReport = Clock::time_point{};
-        while (running.load() > 0) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            const auto now = Clock::now();
-            if (progress && !stats.cancelled &&
-                now - lastReport >= std::chrono::milliseconds(100)) {
-                lastReport = now;
-                const double fraction =
-                    static_cast<double>(doneNodes.load()) / static_cast<double>(stats.nodes);
-                if (!progress({fraction, secondsSince(start)})) {
-                    stats.cancelled = true;
-                    stop = true;
-                }
-            }
-        }
-    } catch (...) {
-        stop = true;  // no worker may outlive this frame
-        for (auto& thread : pool) {
-            thread.join();
-        }
-        throw;
+    std::function<bool()> poll;
+    if (progress) {
+        poll = [&] {
+            return progress(
+                {static_cast<double>(doneNodes.load()) / static_cast<double>(stats.nodes),
+                 secondsSince(start)});
+        };
     }
-    for (auto& thread : pool) {
-        thread.join();
-    }
-    if (failure) {
-        std::rethrow_exception(failure);
-    }
+    stats.cancelled = !workarea::runWorkers(
+        threads, [&](unsigned) { work(); }, stop, poll);
     stats.seconds = secondsSince(start);
     return stats;
 }

@@ -66,7 +66,7 @@ Estimator::Estimator(const std::vector<Sample>& samples, const NeighbourSearch& 
 Estimator::~Estimator() = default;
 
 bool Estimator::weigh(double x, double y, double z, std::size_t exclude) {
-    search_.find(x, y, z, found_, exclude);
+    search_.find(x, y, z, found_, exclude, &hint_);
     indices_.clear();
     lambda_.clear();
     variance_ = std::numeric_limits<double>::quiet_NaN();

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <nanoflann.hpp>
 #include <unordered_map>
 
@@ -60,6 +62,46 @@ int octantOf(const Sample& s, double x, double y, double z) {
     return (s.x > x ? 1 : 0) | (s.y > y ? 2 : 0) | (s.z > z ? 4 : 0);
 }
 
+// nanoflann's KNNResultSet with its K-th distance starting at a known bound instead of infinity:
+// the tree is pruned to that distance from the first leaf on.
+class BoundedResults {
+  public:
+    BoundedResults(std::size_t capacity, std::size_t* indices, double* distances, double bound)
+        : capacity_(capacity), indices_(indices), distances_(distances) {
+        distances_[capacity_ - 1] = bound;
+    }
+    std::size_t size() const { return count_; }
+    bool full() const { return count_ == capacity_; }
+    bool addPoint(double distance, std::size_t index) {
+        std::size_t i = count_;
+        for (; i > 0; --i) {
+            if (distances_[i - 1] > distance) {
+                if (i < capacity_) {
+                    distances_[i] = distances_[i - 1];
+                    indices_[i] = indices_[i - 1];
+                }
+            } else {
+                break;
+            }
+        }
+        if (i < capacity_) {
+            distances_[i] = distance;
+            indices_[i] = index;
+        }
+        if (count_ < capacity_) {
+            ++count_;
+        }
+        return true;
+    }
+    double worstDist() const { return distances_[capacity_ - 1]; }
+
+  private:
+    std::size_t capacity_;
+    std::size_t count_ = 0;
+    std::size_t* indices_;
+    double* distances_;
+};
+
 bool nearer(const Neighbour& a, const Neighbour& b) {
     return a.distanceSquared < b.distanceSquared ||
            (a.distanceSquared == b.distanceSquared && a.index < b.index);
@@ -87,14 +129,51 @@ void NeighbourSearch::keepPerOctant(std::vector<Neighbour>& chosen, double x, do
     chosen.resize(kept);
 }
 
+bool NeighbourSearch::nearestWithin(const double query[3], std::size_t k, double bound,
+                                    std::vector<Neighbour>& out) const {
+    thread_local std::vector<std::size_t> indices;
+    thread_local std::vector<double> distances;
+    indices.resize(k);
+    distances.resize(k);
+    BoundedResults results(k, indices.data(), distances.data(), bound);
+    tree_->index->findNeighbors(results, query, nanoflann::SearchParams());
+    if (results.size() < k) {
+        return false;
+    }
+    out.resize(k);
+    for (std::size_t i = 0; i < k; ++i) {
+        out[i] = {indices[i], distances[i]};
+    }
+    std::sort(out.begin(), out.end(), nearer);
+    return true;
+}
+
 void NeighbourSearch::find(double x, double y, double z, std::vector<Neighbour>& out,
-                           std::size_t exclude) const {
+                           std::size_t exclude, SearchHint* hint) const {
     out.clear();
     const std::size_t n = samples_.size();
     if (n == 0) {
         return;
     }
     const double query[3] = {x - tree_->centre[0], y - tree_->centre[1], z - tree_->centre[2]};
+    if (hint != nullptr && options_.plain() && options_.neighbours > 0 &&
+        options_.neighbours <= n && exclude >= n) {
+        const std::size_t k = options_.neighbours;
+        bool found = false;
+        if (hint->valid) {
+            const double step =
+                std::sqrt((x - hint->x) * (x - hint->x) + (y - hint->y) * (y - hint->y) +
+                          (z - hint->z) * (z - hint->z));
+            // The last query's K lie within reach + step of this one; a hair more for rounding.
+            const double bound = (hint->reach + step) * (1.0 + 1e-12) + 1e-300;
+            found = nearestWithin(query, k, bound * bound, out);
+        }
+        if (!found) {
+            found = nearestWithin(query, k, std::numeric_limits<double>::max(), out);
+        }
+        *hint = {true, x, y, z, std::sqrt(out.back().distanceSquared)};
+        return;
+    }
     const double radiusSquared = options_.radius > 0.0 ? options_.radius * options_.radius : 0.0;
     const std::size_t wanted = options_.neighbours == 0 ? n : options_.neighbours;
     const std::size_t excluded = exclude < n ? 1 : 0;

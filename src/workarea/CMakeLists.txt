@@ -6,6 +6,7 @@ add_library(seisview_workarea
   Manifest.cpp
   Vti.cpp
   WorkArea.cpp
+  Workers.cpp
   WorkAreaWriter.cpp)
 add_library(seisview::workarea ALIAS seisview_workarea)
 target_include_directories(seisview_workarea PUBLIC ${PROJECT_SOURCE_DIR}/include)

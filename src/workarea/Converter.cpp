@@ -5,9 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <exception>
 #include <filesystem>
-#include <mutex>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -16,6 +14,7 @@
 #include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Vti.h"
 #include "seisview/workarea/WorkAreaWriter.h"
+#include "seisview/workarea/Workers.h"
 
 namespace seisview::workarea {
 namespace fs = std::filesystem;
@@ -174,77 +173,29 @@ std::optional<Coordinates> fitCoordinates(const Tally& t, const segy::Geometry& 
     return c;
 }
 
-// Runs `work(worker)` on `threads` threads while this thread reports progress every 100 ms.
-// Returns false when the callback cancelled.
+// The workers decode while this thread reports progress every 100 ms; false when cancelled.
 template <typename Work>
 bool runParallel(unsigned threads, Work work, const std::atomic<std::int64_t>& done,
                  std::int64_t total, std::atomic<bool>& stop, const ConvertCallback& progress,
                  std::uint64_t bytesPerUnit, std::chrono::steady_clock::time_point start) {
-    if (progress &&
-        !progress(
-            {0.0, 0,
-             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()})) {
+    const auto seconds = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    if (progress && !progress({0.0, 0, seconds()})) {
         return false;  // cancelled before any work
     }
-    std::vector<std::thread> pool;
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    std::atomic<unsigned> running{0};
-    bool cancelled = false;
-    try {
-        for (unsigned w = 0; w < threads; ++w) {
-            ++running;
-            try {
-                pool.emplace_back([&, w] {
-                    try {
-                        work(w);
-                    } catch (...) {
-                        std::lock_guard<std::mutex> lock(failureMutex);
-                        if (!failure) {
-                            failure = std::current_exception();
-                        }
-                        stop = true;
-                    }
-                    --running;
-                });
-            } catch (...) {
-                --running;
-                throw;
-            }
-        }
-        auto lastReport = std::chrono::steady_clock::time_point{};
-        while (running.load() > 0) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            const auto now = std::chrono::steady_clock::now();
-            if (progress && !cancelled && now - lastReport >= std::chrono::milliseconds(100)) {
-                lastReport = now;
-                const std::int64_t finished = done.load();
-                ConvertProgress report;
-                report.fraction = total > 0 ? static_cast<double>(finished) / total : 1.0;
-                report.bytesRead = static_cast<std::uint64_t>(finished) * bytesPerUnit;
-                report.seconds = std::chrono::duration<double>(now - start).count();
-                if (!progress(report)) {
-                    cancelled = true;
-                    stop = true;
-                }
-            }
-        }
-    } catch (...) {
-        // A thread that cannot start, or a progress callback that throws: stop the workers that
-        // run, then pass the exception on (no thread may outlive this frame).
-        stop = true;
-        for (auto& thread : pool) {
-            thread.join();
-        }
-        throw;
+    std::function<bool()> poll;
+    if (progress) {
+        poll = [&] {
+            const std::int64_t finished = done.load();
+            ConvertProgress report;
+            report.fraction = total > 0 ? static_cast<double>(finished) / total : 1.0;
+            report.bytesRead = static_cast<std::uint64_t>(finished) * bytesPerUnit;
+            report.seconds = seconds();
+            return progress(report);
+        };
     }
-    for (auto& thread : pool) {
-        thread.join();
-    }
-    if (failure) {
-        std::rethrow_exception(failure);
-    }
-    return !cancelled;
+    return runWorkers(threads, work, stop, poll);
 }
 
 using Clock = std::chrono::steady_clock;

@@ -63,6 +63,7 @@ class Estimator {
     EstimatorOptions options_;
     double c0_ = 0.0;
     std::vector<Neighbour> found_;
+    SearchHint hint_;
     std::vector<std::size_t> indices_;
     std::vector<std::size_t> factored_;  // the neighbours of the factorisation held
     std::vector<double> lambda_;

@@ -27,6 +27,18 @@ struct Neighbour {
     double distanceSquared;
 };
 
+/// What one thread keeps between queries of a plain search: where the last query was and how far
+/// its K-th neighbour lay. The next query, usually at the neighbouring node, then searches only
+/// within that distance plus the step between them (the K it had still lie inside), which prunes
+/// most of the tree from the start. The answer is the same as without it.
+struct SearchHint {
+    bool valid = false;
+    double x = 0.0;
+    double y = 0.0;
+    double z = 0.0;
+    double reach = 0.0;  // the distance of the last query's K-th neighbour
+};
+
 /// A k-d tree (nanoflann) over the samples' points. Thread-safe for queries.
 class NeighbourSearch {
   public:
@@ -38,11 +50,14 @@ class NeighbourSearch {
     /// The samples to use for a node, nearest first (ties by index); empty when none qualifies.
     /// `exclude` (an index, or SIZE_MAX) is left out: leave-one-out cross-validation.
     void find(double x, double y, double z, std::vector<Neighbour>& out,
-              std::size_t exclude = static_cast<std::size_t>(-1)) const;
+              std::size_t exclude = static_cast<std::size_t>(-1), SearchHint* hint = nullptr) const;
     const SearchOptions& options() const { return options_; }
 
   private:
     void keepPerOctant(std::vector<Neighbour>& chosen, double x, double y, double z) const;
+    /// The plain K nearest, through the hint when it has one; false when the bound was too small.
+    bool nearestWithin(const double query[3], std::size_t k, double bound,
+                       std::vector<Neighbour>& out) const;
 
     struct Tree;
     const std::vector<Sample>& samples_;
