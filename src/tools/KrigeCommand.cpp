@@ -144,6 +144,23 @@ nlohmann::ordered_json structuresJson(const borehole::Variogram& v) {
     return list;
 }
 
+// The neighbourhood in words, every limit that is used named.
+std::string searchText(const borehole::SearchOptions& s) {
+    std::ostringstream text;
+    text << (s.neighbours == 0 ? std::string("every sample")
+                               : "the " + std::to_string(s.neighbours) + " nearest samples");
+    if (s.radius > 0.0) {
+        text << " within " << s.radius;
+    }
+    if (s.perBorehole > 0) {
+        text << ", at most " << s.perBorehole << " from one borehole";
+    }
+    if (s.perOctant > 0) {
+        text << ", of those at most " << s.perOctant << " per octant";
+    }
+    return text.str();
+}
+
 int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::ostream& err) {
     // What the command line says is checked before any file is read.
     borehole::Method method = borehole::Method::Ordinary;
@@ -316,6 +333,7 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
         if (method != borehole::Method::Idw) {
             report["variogram"] = structuresJson(g.estimator.variogram);
         }
+        report["search"] = searchText(g.estimator.search);
         report["grid"] = {{"count", g.grid.count},
                           {"first", g.grid.first},
                           {"last", g.grid.last},
@@ -348,6 +366,7 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
         << g.grid.count[1] << " x " << g.grid.count[2] << " nodes; " << std::fixed
         << std::setprecision(2) << s.seconds << " s, " << std::setprecision(0) << rate
         << " nodes/s\n";
+    out << "  search: " << searchText(g.estimator.search) << "\n";
     if (method != borehole::Method::Idw) {
         out << "  variogram:\n";
         std::istringstream lines(g.estimator.variogram.describe());
