@@ -61,6 +61,53 @@ Estimator::Estimator(const std::vector<Sample>& samples, const NeighbourSearch& 
         throw std::invalid_argument("the inverse distance power must be > 0");
     }
     c0_ = options_.variogram.covariance(0.0, 0.0, 0.0);
+    if (options_.method != Method::Idw && options_.variogram.commonAnisotropy(scaling_)) {
+        scaled_ = true;
+        for (const Sample& s : samples_) {
+            centre_[0] += s.x / static_cast<double>(samples_.size());
+            centre_[1] += s.y / static_cast<double>(samples_.size());
+            centre_[2] += s.z / static_cast<double>(samples_.size());
+        }
+        scaledPoints_.resize(3 * samples_.size());
+        for (std::size_t i = 0; i < samples_.size(); ++i) {
+            const double p[3] = {samples_[i].x - centre_[0], samples_[i].y - centre_[1],
+                                 samples_[i].z - centre_[2]};
+            for (int r = 0; r < 3; ++r) {
+                scaledPoints_[3 * i + r] =
+                    scaling_[r][0] * p[0] + scaling_[r][1] * p[1] + scaling_[r][2] * p[2];
+            }
+        }
+    }
+}
+
+double Estimator::covariance(std::size_t sample, std::size_t other) const {
+    if (scaled_) {
+        const double* a = &scaledPoints_[3 * sample];
+        const double* b = &scaledPoints_[3 * other];
+        const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+        return options_.variogram.covarianceAt(std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    const Sample& a = samples_[sample];
+    const Sample& b = samples_[other];
+    return options_.variogram.covariance(a.x - b.x, a.y - b.y, a.z - b.z);
+}
+
+double Estimator::covarianceTo(std::size_t sample, const double scaledNode[3], double x, double y,
+                               double z) const {
+    if (scaled_) {
+        const double* a = &scaledPoints_[3 * sample];
+        const double dx = a[0] - scaledNode[0], dy = a[1] - scaledNode[1],
+                     dz = a[2] - scaledNode[2];
+        const double h = std::sqrt(dx * dx + dy * dy + dz * dz);
+        // A node on a sample is at lag 0 exactly, whatever the scaling's rounding.
+        const Sample& s = samples_[sample];
+        if (s.x == x && s.y == y && s.z == z) {
+            return c0_;
+        }
+        return options_.variogram.covarianceAt(h);
+    }
+    const Sample& a = samples_[sample];
+    return options_.variogram.covariance(a.x - x, a.y - y, a.z - z);
 }
 
 Estimator::~Estimator() = default;
@@ -110,16 +157,13 @@ void Estimator::solveKriging(double x, double y, double z, bool reuse) {
     const bool ordinary = options_.method != Method::Simple;
     const std::size_t n = indices_.size();
     const std::size_t size = ordinary ? n + 1 : n;
-    const Variogram& v = options_.variogram;
     System& sys = *system_;
     if (!reuse) {
         sys.matrix.resize(static_cast<Eigen::Index>(size), static_cast<Eigen::Index>(size));
         for (std::size_t i = 0; i < n; ++i) {
-            const Sample& a = samples_[indices_[i]];
             sys.matrix(i, i) = c0_;
             for (std::size_t j = i + 1; j < n; ++j) {
-                const Sample& b = samples_[indices_[j]];
-                const double c = v.covariance(a.x - b.x, a.y - b.y, a.z - b.z);
+                const double c = covariance(indices_[i], indices_[j]);
                 sys.matrix(i, j) = c;
                 sys.matrix(j, i) = c;
             }
@@ -147,9 +191,15 @@ void Estimator::solveKriging(double x, double y, double z, bool reuse) {
         ++reused_;
     }
     sys.rhs.resize(static_cast<Eigen::Index>(size));
+    double node[3] = {};
+    if (scaled_) {
+        const double p[3] = {x - centre_[0], y - centre_[1], z - centre_[2]};
+        for (int r = 0; r < 3; ++r) {
+            node[r] = scaling_[r][0] * p[0] + scaling_[r][1] * p[1] + scaling_[r][2] * p[2];
+        }
+    }
     for (std::size_t i = 0; i < n; ++i) {
-        const Sample& a = samples_[indices_[i]];
-        sys.rhs(i) = v.covariance(a.x - x, a.y - y, a.z - z);
+        sys.rhs(i) = covarianceTo(indices_[i], node, x, y, z);
     }
     if (ordinary) {
         sys.rhs(n) = 1.0;

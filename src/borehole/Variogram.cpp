@@ -121,6 +121,25 @@ Variogram::Variogram(std::vector<Structure> structures) : structures_(std::move(
     covarianceShift_ = bounded_ ? sill_ : 0.0;
 }
 
+bool Variogram::commonAnisotropy(double matrix[3][3]) const {
+    const Anisotropy* common = nullptr;
+    for (const Structure& s : structures_) {
+        if (s.type == ModelType::Nugget) {
+            continue;
+        }
+        const Anisotropy& a = s.anisotropy;
+        if (common != nullptr &&
+            (a.azimuthDeg != common->azimuthDeg || a.dipDeg != common->dipDeg ||
+             a.rotationDeg != common->rotationDeg || a.ratioMinor != common->ratioMinor ||
+             a.ratioVertical != common->ratioVertical)) {
+            return false;
+        }
+        common = &a;
+    }
+    anisotropyMatrix(common != nullptr ? *common : Anisotropy{}, matrix);
+    return true;
+}
+
 double Variogram::nugget() const {
     double total = 0.0;
     for (const Structure& s : structures_) {

@@ -57,11 +57,20 @@ class Estimator {
 
   private:
     void solveKriging(double x, double y, double z, bool reuse);
+    double covariance(std::size_t sample, std::size_t other) const;
+    double covarianceTo(std::size_t sample, const double scaledNode[3], double x, double y,
+                        double z) const;
 
     const std::vector<Sample>& samples_;
     const NeighbourSearch& search_;
     EstimatorOptions options_;
     double c0_ = 0.0;
+    // With one anisotropy for the whole model, the samples' points scaled by it once (relative to
+    // their centroid): a lag is then a difference of two scaled points.
+    bool scaled_ = false;
+    double scaling_[3][3] = {};
+    double centre_[3] = {};
+    std::vector<double> scaledPoints_;  // x, y, z per sample
     std::vector<Neighbour> found_;
     SearchHint hint_;
     std::vector<std::size_t> indices_;

@@ -64,6 +64,11 @@ class Variogram {
     double covariance(double dx, double dy, double dz) const {
         return covarianceShift_ - semivariance(dx, dy, dz);
     }
+    /// covariance() of an isotropic lag h in the major axis's units.
+    double covarianceAt(double h) const { return covarianceShift_ - semivarianceAt(h); }
+    /// When every structure but the nugget has the same anisotropy, fills its matrix and returns
+    /// true: lags may then be scaled once per point (|M p - M q|) instead of once per pair.
+    bool commonAnisotropy(double matrix[3][3]) const;
     /// Every structure reaches a sill (no linear or power one).
     bool bounded() const { return bounded_; }
     /// The total sill, nugget included (bounded models).
