@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <mutex>
@@ -187,15 +186,6 @@ GriddingStats estimateGrid(const SampleSet& set, const GriddingOptions& options,
 
 namespace {
 
-std::string utcNow() {
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    ::gmtime_r(&now, &utc);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return text;
-}
-
 std::string arrayDescription(const std::string& name) {
     if (name == "variance")
         return "kriging variance of the estimate";
@@ -265,7 +255,7 @@ KrigeResult krigeToWorkArea(const SampleSet& set, const std::string& target,
 
     workarea::Manifest m;
     m.kind = workarea::WorkAreaKind::Kriged;
-    m.created = utcNow();
+    m.created = workarea::utcNow();
     std::error_code error;
     m.source.path = std::filesystem::absolute(set.path, error).lexically_normal().string();
     struct stat info {};

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <optional>
 #include <thread>
@@ -19,15 +18,6 @@
 namespace seisview::workarea {
 namespace fs = std::filesystem;
 namespace {
-
-std::string utcNow() {
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    ::gmtime_r(&now, &utc);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return text;
-}
 
 LineAxis toAxis(const segy::LineAxis& a) {
     return {a.first, a.last, a.step, a.count};

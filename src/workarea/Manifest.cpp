@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -315,6 +316,15 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
     } catch (const std::exception& e) {  // json errors, and numbers that do not parse
         throw WorkAreaError(origin, std::string("malformed manifest: ") + e.what());
     }
+}
+
+std::string utcNow() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    ::gmtime_r(&now, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    return text;
 }
 
 Manifest readManifest(const std::string& folder) {

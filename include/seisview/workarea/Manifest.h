@@ -155,6 +155,9 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin);
 /// Reads FOLDER/workarea.json. Throws WorkAreaError when it is missing or malformed.
 Manifest readManifest(const std::string& folder);
 
+/// Now in UTC, ISO 8601 ("2026-12-17T08:00:00Z"): a manifest's `created`.
+std::string utcNow();
+
 /// Percentiles the manifest records.
 inline const std::array<double, 6> kPercentiles = {0.5, 1.0, 2.0, 98.0, 99.0, 99.5};
 
