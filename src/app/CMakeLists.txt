@@ -14,7 +14,8 @@ set(app_headers
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SlicesPanel.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SliceView2D.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/TransferFunctionEditor.h
-  ${PROJECT_SOURCE_DIR}/include/seisview/app/WorkAreaPanel.h)
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/WorkAreaPanel.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/WorkAreaText.h)
 add_library(seisview_app
   ${app_headers}
   AmplitudeHistogram.cpp
@@ -28,7 +29,8 @@ add_library(seisview_app
   SlicesPanel.cpp
   SliceView2D.cpp
   TransferFunctionEditor.cpp
-  WorkAreaPanel.cpp)
+  WorkAreaPanel.cpp
+  WorkAreaText.cpp)
 add_library(seisview::app ALIAS seisview_app)
 set_target_properties(seisview_app PROPERTIES AUTOMOC ON AUTOUIC ON
                                               AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)

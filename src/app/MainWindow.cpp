@@ -3,6 +3,7 @@
 #include <QActionGroup>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -28,6 +29,7 @@
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
 #include "seisview/app/WorkAreaPanel.h"
+#include "seisview/app/WorkAreaText.h"
 #include "seisview/workarea/WorkArea.h"
 #include "ui_MainWindow.h"
 
@@ -64,7 +66,9 @@ OpenOutcome openOnWorker(const QString& folder) {
         auto area =
             std::make_shared<volume::OpenWorkArea>(volume::openWorkArea(folder.toStdString()));
         const workarea::Source& source = area->manifest.source;
-        if (workarea::checkSource(area->manifest).exists) {
+        // A kriged work area's source is a table of samples, not SEG-Y: no headers to show.
+        if (area->manifest.kind != workarea::WorkAreaKind::Kriged &&
+            workarea::checkSource(area->manifest).exists) {
             segy::OpenOptions options;
             options.endian = source.endian == "little" ? segy::Endian::Little : segy::Endian::Big;
             options.format = segy::sampleFormatFromCode(source.format);
@@ -101,6 +105,7 @@ struct MainWindow::Private {
     QLabel* cursorLabel = nullptr;
     QActionGroup* renderers = nullptr;
     std::optional<scene::SliceId> slice2d;
+    bool headersHidden = false;  // the headers dock, hidden while a kriged work area is open
     // The volume's first-frame work on a worker thread, with its progress in the status bar.
     QFutureWatcher<PreparationOutcome> prepareWatcher;
     std::atomic<bool> prepareCancel{false};
@@ -156,6 +161,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
             d_->ui.workAreaPanel->setFolder(QFileInfo(path).absolutePath());  // its neighbours
         }
         d_->ui.workAreaPanel->addRecent(path);
+        d_->ui.workAreaPanel->select(path);  // what it holds shows under the list
         emit workAreaOpened(path);
     });
     restoreSettings();
@@ -240,6 +246,7 @@ void MainWindow::setupViews() {
             &TransferFunctionEditor::saveWithDialog);
 
     connect(d_->slices, &SlicesPanel::sceneChanged, this, render3d);
+    connect(d_->slices, &SlicesPanel::arrayChosen, this, &MainWindow::showArray);
     connect(d_->slices, &SlicesPanel::volumeSwitched, this, &MainWindow::showVolume);
     const auto follow2d = [this](scene::SliceId id) {
         if (d_->slice2d == id) {
@@ -269,7 +276,7 @@ void MainWindow::setupViews() {
                     return;
                 }
                 d_->scene->setTransferPreset(preset);
-                d_->slices->setVolumeColorMap({preset.colorMap, d_->transfer->range()});
+                d_->slices->setVolumeColorMap(d_->scene->volumeColorMap(preset));
                 if (dragging) {
                     d_->view3d->renderInteractive();
                 } else {
@@ -326,6 +333,42 @@ void MainWindow::setRenderer(scene::RendererKind kind) {
     } else {
         d_->view3d->renderNow();
     }
+}
+
+void MainWindow::showArray(const QString& name) {
+    if (d_->scene == nullptr) {
+        return;
+    }
+    abandonVolumePreparation();  // it was the other array's
+    try {
+        d_->scene->showArray(name.toStdString());
+    } catch (const std::exception& e) {
+        showError(this, tr("Show array"), messageOf(e));
+        return;
+    }
+    scene::Scene& scene = *d_->scene;
+    {
+        const QSignalBlocker block(d_->slices->arrayCombo());
+        d_->slices->arrayCombo()->setCurrentText(name);
+    }
+    // The editor's histogram and range are the array's; kriged arrays are small enough to take
+    // the histogram here (at most 4 M samples are read).
+    const scene::Scene::ValueStats stats = scene.valueStats();
+    d_->histogram = amplitudeHistogram(scene.shownVolume(), stats.min, stats.max, kHistogramBins);
+    d_->transfer->setFixedRange(scene.amplitudeRange());
+    d_->transfer->setAmplitudes(scene.workArea().manifest.statistics, d_->histogram.low,
+                                d_->histogram.high, d_->histogram.counts);
+    d_->slices->setVolumeColorMap(scene.volumeColorMap(d_->transfer->preset()));
+    d_->view2d->setShownVolume(scene.shownVolume(), scene.categorical());
+    if (d_->slice2d) {
+        showSliceIn2d(*d_->slice2d);
+    }
+    if (d_->ui.actionShowVolume->isChecked()) {
+        showVolume(true);  // the new array's first frame may be prepared elsewhere
+    } else {
+        d_->view3d->renderNow();
+    }
+    statusBar()->showMessage(tr("Showing %1").arg(name), 5000);
 }
 
 void MainWindow::showVolume(bool on) {
@@ -529,6 +572,33 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
     d_->slice2d.reset();
     d_->scene.reset();
     d_->area = std::move(area);
+    const bool kriged =
+        d_->area != nullptr && d_->area->manifest.kind == workarea::WorkAreaKind::Kriged;
+    // A kriged grid has no trace headers: its dock goes while it is open and comes back after.
+    if (kriged && !d_->headersHidden) {
+        d_->headersHidden = true;
+        d_->ui.headersPanel->setFile(nullptr);
+        d_->ui.headersDock->hide();
+        d_->ui.headersDock->toggleViewAction()->setEnabled(false);
+    } else if (!kriged && d_->headersHidden) {
+        d_->headersHidden = false;
+        d_->ui.headersDock->toggleViewAction()->setEnabled(true);
+        d_->ui.headersDock->show();
+    }
+    const std::pair<QAction*, scene::SliceAxis> views[] = {
+        {d_->ui.actionViewAlongInline, scene::SliceAxis::InLine},
+        {d_->ui.actionViewAlongCrossline, scene::SliceAxis::CrossLine}};
+    for (const auto& [action, axis] : views) {
+        const bool alongX = axis == scene::SliceAxis::InLine;
+        if (kriged) {
+            action->setText(alongX ? tr("View along x") : tr("View along y"));
+        } else {
+            action->setText(alongX ? tr("View along the inlines")
+                                   : tr("View along the crosslines"));
+        }
+    }
+    d_->ui.actionViewAlongTime->setText(kriged ? tr("View from above (along z)")
+                                               : tr("View from above (along time)"));
     if (d_->area == nullptr) {
         setWindowTitle(tr("seisview"));
         d_->ui.headersPanel->setFile(nullptr);
@@ -548,11 +618,17 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         d_->scene.reset();
         showError(this, tr("Open work area"), messageOf(e));
     }
+    // A kriged array's values are not amplitudes about zero: the preset spans them, unclipped.
+    d_->transfer->setFixedRange(
+        kriged && d_->scene != nullptr
+            ? std::optional<scene::AmplitudeRange>(d_->scene->amplitudeRange())
+            : std::nullopt);
     d_->transfer->setAmplitudes(d_->area->manifest.statistics, d_->histogram.low,
                                 d_->histogram.high, d_->histogram.counts);
     d_->view2d->setWorkArea(d_->area);
     if (d_->scene != nullptr) {
-        d_->slices->setVolumeColorMap({d_->transfer->preset().colorMap, d_->transfer->range()});
+        d_->view2d->setShownVolume(d_->scene->shownVolume(), d_->scene->categorical());
+        d_->slices->setVolumeColorMap(d_->scene->volumeColorMap(d_->transfer->preset()));
         d_->slices->setScene(d_->scene.get());
         d_->view3d->setScene(d_->scene.get());
         if (const auto inlineSlice = d_->scene->primarySlice(scene::SliceAxis::InLine)) {
@@ -565,6 +641,12 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
     const workarea::Manifest& m = d_->area->manifest;
     setWindowTitle(
         tr("%1 - seisview").arg(QFileInfo(QString::fromStdString(d_->area->path)).fileName()));
+    if (kriged) {
+        statusBar()->showMessage(
+            QString::fromStdString(d_->area->path) + ": " + describeWorkArea(m).section('\n', 0, 0),
+            10000);
+        return;
+    }
     statusBar()->showMessage(tr("%1: inlines %2-%3, crosslines %4-%5, %6 samples of %7 ms")
                                  .arg(QString::fromStdString(d_->area->path))
                                  .arg(m.inlines.first)

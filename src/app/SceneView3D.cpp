@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seisview/app/WorkAreaText.h"
 #include "seisview/scene/WindowCapture.h"
 
 namespace seisview::app {
@@ -89,6 +90,10 @@ QString SceneView3D::describe(const QPoint& position) const {
         return {};
     }
     const scene::SurveyPoint& p = pick->point;
+    if (scene_->frame().kriged) {
+        return describeGridPoint(scene_->frame(), p.position, p.value, scene_->workArea().manifest,
+                                 scene_->categorical());
+    }
     return tr("inline %1, crossline %2, %3 ms: %4%5")
         .arg(p.inlineNumber, 0, 'f', 0)
         .arg(p.crosslineNumber, 0, 'f', 0)

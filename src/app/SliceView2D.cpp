@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seisview/app/WorkAreaText.h"
+
 namespace seisview::app {
 namespace {
 
@@ -40,8 +42,11 @@ SliceView2D::SliceView2D(QWidget* parent) : QWidget(parent) {
 
 void SliceView2D::setWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) {
     area_ = std::move(area);
+    volume_ = volume::Volume();
+    formationCodes_ = false;
     if (area_ != nullptr) {
         frame_ = scene::SurveyFrame::fromManifest(area_->manifest);
+        volume_ = area_->volume;
     }
     index_ = 0;
     rebuild();
@@ -59,6 +64,13 @@ void SliceView2D::setSlice(scene::SliceAxis axis, std::int64_t index) {
     update();
 }
 
+void SliceView2D::setShownVolume(const volume::Volume& volume, bool formationCodes) {
+    volume_ = volume;
+    formationCodes_ = formationCodes;
+    rebuild();
+    update();
+}
+
 void SliceView2D::setColorMap(const scene::ColorMap& map) {
     colorMap_ = map;
     rebuild();
@@ -66,11 +78,11 @@ void SliceView2D::setColorMap(const scene::ColorMap& map) {
 }
 
 void SliceView2D::rebuild() {
-    if (area_ == nullptr || area_->volume.empty()) {
+    if (area_ == nullptr || volume_.empty()) {
         image_ = QImage();
         return;
     }
-    const volume::Volume& v = area_->volume;
+    const volume::Volume& v = volume_;
     const volume::Dims& dims = v.dims();
     const std::int64_t count = frame_.count(axis_);
     index_ = std::clamp<std::int64_t>(index_, 0, count - 1);
@@ -91,6 +103,48 @@ void SliceView2D::rebuild() {
         const double position = std::isfinite(value) ? (value - low) * scale : 0.0;
         return table[static_cast<std::size_t>(std::clamp(position, 0.0, kColorSteps - 1.0))];
     };
+
+    if (frame_.kriged) {
+        // No estimate (NaN): transparent, so the background shows. Rows from the top: z and y
+        // increase upwards.
+        const auto kriged = [&](float value) { return std::isfinite(value) ? colorOf(value) : 0u; };
+        switch (axis_) {
+            case scene::SliceAxis::InLine: {  // constant x: y across, z up
+                image_ = QImage(dims.crosslines, dims.inlines, QImage::Format_ARGB32);
+                const std::vector<float> slice = v.timeSlice(index_);  // [z][y]
+                for (std::int64_t z = 0; z < dims.inlines; ++z) {
+                    auto* line = reinterpret_cast<QRgb*>(image_.scanLine(dims.inlines - 1 - z));
+                    for (std::int64_t y = 0; y < dims.crosslines; ++y) {
+                        line[y] = kriged(slice[z * dims.crosslines + y]);
+                    }
+                }
+                break;
+            }
+            case scene::SliceAxis::CrossLine: {  // constant y: x across, z up
+                image_ = QImage(dims.samples, dims.inlines, QImage::Format_ARGB32);
+                const std::vector<float> slice = v.crosslineSlice(index_);  // [z][x]
+                for (std::int64_t z = 0; z < dims.inlines; ++z) {
+                    auto* line = reinterpret_cast<QRgb*>(image_.scanLine(dims.inlines - 1 - z));
+                    for (std::int64_t x = 0; x < dims.samples; ++x) {
+                        line[x] = kriged(slice[z * dims.samples + x]);
+                    }
+                }
+                break;
+            }
+            case scene::SliceAxis::TimeSlice: {  // constant z: a map, x across, y up
+                image_ = QImage(dims.samples, dims.crosslines, QImage::Format_ARGB32);
+                const float* slice = v.inlineSlice(index_);  // [y][x]
+                for (std::int64_t y = 0; y < dims.crosslines; ++y) {
+                    auto* line = reinterpret_cast<QRgb*>(image_.scanLine(dims.crosslines - 1 - y));
+                    for (std::int64_t x = 0; x < dims.samples; ++x) {
+                        line[x] = kriged(slice[y * dims.samples + x]);
+                    }
+                }
+                break;
+            }
+        }
+        return;
+    }
 
     switch (axis_) {
         case scene::SliceAxis::InLine: {  // crosslines across, samples down
@@ -161,10 +215,21 @@ QPointF SliceView2D::widgetPosition(const QPointF& imagePoint) const {
 }
 
 double SliceView2D::horizontalValue(double x) const {
+    if (frame_.kriged) {  // y across constant-x sections, else x
+        return frame_.surveyValueOf(axis_ == scene::SliceAxis::InLine ? scene::SliceAxis::CrossLine
+                                                                      : scene::SliceAxis::InLine,
+                                    x);
+    }
     return axis_ == scene::SliceAxis::InLine ? frame_.crosslineNumber(x) : frame_.inlineNumber(x);
 }
 
 double SliceView2D::verticalValue(double y) const {
+    if (frame_.kriged) {  // z up the sections, y up the map; rows count from the top
+        return frame_.surveyValueOf(axis_ == scene::SliceAxis::TimeSlice
+                                        ? scene::SliceAxis::CrossLine
+                                        : scene::SliceAxis::TimeSlice,
+                                    image_.height() - 1 - y);
+    }
     if (axis_ == scene::SliceAxis::TimeSlice) {
         return frame_.crosslineNumber(image_.height() - 1 - y);
     }
@@ -172,16 +237,44 @@ double SliceView2D::verticalValue(double y) const {
 }
 
 QString SliceView2D::horizontalTitle() const {
+    if (frame_.kriged) {
+        const scene::SliceAxis across = axis_ == scene::SliceAxis::InLine
+                                            ? scene::SliceAxis::CrossLine
+                                            : scene::SliceAxis::InLine;
+        const std::string unit = frame_.axisUnit(across);
+        return QString(frame_.axisName(across)) +
+               (unit.empty() ? QString() : QString(" (%1)").arg(QString::fromStdString(unit)));
+    }
     return axis_ == scene::SliceAxis::InLine ? tr("crossline") : tr("inline");
 }
 
 QString SliceView2D::verticalTitle() const {
+    if (frame_.kriged) {
+        const scene::SliceAxis up = axis_ == scene::SliceAxis::TimeSlice
+                                        ? scene::SliceAxis::CrossLine
+                                        : scene::SliceAxis::TimeSlice;
+        const std::string unit = frame_.axisUnit(up);
+        return QString(frame_.axisName(up)) +
+               (unit.empty() ? QString() : QString(" (%1)").arg(QString::fromStdString(unit)));
+    }
     return axis_ == scene::SliceAxis::TimeSlice
                ? tr("crossline")
                : QString::fromStdString(frame_.samples.unit.empty() ? "ms" : frame_.samples.unit);
 }
 
 std::array<std::int64_t, 3> SliceView2D::voxelOf(int x, int y) const {
+    if (frame_.kriged) {  // (x, y, z); rows from the top, z and y upwards
+        const std::int64_t up = image_.height() - 1 - y;
+        switch (axis_) {
+            case scene::SliceAxis::InLine:
+                return {index_, x, up};
+            case scene::SliceAxis::CrossLine:
+                return {x, index_, up};
+            case scene::SliceAxis::TimeSlice:
+                break;
+        }
+        return {x, up, index_};
+    }
     switch (axis_) {
         case scene::SliceAxis::InLine:
             return {y, x, index_};
@@ -204,7 +297,18 @@ QString SliceView2D::describe(const QPointF& position) const {
         return {};
     }
     const auto [sample, crossline, inlineIndex] = voxelOf(x, y);
-    const float value = area_->volume.at(sample, crossline, inlineIndex);
+    const float value = volume_.at(sample, crossline, inlineIndex);
+    if (frame_.kriged) {
+        const std::array<std::int64_t, 3> node = {sample, crossline, inlineIndex};
+        std::array<double, 3> where{};
+        const scene::SliceAxis axes[] = {scene::SliceAxis::InLine, scene::SliceAxis::CrossLine,
+                                         scene::SliceAxis::TimeSlice};
+        for (int a = 0; a < 3; ++a) {
+            where[a] =
+                frame_.surveyValueOf(axes[a], static_cast<double>(node[frame_.dataAxis(axes[a])]));
+        }
+        return describeGridPoint(frame_, where, value, area_->manifest, formationCodes_);
+    }
     const std::size_t trace =
         static_cast<std::size_t>(inlineIndex * frame_.crosslines.count + crossline);
     const bool missing = trace < area_->traceMask.size() && area_->traceMask[trace] == 0;
@@ -262,7 +366,7 @@ void SliceView2D::paintTo(QPainter& painter, const QRect& area) const {
     drawTicks(true);
     drawTicks(false);
     const QString title = tr("%1 %2")
-                              .arg(scene::sliceAxisName(axis_))
+                              .arg(frame_.axisName(axis_))
                               .arg(frame_.surveyValueOf(axis_, static_cast<double>(index_)));
     painter.drawText(
         QRectF(plot.left(), plot.bottom() + 4 + metrics.height(), plot.width(), metrics.height()),

@@ -31,8 +31,21 @@ SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
         button->setObjectName(QString("add%1").arg(scene::sliceAxisName(axis)));
         connect(button, &QPushButton::clicked, this, [this, axis] { addSlice(axis); });
         addRowLayout->addWidget(button);
+        addButtons_.push_back(button);
     }
     layout->addLayout(addRowLayout);
+    arrayRow_ = new QWidget(this);
+    auto* arrayLayout = new QHBoxLayout(arrayRow_);
+    arrayLayout->setContentsMargins(0, 0, 0, 0);
+    arrayLayout->addWidget(new QLabel(tr("Array"), arrayRow_));
+    arrayCombo_ = new QComboBox(arrayRow_);
+    arrayCombo_->setObjectName("arrayCombo");
+    arrayCombo_->setToolTip(tr("What the volume and the slices show"));
+    arrayLayout->addWidget(arrayCombo_, 1);
+    layout->addWidget(arrayRow_);
+    arrayRow_->hide();
+    connect(arrayCombo_, qOverload<int>(&QComboBox::activated), this,
+            [this](int) { emit arrayChosen(arrayCombo_->currentText()); });
     volumeCheck_ = new QCheckBox(tr("Volume rendering"), this);
     volumeCheck_->setChecked(true);
     boxCheck_ = new QCheckBox(tr("Only between the bounding slices"), this);
@@ -67,6 +80,23 @@ void SlicesPanel::setScene(scene::Scene* scene) {
     if (scene_ != nullptr) {
         boxCheck_->setChecked(false);
     }
+    {
+        const QSignalBlocker block(arrayCombo_);
+        arrayCombo_->clear();
+        if (scene_ != nullptr) {
+            for (const std::string& name : scene_->arrayNames()) {
+                arrayCombo_->addItem(QString::fromStdString(name));
+            }
+            arrayCombo_->setCurrentText(QString::fromStdString(scene_->shownArray()));
+        }
+        arrayRow_->setVisible(arrayCombo_->count() > 1);
+    }
+    for (std::size_t a = 0; a < addButtons_.size(); ++a) {
+        // A kriged grid's axes are X, Y and Z; a survey keeps its line and time names.
+        addButtons_[a]->setText(scene_ != nullptr && scene_->frame().kriged
+                                    ? scene_->frame().axisTitle(kAxes[a])
+                                    : scene::sliceAxisName(kAxes[a]));
+    }
     rebuild();
 }
 
@@ -90,7 +120,9 @@ void SlicesPanel::addRow(scene::SliceId id) {
     auto* grid = new QGridLayout(box);
     grid->setContentsMargins(2, 4, 2, 4);
 
-    auto* title = new QLabel(QString("<b>%1</b>").arg(scene::sliceAxisName(axis)), box);
+    auto* title = new QLabel(
+        QString("<b>%1</b>").arg(frame.kriged ? frame.axisTitle(axis) : scene::sliceAxisName(axis)),
+        box);
     auto* visible = new QCheckBox(tr("shown"), box);
     visible->setChecked(scene_->sliceVisible(id));
     auto* toView2d = new QToolButton(box);
@@ -109,10 +141,15 @@ void SlicesPanel::addRow(scene::SliceId id) {
     const double last = frame.surveyValueOf(axis, static_cast<double>(count - 1));
     auto* position = new QDoubleSpinBox(box);
     position->setObjectName(QString("slicePosition%1").arg(id));
-    position->setDecimals(axis == scene::SliceAxis::TimeSlice ? 1 : 0);
+    position->setDecimals(axis == scene::SliceAxis::TimeSlice || frame.kriged ? 1 : 0);
     position->setRange(std::min(first, last), std::max(first, last));
     position->setSingleStep(count > 1 ? std::abs(last - first) / (count - 1) : 1.0);
-    position->setSuffix(axis == scene::SliceAxis::TimeSlice ? tr(" ms") : QString());
+    if (frame.kriged) {
+        const std::string unit = frame.axisUnit(axis);
+        position->setSuffix(unit.empty() ? QString() : " " + QString::fromStdString(unit));
+    } else {
+        position->setSuffix(axis == scene::SliceAxis::TimeSlice ? tr(" ms") : QString());
+    }
     position->setKeyboardTracking(false);
     position->setValue(scene_->slicePosition(id));
     auto* slider = new QSlider(Qt::Horizontal, box);

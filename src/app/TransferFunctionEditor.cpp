@@ -293,16 +293,30 @@ void TransferFunctionEditor::setAmplitudes(const workarea::Statistics& statistic
     rebinHistogram();
 }
 
+void TransferFunctionEditor::setFixedRange(std::optional<scene::AmplitudeRange> range) {
+    fixedRange_ = range;
+    clipSpin_->setEnabled(!fixedRange_);
+    rebinHistogram();
+}
+
 scene::AmplitudeRange TransferFunctionEditor::range() const {
+    if (fixedRange_) {
+        return *fixedRange_;
+    }
     return scene::defaultAmplitudeRange(statistics_, preset_.clipPercentile);
 }
 
 void TransferFunctionEditor::rebinHistogram() {
     const scene::AmplitudeRange clip = range();
-    rangeLabel_->setText(tr("Amplitudes %1 to %2 (clip at %3 %)")
-                             .arg(clip.low, 0, 'g', 4)
-                             .arg(clip.high, 0, 'g', 4)
-                             .arg(preset_.clipPercentile));
+    if (fixedRange_) {
+        rangeLabel_->setText(
+            tr("Values %1 to %2").arg(clip.low, 0, 'g', 4).arg(clip.high, 0, 'g', 4));
+    } else {
+        rangeLabel_->setText(tr("Amplitudes %1 to %2 (clip at %3 %)")
+                                 .arg(clip.low, 0, 'g', 4)
+                                 .arg(clip.high, 0, 'g', 4)
+                                 .arg(preset_.clipPercentile));
+    }
     std::vector<std::uint64_t> bins(kHistogramBins, 0);
     if (counts_.empty() || histogramHigh_ <= histogramLow_ || clip.high <= clip.low) {
         curve_->setHistogram({});

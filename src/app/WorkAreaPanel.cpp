@@ -13,6 +13,7 @@
 #include <exception>
 
 #include "seisview/app/ErrorMessage.h"
+#include "seisview/app/WorkAreaText.h"
 #include "seisview/workarea/WorkArea.h"
 
 namespace seisview::app {
@@ -30,10 +31,17 @@ WorkAreaPanel::WorkAreaPanel(QWidget* parent) : QWidget(parent) {
 
     list_ = new QTreeWidget(this);
     list_->setObjectName("workAreaList");
-    list_->setHeaderLabels({tr("Work area"), tr("Inl x Xl x Samples"), tr("MB")});
+    list_->setHeaderLabels({tr("Work area"), tr("Size"), tr("MB")});
+    list_->headerItem()->setToolTip(
+        1, tr("Inlines x crosslines x samples of a survey; x x y x z nodes of a kriged grid"));
     list_->setRootIsDecorated(false);
     list_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     layout->addWidget(list_, 2);
+    info_ = new QLabel(this);
+    info_->setObjectName("workAreaInfo");
+    info_->setWordWrap(true);
+    info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(info_);
 
     auto* buttons = new QHBoxLayout;
     auto* create = new QPushButton(tr("New…"), this);
@@ -64,6 +72,9 @@ WorkAreaPanel::WorkAreaPanel(QWidget* parent) : QWidget(parent) {
             emit openRequested(selectedPath());
         }
     });
+    connect(list_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+        info_->setText(item == nullptr ? QString() : item->data(0, Qt::UserRole + 1).toString());
+    });
     connect(list_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
         emit openRequested(item->data(0, Qt::UserRole).toString());
     });
@@ -87,6 +98,7 @@ void WorkAreaPanel::setFolder(const QString& folder) {
 
 void WorkAreaPanel::refresh() {
     list_->clear();
+    info_->clear();
     if (folder_.isEmpty()) {
         return;
     }
@@ -97,10 +109,9 @@ void WorkAreaPanel::refresh() {
             const QString path = QString::fromStdString(entry.path);
             auto* item = new QTreeWidgetItem(list_);
             item->setText(0, QFileInfo(path).fileName());
-            item->setText(1, QString("%1 x %2 x %3")
-                                 .arg(m.inlines.count)
-                                 .arg(m.crosslines.count)
-                                 .arg(m.samples.count));
+            const bool kriged = m.kind == workarea::WorkAreaKind::Kriged;
+            item->setText(1, workAreaSize(m) + (kriged ? tr(" grid") : QString()));
+            item->setData(0, Qt::UserRole + 1, describeWorkArea(m));
             item->setText(
                 2, QString::number(static_cast<double>(workarea::workAreaBytes(entry.path)) / 1e6,
                                    'f', 1));
@@ -123,6 +134,16 @@ QStringList WorkAreaPanel::listed() const {
         }
     }
     return paths;
+}
+
+void WorkAreaPanel::select(const QString& path) {
+    for (int i = 0; i < list_->topLevelItemCount(); ++i) {
+        QTreeWidgetItem* item = list_->topLevelItem(i);
+        if (QFileInfo(item->data(0, Qt::UserRole).toString()) == QFileInfo(path)) {
+            list_->setCurrentItem(item);
+            return;
+        }
+    }
 }
 
 QString WorkAreaPanel::selectedPath() const {

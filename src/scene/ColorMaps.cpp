@@ -46,6 +46,43 @@ bool inUnitRange(double value) {
 
 }  // namespace
 
+render::Rgb categoricalColor(std::size_t i) {
+    // Matplotlib's tab20, dark shades first, so that neighbouring codes differ strongly.
+    static constexpr std::array<render::Rgb, 20> kTab20 = {{
+        {0.122, 0.467, 0.706}, {1.000, 0.498, 0.055}, {0.173, 0.627, 0.173}, {0.839, 0.153, 0.157},
+        {0.580, 0.404, 0.741}, {0.549, 0.337, 0.294}, {0.890, 0.467, 0.761}, {0.498, 0.498, 0.498},
+        {0.737, 0.741, 0.133}, {0.090, 0.745, 0.812}, {0.682, 0.780, 0.910}, {1.000, 0.733, 0.471},
+        {0.596, 0.875, 0.541}, {1.000, 0.596, 0.588}, {0.773, 0.690, 0.835}, {0.769, 0.612, 0.580},
+        {0.969, 0.714, 0.824}, {0.780, 0.780, 0.780}, {0.859, 0.859, 0.553}, {0.620, 0.855, 0.898},
+    }};
+    return kTab20[i % kTab20.size()];
+}
+
+ColorMap categoricalColorMap(const std::vector<int>& codes) {
+    constexpr render::Rgb kGap{0.35, 0.35, 0.35};
+    if (codes.empty()) {
+        return {ColorStops{{0.0, kGap}, {1.0, kGap}}, {0.0, 1.0}};
+    }
+    const auto [lowest, highest] = std::minmax_element(codes.begin(), codes.end());
+    const int first = *lowest;
+    const int last = *highest;
+    const double n = static_cast<double>(last - first + 1);
+    const double edge = 0.01 / n;  // strictly increasing stops, each colour flat inside its code
+    ColorStops stops;
+    for (int code = first; code <= last; ++code) {
+        const auto found = std::find(codes.begin(), codes.end(), code);
+        const render::Rgb color =
+            found == codes.end()
+                ? kGap
+                : categoricalColor(static_cast<std::size_t>(found - codes.begin()));
+        const double from = static_cast<double>(code - first) / n;
+        const double to = static_cast<double>(code - first + 1) / n;
+        stops.push_back({code == first ? 0.0 : from + edge, color});
+        stops.push_back({code == last ? 1.0 : to - edge, color});
+    }
+    return {std::move(stops), {first - 0.5, last + 0.5}};
+}
+
 const char* colorMapName(ColorMapName name) {
     switch (name) {
         case ColorMapName::Seismic:

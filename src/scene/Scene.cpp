@@ -3,6 +3,7 @@
 #include <vtkCamera.h>
 #include <vtkCubeAxesActor.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkFloatArray.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkImageData.h>
 #include <vtkImageProperty.h>
@@ -11,10 +12,13 @@
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
+#include <vtkVariant.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
@@ -22,6 +26,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "seisview/scene/ImprovedVolumeMapper.h"
@@ -33,20 +38,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The image data's axis (0 sample, 1 crossline, 2 inline) that a slice of this axis holds fixed.
-int dataAxis(SliceAxis axis) {
-    switch (axis) {
-        case SliceAxis::InLine:
-            return 2;
-        case SliceAxis::CrossLine:
-            return 1;
-        case SliceAxis::TimeSlice:
-            return 0;
-    }
-    return 0;
-}
+constexpr SliceAxis kSliceAxes[] = {SliceAxis::InLine, SliceAxis::CrossLine, SliceAxis::TimeSlice};
 
-// The world axis (0 X inline, 1 Y crossline, 2 Z time) along a slice's normal.
+// The world axis (0 X inline or x, 1 Y crossline or y, 2 Z time or z) along a slice's normal.
 int worldAxis(SliceAxis axis) {
     switch (axis) {
         case SliceAxis::InLine:
@@ -68,6 +62,37 @@ struct Slice {
     vtkNew<vtkImageProperty> property;
     vtkSmartPointer<vtkLookupTable> table;
 };
+
+Scene::ValueStats statsOf(const volume::Volume& volume) {
+    Scene::ValueStats stats;
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+    const volume::Volume::SequentialPass pass(volume);
+    const float* v = volume.data();
+    const std::uint64_t n = volume.dims().count();
+    for (std::uint64_t i = 0; i < n; ++i) {
+        if (!std::isfinite(v[i])) {
+            ++stats.nonFinite;
+            continue;
+        }
+        lo = std::min<double>(lo, v[i]);
+        hi = std::max<double>(hi, v[i]);
+    }
+    if (lo <= hi) {
+        stats.min = lo;
+        stats.max = hi;
+    }
+    return stats;
+}
+
+// The kriging method the manifest records ("ordinary", "indicator", ...), or empty.
+std::string krigingMethod(const workarea::Manifest& m) {
+    const nlohmann::json k = nlohmann::json::parse(m.krigingJson, nullptr, false);
+    if (k.is_object() && k.contains("method") && k["method"].is_string()) {
+        return k["method"].get<std::string>();
+    }
+    return {};
+}
 
 }  // namespace
 
@@ -98,6 +123,20 @@ struct Scene::Impl {
     SurveyFrame frame;
     AmplitudeRange amplitudes;
     vtkSmartPointer<vtkImageData> image;
+    // A kriged work area's arrays: which is shown, each one's range once worked out, and for
+    // VTK's mappers a copy of the shown one without NaN where it has any.
+    bool kriged = false;
+    std::vector<std::string> arrayNames;
+    std::size_t shown = 0;
+    std::vector<std::optional<ValueStats>> stats;
+    std::vector<int> formationCodes;
+    std::vector<bool> categoricalArrays;
+    vtkSmartPointer<vtkImageData> finiteImage;
+    double nanValue = 0.0;  // what NaN are in finiteImage: far below the range, transparent
+    std::optional<TransferPreset> preset;
+    vtkSmartPointer<vtkScalarBarActor> legend;
+    vtkSmartPointer<vtkLookupTable> legendTable;
+    bool legendWanted = true;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkMatrix4x4> dataToWorld;
 
@@ -132,9 +171,129 @@ struct Scene::Impl {
     const Slice& slice(SliceId id) const { return const_cast<Impl*>(this)->slice(id); }
 
     double smallestSpacing() const {
-        return std::min({std::fabs(static_cast<double>(frame.inlines.step)),
-                         std::fabs(static_cast<double>(frame.crosslines.step)),
-                         frame.verticalScale * frame.samples.intervalUs / 1000.0});
+        const std::array<double, 3> h = frame.dataSpacing();  // the same three for seismic
+        return std::min({h[2], h[1], h[0]});
+    }
+
+    const volume::Volume& shownVolume() const {
+        return shown == 0 ? workArea.volume : workArea.arrays[shown - 1].second;
+    }
+    const ValueStats& shownStats() {
+        std::optional<ValueStats>& known = stats[shown];
+        if (!known) {
+            known = statsOf(shownVolume());
+        }
+        return *known;
+    }
+    bool categorical() const { return kriged && categoricalArrays[shown]; }
+    // NaN in the shown kriged array: VTK's mappers and the slices need to be told.
+    bool hasNonFinite() const { return kriged && stats[shown] && stats[shown]->nonFinite > 0; }
+
+    AmplitudeRange shownRange() {
+        if (!kriged) {
+            return defaultAmplitudeRange(workArea.manifest.statistics);
+        }
+        if (categorical()) {
+            return categoricalColorMap(formationCodes).range;
+        }
+        const ValueStats& v = shownStats();
+        if (!(v.max > v.min)) {  // constant (or nothing finite): a unit range about it
+            return {v.min - 0.5, v.max + 0.5};
+        }
+        return {v.min, v.max};
+    }
+
+    ColorMap defaultColorMap() const {
+        return categorical() ? categoricalColorMap(formationCodes)
+                             : ColorMap{ColorMapName::Seismic, amplitudes};
+    }
+
+    // The image data that VTK's mappers render: the shown array, or its copy with NaN replaced
+    // by a value below its range (their classification of NaN is undefined). Ten spans below:
+    // interpolated between it and a node with a value, a sample reaches the range only in the
+    // last tenth of the cell, so the see-through stand-in leaves a thin edge only, and the
+    // mappers' tables (over the stand-in and the range) still give the range a tenth of theirs.
+    vtkImageData* vtkInput() {
+        if (!hasNonFinite()) {
+            return image;
+        }
+        if (finiteImage == nullptr) {
+            const ValueStats& v = shownStats();
+            nanValue = v.min - 10.0 * nanSpan();
+            finiteImage = vtkSmartPointer<vtkImageData>::New();
+            finiteImage->CopyStructure(image);
+            vtkNew<vtkFloatArray> values;
+            values->SetName(shownArrayName().c_str());
+            const std::uint64_t n = shownVolume().dims().count();
+            values->SetNumberOfValues(static_cast<vtkIdType>(n));
+            const float* from = shownVolume().data();
+            float* to = values->GetPointer(0);
+            const auto replacement = static_cast<float>(nanValue);
+            for (std::uint64_t i = 0; i < n; ++i) {
+                to[i] = std::isfinite(from[i]) ? from[i] : replacement;
+            }
+            finiteImage->GetPointData()->SetScalars(values);
+        }
+        return finiteImage;
+    }
+    const std::string& shownArrayName() const { return arrayNames[shown]; }
+    double nanSpan() {
+        const ValueStats& v = shownStats();
+        return v.max > v.min ? v.max - v.min : std::max(1.0, std::fabs(v.min));
+    }
+
+    // The transfer function with the NaN stand-in made transparent: opacity 0 from it to just
+    // below the finite minimum, then the function's own opacity from the minimum on, so that no
+    // finite sample changes (only VTK's mappers ever meet the stand-in; ours skips NaN).
+    render::TransferFunction guarded(const render::TransferFunction& t) {
+        if (!hasNonFinite() || t.opacity.points().empty()) {
+            return t;
+        }
+        (void)vtkInput();  // sets nanValue
+        const double low = shownStats().min;
+        render::TransferFunction g;
+        g.color = t.color;
+        g.unitDistance = t.unitDistance;
+        g.opacity.addPoint(nanValue, 0.0);
+        g.opacity.addPoint(low - 0.01 * nanSpan(), 0.0);
+        g.opacity.addPoint(low, t.opacity.evaluate(low));
+        for (const auto& point : t.opacity.points()) {
+            if (point.x > low) {
+                g.opacity.addPoint(point.x, point.opacity);
+            }
+        }
+        return g;
+    }
+
+    void updateLegend() {
+        const bool show = categorical() && legendWanted;
+        if (show && legend == nullptr) {
+            const workarea::Manifest& m = workArea.manifest;
+            legendTable = vtkSmartPointer<vtkLookupTable>::New();
+            legendTable->IndexedLookupOn();
+            legendTable->SetNumberOfTableValues(static_cast<vtkIdType>(m.formations.size()));
+            for (std::size_t i = 0; i < m.formations.size(); ++i) {
+                const render::Rgb c = categoricalColor(i);
+                legendTable->SetTableValue(static_cast<vtkIdType>(i), c.r, c.g, c.b, 1.0);
+                legendTable->SetAnnotation(
+                    vtkVariant(m.formations[i].code),
+                    std::to_string(m.formations[i].code) + " " + m.formations[i].name);
+            }
+            legendTable->Build();
+            legend = vtkSmartPointer<vtkScalarBarActor>::New();
+            legend->SetLookupTable(legendTable);
+            legend->SetTitle("Formation");
+            legend->DrawAnnotationsOn();
+            legend->SetNumberOfLabels(0);
+            legend->SetPosition(0.88, 0.15);
+            legend->SetWidth(0.1);
+            legend->SetHeight(0.7);
+            legend->SetMaximumWidthInPixels(180);
+            renderer->AddActor2D(legend);
+        }
+        if (legend != nullptr) {
+            legend->SetVisibility(show ? 1 : 0);
+        }
     }
     double effectiveSampleDistance() const {
         return sampleDistance > 0.0 ? sampleDistance : 0.5 * smallestSpacing();
@@ -155,12 +314,12 @@ struct Scene::Impl {
     void makeMapper(RendererKind k) {
         const auto d = static_cast<float>(effectiveSampleDistance());
         if (k == RendererKind::Improved && improved == nullptr) {
-            improved = vtkSmartPointer<ImprovedVolumeMapper>::New();
+            improved = vtkSmartPointer<ImprovedVolumeMapper>::New();  // skips NaN itself
             improved->SetInputData(image);
             improved->SetNumberOfThreads(static_cast<int>(options.threads));
         } else if (k == RendererKind::VtkFixed && fixed == nullptr) {
             fixed = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-            fixed->SetInputData(image);
+            fixed->SetInputData(vtkInput());
             fixed->SetBlendModeToComposite();
             fixed->SetAutoAdjustSampleDistances(0);
             fixed->SetLockSampleDistanceToInputSpacing(0);
@@ -176,7 +335,7 @@ struct Scene::Impl {
                     "vtkGPUVolumeRayCastMapper is not available (RenderingVolumeOpenGL2 not "
                     "initialised)");
             }
-            gpu->SetInputData(image);
+            gpu->SetInputData(vtkInput());
             gpu->SetBlendModeToComposite();
             gpu->SetAutoAdjustSampleDistances(0);
             gpu->SetLockSampleDistanceToInputSpacing(0);
@@ -231,7 +390,9 @@ struct Scene::Impl {
         }
         const volume::Dims& d = workArea.volume.dims();
         IndexBox b{{0, d.samples - 1}, {0, d.crosslines - 1}, {0, d.inlines - 1}};
-        for (SliceAxis axis : {SliceAxis::InLine, SliceAxis::CrossLine, SliceAxis::TimeSlice}) {
+        const std::array<std::array<std::int64_t, 2>*, 3> byDataAxis = {&b.samples, &b.crosslines,
+                                                                        &b.inlines};
+        for (SliceAxis axis : kSliceAxes) {
             std::vector<std::int64_t> at;
             for (SliceId id : boxSlices) {
                 const auto found = slices.find(id);
@@ -243,11 +404,7 @@ struct Scene::Impl {
                 continue;
             }
             const auto [lo, hi] = std::minmax_element(at.begin(), at.end());
-            std::array<std::int64_t, 2>& range =
-                axis == SliceAxis::InLine
-                    ? b.inlines
-                    : (axis == SliceAxis::CrossLine ? b.crosslines : b.samples);
-            range = {*lo, *hi};
+            *byDataAxis[static_cast<std::size_t>(frame.dataAxis(axis))] = {*lo, *hi};
         }
         box = b;
         applyBox();
@@ -255,6 +412,9 @@ struct Scene::Impl {
 
     void updateSliceTable(Slice& s) {
         s.table = vtkSmartPointer<vtkLookupTable>::Take(newLookupTable(s.colorMap));
+        if (hasNonFinite()) {
+            s.table->SetNanColor(0.0, 0.0, 0.0, 0.0);  // no estimate there: see through it
+        }
         s.property->SetLookupTable(s.table);
         s.property->UseLookupTableScalarRangeOn();
     }
@@ -267,6 +427,14 @@ struct Scene::Impl {
                           static_cast<double>(d.inlines - 1));
         return {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
                 std::max(a[1], b[1]), std::min(a[2], b[2]), std::max(a[2], b[2])};
+    }
+
+    // A point on a slice's plane.
+    std::array<double, 3> onSlice(const Slice& slice) const {
+        std::array<double, 3> index{0.0, 0.0, 0.0};
+        index[static_cast<std::size_t>(frame.dataAxis(slice.axis))] =
+            static_cast<double>(slice.index);
+        return frame.worldOf(index[0], index[1], index[2]);
     }
 
     void lookFrom(const std::array<double, 3>& direction, const std::array<double, 3>& up) {
@@ -302,12 +470,37 @@ Scene::Scene(volume::OpenWorkArea workArea, const Options& options)
                                  ? options.verticalScale
                                  : SurveyFrame::automaticVerticalScale(s.workArea.manifest));
     const volume::Dims& d = s.workArea.volume.dims();
-    if (d.samples != s.frame.samples.count || d.crosslines != s.frame.crosslines.count ||
-        d.inlines != s.frame.inlines.count) {
-        throw std::invalid_argument(s.workArea.path +
-                                    ": the volume's size differs from the manifest's axes");
+    const std::array<std::int64_t, 3> n = {d.samples, d.crosslines, d.inlines};
+    for (SliceAxis axis : kSliceAxes) {
+        if (n[static_cast<std::size_t>(s.frame.dataAxis(axis))] != s.frame.count(axis)) {
+            throw std::invalid_argument(s.workArea.path +
+                                        ": the volume's size differs from the manifest's axes");
+        }
     }
-    s.amplitudes = defaultAmplitudeRange(s.workArea.manifest.statistics);
+    const workarea::Manifest& m = s.workArea.manifest;
+    s.kriged = m.kind == workarea::WorkAreaKind::Kriged;
+    s.arrayNames.push_back(m.volume.array);
+    for (const auto& [name, values] : s.workArea.arrays) {
+        if (values.dims().samples != d.samples || values.dims().crosslines != d.crosslines ||
+            values.dims().inlines != d.inlines) {
+            throw std::invalid_argument(s.workArea.path + ": the array " + name +
+                                        " differs in size from the volume");
+        }
+        s.arrayNames.push_back(name);
+    }
+    s.stats.resize(s.arrayNames.size());
+    // The estimate's range is in the manifest; the other arrays' are worked out when shown.
+    s.stats[0] = ValueStats{m.statistics.min, m.statistics.max, m.statistics.nonFinite};
+    for (const workarea::Formation& f : m.formations) {
+        s.formationCodes.push_back(f.code);
+    }
+    const bool indicator = krigingMethod(m) == "indicator" || m.volume.array == "formation";
+    for (std::size_t i = 0; i < s.arrayNames.size(); ++i) {
+        s.categoricalArrays.push_back(
+            !s.formationCodes.empty() &&
+            ((i == 0 && indicator) || (i > 0 && s.arrayNames[i] == "rounded_code")));
+    }
+    s.amplitudes = s.shownRange();
     s.image = vtkSmartPointer<vtkImageData>::Take(newImageDataOver(s.workArea.volume));
     const std::array<double, 3> spacing = s.frame.dataSpacing();
     s.image->SetSpacing(spacing[0], spacing[1], spacing[2]);
@@ -322,10 +515,12 @@ Scene::Scene(volume::OpenWorkArea workArea, const Options& options)
     setTransferPreset(*builtInPreset("seismic-strong"));
 
     if (options.threeSlices) {
-        s.primary[0] = addSlice(SliceAxis::InLine, d.inlines / 2);
-        s.primary[1] = addSlice(SliceAxis::CrossLine, d.crosslines / 2);
-        s.primary[2] = addSlice(SliceAxis::TimeSlice, d.samples / 2);
+        for (SliceAxis axis : kSliceAxes) {
+            s.primary[static_cast<std::size_t>(worldAxis(axis))] =
+                addSlice(axis, s.frame.count(axis) / 2);
+        }
     }
+    s.updateLegend();
     resetCamera();
 }
 
@@ -349,17 +544,101 @@ AmplitudeRange Scene::amplitudeRange() const {
     return impl_->amplitudes;
 }
 
+// --- Arrays ---------------------------------------------------------------------------------
+
+std::vector<std::string> Scene::arrayNames() const {
+    return impl_->arrayNames;
+}
+const std::string& Scene::shownArray() const {
+    return impl_->shownArrayName();
+}
+const volume::Volume& Scene::shownVolume() const {
+    return impl_->shownVolume();
+}
+Scene::ValueStats Scene::valueStats() const {
+    return impl_->shownStats();
+}
+bool Scene::categorical() const {
+    return impl_->categorical();
+}
+ColorMap Scene::defaultColorMap() const {
+    return impl_->defaultColorMap();
+}
+
+ColorMap Scene::volumeColorMap(const TransferPreset& preset) const {
+    const Impl& s = *impl_;
+    if (s.categorical()) {
+        return categoricalColorMap(s.formationCodes);
+    }
+    if (s.kriged) {  // not amplitudes about zero: the whole range, no clip
+        return {preset.colorMap, s.amplitudes};
+    }
+    return {preset.colorMap,
+            defaultAmplitudeRange(s.workArea.manifest.statistics, preset.clipPercentile)};
+}
+
+void Scene::showArray(const std::string& name) {
+    Impl& s = *impl_;
+    const auto found = std::find(s.arrayNames.begin(), s.arrayNames.end(), name);
+    if (found == s.arrayNames.end()) {
+        throw std::invalid_argument(s.workArea.path + ": no array '" + name + "'");
+    }
+    const auto index = static_cast<std::size_t>(found - s.arrayNames.begin());
+    if (index == s.shown) {
+        return;
+    }
+    const bool wasCategorical = s.categorical();
+    s.shown = index;
+    (void)s.shownStats();  // worked out once, before anything uses the range
+    s.amplitudes = s.shownRange();
+    s.image = vtkSmartPointer<vtkImageData>::Take(newImageDataOver(s.shownVolume()));
+    const std::array<double, 3> spacing = s.frame.dataSpacing();
+    s.image->SetSpacing(spacing[0], spacing[1], spacing[2]);
+    s.finiteImage = nullptr;
+    if (s.improved != nullptr) {
+        s.improved->SetInputData(s.image);
+    }
+    if (s.fixed != nullptr) {
+        s.fixed->SetInputData(s.vtkInput());
+    }
+    if (s.gpu != nullptr) {
+        s.gpu->SetInputData(s.vtkInput());
+    }
+    const bool codesChanged = wasCategorical != s.categorical();
+    for (auto& [id, slice] : s.slices) {
+        slice->mapper->SetInputData(s.image);
+        slice->colorMap = codesChanged || s.categorical()
+                              ? s.defaultColorMap()
+                              : ColorMap{slice->colorMap.stops, s.amplitudes};
+        s.updateSliceTable(*slice);
+    }
+    if (s.preset) {
+        setTransferPreset(*s.preset);
+    } else {
+        setTransferFunction(s.transfer);  // guarded for this array's NaN
+    }
+    s.updateLegend();
+}
+
+void Scene::setLegendVisible(bool visible) {
+    impl_->legendWanted = visible;
+    impl_->updateLegend();
+}
+bool Scene::legendVisible() const {
+    return impl_->legend != nullptr && impl_->legend->GetVisibility() != 0;
+}
+
 // --- Slices ---------------------------------------------------------------------------------
 
 SliceId Scene::addSlice(SliceAxis axis, std::int64_t index) {
     Impl& s = *impl_;
     auto slice = std::make_unique<Slice>();
     slice->axis = axis;
-    slice->colorMap = {ColorMapName::Seismic, s.amplitudes};
+    slice->colorMap = s.defaultColorMap();
     slice->mapper->SetInputData(s.image);
     slice->mapper->SliceFacesCameraOff();
     slice->mapper->SliceAtFocalPointOff();
-    slice->mapper->SetOrientation(dataAxis(axis));
+    slice->mapper->SetOrientation(s.frame.dataAxis(axis));
     slice->property->SetInterpolationTypeToNearest();  // a sample is a sample: no smoothing
     slice->property->SetOpacity(1.0);
     s.updateSliceTable(*slice);
@@ -450,7 +729,8 @@ void Scene::setSlicePosition(SliceId id, double surveyValue) {
 
 void Scene::moveSliceToWorldPoint(SliceId id, const std::array<double, 3>& world) {
     const std::array<double, 3> index = impl_->frame.indexOf(world);
-    setSliceIndex(id, std::llround(index[static_cast<std::size_t>(dataAxis(sliceAxis(id)))]));
+    setSliceIndex(
+        id, std::llround(index[static_cast<std::size_t>(impl_->frame.dataAxis(sliceAxis(id)))]));
 }
 
 std::array<double, 3> Scene::sliceNormal(SliceId id) const {
@@ -523,12 +803,16 @@ vtkVolume* Scene::volumeProp() const {
 
 void Scene::setTransferFunction(const render::TransferFunction& transfer) {
     impl_->transfer = transfer;
-    applyTransfer(transfer, impl_->property);
+    applyTransfer(impl_->guarded(transfer), impl_->property);
 }
 void Scene::setTransferPreset(const TransferPreset& preset) {
-    const AmplitudeRange range =
-        defaultAmplitudeRange(impl_->workArea.manifest.statistics, preset.clipPercentile);
-    setTransferFunction(makeTransferFunction(preset, range, impl_->smallestSpacing()));
+    if (impl_->kriged) {
+        impl_->preset = preset;
+    }
+    const ColorMap map = volumeColorMap(preset);
+    TransferPreset colored = preset;
+    colored.colorMap = map.stops;
+    setTransferFunction(makeTransferFunction(colored, map.range, impl_->smallestSpacing()));
 }
 const render::TransferFunction& Scene::transferFunction() const {
     return impl_->transfer;
@@ -633,13 +917,20 @@ void Scene::setAxesVisible(bool visible) {
         s.axes->SetBounds(b.data());
         s.axes->SetCamera(s.renderer->GetActiveCamera());
         // World X and Y are the line numbers; world Z is -verticalScale * time, so the Z labels
-        // run from the last time at the bottom to the first at the top.
+        // run from the last time at the bottom to the first at the top. A kriged grid's world
+        // is its x, y and verticalScale * z.
         s.axes->SetXAxisRange(b[0], b[1]);
         s.axes->SetYAxisRange(b[2], b[3]);
-        s.axes->SetZAxisRange(-b[4] / s.frame.verticalScale, -b[5] / s.frame.verticalScale);
-        s.axes->SetXTitle("Inline");
-        s.axes->SetYTitle("Crossline");
-        s.axes->SetZTitle("Time (ms)");
+        const double z =
+            s.frame.kriged ? 1.0 / s.frame.verticalScale : -1.0 / s.frame.verticalScale;
+        s.axes->SetZAxisRange(b[4] * z, b[5] * z);
+        const auto title = [&](SliceAxis axis) {
+            const std::string unit = s.frame.axisUnit(axis);
+            return std::string(s.frame.axisTitle(axis)) + (unit.empty() ? "" : " (" + unit + ")");
+        };
+        s.axes->SetXTitle(title(SliceAxis::InLine).c_str());
+        s.axes->SetYTitle(title(SliceAxis::CrossLine).c_str());
+        s.axes->SetZTitle(title(SliceAxis::TimeSlice).c_str());
         s.axes->SetFlyModeToOuterEdges();
         s.axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
         s.renderer->AddActor(s.axes);
@@ -668,13 +959,21 @@ std::optional<SurveyPoint> Scene::surveyPointAt(const std::array<double, 3>& wor
         nearest[a] = std::clamp<std::int64_t>(std::llround(index[a]), 0, n[a] - 1);
     }
     SurveyPoint p;
+    p.index = {nearest[0], nearest[1], nearest[2]};
+    for (SliceAxis axis : kSliceAxes) {
+        p.position[static_cast<std::size_t>(worldAxis(axis))] =
+            s.frame.surveyValueOf(axis, static_cast<double>(nearest[s.frame.dataAxis(axis)]));
+    }
+    p.value = s.shownVolume().at(nearest[0], nearest[1], nearest[2]);
+    if (s.kriged) {
+        return p;  // a grid has no traces
+    }
     p.sampleIndex = nearest[0];
     p.crosslineIndex = nearest[1];
     p.inlineIndex = nearest[2];
     p.inlineNumber = s.frame.inlineNumber(static_cast<double>(p.inlineIndex));
     p.crosslineNumber = s.frame.crosslineNumber(static_cast<double>(p.crosslineIndex));
     p.timeMs = s.frame.timeMs(static_cast<double>(p.sampleIndex));
-    p.value = s.workArea.volume.at(p.sampleIndex, p.crosslineIndex, p.inlineIndex);
     const std::size_t trace =
         static_cast<std::size_t>(p.inlineIndex * d.crosslines + p.crosslineIndex);
     p.traceMissing = trace < s.workArea.traceMask.size() && s.workArea.traceMask[trace] == 0;
@@ -709,12 +1008,7 @@ std::optional<ScenePick> Scene::pick(double displayX, double displayY) const {
             continue;
         }
         const int axis = worldAxis(slice->axis);
-        const std::array<double, 3> on =
-            slice->axis == SliceAxis::InLine
-                ? s.frame.worldOf(0, 0, static_cast<double>(slice->index))
-                : (slice->axis == SliceAxis::CrossLine
-                       ? s.frame.worldOf(0, static_cast<double>(slice->index), 0)
-                       : s.frame.worldOf(static_cast<double>(slice->index), 0, 0));
+        const std::array<double, 3> on = s.onSlice(*slice);
         const double denominator = b[axis] - a[axis];
         if (denominator == 0.0) {
             continue;

@@ -18,7 +18,32 @@ const char* sliceAxisName(SliceAxis axis) {
     return "?";
 }
 
+namespace {
+
+double sign(double step) {
+    return step > 0.0 ? 1.0 : -1.0;
+}
+
+}  // namespace
+
 SurveyFrame SurveyFrame::fromManifest(const workarea::Manifest& manifest, double verticalScale) {
+    if (manifest.kind == workarea::WorkAreaKind::Kriged) {
+        for (const workarea::GridAxis& axis : manifest.grid) {
+            if (!(std::isfinite(axis.step) && axis.step != 0.0 && std::isfinite(axis.first)) ||
+                axis.count < 1) {
+                throw std::invalid_argument("the kriged grid's axis " + axis.name +
+                                            " has no step, no nodes or no place");
+            }
+        }
+        if (!(verticalScale > 0.0)) {
+            throw std::invalid_argument("the vertical scale must be positive");
+        }
+        SurveyFrame f;
+        f.kriged = true;
+        f.grid = manifest.grid;
+        f.verticalScale = verticalScale;
+        return f;
+    }
     if (manifest.inlines.step == 0 || manifest.crosslines.step == 0 ||
         !(manifest.samples.intervalUs > 0.0)) {
         throw std::invalid_argument("the work area's line steps or sample interval are zero");
@@ -35,6 +60,17 @@ SurveyFrame SurveyFrame::fromManifest(const workarea::Manifest& manifest, double
 }
 
 double SurveyFrame::automaticVerticalScale(const workarea::Manifest& m) {
+    if (m.kind == workarea::WorkAreaKind::Kriged) {
+        // A grid tens of km wide and a few km deep would be a sheet at its true scale.
+        const auto extent = [&](int a) {
+            return std::fabs(m.grid[a].step) * static_cast<double>(m.grid[a].count - 1);
+        };
+        const double horizontal = std::max(extent(0), extent(1));
+        const double vertical = extent(2);
+        return vertical > 0.0 && horizontal > 0.0 && std::isfinite(horizontal / vertical)
+                   ? horizontal / vertical
+                   : 1.0;
+    }
     const double inlines =
         std::fabs(static_cast<double>(m.inlines.step)) * static_cast<double>(m.inlines.count - 1);
     const double crosslines = std::fabs(static_cast<double>(m.crosslines.step)) *
@@ -44,7 +80,59 @@ double SurveyFrame::automaticVerticalScale(const workarea::Manifest& m) {
     return time > 0.0 ? horizontal / time : 1.0;
 }
 
+int SurveyFrame::dataAxis(SliceAxis axis) const {
+    switch (axis) {
+        case SliceAxis::InLine:
+            return kriged ? 0 : 2;
+        case SliceAxis::CrossLine:
+            return 1;
+        case SliceAxis::TimeSlice:
+            return kriged ? 2 : 0;
+    }
+    return 0;
+}
+
+const char* SurveyFrame::axisName(SliceAxis axis) const {
+    if (!kriged) {
+        return sliceAxisName(axis);
+    }
+    switch (axis) {
+        case SliceAxis::InLine:
+            return "x";
+        case SliceAxis::CrossLine:
+            return "y";
+        case SliceAxis::TimeSlice:
+            return "z";
+    }
+    return "?";
+}
+
+const char* SurveyFrame::axisTitle(SliceAxis axis) const {
+    switch (axis) {
+        case SliceAxis::InLine:
+            return kriged ? "X" : "Inline";
+        case SliceAxis::CrossLine:
+            return kriged ? "Y" : "Crossline";
+        case SliceAxis::TimeSlice:
+            return kriged ? "Z" : "Time";
+    }
+    return "?";
+}
+
+std::string SurveyFrame::axisUnit(SliceAxis axis) const {
+    if (kriged) {
+        return grid[static_cast<std::size_t>(dataAxis(axis))].unit;
+    }
+    if (axis == SliceAxis::TimeSlice) {
+        return samples.unit.empty() ? "ms" : samples.unit;
+    }
+    return {};
+}
+
 std::int64_t SurveyFrame::count(SliceAxis axis) const {
+    if (kriged) {
+        return grid[static_cast<std::size_t>(dataAxis(axis))].count;
+    }
     switch (axis) {
         case SliceAxis::InLine:
             return inlines.count;
@@ -57,6 +145,10 @@ std::int64_t SurveyFrame::count(SliceAxis axis) const {
 }
 
 double SurveyFrame::indexOf(SliceAxis axis, double surveyValue) const {
+    if (kriged) {
+        const workarea::GridAxis& g = grid[static_cast<std::size_t>(dataAxis(axis))];
+        return (surveyValue - g.first) / g.step;
+    }
     switch (axis) {
         case SliceAxis::InLine:
             return inlineIndexOf(surveyValue);
@@ -69,6 +161,10 @@ double SurveyFrame::indexOf(SliceAxis axis, double surveyValue) const {
 }
 
 double SurveyFrame::surveyValueOf(SliceAxis axis, double index) const {
+    if (kriged) {
+        const workarea::GridAxis& g = grid[static_cast<std::size_t>(dataAxis(axis))];
+        return g.first + index * g.step;
+    }
     switch (axis) {
         case SliceAxis::InLine:
             return inlineNumber(index);
@@ -80,17 +176,43 @@ double SurveyFrame::surveyValueOf(SliceAxis axis, double index) const {
     return 0.0;
 }
 
-std::array<double, 3> SurveyFrame::worldOf(double sample, double crossline,
-                                           double inlineIndex) const {
-    return {inlineNumber(inlineIndex), crosslineNumber(crossline), -verticalScale * timeMs(sample)};
+std::array<double, 3> SurveyFrame::worldOf(double i0, double i1, double i2) const {
+    if (kriged) {
+        return {grid[0].first + i0 * grid[0].step, grid[1].first + i1 * grid[1].step,
+                verticalScale * (grid[2].first + i2 * grid[2].step)};
+    }
+    return {inlineNumber(i2), crosslineNumber(i1), -verticalScale * timeMs(i0)};
 }
 
 std::array<double, 3> SurveyFrame::indexOf(const std::array<double, 3>& world) const {
+    if (kriged) {
+        return {(world[0] - grid[0].first) / grid[0].step,
+                (world[1] - grid[1].first) / grid[1].step,
+                (world[2] / verticalScale - grid[2].first) / grid[2].step};
+    }
     return {sampleIndexOf(-world[2] / verticalScale), crosslineIndexOf(world[1]),
             inlineIndexOf(world[0])};
 }
 
 std::array<double, 16> SurveyFrame::indexToWorld() const {
+    if (kriged) {  // no permutation: x, y, z are world X, Y, Z (z up)
+        return {grid[0].step,
+                0.0,
+                0.0,
+                grid[0].first,
+                0.0,
+                grid[1].step,
+                0.0,
+                grid[1].first,
+                0.0,
+                0.0,
+                verticalScale * grid[2].step,
+                verticalScale * grid[2].first,
+                0.0,
+                0.0,
+                0.0,
+                1.0};
+    }
     // Columns: the sample axis goes to -Z, the crossline axis to Y, the inline axis to X.
     const double dz = -verticalScale * samples.intervalUs / 1000.0;
     return {0.0,
@@ -112,12 +234,35 @@ std::array<double, 16> SurveyFrame::indexToWorld() const {
 }
 
 std::array<double, 3> SurveyFrame::dataSpacing() const {
+    if (kriged) {
+        return {std::fabs(grid[0].step), std::fabs(grid[1].step),
+                verticalScale * std::fabs(grid[2].step)};
+    }
     return {verticalScale * samples.intervalUs / 1000.0,
             std::fabs(static_cast<double>(crosslines.step)),
             std::fabs(static_cast<double>(inlines.step))};
 }
 
 std::array<double, 16> SurveyFrame::dataToWorld() const {
+    if (kriged) {
+        // The signs of the steps; a grid with one decreasing axis is mirrored, as a survey can be.
+        return {sign(grid[0].step),
+                0.0,
+                0.0,
+                grid[0].first,
+                0.0,
+                sign(grid[1].step),
+                0.0,
+                grid[1].first,
+                0.0,
+                0.0,
+                sign(grid[2].step),
+                verticalScale * grid[2].first,
+                0.0,
+                0.0,
+                0.0,
+                1.0};
+    }
     // The sample axis to -Z, the crossline axis to +-Y, the inline axis to +-X (the sign of the
     // step; a survey with one decreasing axis is mirrored, which the improved mapper refuses).
     const double x = inlines.step > 0 ? 1.0 : -1.0;

@@ -1,5 +1,5 @@
-// seis render: a work area's scene rendered offscreen (OSMesa) to a PNG, with timing and, against
-// a reference image, the image metrics.
+// seis render: a work area's scene (seismic or kriged) rendered offscreen (OSMesa) to a PNG, with
+// timing and, against a reference image, the image metrics.
 
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
@@ -40,6 +40,10 @@ struct RenderOptions {
     std::optional<double> inlineNumber;
     std::optional<double> crosslineNumber;
     std::optional<double> timeMs;
+    std::optional<double> x;  // kriged work areas: slices at grid coordinates
+    std::optional<double> y;
+    std::optional<double> z;
+    std::string array;  // kriged: the array shown; empty: the estimate
     int frames = 1;
     bool json = false;
     std::string reference;
@@ -88,8 +92,9 @@ std::int64_t sliceIndex(const scene::SurveyFrame& frame, scene::SliceAxis axis, 
         const double first = frame.surveyValueOf(axis, 0.0);
         const double last = frame.surveyValueOf(axis, static_cast<double>(count - 1));
         std::ostringstream message;
-        message << option << " " << value << " is outside the survey (" << std::min(first, last)
-                << " to " << std::max(first, last) << ")";
+        message << option << " " << value << " is outside the "
+                << (frame.kriged ? "grid" : "survey") << " (" << std::min(first, last) << " to "
+                << std::max(first, last) << ")";
         throw UsageError(message.str());
     }
     return std::llround(index);
@@ -117,6 +122,40 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     sceneOptions.threeSlices = false;
     sceneOptions.verticalScale = o.verticalScale;  // 0: automatic
     scene::Scene view(std::move(workArea), sceneOptions);
+    // A kriged grid has no lines or times, a survey no x, y, z: the other kind's options are
+    // refused rather than guessed at.
+    const bool kriged = view.frame().kriged;
+    if (kriged && (o.inlineNumber || o.crosslineNumber || o.timeMs)) {
+        throw UsageError(
+            "--inline, --crossline and --time are for seismic work areas; place the slices of "
+            "this kriged one with --x, --y and --z (grid coordinates)");
+    }
+    if (!kriged && (o.x || o.y || o.z || !o.array.empty())) {
+        throw UsageError(
+            "--x, --y, --z and --array are for kriged work areas; place the slices of this "
+            "seismic one with --inline, --crossline and --time");
+    }
+    if (!o.array.empty()) {
+        const std::vector<std::string> names = view.arrayNames();
+        if (std::find(names.begin(), names.end(), o.array) == names.end()) {
+            std::string known;
+            for (const std::string& name : names) {
+                known += (known.empty() ? "" : ", ") + name;
+            }
+            throw UsageError("--array: the work area has no array '" + o.array + "' (" + known +
+                             ")");
+        }
+        view.showArray(o.array);
+    }
+    const std::pair<const std::optional<double>&, const char*> gridSlices[] = {
+        {o.x, "--x"}, {o.y, "--y"}, {o.z, "--z"}};
+    for (std::size_t a = 0; a < 3 && kriged; ++a) {
+        const auto axis = static_cast<scene::SliceAxis>(a);  // InLine, CrossLine, TimeSlice
+        if (gridSlices[a].first) {
+            view.addSlice(
+                axis, sliceIndex(view.frame(), axis, *gridSlices[a].first, gridSlices[a].second));
+        }
+    }
     if (o.inlineNumber) {
         view.addSlice(scene::SliceAxis::InLine, sliceIndex(view.frame(), scene::SliceAxis::InLine,
                                                            *o.inlineNumber, "--inline"));
@@ -180,8 +219,8 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
                 scene::flipColumns(frameDepth);
             }
             render::Image volume = render::renderReference(
-                view.workArea().volume, placed.placement, placed.camera, view.transferFunction(),
-                width, height, {}, anySlice ? &frameDepth : nullptr, &report);
+                view.shownVolume(), placed.placement, placed.camera, view.transferFunction(), width,
+                height, {}, anySlice ? &frameDepth : nullptr, &report);
             if (placed.mirrored) {
                 scene::flipColumns(volume);
             }
@@ -260,11 +299,12 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         j["azimuth"] = o.azimuth;
         j["elevation"] = o.elevation;
         j["vertical_scale"] = view.frame().verticalScale;
+        j["array"] = view.shownArray();
         j["sample_distance"] =
             reference ? nlohmann::ordered_json() : nlohmann::ordered_json(view.sampleDistance());
         nlohmann::ordered_json slices = nlohmann::ordered_json::object();
         for (scene::SliceId id : view.slices()) {
-            slices[scene::sliceAxisName(view.sliceAxis(id))] = view.slicePosition(id);
+            slices[view.frame().axisName(view.sliceAxis(id))] = view.slicePosition(id);
         }
         j["slices"] = slices;
         if (error) {
@@ -293,7 +333,10 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
 void addRenderCommand(CLI::App& app, Action& action) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* command = app.add_subcommand(
-        "render", "render a work area offscreen to a PNG (the volume, and slices if asked)");
+        "render",
+        "render a work area offscreen to a PNG (the volume, and slices if asked). A kriged work "
+        "area is placed in its grid's coordinates, z up: its slices are given with --x, --y and "
+        "--z, its array with --array; --inline, --crossline and --time are refused for it");
     command->add_option("workarea", o->workArea, "the work area folder")->required();
     command->add_option("-o,--output", o->output, "the PNG file to write")->required();
     command->add_option("--size", o->size, "image size WIDTHxHEIGHT (800x600)");
@@ -317,6 +360,16 @@ void addRenderCommand(CLI::App& app, Action& action) {
     command->add_option("--crossline", o->crosslineNumber,
                         "a crossline section at this crossline number");
     command->add_option("--time", o->timeMs, "a time slice at this time (ms)");
+    command->add_option("--x", o->x,
+                        "kriged work areas: a section of constant x at this x (grid coordinates)");
+    command->add_option("--y", o->y,
+                        "kriged work areas: a section of constant y at this y (grid coordinates)");
+    command->add_option("--z", o->z,
+                        "kriged work areas: a horizontal slice at this z (grid coordinates, "
+                        "elevation: up is positive)");
+    command->add_option("--array", o->array,
+                        "kriged work areas: the array shown (estimate or formation, variance, "
+                        "probability, rounded_code; default: the estimate)");
     command->add_option("--frames", o->frames, "frames timed after one warm-up (1)")
         ->check(CLI::Range(1, 10000));
     command->add_flag("--json", o->json, "print one JSON object");
@@ -324,7 +377,8 @@ void addRenderCommand(CLI::App& app, Action& action) {
                         "a PNG to compare the rendering with (image metrics)");
     command
         ->add_option("--vertical-scale", o->verticalScale,
-                     "world units per ms along time (0: time as long as the longer line axis)")
+                     "world units per ms along time, or per unit of z of a kriged grid (0: the "
+                     "vertical axis as long as the longer horizontal one)")
         ->check(CLI::Range(0.0, 1e9));
     command->callback([o, &action] {
         action = [o](std::ostream& out, std::ostream& err) {

@@ -1,6 +1,6 @@
 // The workstation under a real X server (Xvfb, started by the ctest command): the window on a
 // work area, the slice controls, the transfer function editor, conversion from the dialog,
-// a broken SEG-Y, and a screenshot of the 3-D view.
+// a broken SEG-Y, a screenshot of the 3-D view, and a kriged work area.
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
@@ -13,6 +13,7 @@
 #include <vtkScalarsToColors.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QColorDialog>
@@ -44,6 +45,8 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 
 #include "seisview/app/ColorBarWidget.h"
 #include "seisview/app/CreateWorkAreaDialog.h"
@@ -58,8 +61,11 @@
 #include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/segy/Error.h"
 #include "seisview/segy/Synthetic.h"
+#include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Converter.h"
+#include "seisview/workarea/Vti.h"
 #include "seisview/workarea/WorkArea.h"
+#include "seisview/workarea/WorkAreaWriter.h"
 
 using namespace seisview;
 
@@ -77,6 +83,68 @@ segy::SyntheticSpec tinySpec() {
     spec.firstCrossline = 300;
     spec.inlineStep = 2;
     return spec;
+}
+
+// A kriged work area of 12 x 10 x 8 nodes, as `seis krige` writes one: x from 500 every 25, y
+// from 1000 every 20, z (elevation) from -400 every 50; the estimate rises with z (1 at the bottom,
+// 2.4 at the top), NaN where x index < 2 (no sample within the search); variance 10 + x index;
+// the rounded code, formations 1 sand, 2 shale.
+constexpr std::int64_t kKx = 12, kKy = 10, kKz = 8;
+float krigedEstimate(std::int64_t i, std::int64_t, std::int64_t k) {
+    return i < 2 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(1.0 + 0.2 * k);
+}
+
+void writeKrigedWorkArea(const std::string& folder) {
+    const std::array<std::int64_t, 3> dims = {kKx, kKy, kKz};
+    const std::array<double, 3> first = {500.0, 1000.0, -400.0};
+    const std::array<double, 3> step = {25.0, 20.0, 50.0};
+    const auto samples =
+        [&](const std::function<float(std::int64_t, std::int64_t, std::int64_t)>& f) {
+            std::vector<float> v;
+            for (std::int64_t k = 0; k < kKz; ++k) {
+                for (std::int64_t j = 0; j < kKy; ++j) {
+                    for (std::int64_t i = 0; i < kKx; ++i) {
+                        v.push_back(f(i, j, k));
+                    }
+                }
+            }
+            return v;
+        };
+    workarea::WorkAreaWriter writer(folder, false, 0);
+    workarea::Manifest m;
+    m.kind = workarea::WorkAreaKind::Kriged;
+    m.source.path = "/data/wells.csv";
+    m.volume.array = "estimate";
+    m.volume.axes = {"x", "y", "z"};
+    m.grid = {workarea::GridAxis{"x", first[0], step[0], kKx, "m"},
+              workarea::GridAxis{"y", first[1], step[1], kKy, "m"},
+              workarea::GridAxis{"z", first[2], step[2], kKz, "m"}};
+    m.formations = {{1, "sand"}, {2, "shale"}};
+    m.krigingJson = R"({"method":"ordinary"})";
+    const std::vector<float> estimate = samples(krigedEstimate);
+    const workarea::VtiLayout layout = workarea::vtiLayout(dims, first, step, "estimate");
+    writer.addVolume(workarea::kVolumeName, layout).write(0, estimate.data(), estimate.size());
+    m.volume.offset = layout.dataOffset;
+    workarea::AmplitudeTally tally;
+    tally.add(estimate.data(), estimate.size());
+    m.statistics = tally.statistics();
+    const std::pair<std::string, std::function<float(std::int64_t, std::int64_t, std::int64_t)>>
+        arrays[] = {{"variance",
+                     [](std::int64_t i, std::int64_t j, std::int64_t k) {
+                         return std::isfinite(krigedEstimate(i, j, k)) ? 10.0f + i
+                                                                       : krigedEstimate(i, j, k);
+                     }},
+                    {"rounded_code", [](std::int64_t i, std::int64_t j, std::int64_t k) {
+                         return std::round(krigedEstimate(i, j, k));
+                     }}};
+    for (const auto& [name, f] : arrays) {
+        const std::vector<float> v = samples(f);
+        const workarea::VtiLayout l = workarea::vtiLayout(dims, first, step, name);
+        writer.addVolume(name + ".vti", l).write(0, v.data(), v.size());
+        m.arrays.push_back({name, name + ".vti", l.dataOffset, name});
+    }
+    writer.addFile(workarea::kManifestName, workarea::toJson(m));
+    writer.commit();
 }
 
 QMessageBox* findBox(const QWidget* parent, const char* name) {
@@ -113,6 +181,7 @@ class AppTest : public QObject {
     void exportWritesPngsOfChosenSize();
     void settingsPersistBetweenRuns();
     void bigVolumeIsPreparedOffTheGuiThread();
+    void krigedWorkAreaIsShownAsASurveyIs();
 
   private:
     /// A window with the tiny work area open.
@@ -1105,6 +1174,104 @@ void AppTest::bigVolumeIsPreparedOffTheGuiThread() {
     QVERIFY(shown.wait(kWait));
     QVERIFY(scene->volumeVisible());
     workarea::deleteWorkArea(big.toStdString());
+}
+
+void AppTest::krigedWorkAreaIsShownAsASurveyIs() {
+    // In a folder of its own, so that the other tests' listing stays as it is.
+    const QString folder = dir_.filePath("kriged-areas");
+    QVERIFY(QDir().mkpath(folder));
+    const QString path = QDir(folder).filePath("wells");
+    writeKrigedWorkArea(path.toStdString());
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.openPath(path);
+    QVERIFY(opened.wait(kWait));
+    scene::Scene* scene = window.scene();
+    QVERIFY(scene != nullptr);
+    QVERIFY(scene->frame().kriged);
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+    // What it holds, and no SEG-Y headers.
+    const QString info = window.workAreaPanel()->info()->text();
+    QVERIFY2(info.contains("ordinary kriging") && info.contains("12 x 10 x 8") &&
+                 info.contains("variance") && info.contains("2 shale"),
+             qPrintable(info));
+    auto* headersDock = window.findChild<QDockWidget*>("headersDock");
+    QVERIFY(headersDock != nullptr);
+    QVERIFY(headersDock->isHidden());
+    QVERIFY(!headersDock->toggleViewAction()->isEnabled());
+    // Slices in grid coordinates: the X section through the middle is at x = 500 + 6 * 25.
+    const auto x = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(x.has_value());
+    QDoubleSpinBox* spin = window.slicesPanel()->positionSpin(*x);
+    QCOMPARE(spin->value(), 650.0);
+    QCOMPARE(spin->suffix(), QString(" m"));
+    spin->setValue(700.0);  // x index 8
+    QCOMPARE(scene->sliceIndex(*x), std::int64_t{8});
+    // The 2-D view: y across, z up (the top row is the highest z).
+    app::SliceView2D* view = window.view2d();
+    view->resize(600, 400);
+    QCOMPARE(view->axis(), scene::SliceAxis::InLine);
+    QCOMPARE(view->index(), std::int64_t{8});
+    QCOMPARE(view->sliceImage().size(), QSize(kKy, kKz));
+    QCOMPARE(
+        view->describe(view->widgetPosition({3.5, 0.5})),
+        QString("x 700.0 m, y 1060.0 m, z -50.0 m: %1").arg(krigedEstimate(8, 3, 7), 0, 'g', 5));
+    QCOMPARE(view->describe(view->widgetPosition({3.5, kKz - 0.5})),
+             QString("x 700.0 m, y 1060.0 m, z -400.0 m: 1"));
+    // The estimate's range, unclipped, spans the transfer function; the clip is not offered.
+    const scene::AmplitudeRange range = scene->amplitudeRange();
+    QVERIFY(std::abs(range.low - 1.0) < 1e-6 && std::abs(range.high - 2.4) < 1e-6);
+    QCOMPARE(window.transferEditor()->range().low, range.low);
+    QCOMPARE(window.slicesPanel()->colorMapCombo(*x) != nullptr, true);
+    QCOMPARE(scene->sliceColorMap(*x).range.high, range.high);
+    // The array combo switches what is shown everywhere.
+    QComboBox* arrays = window.slicesPanel()->arrayCombo();
+    QVERIFY(arrays->isVisible());
+    QCOMPARE(arrays->count(), 3);
+    const int variance = arrays->findText("variance");
+    arrays->setCurrentIndex(variance);
+    emit arrays->activated(variance);
+    QCOMPARE(scene->shownArray(), std::string("variance"));
+    QCOMPARE(scene->amplitudeRange().low, 12.0);  // 10 + the first x index with a value
+    QCOMPARE(scene->amplitudeRange().high, 21.0);
+    QCOMPARE(window.transferEditor()->range().high, 21.0);
+    QCOMPARE(scene->sliceColorMap(*x).range.high, 21.0);
+    QVERIFY(view->describe(view->widgetPosition({3.5, 0.5})).endsWith(": 18"));
+    const int codes = arrays->findText("rounded_code");
+    arrays->setCurrentIndex(codes);
+    emit arrays->activated(codes);
+    QVERIFY(scene->categorical());
+    QVERIFY(view->describe(view->widgetPosition({3.5, 0.5})).endsWith(": 2 shale"));
+    // Nodes without an estimate are background in the 2-D view and say so.
+    window.slicesPanel()->positionSpin(*x)->setValue(525.0);  // x index 1: all NaN
+    QCOMPARE(view->index(), std::int64_t{1});
+    QCOMPARE(qAlpha(view->sliceImage().pixel(3, 3)), 0);
+    QVERIFY(view->describe(view->widgetPosition({3.5, 3.5})).endsWith("no estimate"));
+    // It renders and exports as a survey does.
+    window.showVolume(true);
+    const QString png3d = dir_.filePath("kriged-3d.png");
+    const QString png2d = dir_.filePath("kriged-2d.png");
+    window.export3d(png3d, {320, 200});
+    window.export2d(png2d, {300, 240});
+    const QImage picture(png3d);
+    QCOMPARE(picture.size(), QSize(320, 200));
+    int lit = 0;
+    for (int py = 0; py < picture.height(); ++py) {
+        for (int px = 0; px < picture.width(); ++px) {
+            lit += qGray(picture.pixel(px, py)) > 20;
+        }
+    }
+    QVERIFY2(lit > 2000, qPrintable(QString("%1 lit pixels").arg(lit)));
+    QCOMPARE(QImage(png2d).size(), QSize(300, 240));
+    // A seismic work area brings its headers back.
+    opened.clear();
+    window.openPath(workArea_);
+    QVERIFY(opened.wait(kWait));
+    QVERIFY(!headersDock->isHidden());
+    QVERIFY(headersDock->toggleViewAction()->isEnabled());
+    QVERIFY(!window.slicesPanel()->arrayCombo()->isVisible());
 }
 
 int main(int argc, char** argv) {

@@ -2,6 +2,7 @@
 # line, the GLX stand-ins exported to GLEW).
 add_executable(scene_tests
   ColorMapsTest.cpp
+  KrigedSceneTest.cpp
   SceneRenderTest.cpp
   SceneTest.cpp
   SceneTestSupport.cpp)

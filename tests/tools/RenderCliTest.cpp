@@ -1,5 +1,6 @@
 // seis render, run as a child process: the image, the JSON report, the metrics against a
-// reference, and refusals with exit status 1 (input) or 2 (command line).
+// reference, and refusals with exit status 1 (input) or 2 (command line); a kriged work area made
+// by seis krige, its slices by --x, --y, --z and its arrays.
 
 #include <gtest/gtest.h>
 
@@ -190,6 +191,134 @@ TEST_F(RenderCommand, BrokenInputsExit1) {
     const fs::path nowhere = dir_ / "no" / "such" / "x.png";
     expectFailure(render({"-o", nowhere.string(), "--size", "20x10"}), nowhere.string());
     EXPECT_FALSE(fs::exists(out));
+}
+
+// Nine boreholes 400 m apart, a sample every 25 m down each: sand above about -120 m, shale
+// above about -260 m, basement below, the contacts dipping to the east. Kriged by `seis krige`
+// onto 11 x 11 x 9 nodes (every 100 m in x and y, 50 m in z), samples only within 200 m: the
+// corners between the holes have no estimate (NaN).
+class RenderKriged : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        folder_ = std::make_unique<TempDir>();
+        const fs::path csv = *folder_ / "wells.csv";
+        {
+            std::ofstream out(csv);
+            out << "x,y,z,formation,well\n";
+            int well = 0;
+            for (const double x : {100.0, 500.0, 900.0}) {
+                for (const double y : {100.0, 500.0, 900.0}) {
+                    ++well;
+                    for (double z = -390.0; z <= -10.0; z += 25.0) {
+                        const double dip = 0.05 * x;
+                        const char* formation =
+                            z > -120.0 - dip ? "sand" : (z > -260.0 - dip ? "shale" : "basement");
+                        out << x << "," << y << "," << z << "," << formation << ",W" << well
+                            << "\n";
+                    }
+                }
+            }
+        }
+        const RunResult r =
+            run({"krige", csv.string(), (*folder_ / "kriged").string(), "--model",
+                 "0.01 Nug(0) + 1 Sph(800)", "--anisotropy", "0,0,0,1,0.2", "--grid", "11,11,9",
+                 "--bounds", "0,1000,0,1000,-400,0", "--radius", "200"});
+        ASSERT_TRUE(exitedWith(r, 0)) << r;
+    }
+    static void TearDownTestSuite() { folder_.reset(); }
+    static std::string workArea() { return (*folder_ / "kriged").string(); }
+
+    RunResult render(std::vector<std::string> extra) {
+        std::vector<std::string> args = {"render", workArea()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return run(args);
+    }
+
+    TempDir dir_;
+    static std::unique_ptr<TempDir> folder_;
+};
+std::unique_ptr<TempDir> RenderKriged::folder_;
+
+TEST_F(RenderKriged, RendersWithTheDefaults) {
+    const fs::path out = dir_ / "kriged.png";
+    const RunResult r = render({"-o", out.string(), "--size", "64x48", "--json"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    EXPECT_EQ(pngSize(out), (std::pair<int, int>{64, 48}));
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["array"], "estimate");
+    EXPECT_DOUBLE_EQ(j["vertical_scale"].get<double>(), 1000.0 / 400.0) << "z as long as x";
+    EXPECT_TRUE(j["slices"].empty());
+    // Something is drawn: it differs from the same view with nothing visible.
+    const fs::path nothing = dir_ / "nothing.png";
+    ASSERT_TRUE(exitedWith(
+        render({"-o", nothing.string(), "--size", "64x48", "--transfer", "transparent"}), 0));
+    const RunResult compared = render({"-o", (dir_ / "again.png").string(), "--size", "64x48",
+                                       "--json", "--reference", nothing.string()});
+    ASSERT_TRUE(exitedWith(compared, 0)) << compared;
+    ASSERT_TRUE(parseJson(compared.out, j)) << compared;
+    EXPECT_GT(j["reference"]["rmse"].get<double>(), 5.0);
+}
+
+TEST_F(RenderKriged, SlicesAtGridCoordinatesAndOtherArrays) {
+    const fs::path out = dir_ / "slices.png";
+    RunResult r = render({"-o", out.string(), "--size", "64x48", "--json", "--x", "500", "--y",
+                          "310", "--z", "-200"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_DOUBLE_EQ(j["slices"]["x"].get<double>(), 500.0);
+    EXPECT_DOUBLE_EQ(j["slices"]["y"].get<double>(), 300.0) << "the nearest node";
+    EXPECT_DOUBLE_EQ(j["slices"]["z"].get<double>(), -200.0);
+    for (const char* array : {"variance", "rounded_code"}) {
+        r = render({"-o", out.string(), "--size", "64x48", "--json", "--array", array, "--z",
+                    "-200", "--transfer", "opaque"});
+        ASSERT_TRUE(exitedWith(r, 0)) << r;
+        ASSERT_TRUE(parseJson(r.out, j)) << r;
+        EXPECT_EQ(j["array"], array);
+    }
+}
+
+// The nodes without an estimate are see-through in every renderer: a haze over the whole range
+// shows every gap between the holes. VTK's mappers, had they classified NaN as they do by
+// default, would fill the gaps (RMSE 24 and 32 against ours); with the stand-in they keep only a
+// thin edge of each cell next to a node without a value, which ours and the reference leave out.
+TEST_F(RenderKriged, EveryRendererAgreesWhereNodesHaveNoEstimate) {
+    const fs::path ours = dir_ / "ours.png";
+    ASSERT_TRUE(exitedWith(render({"-o", ours.string(), "--size", "48x40", "--transfer",
+                                   "seismic-soft", "--x", "500"}),
+                           0));
+    for (const char* renderer : {"reference", "vtk-fixed", "vtk-gpu"}) {
+        const RunResult r =
+            render({"-o", (dir_ / (std::string(renderer) + ".png")).string(), "--size", "48x40",
+                    "--transfer", "seismic-soft", "--x", "500", "--renderer", renderer, "--json",
+                    "--reference", ours.string()});
+        ASSERT_TRUE(exitedWith(r, 0)) << r;
+        json j;
+        ASSERT_TRUE(parseJson(r.out, j)) << r;
+        const double allowed = std::string(renderer) == "reference" ? 2.0 : 6.0;
+        EXPECT_LT(j["reference"]["rmse"].get<double>(), allowed) << renderer;
+    }
+}
+
+TEST_F(RenderKriged, SeismicOptionsAndPositionsOutsideTheGridExit2) {
+    const std::string out = (dir_ / "x.png").string();
+    const auto expectUsage = [](const RunResult& r, const std::string& part) {
+        EXPECT_TRUE(exitedWith(r, 2)) << r;
+        EXPECT_TRUE(containsInsensitive(r.err, part)) << r;
+    };
+    expectUsage(render({"-o", out, "--inline", "3"}), "--x, --y and --z");
+    expectUsage(render({"-o", out, "--time", "100"}), "kriged");
+    expectUsage(render({"-o", out, "--z", "100"}), "outside the grid (-400 to 0)");
+    expectUsage(render({"-o", out, "--x", "-500"}), "--x");
+    expectUsage(render({"-o", out, "--array", "porosity"}), "estimate, variance, rounded_code");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(RenderCommand, KrigedOptionsAreRefusedForASurvey) {
+    const std::string out = (dir_ / "x.png").string();
+    expectUsage(render({"-o", out, "--z", "100"}), "--inline, --crossline and --time");
+    expectUsage(render({"-o", out, "--array", "variance"}), "kriged");
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #pragma once
 // The workstation's main window: the views in the middle, the work area manager, headers,
-// transfer function and slice controls in docks. Window state, the last work area, the work area
-// folder, the recent work areas and the transfer function persist in QSettings.
+// transfer function and slice controls in docks. A kriged work area is shown as a survey is, in
+// its grid's coordinates, with the array shown chosen in the slices panel; it has no SEG-Y
+// headers, so their dock is hidden while it is open. Window state, the last work area, the work
+// area folder, the recent work areas and the transfer function persist in QSettings.
 
 #include <QMainWindow>
 #include <cstdint>
@@ -44,6 +46,9 @@ class MainWindow : public QMainWindow {
     void showSliceIn2d(scene::SliceId id);
     std::optional<scene::SliceId> sliceIn2d() const;
     void setRenderer(scene::RendererKind kind);
+    /// Shows another array of a kriged work area (Scene::arrayNames): volume, slices, 2-D view,
+    /// the transfer function editor's range and histogram follow. Errors go to a message box.
+    void showArray(const QString& name);
 
     /// Volumes of at least this many samples have the improved renderer's first-frame work (the
     /// quantised copy and min-max grid) done on a worker thread, with progress and Cancel in the

@@ -1,6 +1,8 @@
 #pragma once
 // A slice shown flat: inlines and crosslines with time down, time slices as a map (inlines to the
-// right, crosslines up). Axes in survey units; the slice's own colour map; a rectangle dragged
+// right, crosslines up); a kriged grid's sections of constant x (y across) and y (x across) with
+// z up, its horizontal slices as a map (x to the right, y up), nodes without an estimate (NaN)
+// left as background. Axes in survey units; the slice's own colour map; a rectangle dragged
 // with the left button zooms to it, the middle or right button pans, the wheel zooms about the
 // cursor, a double click shows the whole slice. What lies under the cursor is reported.
 
@@ -19,7 +21,11 @@ class SliceView2D : public QWidget {
   public:
     explicit SliceView2D(QWidget* parent = nullptr);
 
+    /// Shows the work area's volume (a kriged one's estimate) until setShownVolume.
     void setWorkArea(std::shared_ptr<const volume::OpenWorkArea> area);
+    /// The samples shown: the volume or one of a kriged work area's arrays (same dims);
+    /// `formationCodes` when they are formation codes (the cursor names the formation).
+    void setShownVolume(const volume::Volume& volume, bool formationCodes = false);
     void setSlice(scene::SliceAxis axis, std::int64_t index);
     void setColorMap(const scene::ColorMap& map);
     scene::SliceAxis axis() const { return axis_; }
@@ -36,7 +42,8 @@ class SliceView2D : public QWidget {
     const QImage& sliceImage() const { return image_; }
     /// The widget position of an image coordinate (pixel (x, y) spans x..x+1, y..y+1).
     QPointF widgetPosition(const QPointF& imagePoint) const;
-    /// What is at a widget position: "inline 1010, crossline 2004, 120 ms: 0.153", or empty.
+    /// What is at a widget position: "inline 1010, crossline 2004, 120 ms: 0.153" (kriged
+    /// "x 1500.0 m, y 5300.0 m, z -690.0 m: 2.4"), or empty.
     QString describe(const QPointF& position) const;
 
     QSize sizeHint() const override { return {640, 480}; }
@@ -64,10 +71,12 @@ class SliceView2D : public QWidget {
     double verticalValue(double y) const;
     QString horizontalTitle() const;
     QString verticalTitle() const;
-    /// Sample, crossline and inline index of an image pixel.
+    /// The volume's indices (fastest first) of an image pixel.
     std::array<std::int64_t, 3> voxelOf(int x, int y) const;
 
     std::shared_ptr<const volume::OpenWorkArea> area_;
+    volume::Volume volume_;
+    bool formationCodes_ = false;
     scene::SurveyFrame frame_;
     scene::SliceAxis axis_ = scene::SliceAxis::InLine;
     std::int64_t index_ = 0;

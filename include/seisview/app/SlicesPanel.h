@@ -1,9 +1,9 @@
 #pragma once
-// The controls of the scene's slices: for each, its position in survey units (line number or ms)
-// by spin box or slider, shown or hidden, its opacity and colour map (a named one, or the
-// volume's, which it then follows as the transfer function is edited), removal; slices added per
-// axis; the volume on or off and limited to the box between the slices chosen to bound it (a
-// check per slice).
+// The controls of the scene's slices: for each, its position in survey units (line number or ms;
+// a kriged grid's x, y or z) by spin box or slider, shown or hidden, its opacity and colour map (a
+// named one, or the volume's, which it then follows as the transfer function is edited), removal;
+// slices added per axis; the volume on or off and limited to the box between the slices chosen to
+// bound it (a check per slice); for a kriged work area, which of its arrays is shown.
 
 #include <QWidget>
 #include <map>
@@ -14,6 +14,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QPushButton;
 class QDoubleSpinBox;
 class QSlider;
 class QVBoxLayout;
@@ -33,6 +34,8 @@ class SlicesPanel : public QWidget {
     QDoubleSpinBox* positionSpin(scene::SliceId id) const;
     QSlider* positionSlider(scene::SliceId id) const;
     QCheckBox* volumeCheck() const { return volumeCheck_; }
+    /// The arrays of a kriged work area (estimate, variance, ...); hidden when there is one.
+    QComboBox* arrayCombo() const { return arrayCombo_; }
     QCheckBox* boxCheck() const { return boxCheck_; }
     /// Whether the slice bounds the volume when boxCheck() is on (all do until unchecked).
     QCheckBox* boundsCheck(scene::SliceId id) const;
@@ -55,6 +58,8 @@ class SlicesPanel : public QWidget {
     void sliceChanged(scene::SliceId id);  // colour map or opacity
     void sliceRemoved(scene::SliceId id);
     void showIn2d(scene::SliceId id);
+    /// The user chose another array to show (the window shows it: Scene::showArray and the rest).
+    void arrayChosen(const QString& name);
 
   private:
     struct Row {
@@ -72,6 +77,9 @@ class SlicesPanel : public QWidget {
     scene::Scene* scene_ = nullptr;
     QVBoxLayout* rowsLayout_;
     QCheckBox* volumeCheck_;
+    QWidget* arrayRow_;
+    QComboBox* arrayCombo_;
+    std::vector<QPushButton*> addButtons_;
     QCheckBox* boxCheck_;
     std::map<scene::SliceId, Row> rows_;
     std::optional<scene::ColorMap> volumeColorMap_;

@@ -8,6 +8,7 @@
 
 #include <QWidget>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "seisview/scene/TransferPresets.h"
@@ -75,7 +76,10 @@ class TransferFunctionEditor : public QWidget {
     /// equal bins over [low, high].
     void setAmplitudes(const workarea::Statistics& statistics, double low, double high,
                        const std::vector<std::uint64_t>& counts);
-    /// The amplitude range the preset's clip gives for the current work area.
+    /// Values that are not amplitudes about zero (a kriged work area's arrays): the preset spans
+    /// this range, unclipped, and the clip is not offered; nullopt goes back to the clip.
+    void setFixedRange(std::optional<scene::AmplitudeRange> range);
+    /// The amplitude range the preset's clip gives for the current work area (or the fixed one).
     scene::AmplitudeRange range() const;
 
     /// Saves or loads the preset as JSON; throws std::runtime_error naming the file.
@@ -106,6 +110,7 @@ class TransferFunctionEditor : public QWidget {
     double histogramLow_ = 0.0;
     double histogramHigh_ = 0.0;
     std::vector<std::uint64_t> counts_;
+    std::optional<scene::AmplitudeRange> fixedRange_;
     OpacityCurveWidget* curve_;
     ColorBarWidget* colorBar_;
     QComboBox* presetCombo_;

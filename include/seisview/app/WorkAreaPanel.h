@@ -1,6 +1,8 @@
 #pragma once
 // The work area manager: the work areas in a folder (list, open, delete, with a question first),
-// the recently opened ones, and the way to make a new one from a SEG-Y file.
+// seismic and kriged alike, what the selected one holds (its survey or grid, a kriged one's
+// method, arrays and formations), the recently opened ones, and the way to make a new one from a
+// SEG-Y file.
 
 #include <QStringList>
 #include <QWidget>
@@ -22,6 +24,8 @@ class WorkAreaPanel : public QWidget {
     void refresh();
     /// The paths listed, in order.
     QStringList listed() const;
+    /// Selects the listed work area at `path` (its info shows), if listed.
+    void select(const QString& path);
 
     /// Most recent first, at most kRecentCount.
     void setRecent(const QStringList& paths);
@@ -33,6 +37,8 @@ class WorkAreaPanel : public QWidget {
     void deleteWithQuestion(const QString& path);
 
     QTreeWidget* list() const { return list_; }
+    /// What the selected work area holds (WorkAreaText's describeWorkArea).
+    QLabel* info() const { return info_; }
 
   signals:
     void openRequested(const QString& workArea);
@@ -48,6 +54,7 @@ class WorkAreaPanel : public QWidget {
     QStringList recent_;
     QLabel* folderLabel_;
     QTreeWidget* list_;
+    QLabel* info_;
     QListWidget* recentList_;
 };
 

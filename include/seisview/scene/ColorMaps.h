@@ -65,6 +65,14 @@ struct ColorMap {
     AmplitudeRange range;
 };
 
+/// A qualitative colour for category `i` (the first 20 distinct, then repeating).
+render::Rgb categoricalColor(std::size_t i);
+/// Formation codes as categories: over [lowest - 0.5, highest + 0.5], each integer code's unit
+/// interval in one colour (categoricalColor of its place in `codes`; grey for an integer between
+/// them that is not a code), changing within 1% of an interval at its edges. Empty codes: grey
+/// over [0, 1].
+ColorMap categoricalColorMap(const std::vector<int>& codes);
+
 /// The stops' colour at a fraction 0..1 of the range (clamped), linear between stops.
 render::Rgb colorAt(const ColorStops& stops, double fraction);
 render::Rgb colorAt(ColorMapName name, double fraction);

@@ -1,15 +1,17 @@
 #pragma once
 // A work area as a VTK scene: the volume (rendered by seisview's ray caster or by one of VTK's
 // mappers, chosen by one setting) and any number of slices per axis, all placed in survey
-// coordinates (SurveyFrame.h). The scene owns a vtkRenderer; whoever shows it (the Qt window, the
-// offscreen window of `seis render`) adds that renderer to its render window. Nothing here
-// prints; errors throw.
+// coordinates (SurveyFrame.h). A kriged work area is shown the same way, in its grid's
+// coordinates, with one of its arrays (the estimate, variance, ...) chosen to be shown. The scene
+// owns a vtkRenderer; whoever shows it (the Qt window, the offscreen window of `seis render`) adds
+// that renderer to its render window. Nothing here prints; errors throw.
 
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "seisview/render/QuantizedVolume.h"
@@ -38,7 +40,8 @@ std::optional<RendererKind> rendererFromName(const std::string& name);
 /// A slice, valid until removed. Ids are never reused within a scene.
 using SliceId = int;
 
-/// Inclusive index ranges of the part of the volume that is rendered.
+/// Inclusive index ranges of the part of the volume that is rendered, fastest axis first whatever
+/// the fields' names: for a kriged work area `samples` is x, `crosslines` y and `inlines` z.
 struct IndexBox {
     std::array<std::int64_t, 2> samples{};
     std::array<std::int64_t, 2> crosslines{};
@@ -47,13 +50,19 @@ struct IndexBox {
 
 /// What lies at a point of the survey.
 struct SurveyPoint {
+    // Seismic work areas only (zero for a kriged one).
     double inlineNumber = 0.0;
     double crosslineNumber = 0.0;
     double timeMs = 0.0;
     std::int64_t inlineIndex = 0;  // the nearest sample
     std::int64_t crosslineIndex = 0;
     std::int64_t sampleIndex = 0;
-    float value = 0.0f;         // at the nearest sample
+    // Every work area: the positions along the slice axes InLine, CrossLine, TimeSlice
+    // (SurveyFrame::surveyValueOf: line numbers and ms, or x, y, z) of the nearest sample, and
+    // its indices fastest first (as volume::Volume::at takes them).
+    std::array<double, 3> position{};
+    std::array<std::int64_t, 3> index{};
+    float value = 0.0f;         // of the array shown, at the nearest sample; NaN: no estimate
     bool traceMissing = false;  // the survey had no trace there (the value is a fill)
 };
 
@@ -85,14 +94,50 @@ class Scene {
     /// The samples as image data over the map (no copy): axes (sample, crossline, inline), origin
     /// 0, spacing frame().dataSpacing(). The props place it with frame().dataToWorld().
     vtkImageData* imageData() const;
-    /// The default amplitude range (99% clip, symmetric), from the manifest's statistics.
+    /// The default colour range: for a seismic work area the amplitudes' 99% clip, symmetric,
+    /// from the manifest's statistics; for a kriged one the shown array's finite minimum to
+    /// maximum (formation codes: from the lowest code - 0.5 to the highest + 0.5).
     AmplitudeRange amplitudeRange() const;
 
+    // --- Arrays -------------------------------------------------------------------------------
+    /// The arrays that can be shown: the volume's (manifest.volume.array: "amplitude",
+    /// "estimate", "formation") first, then OpenWorkArea::arrays in order ("variance",
+    /// "probability", "rounded_code").
+    std::vector<std::string> arrayNames() const;
+    const std::string& shownArray() const;
+    /// Shows another array in the volume and the slices: the colour range becomes its range
+    /// (worked out once, on the first showing, NaN left out), slices take the default colour map
+    /// over it (their colour stops are kept unless formation codes come or go), and the last
+    /// transfer preset is applied again. Throws std::invalid_argument for an unknown name.
+    void showArray(const std::string& name);
+    /// The samples of the shown array (the work area's volume, or one of its arrays).
+    const volume::Volume& shownVolume() const;
+    /// Finite samples' range and how many are NaN or infinite, of the shown array.
+    struct ValueStats {
+        double min = 0.0;
+        double max = 0.0;
+        std::uint64_t nonFinite = 0;
+    };
+    ValueStats valueStats() const;
+    /// Whether the shown array holds formation codes (a kriged work area with formations,
+    /// showing indicator kriging's most probable formation or the rounded code): it is coloured
+    /// by categoricalColorMap, one colour per formation, with a legend of their names.
+    bool categorical() const;
+    /// The colour map slices get by default: seismic over amplitudeRange(), or the formations'.
+    ColorMap defaultColorMap() const;
+    /// The colour map the volume gets from a preset: its stops over the range its clip gives (the
+    /// formations' map where categorical()).
+    ColorMap volumeColorMap(const TransferPreset& preset) const;
+    /// The legend of the formations (a vtkScalarBarActor naming them): shown by default while a
+    /// categorical array is shown.
+    void setLegendVisible(bool visible);
+    bool legendVisible() const;
+
     // --- Slices -------------------------------------------------------------------------------
-    /// Adds a slice at an index along its axis (clamped into the volume); seismic colour map over
-    /// amplitudeRange(), opaque, visible.
+    /// Adds a slice at an index along its axis (clamped into the volume); defaultColorMap(),
+    /// opaque, visible. NaN samples of a kriged work area are transparent on it.
     SliceId addSlice(SliceAxis axis, std::int64_t index);
-    /// Adds a slice at a line number or time (the nearest position).
+    /// Adds a slice at a line number, time or grid coordinate (the nearest position).
     SliceId addSliceAt(SliceAxis axis, double surveyValue);
     void removeSlice(SliceId id);
     std::vector<SliceId> slices() const;
@@ -103,7 +148,7 @@ class Scene {
 
     SliceAxis sliceAxis(SliceId id) const;
     std::int64_t sliceIndex(SliceId id) const;
-    double slicePosition(SliceId id) const;                 // line number or ms
+    double slicePosition(SliceId id) const;                 // line number, ms or x, y, z
     void setSliceIndex(SliceId id, std::int64_t index);     // clamped into the volume
     void setSlicePosition(SliceId id, double surveyValue);  // nearest position
     /// Moves the slice to the position nearest to a world point (dragging).
@@ -134,9 +179,13 @@ class Scene {
     /// when that is built already or another renderer is chosen.
     std::function<void(const render::QuantizeProgress&)> volumePreparation();
 
-    /// The transfer function every renderer gets (converted to a vtkVolumeProperty).
+    /// The transfer function every renderer gets (converted to a vtkVolumeProperty). Where the
+    /// shown kriged array holds NaN, VTK's mappers render a copy whose NaN are a value below the
+    /// range that the property makes transparent (seisview's mapper skips NaN itself).
     void setTransferFunction(const render::TransferFunction& transfer);
-    /// A preset over this survey's amplitudes (the preset's clip percentile).
+    /// A preset over this survey's amplitudes (the preset's clip percentile); over a kriged
+    /// array's range (no clip), in the formations' colours where categorical(). Kept, and applied
+    /// again when another array is shown.
     void setTransferPreset(const TransferPreset& preset);
     const render::TransferFunction& transferFunction() const;
 
@@ -162,8 +211,8 @@ class Scene {
     void setVolumeBoxBetweenSlices(const std::vector<SliceId>& slices);
 
     // --- Camera -------------------------------------------------------------------------------
-    /// The whole volume in view, looking obliquely from the first inline, last crossline side,
-    /// time pointing down the screen.
+    /// The whole volume in view, looking obliquely from the first inline, last crossline side
+    /// (kriged: the low-x, high-y side), time pointing down the screen (z up).
     void resetCamera();
     /// Looks along an axis at the volume (InLine: the camera on the low-inline side, looking at
     /// an inline section; TimeSlice: from above, map view), time down where it is on screen.
@@ -174,7 +223,7 @@ class Scene {
 
     // --- Axes -------------------------------------------------------------------------------
     /// Axes around the volume labelled in survey units: inline and crossline numbers, time in ms
-    /// (increasing downwards). Off by default.
+    /// (increasing downwards); kriged x, y and z (increasing upwards). Off by default.
     void setAxesVisible(bool visible);
     bool axesVisible() const;
 

@@ -1,30 +1,45 @@
 #pragma once
-// Where a work area's samples sit in the scene: InLine numbers along world X, CrossLine numbers
-// along world Y, time (ms, or depth) along world Z increasing downwards (Z = -verticalScale * t).
-// The volume's index space is (sample, crossline, inline), samples fastest; the prop's user matrix
-// maps it into the world (a permutation with the steps as scales), so the samples are never copied.
+// Where a work area's samples sit in the scene.
+// - Seismic: InLine numbers along world X, CrossLine numbers along world Y, time (ms, or depth)
+//   along world Z increasing downwards (Z = -verticalScale * t). Index space (sample, crossline,
+//   inline), samples fastest.
+// - Kriged: the grid's own coordinates, world X = x, Y = y, Z = verticalScale * z (z is elevation:
+//   up). Index space (x, y, z), x fastest.
+// The prop's user matrix maps index space into the world (a permutation with the steps as scales),
+// so the samples are never copied.
 
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "seisview/workarea/Manifest.h"
 
 namespace seisview::scene {
 
+/// The three slice orientations, named after the world axis along their normal: InLine slices
+/// are normal to world X, CrossLine to Y, TimeSlice to Z. For a kriged work area they are the
+/// sections of constant x ("X"), of constant y ("Y") and the horizontal slices of constant z ("Z").
 enum class SliceAxis { InLine, CrossLine, TimeSlice };
 
+/// The seismic names: "inline", "crossline", "time" (SurveyFrame::axisName knows kriged ones).
 const char* sliceAxisName(SliceAxis axis);
 
 struct SurveyFrame {
     workarea::LineAxis inlines;
     workarea::LineAxis crosslines;
     workarea::SampleAxis samples;
-    double verticalScale = 1.0;  // world Z units per ms (a vertical exaggeration)
+    /// World Z units per ms (seismic, a vertical exaggeration) or per unit of z (kriged).
+    double verticalScale = 1.0;
+    /// A kriged work area: `grid` (x, y, z) places it, the line and sample axes are unused.
+    bool kriged = false;
+    std::array<workarea::GridAxis, 3> grid{};
 
     static SurveyFrame fromManifest(const workarea::Manifest& manifest, double verticalScale = 1.0);
-    /// A vertical scale that makes the time axis as long in the world as the longer line axis.
+    /// A vertical scale that makes the vertical axis (time, or z) as long in the world as the
+    /// longer horizontal one.
     static double automaticVerticalScale(const workarea::Manifest& manifest);
 
+    // Seismic only.
     double inlineNumber(double inlineIndex) const {
         return inlines.first + inlineIndex * inlines.step;
     }
@@ -44,19 +59,32 @@ struct SurveyFrame {
         return (timeMs - samples.firstMs) * 1000.0 / samples.intervalUs;
     }
 
-    /// The number of positions along an axis, and the index of a survey value on it (line number
-    /// or ms), fractional.
+    /// The index axis (0 the fastest) that a slice of `axis` holds fixed: seismic 2 (inline),
+    /// 1 (crossline), 0 (sample); kriged 0 (x), 1 (y), 2 (z).
+    int dataAxis(SliceAxis axis) const;
+    /// The axis's name in JSON and on command lines: "inline", "crossline", "time"; kriged "x",
+    /// "y", "z".
+    const char* axisName(SliceAxis axis) const;
+    /// For the user: "Inline", "Crossline", "Time"; kriged "X", "Y", "Z".
+    const char* axisTitle(SliceAxis axis) const;
+    /// The unit of a position along the axis: "" for line numbers, the sample unit ("ms");
+    /// kriged the grid axis's unit (often empty: the samples' file does not say).
+    std::string axisUnit(SliceAxis axis) const;
+
+    /// The number of positions along an axis, and the index of a survey value on it (line number,
+    /// ms, or a grid coordinate), fractional.
     std::int64_t count(SliceAxis axis) const;
     double indexOf(SliceAxis axis, double surveyValue) const;
     double surveyValueOf(SliceAxis axis, double index) const;
 
-    /// World point of index coordinates (sample, crossline, inline), fractions allowed.
-    std::array<double, 3> worldOf(double sample, double crossline, double inlineIndex) const;
-    /// Index coordinates (sample, crossline, inline) of a world point.
+    /// World point of index coordinates, fastest first ((sample, crossline, inline) or (x, y,
+    /// z)), fractions allowed.
+    std::array<double, 3> worldOf(double i0, double i1, double i2) const;
+    /// Index coordinates (fastest first) of a world point.
     std::array<double, 3> indexOf(const std::array<double, 3>& world) const;
     /// The 4x4 matrix (row-major, as vtkMatrix4x4::DeepCopy takes it) from index space to world.
     std::array<double, 16> indexToWorld() const;
-    /// The spacing of the image data along (sample, crossline, inline): |step| in world units.
+    /// The spacing of the image data along the index axes: |step| in world units.
     std::array<double, 3> dataSpacing() const;
     /// The prop matrix from the image data (origin 0, dataSpacing()) to the world: a rotation (the
     /// permutation of the axes) and a translation, so that distances are the same in the data and
