@@ -30,3 +30,7 @@ if(SEISVIEW_WITH_VTK AND SEISVIEW_HAVE_OFFSCREEN)
 elseif(SEISVIEW_WITH_VTK)
   message(STATUS "seisview: OSMesa not found, render_bench not built")
 endif()
+
+# Synthetic boreholes for bench/run_krige_bench.sh (seis krige against R gstat).
+add_executable(krige_boreholes krige_boreholes.cpp)
+target_link_libraries(krige_boreholes PRIVATE seisview_options)
