@@ -47,7 +47,9 @@ class NeighbourSearch {
     NeighbourSearch(const NeighbourSearch&) = delete;
     NeighbourSearch& operator=(const NeighbourSearch&) = delete;
 
-    /// The samples to use for a node, nearest first (ties by index); empty when none qualifies.
+    /// The samples to use for a node, nearest first (equal distances by index); empty when none
+    /// qualifies. Samples tied at the K-th distance are chosen in the tree's order, the same for
+    /// every run and thread (gstat breaks such ties its own way).
     /// `exclude` (an index, or SIZE_MAX) is left out: leave-one-out cross-validation.
     void find(double x, double y, double z, std::vector<Neighbour>& out,
               std::size_t exclude = static_cast<std::size_t>(-1), SearchHint* hint = nullptr) const;
