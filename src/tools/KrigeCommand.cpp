@@ -183,6 +183,7 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
         err << "seis krige: " << e.what() << "\nusage: see seis krige --help\n";
         return kUsage;
     }
+    const InterruptGuard guard;  // from here on Ctrl-C cancels: nothing half-made is left
     borehole::ReadOptions read;
     read.skipBadRows = c.skipBadRows;
     read.spacing = c.spacing;
@@ -294,7 +295,6 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
     options.overwrite = c.force;
     options.extraJson = extra.dump();
 
-    const InterruptGuard guard;
     bool drew = false;
     const std::uint64_t nodes = g.grid.nodes();
     const auto progress = [&](const borehole::GriddingProgress& p) {

@@ -269,7 +269,17 @@ TEST(Krige, AnInterruptCancelsAndLeavesNothing) {
     }
     auto child = seisview::test::spawn(
         krige(csv, dir / "area", {"--grid", "400,400,100", "--neighbours", "16"}));
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    // Once the hidden temporary folder exists the grid is being written.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    bool writing = false;
+    while (!writing && std::chrono::steady_clock::now() < deadline) {
+        for (const auto& entry : fs::directory_iterator(dir.path())) {
+            writing |=
+                entry.path().filename().string().find(".seisview-partial-") != std::string::npos;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_TRUE(writing);
     ::kill(child.pid, SIGINT);
     const auto r = seisview::test::finish(child);
     EXPECT_TRUE(exitedWith(r, 1)) << r;
