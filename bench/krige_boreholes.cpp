@@ -68,7 +68,8 @@ struct Field {
         const double dx = x - x0, dy = y - y0;
         const double* p = phase[i];
         return 160.0 - kBoundaryDepth[i] - 0.008 * dx - 0.003 * dy +
-               4.0 * std::sin(2.0 * kPi * dx / 4200.0 + p[0]) * std::cos(2.0 * kPi * dy / 3600.0 + p[1]) +
+               4.0 * std::sin(2.0 * kPi * dx / 4200.0 + p[0]) *
+                   std::cos(2.0 * kPi * dy / 3600.0 + p[1]) +
                2.0 * std::sin(2.0 * kPi * (dx + dy) / 6500.0 + p[2]);
     }
     // Layer k's smooth lateral variation of the property.

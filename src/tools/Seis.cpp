@@ -41,7 +41,8 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             err << "seis: " << e.what() << "\n";
         }
         if (parsed.empty()) {
-            err << "usage: seis <synth|scan|headers|convert|krige|info|list|delete|render> ...; see seis "
+            err << "usage: seis <synth|scan|headers|convert|krige|info|list|delete|render> ...; "
+                   "see seis "
                    "--help\n";
         }
         for (const CLI::App* command : parsed) {

@@ -42,6 +42,8 @@ constexpr RendererKind kAllRenderers[] = {RendererKind::Improved, RendererKind::
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 using Field = std::function<float(std::int64_t, std::int64_t, std::int64_t)>;
+using test::brightCentre;
+using test::displayed;
 
 // The layered estimate: no sample within the search for x index < 3 (NaN), else rising with z
 // and a little with y: 1 at the bottom front, 3.95 at the top back.
@@ -146,38 +148,8 @@ struct Shown {
     Scene scene;
 };
 
-// Where a world point shows, in pixel indices (a pixel's centre is at index + 0.5).
-std::array<double, 2> displayed(vtkRenderer* renderer, const std::array<double, 3>& world) {
-    renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
-    renderer->WorldToDisplay();
-    const double* d = renderer->GetDisplayPoint();
-    return {d[0] - 0.5, d[1] - 0.5};
-}
-
 const float* pixelAt(const render::Image& image, const std::array<double, 2>& at) {
     return image.pixel(static_cast<int>(std::lround(at[0])), static_cast<int>(std::lround(at[1])));
-}
-
-// Brightness-weighted centre of the pixels brighter than half the brightest.
-std::array<double, 2> brightCentre(const render::Image& image) {
-    double brightest = 0.0;
-    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-        brightest =
-            std::max<double>(brightest, image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2]);
-    }
-    double sum = 0.0, sx = 0.0, sy = 0.0;
-    for (int y = 0; y < image.height; ++y) {
-        for (int x = 0; x < image.width; ++x) {
-            const float* p = image.pixel(x, y);
-            const double b = p[0] + p[1] + p[2];
-            if (b > 0.5 * brightest) {
-                sum += b;
-                sx += b * x;
-                sy += b * y;
-            }
-        }
-    }
-    return {sum > 0.0 ? sx / sum : -1.0, sum > 0.0 ? sy / sum : -1.0};
 }
 
 // Looks along an axis with a parallel camera that fits the grid's 1900 m of x in the window.

@@ -25,6 +25,8 @@
 namespace seisview::scene {
 namespace {
 
+using test::brightCentre;
+using test::displayed;
 using test::kCrosslines;
 using test::kInlines;
 using test::kSamples;
@@ -102,39 +104,6 @@ render::Camera placementCamera(vtkCamera* vtk) {
     c.focalPoint = toPlacementFrame(c.focalPoint, true);
     c.viewUp = toPlacementFrame(c.viewUp, false);
     return c;
-}
-
-// Brightness-weighted centre of the pixels brighter than half the brightest, in pixel indices.
-std::array<double, 2> brightCentre(const render::Image& image) {
-    double brightest = 0.0;
-    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-        brightest =
-            std::max<double>(brightest, image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2]);
-    }
-    double sum = 0.0;
-    double sx = 0.0;
-    double sy = 0.0;
-    for (int y = 0; y < image.height; ++y) {
-        for (int x = 0; x < image.width; ++x) {
-            const float* p = image.pixel(x, y);
-            const double b = p[0] + p[1] + p[2];
-            if (b > 0.5 * brightest) {
-                sum += b;
-                sx += b * x;
-                sy += b * y;
-            }
-        }
-    }
-    return {sum > 0.0 ? sx / sum : -1.0, sum > 0.0 ? sy / sum : -1.0};
-}
-
-// Where a world point shows, in pixel indices (VTK's display coordinates put a pixel's centre
-// at index + 0.5).
-std::array<double, 2> displayed(vtkRenderer* renderer, const std::array<double, 3>& world) {
-    renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
-    renderer->WorldToDisplay();
-    const double* d = renderer->GetDisplayPoint();
-    return {d[0] - 0.5, d[1] - 0.5};
 }
 
 // A 3x3x3 cube of ones around one voxel, zero elsewhere.

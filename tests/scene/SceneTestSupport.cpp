@@ -1,8 +1,11 @@
 #include "SceneTestSupport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <system_error>
+
+#include <vtkRenderer.h>
 
 #include "seisview/scene/ImageFiles.h"
 #include "seisview/workarea/AmplitudeTally.h"
@@ -134,6 +137,36 @@ double meanRgb(const render::Image& image) {
         sum += image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2];
     }
     return image.rgba.empty() ? 0.0 : sum / (0.75 * static_cast<double>(image.rgba.size()));
+}
+
+std::array<double, 2> brightCentre(const render::Image& image) {
+    double brightest = 0.0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+        brightest =
+            std::max<double>(brightest, image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2]);
+    }
+    double sum = 0.0;
+    double sx = 0.0;
+    double sy = 0.0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const float* p = image.pixel(x, y);
+            const double b = p[0] + p[1] + p[2];
+            if (b > 0.5 * brightest) {
+                sum += b;
+                sx += b * x;
+                sy += b * y;
+            }
+        }
+    }
+    return {sum > 0.0 ? sx / sum : -1.0, sum > 0.0 ? sy / sum : -1.0};
+}
+
+std::array<double, 2> displayed(vtkRenderer* renderer, const std::array<double, 3>& world) {
+    renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    return {d[0] - 0.5, d[1] - 0.5};
 }
 
 }  // namespace seisview::test

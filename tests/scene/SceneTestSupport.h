@@ -5,12 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <string>
 
 #include "seisview/render/Image.h"
 #include "seisview/volume/WorkAreaVolume.h"
+
+class vtkRenderer;
 
 namespace seisview::test {
 
@@ -50,5 +53,13 @@ void writeFailure(const std::string& name, const render::Image& actual,
 
 /// Mean of RGB over the pixels: something was drawn.
 double meanRgb(const render::Image& image);
+
+/// Brightness-weighted centre of the pixels brighter than half the brightest, in pixel indices:
+/// where a bright feature shows.
+std::array<double, 2> brightCentre(const render::Image& image);
+
+/// Where a world point shows in the renderer's window, in pixel indices (VTK's display
+/// coordinates put a pixel's centre at index + 0.5).
+std::array<double, 2> displayed(vtkRenderer* renderer, const std::array<double, 3>& world);
 
 }  // namespace seisview::test

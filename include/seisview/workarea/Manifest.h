@@ -98,10 +98,10 @@ struct GridAxis {
 
 /// A further array beside the volume, in a .vti file of its own with the volume's shape.
 struct ExtraArray {
-    std::string name;         // "variance", "probability", ...
-    std::string path;         // relative to the work area
+    std::string name;          // "variance", "probability", ...
+    std::string path;          // relative to the work area
     std::uint64_t offset = 0;  // byte offset of the first sample in the file
-    std::string description;  // for the user
+    std::string description;   // for the user
 };
 
 /// A formation of a kriged work area: the code the volume holds for it, in stratigraphic order.
