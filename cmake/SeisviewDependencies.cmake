@@ -13,7 +13,7 @@ if(SEISVIEW_WITH_VTK)
   # Debian's VTK package needs MPI's C component found first.
   find_package(MPI COMPONENTS C)
   find_package(VTK 9.1 REQUIRED COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel IOImage IOXML ImagingCore
+    CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage IOXML ImagingCore
     InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingVolume
     RenderingVolumeOpenGL2 RenderingAnnotation GUISupportQt
     ChartsCore RenderingContext2D RenderingContextOpenGL2 RenderingFreeType)
@@ -28,3 +28,9 @@ find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 # libcsv (Debian libcsv-dev, no CMake package) parses the borehole CSV files.
 find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(CSV_LIBRARY csv REQUIRED)
+# The well store: SQLite (libsqlite3-dev) for a project's file, libpq (libpq-dev, no CMake package
+# in Debian, found by pkg-config) for a team's PostgreSQL server; the tests run their own server
+# (Debian's postgresql package, initdb and pg_ctl).
+find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)

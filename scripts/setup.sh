@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libeigen3-dev libnanoflann-dev libcsv-dev libssl-dev
+  libsqlite3-dev libpq-dev postgresql
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libosmesa6-dev libpng-dev xvfb xauth
   python3-segyio segyio-bin python3-numpy r-cran-gstat
   clang-format

@@ -257,7 +257,11 @@ KrigeResult krigeToWorkArea(const SampleSet& set, const std::string& target,
     m.kind = workarea::WorkAreaKind::Kriged;
     m.created = workarea::utcNow();
     std::error_code error;
-    m.source.path = std::filesystem::absolute(set.path, error).lexically_normal().string();
+    // A file's path made absolute; a database connection string (samples from a well store
+    // server) kept as it is.
+    const bool url = set.path.find("://") != std::string::npos;
+    m.source.path =
+        url ? set.path : std::filesystem::absolute(set.path, error).lexically_normal().string();
     struct stat info {};
     if (::stat(set.path.c_str(), &info) == 0) {
         m.source.size = static_cast<std::uint64_t>(info.st_size);

@@ -1,6 +1,5 @@
 # render: the ray casters (reference and improved) and image metrics. No VTK, no Qt.
 add_library(seisview_render
-  CacheFile.cpp
   Camera.cpp
   QuantizedVolume.cpp
   RayCaster.cpp

@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include "seisview/workarea/AtomicFile.h"
+
 namespace seisview::render::detail {
 
 /// A fixed-size field of a cache file, in this machine's (little-endian) byte order.
@@ -19,10 +21,10 @@ bool readValue(std::istream& in, T& value) {
     return static_cast<bool>(in.read(reinterpret_cast<char*>(&value), sizeof(T)));
 }
 
-/// Writes `file` through a temporary file beside it, renamed into place, making its folder
-/// where missing: a crash leaves the old file or none. `write` fills the stream. Throws
-/// std::runtime_error naming the file and `what` it was to hold.
-void writeFileAtomically(const std::string& file, const std::string& what,
-                         const std::function<void(std::ostream&)>& write);
+/// The caches' files are written whole or not at all, their folder made where missing.
+inline void writeFileAtomically(const std::string& file, const std::string& what,
+                                const std::function<void(std::ostream&)>& write) {
+    workarea::writeFileAtomically(file, what, write, /*makeFolder=*/true);
+}
 
 }  // namespace seisview::render::detail

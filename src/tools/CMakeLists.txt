@@ -8,12 +8,13 @@ add_library(seisview_tools
   ScanCommand.cpp
   ScanReport.cpp
   Seis.cpp
+  WellsCommand.cpp
   SynthCommand.cpp
   WorkAreaCommands.cpp)
 target_include_directories(seisview_tools PUBLIC ${PROJECT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seisview_tools PUBLIC seisview::segy seisview::workarea seisview::volume
-                                            seisview::borehole
+                                            seisview::borehole seisview::wells
                                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # seis render: the scene layer offscreen. seisview_offscreen goes first on seis's link line

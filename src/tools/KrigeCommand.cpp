@@ -10,8 +10,10 @@
 #include "Commands.h"
 #include "Interrupt.h"
 #include "seisview/borehole/Gridding.h"
+#include "seisview/borehole/Tops.h"
 #include "seisview/borehole/VariogramFit.h"
 #include "seisview/tools/Seis.h"
+#include "seisview/wells/WellStore.h"
 
 namespace seisview::tools {
 namespace {
@@ -48,6 +50,8 @@ struct KrigeCommand {
     unsigned threads = 0;
     bool force = false;
     bool json = false;
+    std::string property;            // a well store's values of this property
+    std::vector<std::string> wells;  // a well store's wells to use (all when empty)
 };
 
 borehole::Anisotropy anisotropyOf(const std::vector<double>& values) {
@@ -161,6 +165,19 @@ std::string searchText(const borehole::SearchOptions& s) {
     return text.str();
 }
 
+/// The samples from a CSV file, or from a well store: its formation tops sampled down each hole,
+/// or the values of --property.
+borehole::SampleSet readKrigingSamples(const KrigeCommand& c, const borehole::ReadOptions& read) {
+    if (!wells::isWellStoreLocation(c.samples)) {
+        return borehole::readSamples(c.samples, read);
+    }
+    const auto store = wells::WellStore::openExisting(c.samples);
+    if (!c.property.empty()) {
+        return store->samples(c.property, c.wells, read);
+    }
+    return borehole::sampleTops(store->topsTable(c.wells), read);
+}
+
 int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::ostream& err) {
     // What the command line says is checked before any file is read.
     borehole::Method method = borehole::Method::Ordinary;
@@ -172,6 +189,10 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
             borehole::parseModelType(c.variogram);
         } else {
             borehole::parseVariogram(c.model, anisotropy);
+        }
+        if ((!c.property.empty() || !c.wells.empty()) && !wells::isWellStoreLocation(c.samples)) {
+            throw UsageError("--property and --wells choose from a well store; " + c.samples +
+                             " is not one");
         }
         if (c.grid.size() != 3) {
             throw UsageError("--grid takes NX,NY,NZ");
@@ -190,7 +211,7 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
     read.coincident = c.coincident == "first"  ? borehole::CoincidentPolicy::First
                       : c.coincident == "fail" ? borehole::CoincidentPolicy::Fail
                                                : borehole::CoincidentPolicy::Mean;
-    const borehole::SampleSet set = borehole::readSamples(c.samples, read);
+    const borehole::SampleSet set = readKrigingSamples(c, read);
     if (set.samples.empty()) {
         throw borehole::BoreholeError(c.samples, 0, "holds no samples");
     }
@@ -403,8 +424,9 @@ void addKrigeCommand(CLI::App& app, Action& action, const Console& console) {
         "krige", "interpolate borehole samples onto a grid, into a kriged work area");
     command
         ->add_option("samples", c->samples,
-                     "CSV of samples (x,y,z,value or x,y,z,formation), or a formation-top "
-                     "table (x,y,name,altitude,top,base,formation)")
+                     "CSV of samples (x,y,z,value or x,y,z,formation), a formation-top "
+                     "table (x,y,name,altitude,top,base,formation), or a well store (an SQLite "
+                     "file or a postgresql:// connection string: its tops, or --property)")
         ->required();
     command->add_option("workarea", c->target, "the work area folder to create")->required();
     command->add_option("--method", c->method, "ordinary, simple, indicator (formations) or idw")
@@ -462,6 +484,10 @@ void addKrigeCommand(CLI::App& app, Action& action, const Console& console) {
         ->add_option("--spacing", c->spacing,
                      "formation-top tables: the sample spacing down each hole")
         ->capture_default_str();
+    command->add_option("--property", c->property,
+                        "a well store: krige the values of this property instead of the tops");
+    command->add_option("--wells", c->wells, "a well store: only these wells (comma-separated)")
+        ->delimiter(',');
     command->add_flag("--skip-bad-rows", c->skipBadRows,
                       "skip rows that do not parse (counted and reported) instead of stopping");
     command

@@ -2,6 +2,7 @@
 # no Qt.
 add_library(seisview_workarea
   AmplitudeTally.cpp
+  AtomicFile.cpp
   Converter.cpp
   Manifest.cpp
   Vti.cpp

@@ -1,6 +1,7 @@
 // Reading borehole samples: the Kimberlina formation tops against the gstat reference samples,
 // sample CSVs, bad rows, and coincident samples.
 #include "seisview/borehole/Samples.h"
+#include "seisview/borehole/Tops.h"
 
 #include <gtest/gtest.h>
 

@@ -82,16 +82,13 @@ struct ReadOptions {
 /// then handled by mergeCoincident with options.coincident and options.coincidentTolerance.
 SampleSet readSampleCsv(const std::string& path, const ReadOptions& options = {});
 
-/// Reads a formation-top table (columns x, y, name, altitude, top, base, formation; depths below
-/// the collar, z = altitude - depth), and samples each interval down its hole at
-/// options.spacing. An empty formation is the one below the last top ("below_last_top").
-/// Intervals whose base is not below their top are skipped and counted. Formation codes follow
-/// the median top depth (shallowest first, ties by name). Samples at the same x, y, z are dropped
-/// but the first (as the reference recipe does), then mergeCoincident runs as for readSampleCsv.
-SampleSet readFormationTops(const std::string& path, const ReadOptions& options = {});
+/// Samples whose values are indices into `names` (formations by name) coded as readSampleCsv
+/// codes a file's formations: 1.. in order of their median z, highest first, ties by name.
+void codeFormationsByElevation(SampleSet& set, const std::vector<std::string>& names);
 
-/// Either of the two, told apart by the header: a table with altitude, top and base columns is
-/// a formation-top table.
+/// A samples CSV or a formation-top table (Tops.h: readTopsTable, then sampleTops at
+/// options.spacing), told apart by the header: a table with altitude, top and base columns is a
+/// formation-top table.
 SampleSet readSamples(const std::string& path, const ReadOptions& options = {});
 
 /// Merges or refuses samples at the same point as `policy` says; counts what it merged or dropped

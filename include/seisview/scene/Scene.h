@@ -19,6 +19,7 @@
 #include "seisview/scene/ColorMaps.h"
 #include "seisview/scene/SurveyFrame.h"
 #include "seisview/scene/TransferPresets.h"
+#include "seisview/scene/Wells.h"
 #include "seisview/volume/WorkAreaVolume.h"
 
 class vtkImageData;
@@ -226,6 +227,16 @@ class Scene {
     /// (increasing downwards); kriged x, y and z (increasing upwards). Off by default.
     void setAxesVisible(bool visible);
     bool axesVisible() const;
+
+    // --- Wells -------------------------------------------------------------------------------
+    /// Draws these boreholes, replacing those drawn before: tubes down each hole coloured by
+    /// formation (grey where no interval is known), the name at the collar, in the kriged work
+    /// area's coordinates with the scene's vertical scale. Wells outside the grid are drawn too.
+    /// Seismic work areas are in line numbers, not map coordinates: throws std::logic_error.
+    void setWells(std::vector<WellDisplay> wells);
+    const std::vector<WellDisplay>& wells() const;
+    void setWellsVisible(bool visible);
+    bool wellsVisible() const;
 
     // --- Picking ------------------------------------------------------------------------------
     /// The survey point at a world point; nullopt outside the volume.

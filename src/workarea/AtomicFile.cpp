@@ -1,4 +1,5 @@
-#include "CacheFile.h"
+// One file written through a temporary file renamed into place (AtomicFile.h).
+#include "seisview/workarea/AtomicFile.h"
 
 #include <unistd.h>
 
@@ -7,18 +8,18 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace seisview::render::detail {
+namespace seisview::workarea {
 
 void writeFileAtomically(const std::string& file, const std::string& what,
-                         const std::function<void(std::ostream&)>& write) {
+                         const std::function<void(std::ostream&)>& write, bool makeFolder) {
     namespace fs = std::filesystem;
     const fs::path target(file);
     std::error_code error;
-    if (target.has_parent_path()) {
+    if (makeFolder && target.has_parent_path()) {
         fs::create_directories(target.parent_path(), error);
         if (error) {
             throw std::runtime_error(target.parent_path().string() +
-                                     ": cannot make the cache folder: " + error.message());
+                                     ": cannot make the folder: " + error.message());
         }
     }
     // A name of this process's own, so that two writers never share a temporary file.
@@ -33,7 +34,12 @@ void writeFileAtomically(const std::string& file, const std::string& what,
         out.close();
         if (!out) {
             fs::remove(temporary, error);
-            throw std::runtime_error(file + ": cannot write " + what);
+            throw std::runtime_error(
+                file + ": cannot write " + what +
+                (fs::is_directory(
+                     target.parent_path().empty() ? fs::path(".") : target.parent_path(), error)
+                     ? std::string(" (disk full, or no permission?)")
+                     : std::string(" (no such folder)")));
         }
     }
     fs::rename(temporary, target, error);
@@ -44,4 +50,4 @@ void writeFileAtomically(const std::string& file, const std::string& what,
     }
 }
 
-}  // namespace seisview::render::detail
+}  // namespace seisview::workarea

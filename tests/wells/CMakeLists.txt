@@ -1,0 +1,1 @@
+# The wells tests: the store over SQLite and PostgreSQL (being written).
