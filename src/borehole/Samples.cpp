@@ -64,6 +64,9 @@ std::int64_t exactBits(double v) {
 }  // namespace
 
 void mergeCoincident(SampleSet& set, CoincidentPolicy policy, double tolerance) {
+    if (policy == CoincidentPolicy::Keep) {
+        return;
+    }
     if (!std::isfinite(tolerance) || tolerance < 0.0) {
         throw BoreholeError(set.path, 0, "the coincidence tolerance must be a number >= 0");
     }

@@ -296,39 +296,18 @@ int runShow(const ShowCommand& c, std::ostream& out) {
     return kSuccess;
 }
 
+// In the store's order (wells as imported, tops by depth): the table krige reads gives the same
+// samples as the store itself.
 std::string exportTops(const wells::WellStore& store, const std::vector<std::string>& names,
                        std::size_t& rows) {
     std::ostringstream csv;
     csv << "name,x,y,altitude,top,base,formation\n";
-    std::vector<std::string> wanted = names;
-    if (wanted.empty()) {
-        for (const auto& w : store.wells()) {
-            if (w.tops > 0) {
-                wanted.push_back(w.header.name);
-            }
-        }
-    }
-    for (const auto& name : wanted) {
-        const auto record = store.well(name);
-        if (!record) {
-            throw wells::WellStoreError(store.location(), "no well '" + name + "'");
-        }
-        if (record->tops.empty()) {
-            continue;
-        }
-        if (!record->header.elevation) {
-            throw wells::WellStoreError(store.location(),
-                                        "well '" + name +
-                                            "' has no collar elevation, which a top table "
-                                            "needs (export --table heads to see the heads)");
-        }
-        for (const auto& t : record->tops) {
-            csv << csvField(name) << "," << exact(record->header.x) << ","
-                << exact(record->header.y) << "," << exact(*record->header.elevation) << ","
-                << exact(t.top) << "," << (t.base ? exact(*t.base) : std::string()) << ","
-                << csvField(t.formation) << "\n";
-            ++rows;
-        }
+    for (const auto& in : store.topsTable(names).intervals) {
+        csv << csvField(in.well) << "," << exact(in.x) << "," << exact(in.y) << ","
+            << exact(in.altitude) << "," << exact(in.top) << ","
+            << (in.base ? exact(*in.base) : std::string()) << "," << csvField(in.formation)
+            << "\n";
+        ++rows;
     }
     return csv.str();
 }

@@ -1,5 +1,5 @@
-// The field accessors of Connection.h. They know no location: a store catches nothing here, its
-// queries are its own, so a wrong type is a bug in a query or a damaged store, and the message
+// The field accessors of Connection.h. They know no location (the caller does); a wrong type
+// means a query that does not fit the schema or a store written by something else, so the message
 // says what was expected and what was found.
 
 #include <cmath>
@@ -38,7 +38,9 @@ std::string describe(const Value& v) {
 
 }  // namespace
 
-bool isNull(const Value& v) { return std::holds_alternative<std::monostate>(v); }
+bool isNull(const Value& v) {
+    return std::holds_alternative<std::monostate>(v);
+}
 
 std::int64_t asInteger(const Value& v) {
     if (const auto* i = std::get_if<std::int64_t>(&v)) {

@@ -117,7 +117,10 @@ ImportData fromHeads(const std::vector<borehole::WellHead>& heads, const std::st
 
 }  // namespace
 
-ImportData readImportSource(const std::string& path, const SourceOptions& options) {
+ImportData readImportSource(const std::string& path, const SourceOptions& given) {
+    // The store keeps every row the file has: samples at one point are merged when kriged.
+    SourceOptions options = given;
+    options.read.coincident = borehole::CoincidentPolicy::Keep;
     ImportData data;
     if (borehole::isTopsTable(path)) {
         data = fromTopsTable(borehole::readTopsTable(path, options.read), true, std::nullopt);

@@ -37,8 +37,7 @@ int hexDigit(char c) {
 std::string percentDecoded(const std::string& s) {
     std::string out;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        if (s[i] == '%' && i + 2 < s.size() && hexDigit(s[i + 1]) >= 0 &&
-            hexDigit(s[i + 2]) >= 0) {
+        if (s[i] == '%' && i + 2 < s.size() && hexDigit(s[i + 1]) >= 0 && hexDigit(s[i + 2]) >= 0) {
             out += static_cast<char>(hexDigit(s[i + 1]) * 16 + hexDigit(s[i + 2]));
             i += 2;
         } else {
@@ -295,9 +294,10 @@ class PostgresConnection final : public Connection {
     bool tableExists(const std::string& name) override {
         // to_regclass reads the name as SQL does (unquoted names fold to lower case) and gives
         // NULL for none; a table of that name elsewhere on the search path does not count.
-        return !query("SELECT 1 FROM pg_class WHERE oid = to_regclass($1) AND relkind IN "
-                      "('r', 'p') AND relnamespace = current_schema()::regnamespace",
-                      {name})
+        return !query(
+                    "SELECT 1 FROM pg_class WHERE oid = to_regclass($1) AND relkind IN "
+                    "('r', 'p') AND relnamespace = current_schema()::regnamespace",
+                    {name})
                     .empty();
     }
 

@@ -47,8 +47,8 @@ class SqliteConnection final : public Connection {
   public:
     SqliteConnection(const std::string& path, bool create) : path_(path) {
         checkPath(create);
-        const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) |
-                          SQLITE_OPEN_EXRESCODE;
+        const int flags =
+            SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_EXRESCODE;
         const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
         if (rc != SQLITE_OK) {
             // db_ may hold a handle (with the message) even when opening failed.
@@ -60,8 +60,8 @@ class SqliteConnection final : public Connection {
         try {
             // Opening reads nothing: the first statement finds a file that is not a database.
             char* error = nullptr;
-            if (sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr,
-                             &error) != SQLITE_OK) {
+            if (sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, &error) !=
+                SQLITE_OK) {
                 const int code = sqlite3_errcode(db_) & 0xFF;
                 std::string message = error != nullptr ? error : sqlite3_errmsg(db_);
                 sqlite3_free(error);
@@ -136,9 +136,10 @@ class SqliteConnection final : public Connection {
 
     bool tableExists(const std::string& name) override {
         // Table names are case-insensitive in SQLite, as unquoted names are in PostgreSQL.
-        return !query("SELECT 1 FROM sqlite_master WHERE type = 'table' AND lower(name) = "
-                      "lower($1)",
-                      {name})
+        return !query(
+                    "SELECT 1 FROM sqlite_master WHERE type = 'table' AND lower(name) = "
+                    "lower($1)",
+                    {name})
                     .empty();
     }
 

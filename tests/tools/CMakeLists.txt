@@ -1,8 +1,11 @@
-add_executable(tools_tests SeisCliTest.cpp WorkAreaCliTest.cpp KrigeCliTest.cpp SeisProcess.cpp)
+add_executable(tools_tests SeisCliTest.cpp WorkAreaCliTest.cpp KrigeCliTest.cpp WellsCliTest.cpp
+                           SeisProcess.cpp)
 if(SEISVIEW_WITH_VTK AND SEISVIEW_HAVE_OFFSCREEN)
   target_sources(tools_tests PRIVATE RenderCliTest.cpp)
 endif()
-target_link_libraries(tools_tests PRIVATE seisview_tools seisview_test_support GTest::gtest_main
+target_link_libraries(tools_tests PRIVATE seisview_tools seisview_test_support
+                                          seisview_postgres_test_server
+                                          GTest::gtest_main
                                           nlohmann_json::nlohmann_json)
 target_compile_definitions(tools_tests PRIVATE SEIS_EXECUTABLE="$<TARGET_FILE:seis>")
 add_dependencies(tools_tests seis)

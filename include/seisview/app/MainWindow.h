@@ -2,12 +2,19 @@
 // The workstation's main window: the views in the middle, the work area manager, headers,
 // transfer function and slice controls in docks. A kriged work area is shown as a survey is, in
 // its grid's coordinates, with the array shown chosen in the slices panel; it has no SEG-Y
-// headers, so their dock is hidden while it is open. Window state, the last work area, the work
-// area folder, the recent work areas and the transfer function persist in QSettings.
+// headers, so their dock is hidden while it is open. A well store opens in the wells dock: its
+// wells checked Show are drawn in a kriged work area's 3-D view, the selected one's formation
+// column stands beside the 2-D view with the section moved through it, and the wells checked
+// Krige can be kriged into a new work area (KrigeDialog), which then opens. Window state, the last
+// work area, the work area folder, the recent work areas, the transfer function and the last well
+// store persist in QSettings.
 
+#include <QColor>
 #include <QMainWindow>
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <string>
 
 #include "seisview/scene/Scene.h"
 #include "seisview/volume/WorkAreaVolume.h"
@@ -16,10 +23,13 @@ namespace seisview::app {
 
 class CreateWorkAreaDialog;
 class HeadersPanel;
+class KrigeDialog;
 class SceneView3D;
 class SliceView2D;
 class SlicesPanel;
 class TransferFunctionEditor;
+class WellColumnWidget;
+class WellsPanel;
 class WorkAreaPanel;
 
 class MainWindow : public QMainWindow {
@@ -64,8 +74,24 @@ class MainWindow : public QMainWindow {
     void export3d(const QString& path, const QSize& size);
     void export2d(const QString& path, const QSize& size);
 
+    /// Opens a well store (an SQLite file or a `postgresql://` connection string) in the wells
+    /// panel; errors go to a message box, the store open before stays.
+    bool openWellStore(const QString& location);
+    /// The kriging dialog for the wells checked Krige (what Wells > Krige… opens), or null with
+    /// a message when there is no store or no well checked.
+    KrigeDialog* krige();
+    /// Shows a well's column beside the 2-D view and, with a kriged work area open, moves the
+    /// 2-D view's section (an x or y section: the one shown, else x) through it.
+    void showWellInSection(const QString& name);
+    /// The colours wells are drawn in (tubes, the column): where a kriged work area with
+    /// formations is open, its own formation colours (those of its slices and legend) by name, so
+    /// that a tube and the model around it agree; the store's colours for every other formation.
+    std::map<std::string, QColor> wellColours() const;
+
     WorkAreaPanel* workAreaPanel() const;
     HeadersPanel* headersPanel() const;
+    WellsPanel* wellsPanel() const;
+    WellColumnWidget* wellColumn() const;
     SceneView3D* view3d() const;
     SliceView2D* view2d() const;
     SlicesPanel* slicesPanel() const;
@@ -81,6 +107,8 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    /// Follows the 2-D view's zoom and size, so that the well column's z axis stays aligned.
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
     void showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area);
@@ -88,6 +116,10 @@ class MainWindow : public QMainWindow {
     void saveSettings() const;
     void updateRecentMenu();
     void setupViews();
+    void setupWells();
+    /// Draws the wells checked Show in a kriged work area's scene.
+    void updateWells();
+    void alignWellColumn();
     void askExport(bool threeD);
     void abandonVolumePreparation();
     void onVolumePrepared();

@@ -61,6 +61,7 @@ enum class CoincidentPolicy {
             // formations at one point are an error naming both lines
     First,  // the first in file order is kept
     Fail,   // an error naming both lines
+    Keep,   // all kept as they are (a store keeps what the file says; kriging merges later)
 };
 
 struct ReadOptions {

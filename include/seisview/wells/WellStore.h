@@ -175,7 +175,7 @@ class WellStore {
 /// `hasPosition` false), a well-head table, or a samples CSV (x, y, z, value or formation, with
 /// a well column, or grouped into wells by their exact x, y, named `<file stem>@<x>,<y>`).
 struct SourceOptions {
-    borehole::ReadOptions read;  // skipBadRows is honoured; coincident samples are kept as read
+    borehole::ReadOptions read;  // skipBadRows is honoured; coincident samples are all kept
     std::optional<borehole::WellPosition> striplogWell;
     std::string striplogName;  // the well a striplog belongs to; default: the file's stem
     std::string crs;           // given to every well the file defines
