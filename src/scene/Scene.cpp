@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "WellActors.h"
 #include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/scene/VtkBridge.h"
 
@@ -139,6 +140,7 @@ struct Scene::Impl {
     bool legendWanted = true;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkMatrix4x4> dataToWorld;
+    WellActors wellActors{renderer};  // after the renderer: its props leave it first
 
     std::map<SliceId, std::unique_ptr<Slice>> slices;
     SliceId nextSlice = 1;
@@ -451,6 +453,9 @@ struct Scene::Impl {
         double b[6];
         std::copy(bounds.begin(), bounds.end(), b);
         renderer->ResetCamera(b);  // keeps the direction, fits the distance
+        // The volume framed, the wells beyond it not clipped.
+        const std::array<double, 6> drawn = wellActors.boundsWith(bounds);
+        std::copy(drawn.begin(), drawn.end(), b);
         renderer->ResetCameraClippingRange(b);
     }
 };
@@ -942,6 +947,29 @@ void Scene::setAxesVisible(bool visible) {
 
 bool Scene::axesVisible() const {
     return impl_->axes != nullptr && impl_->axes->GetVisibility() != 0;
+}
+
+// --- Wells ----------------------------------------------------------------------------------
+
+void Scene::setWells(std::vector<WellDisplay> wells) {
+    Impl& s = *impl_;
+    if (!s.kriged) {
+        throw std::logic_error(
+            "wells are shown in kriged work areas; seismic work areas are not georeferenced yet");
+    }
+    const std::array<double, 6> volume = s.worldBounds();
+    s.wellActors.set(std::move(wells), s.frame, volume);
+    std::array<double, 6> b = s.wellActors.boundsWith(volume);
+    s.renderer->ResetCameraClippingRange(b.data());  // wells beyond the volume not clipped
+}
+const std::vector<WellDisplay>& Scene::wells() const {
+    return impl_->wellActors.wells();
+}
+void Scene::setWellsVisible(bool visible) {
+    impl_->wellActors.setVisible(visible);
+}
+bool Scene::wellsVisible() const {
+    return impl_->wellActors.visible();
 }
 
 // --- Picking --------------------------------------------------------------------------------

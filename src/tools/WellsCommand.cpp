@@ -305,8 +305,7 @@ std::string exportTops(const wells::WellStore& store, const std::vector<std::str
     for (const auto& in : store.topsTable(names).intervals) {
         csv << csvField(in.well) << "," << exact(in.x) << "," << exact(in.y) << ","
             << exact(in.altitude) << "," << exact(in.top) << ","
-            << (in.base ? exact(*in.base) : std::string()) << "," << csvField(in.formation)
-            << "\n";
+            << (in.base ? exact(*in.base) : std::string()) << "," << csvField(in.formation) << "\n";
         ++rows;
     }
     return csv.str();

@@ -5,7 +5,8 @@ add_executable(scene_tests
   KrigedSceneTest.cpp
   SceneRenderTest.cpp
   SceneTest.cpp
-  SceneTestSupport.cpp)
+  SceneTestSupport.cpp
+  WellSceneTest.cpp)
 set_target_properties(scene_tests PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(scene_tests PRIVATE seisview::offscreen seisview::scene seisview::workarea
                                           seisview_test_support GTest::gtest_main
