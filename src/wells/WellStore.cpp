@@ -124,17 +124,17 @@ WellStore::WellStore(std::unique_ptr<detail::Connection> connection)
 WellStore::~WellStore() = default;
 
 std::unique_ptr<WellStore> WellStore::open(const std::string& location) {
-    std::unique_ptr<WellStore> store(new WellStore(isPostgresLocation(location)
-                                                       ? detail::openPostgres(location)
-                                                       : detail::openSqlite(location, true)));
-    store->prepareSchema();
-    return store;
+    return connect(location, /*create=*/true);
 }
 
 std::unique_ptr<WellStore> WellStore::openExisting(const std::string& location) {
+    return connect(location, /*create=*/false);
+}
+
+std::unique_ptr<WellStore> WellStore::connect(const std::string& location, bool create) {
     std::unique_ptr<WellStore> store(new WellStore(isPostgresLocation(location)
                                                        ? detail::openPostgres(location)
-                                                       : detail::openSqlite(location, false)));
+                                                       : detail::openSqlite(location, create)));
     store->prepareSchema();
     return store;
 }

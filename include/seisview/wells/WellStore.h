@@ -165,6 +165,7 @@ class WellStore {
 
   private:
     explicit WellStore(std::unique_ptr<detail::Connection> connection);
+    static std::unique_ptr<WellStore> connect(const std::string& location, bool create);
     void prepareSchema();
     std::unique_ptr<detail::Connection> connection_;
     int version_ = 0;
