@@ -115,7 +115,7 @@ std::vector<int> codeFormations(SampleSet& set, const std::vector<std::string>& 
     set.formations.clear();
     for (std::size_t rank = 0; rank < order.size(); ++rank) {
         code[order[rank]] = static_cast<int>(rank) + 1;
-        set.formations.push_back({static_cast<int>(rank) + 1, names[order[rank]]});
+        set.formations.push_back({static_cast<int>(rank) + 1, names[order[rank]], ""});
     }
     return code;
 }

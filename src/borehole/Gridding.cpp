@@ -283,7 +283,7 @@ KrigeResult krigeToWorkArea(const SampleSet& set, const std::string& target,
             {names[a], names[a] + ".vti", layouts[a].dataOffset, arrayDescription(names[a])});
     }
     for (const Formation& f : set.formations) {
-        m.formations.push_back({f.code, f.name});
+        m.formations.push_back({f.code, f.name, f.colour});
     }
     m.statistics = tally.statistics();
 

@@ -363,6 +363,12 @@ SampleSet sampleTops(const TopsTable& table, const ReadOptions& options) {
         medians.push_back(rMedian(std::move(t)));
     }
     const auto code = codeFormations(set, formationNames, medians, /*descending=*/false);
+    for (auto& f : set.formations) {
+        const auto colour = table.colours.find(f.name);
+        if (colour != table.colours.end()) {
+            f.colour = colour->second;
+        }
+    }
 
     const double half = options.spacing / 2.0;
     std::unordered_map<std::string, int> wellIndex;

@@ -58,7 +58,39 @@ render::Rgb categoricalColor(std::size_t i) {
     return kTab20[i % kTab20.size()];
 }
 
-ColorMap categoricalColorMap(const std::vector<int>& codes) {
+std::optional<render::Rgb> colorFromHex(const std::string& text) {
+    if (text.size() != 7 || text[0] != '#') {
+        return std::nullopt;
+    }
+    double channel[3];
+    for (int c = 0; c < 3; ++c) {
+        int value = 0;
+        for (int d = 0; d < 2; ++d) {
+            const char ch = text[static_cast<std::size_t>(1 + 2 * c + d)];
+            const int digit = ch >= '0' && ch <= '9'   ? ch - '0'
+                              : ch >= 'a' && ch <= 'f' ? ch - 'a' + 10
+                              : ch >= 'A' && ch <= 'F' ? ch - 'A' + 10
+                                                       : -1;
+            if (digit < 0) {
+                return std::nullopt;
+            }
+            value = value * 16 + digit;
+        }
+        channel[c] = value / 255.0;
+    }
+    return render::Rgb{channel[0], channel[1], channel[2]};
+}
+
+std::vector<render::Rgb> formationColors(const std::vector<workarea::Formation>& formations) {
+    std::vector<render::Rgb> colours;
+    for (std::size_t i = 0; i < formations.size(); ++i) {
+        colours.push_back(colorFromHex(formations[i].colour).value_or(categoricalColor(i)));
+    }
+    return colours;
+}
+
+ColorMap categoricalColorMap(const std::vector<int>& codes,
+                             const std::vector<render::Rgb>& colours) {
     constexpr render::Rgb kGap{0.35, 0.35, 0.35};
     if (codes.empty()) {
         return {ColorStops{{0.0, kGap}, {1.0, kGap}}, {0.0, 1.0}};
@@ -74,7 +106,9 @@ ColorMap categoricalColorMap(const std::vector<int>& codes) {
         const render::Rgb color =
             found == codes.end()
                 ? kGap
-                : categoricalColor(static_cast<std::size_t>(found - codes.begin()));
+                : (static_cast<std::size_t>(found - codes.begin()) < colours.size()
+                       ? colours[static_cast<std::size_t>(found - codes.begin())]
+                       : categoricalColor(static_cast<std::size_t>(found - codes.begin())));
         const double from = static_cast<double>(code - first) / n;
         const double to = static_cast<double>(code - first + 1) / n;
         stops.push_back({code == first ? 0.0 : from + edge, color});

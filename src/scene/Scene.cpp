@@ -131,6 +131,7 @@ struct Scene::Impl {
     std::size_t shown = 0;
     std::vector<std::optional<ValueStats>> stats;
     std::vector<int> formationCodes;
+    std::vector<render::Rgb> formationColours;  // one per code (formationColors)
     std::vector<bool> categoricalArrays;
     vtkSmartPointer<vtkImageData> finiteImage;
     double nanValue = 0.0;  // what NaN are in finiteImage: far below the range, transparent
@@ -196,7 +197,7 @@ struct Scene::Impl {
             return defaultAmplitudeRange(workArea.manifest.statistics);
         }
         if (categorical()) {
-            return categoricalColorMap(formationCodes).range;
+            return categoricalColorMap(formationCodes, formationColours).range;
         }
         const ValueStats& v = shownStats();
         if (!(v.max > v.min)) {  // constant (or nothing finite): a unit range about it
@@ -206,7 +207,7 @@ struct Scene::Impl {
     }
 
     ColorMap defaultColorMap() const {
-        return categorical() ? categoricalColorMap(formationCodes)
+        return categorical() ? categoricalColorMap(formationCodes, formationColours)
                              : ColorMap{ColorMapName::Seismic, amplitudes};
     }
 
@@ -275,7 +276,7 @@ struct Scene::Impl {
             legendTable->IndexedLookupOn();
             legendTable->SetNumberOfTableValues(static_cast<vtkIdType>(m.formations.size()));
             for (std::size_t i = 0; i < m.formations.size(); ++i) {
-                const render::Rgb c = categoricalColor(i);
+                const render::Rgb c = formationColours[i];
                 legendTable->SetTableValue(static_cast<vtkIdType>(i), c.r, c.g, c.b, 1.0);
                 legendTable->SetAnnotation(
                     vtkVariant(m.formations[i].code),
@@ -499,6 +500,7 @@ Scene::Scene(volume::OpenWorkArea workArea, const Options& options)
     for (const workarea::Formation& f : m.formations) {
         s.formationCodes.push_back(f.code);
     }
+    s.formationColours = formationColors(m.formations);
     const bool indicator = krigingMethod(m) == "indicator" || m.volume.array == "formation";
     for (std::size_t i = 0; i < s.arrayNames.size(); ++i) {
         s.categoricalArrays.push_back(
@@ -573,7 +575,7 @@ ColorMap Scene::defaultColorMap() const {
 ColorMap Scene::volumeColorMap(const TransferPreset& preset) const {
     const Impl& s = *impl_;
     if (s.categorical()) {
-        return categoricalColorMap(s.formationCodes);
+        return categoricalColorMap(s.formationCodes, s.formationColours);
     }
     if (s.kriged) {  // not amplitudes about zero: the whole range, no clip
         return {preset.colorMap, s.amplitudes};

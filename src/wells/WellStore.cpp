@@ -484,6 +484,9 @@ borehole::TopsTable WellStore::topsTable(const std::vector<std::string>& names) 
                                              "heads with an elevation)");
     }
     table.rows = table.intervals.size();
+    for (const auto& f : formations()) {
+        table.colours[f.name] = f.colour;
+    }
     if (table.intervals.empty()) {
         throw WellStoreError(location(), names.empty() ? "the store holds no formation tops"
                                                        : "the chosen wells have no formation tops");
@@ -545,6 +548,13 @@ borehole::SampleSet WellStore::samples(const std::string& property,
     }
     if (!formationNames.empty()) {
         borehole::codeFormationsByElevation(set, formationNames);
+        std::map<std::string, std::string> colours;
+        for (const auto& f : formations()) {
+            colours[f.name] = f.colour;
+        }
+        for (auto& f : set.formations) {
+            f.colour = colours[f.name];
+        }
     }
     borehole::mergeCoincident(set, options.coincident, options.coincidentTolerance);
     return set;

@@ -91,7 +91,11 @@ void writeKrigedJson(const Manifest& m, ordered_json& j) {
     j["arrays"] = arrays;
     ordered_json formations = ordered_json::array();
     for (const Formation& f : m.formations) {
-        formations.push_back({{"code", f.code}, {"name", f.name}});
+        ordered_json formation = {{"code", f.code}, {"name", f.name}};
+        if (!f.colour.empty()) {
+            formation["colour"] = f.colour;
+        }
+        formations.push_back(formation);
     }
     j["formations"] = formations;
     ordered_json kriging = ordered_json::object();
@@ -139,7 +143,8 @@ void readKrigedJson(const ordered_json& j, Manifest& m, const std::string& origi
         m.arrays.push_back(array);
     }
     for (const auto& f : j.value("formations", ordered_json::array())) {
-        m.formations.push_back({f.at("code").get<int>(), f.at("name").get<std::string>()});
+        m.formations.push_back({f.at("code").get<int>(), f.at("name").get<std::string>(),
+                                f.value("colour", std::string())});
     }
     const auto& kriging = j.at("kriging");
     if (!kriging.is_object()) {

@@ -347,7 +347,7 @@ TEST(KrigeToWorkArea, IndicatorKrigingKeepsTheMostProbableFormationAndItsProbabi
     test::TempDir dir;
     // Two formations in layers: code 1 above -25 m, 2 below.
     SampleSet set = boreholes(30, 12, 5.0);
-    set.formations = {{1, "upper"}, {2, "lower"}};
+    set.formations = {{1, "upper", ""}, {2, "lower", ""}};
     for (Sample& s : set.samples) {
         s.value = s.z > -25.0 ? 1.0 : 2.0;
     }

@@ -217,5 +217,26 @@ TEST(TransferPresets, MissingFileNamesIt) {
     }
 }
 
+TEST(ColorMaps, FormationsTakeTheirOwnColoursOrTheirPlacesDefault) {
+    EXPECT_FALSE(colorFromHex("red"));
+    EXPECT_FALSE(colorFromHex("#12345"));
+    EXPECT_FALSE(colorFromHex("#12345g"));
+    const auto c = colorFromHex("#FF8000");
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c->r, 1.0);
+    EXPECT_DOUBLE_EQ(c->g, 128 / 255.0);
+    EXPECT_EQ(c->b, 0.0);
+    const auto colours = formationColors(
+        {{1, "sand", "#000000"}, {2, "shale", ""}, {3, "basement", "not a colour"}});
+    ASSERT_EQ(colours.size(), 3u);
+    EXPECT_EQ(colours[0].r, 0.0);
+    EXPECT_EQ(colours[1].r, categoricalColor(1).r);
+    EXPECT_EQ(colours[2].g, categoricalColor(2).g);
+    // The map colours each code's interval in its formation's colour.
+    const ColorMap map = categoricalColorMap({1, 2, 3}, colours);
+    EXPECT_EQ(colorAt(map.stops, 0.1).r, 0.0);
+    EXPECT_EQ(colorAt(map.stops, 0.5).g, categoricalColor(1).g);
+}
+
 }  // namespace
 }  // namespace seisview::scene

@@ -81,7 +81,8 @@ std::vector<float> samplesOf(const Field& f) {
 // "formation" for indicator kriging) and, with `arrays`, variance and rounded_code beside it;
 // formations 1 sand, 2 shale, 3 basement.
 void writeKriged(const std::string& folder, const Field& estimate, bool arrays,
-                 const std::string& volumeArray = "estimate") {
+                 const std::string& volumeArray = "estimate",
+                 const std::vector<std::string>& colours = {}) {
     const std::array<std::int64_t, 3> dims = {kNx, kNy, kNz};
     workarea::WorkAreaWriter writer(folder, false, 0);
     workarea::Manifest m;
@@ -92,7 +93,10 @@ void writeKriged(const std::string& folder, const Field& estimate, bool arrays,
     m.grid = {workarea::GridAxis{"x", kFirst[0], kStep[0], kNx, "m"},
               workarea::GridAxis{"y", kFirst[1], kStep[1], kNy, "m"},
               workarea::GridAxis{"z", kFirst[2], kStep[2], kNz, "m"}};
-    m.formations = {{1, "sand"}, {2, "shale"}, {3, "basement"}};
+    m.formations = {{1, "sand", ""}, {2, "shale", ""}, {3, "basement", ""}};
+    for (std::size_t i = 0; i < colours.size(); ++i) {
+        m.formations[i].colour = colours[i];
+    }
     m.krigingJson =
         volumeArray == "formation" ? R"({"method":"indicator"})" : R"({"method":"ordinary"})";
     const std::vector<float> values = samplesOf(estimate);
@@ -116,12 +120,13 @@ void writeKriged(const std::string& folder, const Field& estimate, bool arrays,
 }
 
 volume::OpenWorkArea openKriged(const Field& estimate, bool arrays = true,
-                                const std::string& volumeArray = "estimate") {
+                                const std::string& volumeArray = "estimate",
+                                const std::vector<std::string>& colours = {}) {
     // Kept until the tests end: the ray caster may cache derived copies in the work area.
     static test::TempDir dir;
     static int made = 0;
     const std::string folder = (dir / ("kriged" + std::to_string(++made))).string();
-    writeKriged(folder, estimate, arrays, volumeArray);
+    writeKriged(folder, estimate, arrays, volumeArray, colours);
     return volume::openWorkArea(folder);
 }
 
@@ -473,6 +478,26 @@ TEST(KrigedSceneRender, FormationCodesShowInTheirColoursWithALegend) {
         }
     }
     EXPECT_GT(changed, 50);
+}
+
+// Formations kriged from a well store keep the store's colours (in the manifest): the slices
+// show them; a formation without one takes the default of its place.
+TEST(KrigedSceneRender, FormationsShowInTheColoursTheManifestGives) {
+    Shown s(openKriged(layered, true, "estimate", {"#ff00ff", "", "#00c0ff"}), options(false));
+    s.scene.setVolumeVisible(false);
+    s.scene.showArray("rounded_code");
+    s.scene.addSlice(SliceAxis::InLine, 10);
+    lookAlong(s, SliceAxis::InLine);
+    s.scene.setLegendVisible(false);
+    const render::Image image = s.frame();
+    const auto& f = s.scene.frame();
+    const render::Rgb expected[3] = {{1.0, 0.0, 1.0}, categoricalColor(1), {0.0, 192 / 255.0, 1.0}};
+    for (const auto& [j, k] : {std::pair<std::int64_t, std::int64_t>{2, 1}, {8, 5}, {8, 10}}) {
+        const float code = codeAt(10, j, k);
+        EXPECT_TRUE(isColor(pixelAt(image, displayed(s.scene.renderer(), f.worldOf(10, j, k))),
+                            expected[static_cast<int>(code) - 1]))
+            << "y index " << j << ", z index " << k << ", code " << code;
+    }
 }
 
 }  // namespace

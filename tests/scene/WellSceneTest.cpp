@@ -73,7 +73,7 @@ volume::OpenWorkArea krigedFormations() {
     m.grid = {workarea::GridAxis{"x", kFirst[0], kStep[0], kNx, "m"},
               workarea::GridAxis{"y", kFirst[1], kStep[1], kNy, "m"},
               workarea::GridAxis{"z", kFirst[2], kStep[2], kNz, "m"}};
-    m.formations = {{1, "sand"}, {2, "shale"}, {3, "basement"}};
+    m.formations = {{1, "sand", ""}, {2, "shale", ""}, {3, "basement", ""}};
     m.krigingJson = R"({"method":"indicator"})";
     std::vector<float> values;
     for (std::int64_t k = 0; k < kNz; ++k) {

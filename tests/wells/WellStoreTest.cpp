@@ -364,6 +364,14 @@ TEST_P(WellStoreTest, StoredTopsKrigeAsTheFileDoes) {
         EXPECT_EQ(fromStore.formations[i].code, fromFile.formations[i].code);
     }
     EXPECT_EQ(fromStore.wells, fromFile.wells);
+    // The store's colours go with the formations into the kriging (and so to the work area).
+    std::map<std::string, std::string> colours;
+    for (const auto& f : store->formations()) {
+        colours[f.name] = f.colour;
+    }
+    for (const auto& f : fromStore.formations) {
+        EXPECT_EQ(f.colour, colours.at(f.name)) << f.name;
+    }
     // Some wells only.
     const auto two = store->topsTable({"KCL12", "11"});
     for (const auto& in : two.intervals) {

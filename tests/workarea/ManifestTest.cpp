@@ -98,7 +98,7 @@ Manifest krigedSample() {
     m.grid = {GridAxis{"x", 1000.0, 50.0, 20, "m"}, GridAxis{"y", 2000.0, -25.0, 30, "m"},
               GridAxis{"z", -100.0, 10.0, 10, ""}};
     m.arrays = {{"variance", "variance.vti", 640, "kriging variance"}};
-    m.formations = {{1, "Sand"}, {2, "Shale"}};
+    m.formations = {{1, "Sand", "#c2b280"}, {2, "Shale", ""}};
     m.krigingJson =
         R"({"method":"ordinary","variogram":{"model":"spherical","range":250.5},"samples":42})";
     m.statistics = {-1.0, 3.0, 0.5, 1.25, {{1.0, -0.9}, {99.0, 2.9}}, 0, 0, 6000};
@@ -142,6 +142,8 @@ TEST(Manifest, KrigedWorkAreasRoundTripThroughJson) {
     ASSERT_EQ(back.formations.size(), 2u);
     EXPECT_EQ(back.formations[1].code, 2);
     EXPECT_EQ(back.formations[1].name, "Shale");
+    EXPECT_EQ(back.formations[0].colour, "#c2b280");  // the store's colour kept
+    EXPECT_EQ(back.formations[1].colour, "");
     EXPECT_EQ(nlohmann::json::parse(back.krigingJson), nlohmann::json::parse(m.krigingJson));
     EXPECT_EQ(back.source.path, "/data/wells.csv");
     EXPECT_EQ(back.source.size, 4096u);

@@ -38,6 +38,7 @@ struct Sample {
 struct Formation {
     int code = 0;
     std::string name;
+    std::string colour;  // "#rrggbb" where the samples' source gives one (a well store); else empty
 };
 
 struct SampleSet {

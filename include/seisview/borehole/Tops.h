@@ -5,6 +5,7 @@
 // these rows; kriging samples them.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ struct TopsTable {
     std::uint64_t rows = 0;
     std::uint64_t skippedRows = 0;
     std::vector<std::string> notes;
+    /// Formations' colours by name ("#rrggbb"), where the source keeps them (a well store).
+    std::map<std::string, std::string> colours;
 };
 
 /// Reads a formation-top table: columns x, y, name, altitude, top, base, formation (others are
@@ -67,7 +70,8 @@ bool isStriplog(const std::string& path);
 /// top (top + spacing/2, then every spacing to the base); intervals whose base is not below their
 /// top, or without a base, are skipped and counted. Formations are coded 1.. by the median top
 /// depth of their sampled intervals (shallowest first, ties by name). Samples at the same x, y, z
-/// are dropped but the first; then mergeCoincident runs with options.coincident.
+/// are dropped but the first; then mergeCoincident runs with options.coincident. Formations take
+/// their colours from table.colours.
 SampleSet sampleTops(const TopsTable& table, const ReadOptions& options = {});
 
 /// readTopsTable then sampleTops: a formation-top table as kriging samples.

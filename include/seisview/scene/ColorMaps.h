@@ -70,8 +70,15 @@ render::Rgb categoricalColor(std::size_t i);
 /// Formation codes as categories: over [lowest - 0.5, highest + 0.5], each integer code's unit
 /// interval in one colour (categoricalColor of its place in `codes`; grey for an integer between
 /// them that is not a code), changing within 1% of an interval at its edges. Empty codes: grey
-/// over [0, 1].
-ColorMap categoricalColorMap(const std::vector<int>& codes);
+/// over [0, 1]. With `colours` (one per code), code i takes colours[i] instead.
+ColorMap categoricalColorMap(const std::vector<int>& codes,
+                             const std::vector<render::Rgb>& colours = {});
+/// "#rrggbb" as a colour; nullopt when it is not one.
+std::optional<render::Rgb> colorFromHex(const std::string& text);
+/// A kriged work area's formations in their colours: each its own (the well store's, kept in the
+/// manifest) where it has one, else categoricalColor of its place. The slices, the volume, the
+/// legend and the boreholes all use these.
+std::vector<render::Rgb> formationColors(const std::vector<workarea::Formation>& formations);
 
 /// The stops' colour at a fraction 0..1 of the range (clamped), linear between stops.
 render::Rgb colorAt(const ColorStops& stops, double fraction);

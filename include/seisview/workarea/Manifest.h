@@ -108,6 +108,7 @@ struct ExtraArray {
 struct Formation {
     int code = 0;
     std::string name;
+    std::string colour;  // "#rrggbb" as the well store has it; empty: the scene's default
 };
 
 struct Manifest {
