@@ -9,11 +9,15 @@ set(app_headers
   ${PROJECT_SOURCE_DIR}/include/seisview/app/CreateWorkAreaDialog.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/ErrorMessage.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/HeadersPanel.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/KrigeDialog.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/MainWindow.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SceneView3D.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SlicesPanel.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SliceView2D.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/TransferFunctionEditor.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/VariogramPlot.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/WellColumnWidget.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/WellsPanel.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/WorkAreaPanel.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/WorkAreaText.h)
 add_library(seisview_app
@@ -24,11 +28,15 @@ add_library(seisview_app
   CreateWorkAreaDialog.cpp
   ErrorMessage.cpp
   HeadersPanel.cpp
+  KrigeDialog.cpp
   MainWindow.cpp
   SceneView3D.cpp
   SlicesPanel.cpp
   SliceView2D.cpp
   TransferFunctionEditor.cpp
+  VariogramPlot.cpp
+  WellColumnWidget.cpp
+  WellsPanel.cpp
   WorkAreaPanel.cpp
   WorkAreaText.cpp)
 add_library(seisview::app ALIAS seisview_app)
@@ -36,7 +44,8 @@ set_target_properties(seisview_app PROPERTIES AUTOMOC ON AUTOUIC ON
                                               AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 target_include_directories(seisview_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seisview_app PUBLIC seisview::segy seisview::workarea seisview::volume
-                                          seisview::scene seisview_options Qt5::Widgets
+                                          seisview::scene seisview::borehole seisview::wells
+                                          seisview_options Qt5::Widgets
                                           Qt5::Concurrent VTK::GUISupportQt
                                           VTK::InteractionStyle VTK::RenderingOpenGL2)
 

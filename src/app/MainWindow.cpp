@@ -5,18 +5,24 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
+#include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
 #include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
 #include <QtConcurrent>
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <functional>
 
@@ -24,10 +30,13 @@
 #include "seisview/app/CreateWorkAreaDialog.h"
 #include "seisview/app/ErrorMessage.h"
 #include "seisview/app/HeadersPanel.h"
+#include "seisview/app/KrigeDialog.h"
 #include "seisview/app/SceneView3D.h"
 #include "seisview/app/SliceView2D.h"
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
+#include "seisview/app/WellColumnWidget.h"
+#include "seisview/app/WellsPanel.h"
 #include "seisview/app/WorkAreaPanel.h"
 #include "seisview/app/WorkAreaText.h"
 #include "seisview/workarea/WorkArea.h"
@@ -112,6 +121,10 @@ struct MainWindow::Private {
     bool prepareAbandoned = false;  // its outcome no longer matters (another work area)
     QProgressBar* prepareBar = nullptr;
     QToolButton* prepareCancelButton = nullptr;
+    // Wells: the store's panel in a dock, the selected well's column beside the 2-D view.
+    QDockWidget* wellsDock = nullptr;
+    WellsPanel* wells = nullptr;
+    WellColumnWidget* column = nullptr;
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_unique<Private>()) {
@@ -122,9 +135,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
     }
     tabifyDockWidget(ui.workAreaDock, ui.headersDock);
     tabifyDockWidget(ui.slicesDock, ui.transferDock);
+    setupViews();
+    setupWells();
     ui.workAreaDock->raise();
     ui.slicesDock->raise();
-    setupViews();
 
     connect(ui.actionNewWorkArea, &QAction::triggered, this, [this] { createWorkArea(); });
     connect(ui.actionOpenWorkArea, &QAction::triggered, this, [this] {
@@ -170,6 +184,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
 MainWindow::~MainWindow() {
     d_->openWatcher.waitForFinished();
     abandonVolumePreparation();
+    d_->view2d->removeEventFilter(this);
     // The views hold the scene's renderer: let go of it before the scene goes.
     d_->view3d->setScene(nullptr);
     d_->slices->setScene(nullptr);
@@ -283,6 +298,251 @@ void MainWindow::setupViews() {
                     d_->view3d->renderNow();
                 }
             });
+}
+
+void MainWindow::setupWells() {
+    Ui::MainWindow& ui = d_->ui;
+    d_->wellsDock = new QDockWidget(tr("Wells"), this);
+    d_->wellsDock->setObjectName("wellsDock");
+    d_->wells = new WellsPanel(d_->wellsDock);
+    d_->wellsDock->setWidget(d_->wells);
+    addDockWidget(Qt::LeftDockWidgetArea, d_->wellsDock);
+    tabifyDockWidget(ui.headersDock, d_->wellsDock);
+    ui.menuView->addAction(d_->wellsDock->toggleViewAction());
+
+    // The column stands right of the 2-D view, sharing its height so that z can line up.
+    d_->column = new WellColumnWidget(ui.view2dPage);
+    ui.view2d->setMinimumWidth(240);  // the column gives way first in a narrow window
+    ui.view2dLayout->removeWidget(ui.view2d);
+    auto* row = new QHBoxLayout;
+    row->setContentsMargins(0, 0, 0, 0);
+    row->setSpacing(0);
+    row->addWidget(ui.view2d, 1);
+    row->addWidget(d_->column);
+    ui.view2dLayout->addLayout(row);
+    d_->column->hide();  // until a well is selected
+    ui.view2d->installEventFilter(this);
+
+    auto* menu = new QMenu(tr("&Wells"), this);
+    menu->setObjectName("menuWells");
+    menuBar()->insertMenu(ui.menuRenderer->menuAction(), menu);
+    QAction* open = menu->addAction(tr("&Open well store…"));
+    open->setObjectName("actionOpenWellStore");
+    open->setToolTip(
+        tr("An SQLite well store; type a postgresql:// connection string in the "
+           "wells panel"));
+    connect(open, &QAction::triggered, this, [this] {
+        d_->wellsDock->show();
+        d_->wellsDock->raise();
+        const QString current = d_->wells->locationEdit()->text();
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open well store"),
+            wells::isPostgresLocation(current.toStdString()) ? QString()
+                                                             : QFileInfo(current).absolutePath(),
+            tr("Well stores (*.sqlite *.sqlite3 *.db);;All files (*)"));
+        if (!path.isEmpty()) {
+            openWellStore(path);
+        }
+    });
+    QAction* panel = menu->addAction(tr("Wells &panel"));
+    panel->setObjectName("actionShowWellsPanel");
+    connect(panel, &QAction::triggered, this, [this] {
+        d_->wellsDock->show();
+        d_->wellsDock->raise();
+    });
+    menu->addSeparator();
+    QAction* krigeAction = menu->addAction(tr("&Krige…"));
+    krigeAction->setObjectName("actionKrige");
+    connect(krigeAction, &QAction::triggered, this, [this] { krige(); });
+
+    connect(d_->wells, &WellsPanel::storeOpened, this, [this] {
+        statusBar()->showMessage(tr("Well store %1: %2 wells")
+                                     .arg(QString::fromStdString(d_->wells->store()->location()))
+                                     .arg(d_->wells->wellNames().size()),
+                                 5000);
+        showWellInSection({});  // the last store's well is gone
+    });
+    connect(d_->wells, &WellsPanel::shownChanged, this, &MainWindow::updateWells);
+    connect(d_->wells, &WellsPanel::wellSelected, this, &MainWindow::showWellInSection);
+    connect(d_->wells, &WellsPanel::krigeRequested, this, [this] { krige(); });
+}
+
+bool MainWindow::openWellStore(const QString& location) {
+    d_->wellsDock->show();
+    d_->wellsDock->raise();
+    return d_->wells->openStore(location);
+}
+
+KrigeDialog* MainWindow::krige() {
+    const std::shared_ptr<wells::WellStore> store = d_->wells->store();
+    if (store == nullptr) {
+        showError(this, tr("Krige"), tr("Open a well store first (Wells, Open well store…)."));
+        return nullptr;
+    }
+    const QStringList names = d_->wells->wellsToKrige();
+    if (names.isEmpty()) {
+        showError(this, tr("Krige"),
+                  tr("No well is checked Krige: check the wells to krige in the wells panel."));
+        return nullptr;
+    }
+    auto* dialog = new KrigeDialog(store, names, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWorkAreaFolder(d_->ui.workAreaPanel->folder());
+    connect(dialog, &KrigeDialog::workAreaCreated, this, [this](const QString& path) {
+        d_->ui.workAreaPanel->refresh();
+        openWorkArea(path);  // the wells checked Show are drawn in it once it is open
+    });
+    dialog->show();
+    return dialog;
+}
+
+std::map<std::string, scene::Rgb8> MainWindow::sceneWellColours() const {
+    const auto store = d_->wells->store();
+    if (store == nullptr) {
+        return {};
+    }
+    // The work area's formations in the colours its sections show, the store's others in theirs.
+    const bool kriged =
+        d_->area != nullptr && d_->area->manifest.kind == workarea::WorkAreaKind::Kriged;
+    return scene::wellColours(kriged ? d_->area->manifest : workarea::Manifest{},
+                              store->formations());
+}
+
+std::map<std::string, QColor> MainWindow::wellColours() const {
+    std::map<std::string, QColor> colours = d_->wells->formationColours();
+    for (const auto& [name, c] : sceneWellColours()) {
+        colours[name] = QColor(c[0], c[1], c[2]);
+    }
+    return colours;
+}
+
+void MainWindow::updateWells() {
+    const bool kriged =
+        d_->area != nullptr && d_->area->manifest.kind == workarea::WorkAreaKind::Kriged;
+    const bool seismic = d_->area != nullptr && !kriged;
+    d_->wells->setShowEnabled(
+        !seismic, seismic ? tr("Wells need a kriged (georeferenced) work area: a seismic work "
+                               "area is placed by its line numbers, not by map coordinates")
+                          : QString());
+    if (d_->scene == nullptr || !kriged) {
+        return;
+    }
+    std::vector<scene::WellDisplay> displays;
+    QStringList unplaced;
+    const std::map<std::string, scene::Rgb8> colours = sceneWellColours();
+    for (const QString& name : d_->wells->shownWells()) {
+        const wells::WellRecord* record = d_->wells->record(name);
+        if (record == nullptr) {
+            continue;
+        }
+        if (auto display = scene::wellDisplayOf(*record, colours)) {
+            displays.push_back(std::move(*display));
+        } else {
+            unplaced << name;
+        }
+    }
+    if (displays.empty() && d_->scene->wells().empty()) {
+        return;  // nothing drawn before, nothing now: no frame to render
+    }
+    try {
+        d_->scene->setWells(std::move(displays));
+        d_->scene->setWellsVisible(true);
+    } catch (const std::exception& e) {
+        showError(this, tr("Wells"), messageOf(e));
+        return;
+    }
+    if (!unplaced.isEmpty()) {
+        statusBar()->showMessage(tr("Not drawn, no collar elevation: %1").arg(unplaced.join(", ")),
+                                 8000);
+    }
+    d_->view3d->renderNow();
+}
+
+void MainWindow::showWellInSection(const QString& name) {
+    const wells::WellRecord* record = d_->wells->record(name);
+    if (record == nullptr) {
+        d_->column->clear();
+        d_->column->hide();
+        return;
+    }
+    d_->column->setWell(*record, wellColours());
+    d_->column->show();
+    if (d_->scene == nullptr || !d_->scene->frame().kriged) {
+        alignWellColumn();
+        return;
+    }
+    scene::Scene& scene = *d_->scene;
+    // The section shown, when it is one of x or y; else the x section (z slices are maps).
+    std::optional<scene::SliceId> id;
+    if (d_->slice2d && scene.hasSlice(*d_->slice2d) &&
+        scene.sliceAxis(*d_->slice2d) != scene::SliceAxis::TimeSlice) {
+        id = d_->slice2d;
+    } else if (const auto primary = scene.primarySlice(scene::SliceAxis::InLine)) {
+        id = primary;
+    } else if (const auto xs = scene.slices(scene::SliceAxis::InLine); !xs.empty()) {
+        id = xs.front();
+    } else {
+        id = d_->slices->addSlice(scene::SliceAxis::InLine);
+    }
+    const scene::SliceAxis axis = scene.sliceAxis(*id);
+    const double at = axis == scene::SliceAxis::InLine ? record->header.x : record->header.y;
+    scene.setSlicePosition(*id, at);
+    d_->slices->syncPositions();
+    showSliceIn2d(*id);
+    d_->view3d->renderNow();
+    const scene::SurveyFrame& frame = scene.frame();
+    const double index = frame.indexOf(axis, at);
+    const bool outside = index < -0.5 || index > static_cast<double>(frame.count(axis)) - 0.5;
+    statusBar()->showMessage(outside
+                                 ? tr("%1 lies outside the grid: the nearest %2 section is shown")
+                                       .arg(name, frame.axisName(axis))
+                                 : tr("%1: the %2 section through it, %2 = %3")
+                                       .arg(name, frame.axisName(axis))
+                                       .arg(scene.slicePosition(*id)),
+                             6000);
+    alignWellColumn();
+}
+
+void MainWindow::alignWellColumn() {
+    WellColumnWidget* column = d_->column;
+    const SliceView2D* view = d_->view2d;
+    const bool vertical = view->axis() != scene::SliceAxis::TimeSlice;
+    if (column->isHidden() || d_->area == nullptr ||
+        d_->area->manifest.kind != workarea::WorkAreaKind::Kriged || !vertical ||
+        view->sliceImage().isNull() || !column->elevation()) {
+        column->setMapping(std::nullopt);  // the column spans the well
+        return;
+    }
+    // The 2-D view puts z at image row coordinate c (rows from the top) and c at a widget y;
+    // the same z goes to the same height on the screen in the column.
+    const workarea::GridAxis& z = d_->area->manifest.grid[2];
+    const double rows = view->sliceImage().height();
+    const auto zAt = [&](double c) { return z.first + z.step * (rows - 0.5 - c); };
+    const QRectF visible = view->visibleRect();
+    const double offset =
+        view->mapTo(this, QPoint(0, 0)).y() - column->mapTo(this, QPoint(0, 0)).y();
+    WellColumnWidget::Mapping mapping;
+    mapping.zTop = zAt(visible.top());
+    mapping.yTop = view->widgetPosition({0.0, visible.top()}).y() + offset;
+    mapping.zBottom = zAt(visible.bottom());
+    mapping.yBottom = view->widgetPosition({0.0, visible.bottom()}).y() + offset;
+    column->setMapping(mapping);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == d_->view2d &&
+        (event->type() == QEvent::Paint || event->type() == QEvent::Resize)) {
+        alignWellColumn();
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+WellsPanel* MainWindow::wellsPanel() const {
+    return d_->wells;
+}
+
+WellColumnWidget* MainWindow::wellColumn() const {
+    return d_->column;
 }
 
 scene::Scene* MainWindow::scene() const {
@@ -602,6 +862,8 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
     if (d_->area == nullptr) {
         setWindowTitle(tr("seisview"));
         d_->ui.headersPanel->setFile(nullptr);
+        updateWells();
+        alignWellColumn();
         return;
     }
     try {
@@ -637,6 +899,14 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         if (d_->ui.actionShowVolume->isChecked()) {
             showVolume(true);
         }
+    }
+    // The wells checked Show are drawn in a kriged work area (a seismic one disables them), and
+    // the section goes through the selected well.
+    updateWells();
+    if (!d_->wells->selectedWell().isEmpty()) {
+        showWellInSection(d_->wells->selectedWell());
+    } else {
+        alignWellColumn();
     }
     const workarea::Manifest& m = d_->area->manifest;
     setWindowTitle(
@@ -680,6 +950,8 @@ void MainWindow::restoreSettings() {
     updateRecentMenu();
     d_->ui.workAreaPanel->setFolder(
         settings.value("workAreas/folder", QDir::homePath()).toString());
+    // The last well store is offered, not opened: main() opens it (a server may be far away).
+    d_->wells->locationEdit()->setText(settings.value("wells/store").toString());
     const QString preset = settings.value("transfer/preset").toString();
     if (!preset.isEmpty()) {
         try {
@@ -701,6 +973,11 @@ void MainWindow::saveSettings() const {
                       QString::fromStdString(scene::toJson(d_->transfer->preset())));
     if (d_->area != nullptr) {
         settings.setValue("workAreas/last", QString::fromStdString(d_->area->path));
+    }
+    // A connection string with a password is not written down: ~/.pgpass is the place for it.
+    const std::string store = d_->wells->location().toStdString();
+    if (!store.empty() && wells::redactedLocation(store) == store) {
+        settings.setValue("wells/store", d_->wells->location());
     }
 }
 

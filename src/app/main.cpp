@@ -1,15 +1,19 @@
-// seisview [WORKAREA | FILE.sgy]: the workstation. With no argument it opens the last work area.
+// seisview [WORKAREA | FILE.sgy] [--wells STORE]: the workstation. With no argument it opens the
+// last work area (and the last well store, when that is a file).
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QMessageBox>
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
 
+#include "seisview/app/ErrorMessage.h"
 #include "seisview/app/MainWindow.h"
+#include "seisview/app/WellsPanel.h"
 
 int main(int argc, char** argv) {
     // VTK needs an OpenGL 3.2 core context; it must be the default before the application exists.
@@ -26,6 +30,12 @@ int main(int argc, char** argv) {
     const QCommandLineOption screenshot(
         "screenshot", "open the work area, save the window as a PNG, and quit", "PNG");
     parser.addOption(screenshot);
+    const QCommandLineOption wellStore(
+        "wells",
+        "open a well store (an SQLite file or a postgresql:// connection string) with its wells "
+        "shown",
+        "STORE");
+    parser.addOption(wellStore);
     parser.addPositionalArgument("path", "a work area folder, or a SEG-Y file to make one from",
                                  "[WORKAREA | FILE.sgy]");
     // A wrong command line exits with 2, as `seis` does (QCommandLineParser::process gives 1).
@@ -48,6 +58,21 @@ int main(int argc, char** argv) {
 
     seisview::app::MainWindow window;
     window.show();
+    if (parser.isSet(wellStore)) {
+        if (window.openWellStore(parser.value(wellStore))) {
+            window.wellsPanel()->setAllShown(true);  // asked for at start: shown
+        } else if (parser.isSet(screenshot)) {
+            const auto* box = window.findChild<QMessageBox*>(seisview::app::kErrorBoxName);
+            std::fprintf(stderr, "seisview: %s\n",
+                         qPrintable(box != nullptr ? box->text() : parser.value(wellStore)));
+            return 1;
+        }
+    } else if (!parser.isSet(screenshot)) {
+        const QString lastStore = QSettings().value("wells/store").toString();
+        if (!lastStore.isEmpty() && QFileInfo(lastStore).isFile()) {
+            window.openWellStore(lastStore);
+        }
+    }
     if (parser.isSet(screenshot)) {
         // For the README and for checking a build: no dialog may wait for an answer here.
         if (parser.positionalArguments().isEmpty()) {

@@ -642,4 +642,58 @@ FitResult fitVariogram(const std::vector<VariogramBin>& bins, const Variogram& i
     return result;
 }
 
+namespace {
+
+double sampleVariance(const std::vector<Sample>& samples, double* mean) {
+    double sum = 0.0;
+    for (const auto& s : samples) {
+        sum += s.value;
+    }
+    *mean = samples.empty() ? 0.0 : sum / static_cast<double>(samples.size());
+    double squares = 0.0;
+    for (const auto& s : samples) {
+        squares += (s.value - *mean) * (s.value - *mean);
+    }
+    return samples.size() > 1 ? squares / static_cast<double>(samples.size() - 1) : 0.0;
+}
+
+}  // namespace
+
+ModellingDefaults modellingDefaults(const SampleSet& set, Method method,
+                                    const Anisotropy& anisotropy) {
+    ModellingDefaults d;
+    d.variance = sampleVariance(set.samples, &d.mean);
+    d.modelled = set.samples;
+    if (method == Method::Indicator && set.categorical()) {
+        std::vector<std::size_t> counts(set.formations.size() + 1, 0);
+        for (const auto& s : set.samples) {
+            counts[std::min(counts.size() - 1, static_cast<std::size_t>(std::max(0.0, s.value)))]++;
+        }
+        const auto commonest = static_cast<double>(
+            std::max_element(counts.begin() + 1, counts.end()) - counts.begin());
+        for (auto& s : d.modelled) {
+            s.value = s.value == commonest ? 1.0 : 0.0;
+        }
+        double indicatorMean = 0.0;
+        d.variance = sampleVariance(d.modelled, &indicatorMean);
+    }
+    if (set.samples.empty()) {
+        return d;
+    }
+    std::array<double, 3> low{HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    std::array<double, 3> high{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (const auto& s : set.samples) {
+        const double p[3] = {s.x, s.y, s.z};
+        for (int i = 0; i < 3; ++i) {
+            low[i] = std::min(low[i], p[i]);
+            high[i] = std::max(high[i], p[i]);
+        }
+    }
+    // The vertical extent counts as the horizontal lag of the same correlation.
+    const double dz = (high[2] - low[2]) / anisotropy.ratioVertical;
+    d.diagonal = std::sqrt((high[0] - low[0]) * (high[0] - low[0]) +
+                           (high[1] - low[1]) * (high[1] - low[1]) + dz * dz);
+    return d;
+}
+
 }  // namespace seisview::borehole

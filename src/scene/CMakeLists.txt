@@ -9,11 +9,12 @@ add_library(seisview_scene
   TransferPresets.cpp
   VtkBridge.cpp
   WellActors.cpp
+  WellDisplays.cpp
   WindowCapture.cpp)
 add_library(seisview::scene ALIAS seisview_scene)
 target_include_directories(seisview_scene PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seisview_scene
-  PUBLIC seisview::render seisview::volume seisview::workarea seisview_options
+  PUBLIC seisview::render seisview::volume seisview::workarea seisview::wells seisview_options
          VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingVolume
   PRIVATE nlohmann_json::nlohmann_json VTK::CommonMath VTK::FiltersCore VTK::RenderingOpenGL2
           VTK::RenderingVolumeOpenGL2 VTK::IOImage VTK::RenderingAnnotation

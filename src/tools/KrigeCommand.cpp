@@ -69,19 +69,6 @@ borehole::Anisotropy anisotropyOf(const std::vector<double>& values) {
     return a;
 }
 
-double sampleVariance(const std::vector<borehole::Sample>& samples, double* mean) {
-    double sum = 0.0;
-    for (const auto& s : samples) {
-        sum += s.value;
-    }
-    *mean = sum / static_cast<double>(samples.size());
-    double squares = 0.0;
-    for (const auto& s : samples) {
-        squares += (s.value - *mean) * (s.value - *mean);
-    }
-    return samples.size() > 1 ? squares / static_cast<double>(samples.size() - 1) : 0.0;
-}
-
 // The model the user gave: a gstat model string, or one structure with a total sill (nugget
 // included) and gstat's range argument (or the practical range, converted).
 borehole::Variogram modelOf(const KrigeCommand& c, const borehole::Anisotropy& anisotropy,
@@ -117,22 +104,6 @@ borehole::Variogram modelOf(const KrigeCommand& c, const borehole::Anisotropy& a
     const double partial = sill - (structures.empty() ? 0.0 : structures.front().partialSill);
     structures.push_back({type, partial, range, anisotropy});
     return borehole::Variogram(std::move(structures));
-}
-
-double boundingDiagonal(const std::vector<borehole::Sample>& samples,
-                        const borehole::Anisotropy& a) {
-    std::array<double, 3> low{HUGE_VAL, HUGE_VAL, HUGE_VAL}, high{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-    for (const auto& s : samples) {
-        const double p[3] = {s.x, s.y, s.z};
-        for (int i = 0; i < 3; ++i) {
-            low[i] = std::min(low[i], p[i]);
-            high[i] = std::max(high[i], p[i]);
-        }
-    }
-    // The vertical extent counts as the horizontal lag of the same correlation.
-    const double dz = (high[2] - low[2]) / a.ratioVertical;
-    return std::sqrt((high[0] - low[0]) * (high[0] - low[0]) +
-                     (high[1] - low[1]) * (high[1] - low[1]) + dz * dz);
 }
 
 nlohmann::ordered_json structuresJson(const borehole::Variogram& v) {
@@ -224,30 +195,17 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
     g.estimator.search.radius = c.radius;
     g.estimator.search.perOctant = c.perOctant;
     g.estimator.search.perBorehole = c.perBorehole;
-    double mean = 0.0;
-    double variance = sampleVariance(set.samples, &mean);
-    g.estimator.mean = c.mean.value_or(mean);
-
     // Indicator kriging models the indicators, whose variance is p (1 - p) at most 1/4: the
     // experimental variogram and default sill are the indicators' (of the commonest formation).
-    std::vector<borehole::Sample> modelled = set.samples;
-    if (method == borehole::Method::Indicator) {
-        std::vector<std::size_t> counts(set.formations.size() + 1, 0);
-        for (const auto& s : set.samples) {
-            counts[std::min(counts.size() - 1, static_cast<std::size_t>(std::max(0.0, s.value)))]++;
-        }
-        const auto commonest = static_cast<double>(
-            std::max_element(counts.begin() + 1, counts.end()) - counts.begin());
-        for (auto& s : modelled) {
-            s.value = s.value == commonest ? 1.0 : 0.0;
-        }
-        double indicatorMean = 0.0;
-        variance = sampleVariance(modelled, &indicatorMean);
-    }
+    const borehole::ModellingDefaults defaults =
+        borehole::modellingDefaults(set, method, anisotropy);
+    const std::vector<borehole::Sample>& modelled = defaults.modelled;
+    const double variance = defaults.variance;
+    g.estimator.mean = c.mean.value_or(defaults.mean);
 
     nlohmann::ordered_json extra;
     extra["command"] = "seis krige";
-    const double cutoff = boundingDiagonal(set.samples, anisotropy) / 3.0;
+    const double cutoff = defaults.diagonal / 3.0;
     if (method != borehole::Method::Idw) {
         borehole::Variogram model = modelOf(c, anisotropy, variance, cutoff);
         if (c.fit) {

@@ -22,8 +22,10 @@
 #include "seisview/scene/OffscreenWindow.h"
 #include "seisview/scene/Scene.h"
 #include "seisview/scene/VtkBridge.h"
+#include "seisview/scene/Wells.h"
 #include "seisview/tools/Seis.h"
 #include "seisview/volume/WorkAreaVolume.h"
+#include "seisview/wells/WellStore.h"
 
 namespace seisview::tools {
 namespace {
@@ -48,7 +50,34 @@ struct RenderOptions {
     bool json = false;
     std::string reference;
     double verticalScale = 0.0;
+    std::string wells;                   // a well store whose wells are drawn (kriged only)
+    std::vector<std::string> wellNames;  // which of them; all when empty
 };
+
+// The store's wells as tubes in a kriged scene, coloured as its sections; returns how many.
+std::size_t drawWells(scene::Scene& view, const RenderOptions& o) {
+    const auto store = wells::WellStore::openExisting(o.wells);
+    std::vector<std::string> names = o.wellNames;
+    if (names.empty()) {
+        for (const auto& w : store->wells()) {
+            names.push_back(w.header.name);
+        }
+    }
+    const auto colours = scene::wellColours(view.workArea().manifest, store->formations());
+    std::vector<scene::WellDisplay> displays;
+    for (const auto& name : names) {
+        const auto record = store->well(name);
+        if (!record) {
+            throw wells::WellStoreError(store->location(), "no well '" + name + "'");
+        }
+        if (auto display = scene::wellDisplayOf(*record, colours)) {
+            displays.push_back(std::move(*display));
+        }
+    }
+    const std::size_t count = displays.size();
+    view.setWells(std::move(displays));
+    return count;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -168,6 +197,15 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     if (o.timeMs) {
         view.addSlice(scene::SliceAxis::TimeSlice,
                       sliceIndex(view.frame(), scene::SliceAxis::TimeSlice, *o.timeMs, "--time"));
+    }
+    std::size_t wellsDrawn = 0;
+    if (!o.wells.empty()) {
+        if (!kriged) {
+            throw UsageError(
+                "--wells: wells are drawn in kriged work areas (seismic ones are "
+                "placed by line numbers, not map coordinates)");
+        }
+        wellsDrawn = drawWells(view, o);
     }
     view.setTransferPreset(preset);
     view.setSampleDistance(o.sampleDistance);
@@ -295,6 +333,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         j["samples_per_frame"] =
             samples.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(samplesPerFrame);
         j["output"] = o.output;
+        j["wells"] = wellsDrawn;
         j["transfer"] = preset.name.empty() ? o.transfer : preset.name;
         j["azimuth"] = o.azimuth;
         j["elevation"] = o.elevation;
@@ -372,6 +411,11 @@ void addRenderCommand(CLI::App& app, Action& action) {
                         "probability, rounded_code; default: the estimate)");
     command->add_option("--frames", o->frames, "frames timed after one warm-up (1)")
         ->check(CLI::Range(1, 10000));
+    command->add_option("--wells", o->wells,
+                        "a well store (SQLite file or postgresql://): its wells drawn as tubes "
+                        "(kriged work areas)");
+    command->add_option("--well", o->wellNames, "only these wells of --wells (comma-separated)")
+        ->delimiter(',');
     command->add_flag("--json", o->json, "print one JSON object");
     command->add_option("--reference", o->reference,
                         "a PNG to compare the rendering with (image metrics)");

@@ -1,6 +1,8 @@
 // The workstation under a real X server (Xvfb, started by the ctest command): the window on a
 // work area, the slice controls, the transfer function editor, conversion from the dialog,
-// a broken SEG-Y, a screenshot of the 3-D view, and a kriged work area.
+// a broken SEG-Y, a screenshot of the 3-D view, a kriged work area, and wells: the store's
+// panel, tubes in 3-D (against golden images), a well's column beside the 2-D view, and kriging
+// from the window.
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
@@ -24,8 +26,10 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QProgressBar>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -33,12 +37,16 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStandardItem>
+#include <QStandardItemModel>
 #include <QSurfaceFormat>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <QToolButton>
+#include <QTreeView>
 #include <QTreeWidget>
 
 #include <cmath>
@@ -47,20 +55,29 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 
+#include "TestSupport.h"
 #include "seisview/app/ColorBarWidget.h"
 #include "seisview/app/CreateWorkAreaDialog.h"
 #include "seisview/app/ErrorMessage.h"
 #include "seisview/app/HeadersPanel.h"
+#include "seisview/app/KrigeDialog.h"
 #include "seisview/app/MainWindow.h"
 #include "seisview/app/SceneView3D.h"
 #include "seisview/app/SliceView2D.h"
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
+#include "seisview/app/VariogramPlot.h"
+#include "seisview/app/WellColumnWidget.h"
+#include "seisview/app/WellsPanel.h"
 #include "seisview/app/WorkAreaPanel.h"
+#include "seisview/borehole/Gridding.h"
+#include "seisview/borehole/Tops.h"
 #include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/segy/Error.h"
 #include "seisview/segy/Synthetic.h"
+#include "seisview/wells/WellStore.h"
 #include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Converter.h"
 #include "seisview/workarea/Vti.h"
@@ -119,7 +136,7 @@ void writeKrigedWorkArea(const std::string& folder) {
     m.grid = {workarea::GridAxis{"x", first[0], step[0], kKx, "m"},
               workarea::GridAxis{"y", first[1], step[1], kKy, "m"},
               workarea::GridAxis{"z", first[2], step[2], kKz, "m"}};
-    m.formations = {{1, "sand"}, {2, "shale"}};
+    m.formations = {{1, "sand", ""}, {2, "shale", ""}};
     m.krigingJson = R"({"method":"ordinary"})";
     const std::vector<float> estimate = samples(krigedEstimate);
     const workarea::VtiLayout layout = workarea::vtiLayout(dims, first, step, "estimate");
@@ -182,15 +199,28 @@ class AppTest : public QObject {
     void settingsPersistBetweenRuns();
     void bigVolumeIsPreparedOffTheGuiThread();
     void krigedWorkAreaIsShownAsASurveyIs();
+    void wellsPanelListsTheStoresWells();
+    void wellTubesAndLegendMatchGolden();
+    void wellColumnShowsTheSelectedWell();
+    void krigingFromWindowOpensTheResult();
+    void cancelledKrigingLeavesNothing();
+    void variogramPlotShowsFit();
 
   private:
     /// A window with the tiny work area open.
     std::unique_ptr<app::MainWindow> openWindow();
+    /// The Kimberlina tops imported into an SQLite store (made once per run).
+    QString kimberlinaStore();
+    /// A small kriged work area (indicator kriging of the formation tops of `wells`, sampled
+    /// every 100 m, onto `counts` nodes over their extent), made with the C++ API.
+    QString krigedFromWells(const QStringList& wells, const QString& name,
+                            const std::array<std::int64_t, 3>& counts);
 
     QTemporaryDir dir_;
     QString survey_;
     QString workArea_;
     QString workAreas_;  // the window's folder of work areas
+    QString store_;      // kimberlinaStore()
 };
 
 void AppTest::initTestCase() {
@@ -1272,6 +1302,696 @@ void AppTest::krigedWorkAreaIsShownAsASurveyIs() {
     QVERIFY(!headersDock->isHidden());
     QVERIFY(headersDock->toggleViewAction()->isEnabled());
     QVERIFY(!window.slicesPanel()->arrayCombo()->isVisible());
+}
+
+// --- Wells ------------------------------------------------------------------------------------
+
+namespace {
+
+// Four real wells within 1.7 km of each other, each with eleven tops down to the basement.
+const QStringList kNearWells = {"KerncoXX", "PACIFIC_STATESXX", "Roe3", "RoeXX"};
+
+std::filesystem::path kimberlinaCsv() {
+    return test::sharedData() / "borehole" / "subsurface_kim_ready.csv";
+}
+
+// The rows of the source per well: what the store keeps as that well's tops.
+std::map<QString, QStringList> formationsPerWell(const std::filesystem::path& csv) {
+    std::map<QString, QStringList> wells;
+    QFile file(QString::fromStdString(csv.string()));
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+        return wells;
+    }
+    const QStringList header = QString::fromUtf8(file.readLine()).trimmed().split(',');
+    const int name = header.indexOf("name");
+    const int formation = header.indexOf("formation");
+    while (!file.atEnd()) {
+        const QStringList fields = QString::fromUtf8(file.readLine()).trimmed().split(',');
+        if (fields.size() == header.size()) {
+            wells[fields[name]] << (fields[formation].isEmpty() ? QString(borehole::kBelowLastTop)
+                                                                : fields[formation]);
+        }
+    }
+    return wells;
+}
+
+// Golden images of the window: tests/app/golden/NAME.png, every channel within `tolerance`/255.
+// SEISVIEW_UPDATE_GOLDEN=1 rewrites the golden. On failure NAME-actual.png and
+// NAME-difference.png (x8) go to the build's tests/app/output, named in the message returned
+// (empty on success).
+QString compareWithGolden(const QImage& shot, const QString& name, int tolerance) {
+    const QImage image = shot.convertToFormat(QImage::Format_RGB32);
+    const QString golden = QDir(SEISVIEW_APP_GOLDEN).filePath(name + ".png");
+    if (qEnvironmentVariable("SEISVIEW_UPDATE_GOLDEN") == "1") {
+        QDir().mkpath(SEISVIEW_APP_GOLDEN);
+        return image.save(golden, "PNG") ? QString() : "could not write " + golden;
+    }
+    QDir().mkpath(SEISVIEW_APP_TEST_OUTPUT);
+    const QString actual = QDir(SEISVIEW_APP_TEST_OUTPUT).filePath(name + "-actual.png");
+    const QImage expected = QImage(golden).convertToFormat(QImage::Format_RGB32);
+    if (expected.isNull()) {
+        image.save(actual, "PNG");
+        return QString("no golden %1 (SEISVIEW_UPDATE_GOLDEN=1 makes it); the image is %2")
+            .arg(golden, actual);
+    }
+    if (expected.size() != image.size()) {
+        image.save(actual, "PNG");
+        return QString("%1 is %2x%3, its golden %4x%5; the image is %6")
+            .arg(name)
+            .arg(image.width())
+            .arg(image.height())
+            .arg(expected.width())
+            .arg(expected.height())
+            .arg(actual);
+    }
+    QImage difference(image.size(), QImage::Format_RGB32);
+    int largest = 0;
+    int off = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb a = image.pixel(x, y);
+            const QRgb b = expected.pixel(x, y);
+            const int dr = std::abs(qRed(a) - qRed(b));
+            const int dg = std::abs(qGreen(a) - qGreen(b));
+            const int db = std::abs(qBlue(a) - qBlue(b));
+            const int d = std::max({dr, dg, db});
+            largest = std::max(largest, d);
+            off += d > tolerance;
+            difference.setPixel(
+                x, y, qRgb(std::min(255, 8 * dr), std::min(255, 8 * dg), std::min(255, 8 * db)));
+        }
+    }
+    if (largest <= tolerance) {
+        return {};
+    }
+    image.save(actual, "PNG");
+    const QString diff = QDir(SEISVIEW_APP_TEST_OUTPUT).filePath(name + "-difference.png");
+    difference.save(diff, "PNG");
+    return QString(
+               "%1 differs from %2: largest channel difference %3/255 (tolerance %4), %5 "
+               "pixels beyond; the image is %6, the difference %7")
+        .arg(name, golden)
+        .arg(largest)
+        .arg(tolerance)
+        .arg(off)
+        .arg(actual, diff);
+}
+
+bool closeTo(const QColor& a, const QColor& b, int tolerance) {
+    return std::abs(a.red() - b.red()) <= tolerance &&
+           std::abs(a.green() - b.green()) <= tolerance &&
+           std::abs(a.blue() - b.blue()) <= tolerance;
+}
+
+}  // namespace
+
+QString AppTest::kimberlinaStore() {
+    if (!store_.isEmpty()) {
+        return store_;
+    }
+    const QString path = dir_.filePath("kimberlina.sqlite");
+    const auto store = wells::WellStore::open(path.toStdString());
+    store->import(wells::readImportSource(kimberlinaCsv().string()));
+    store_ = path;
+    return store_;
+}
+
+QString AppTest::krigedFromWells(const QStringList& wellNames, const QString& name,
+                                 const std::array<std::int64_t, 3>& counts) {
+    const auto store = wells::WellStore::openExisting(kimberlinaStore().toStdString());
+    std::vector<std::string> names;
+    for (const QString& well : wellNames) {
+        names.push_back(well.toStdString());
+    }
+    borehole::ReadOptions read;
+    read.spacing = 100.0;
+    const borehole::SampleSet set = borehole::sampleTops(store->topsTable(names), read);
+    borehole::KrigeOptions options;
+    borehole::GriddingOptions& g = options.gridding;
+    g.estimator.method = borehole::Method::Indicator;
+    g.estimator.variogram =
+        borehole::Variogram({{borehole::ModelType::Spherical, 0.25, 1500.0, {}}});
+    g.estimator.search.neighbours = 16;
+    g.grid.count = counts;
+    g.grid.first = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    g.grid.last = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (const borehole::Sample& s : set.samples) {
+        const double p[3] = {s.x, s.y, s.z};
+        for (int a = 0; a < 3; ++a) {
+            g.grid.first[a] = std::min(g.grid.first[a], p[a]);
+            g.grid.last[a] = std::max(g.grid.last[a], p[a]);
+        }
+    }
+    const QString folder = dir_.filePath("well-areas");
+    QDir().mkpath(folder);
+    const QString path = QDir(folder).filePath(name);
+    borehole::krigeToWorkArea(set, path.toStdString(), options);
+    return path;
+}
+
+void AppTest::wellsPanelListsTheStoresWells() {
+    if (!std::filesystem::exists(kimberlinaCsv())) {
+        QSKIP(
+            qPrintable("shared data missing: " + QString::fromStdString(kimberlinaCsv().string())));
+    }
+    const std::map<QString, QStringList> source = formationsPerWell(kimberlinaCsv());
+    QCOMPARE(source.size(), std::size_t{69});
+    const QString store = kimberlinaStore();
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QVERIFY(window.openWellStore(store));
+    app::WellsPanel* panel = window.wellsPanel();
+    QVERIFY(panel->isVisible());
+    QVERIFY(panel->storeLabel()->text().contains("69 wells"));
+    QCOMPARE(panel->locationEdit()->text(), store);
+    // Every well, with as many tops as the source has rows for it.
+    QStandardItemModel* model = panel->wellModel();
+    QCOMPARE(model->rowCount(), 69);
+    for (int row = 0; row < model->rowCount(); ++row) {
+        const QString name = model->item(row, app::WellsPanel::NameColumn)->text();
+        QVERIFY2(source.count(name) == 1, qPrintable(name));
+        QCOMPARE(model->item(row, app::WellsPanel::TopsColumn)->text().toInt(),
+                 static_cast<int>(source.at(name).size()));
+        QCOMPARE(model->item(row, app::WellsPanel::ShowColumn)->checkState(), Qt::Unchecked);
+        QCOMPARE(model->item(row, app::WellsPanel::KrigeColumn)->checkState(), Qt::Checked);
+    }
+    QCOMPARE(model->item(0, app::WellsPanel::NameColumn)->text() <
+                 model->item(1, app::WellsPanel::NameColumn)->text(),
+             true);  // by name
+    // The first well: x, y as the source gives them.
+    const int kcl12 = panel->wellNames().indexOf("KCL12");
+    QVERIFY(kcl12 >= 0);
+    QCOMPARE(model->item(kcl12, app::WellsPanel::XColumn)->text(), QString("303412.0"));
+    QCOMPARE(model->item(kcl12, app::WellsPanel::YColumn)->text(), QString("3913997.0"));
+    QVERIFY(model->item(kcl12, app::WellsPanel::FormationsColumn)->text().startsWith("topo, "));
+
+    // Selecting a well lists its tops beneath: formation, top, base, in the store's colours.
+    QSignalSpy selected(panel, &app::WellsPanel::wellSelected);
+    panel->selectWell("KCL12");
+    QCOMPARE(selected.size(), 1);
+    QCOMPARE(selected.front().front().toString(), QString("KCL12"));
+    QTableWidget* tops = panel->topsTable();
+    QCOMPARE(tops->rowCount(), source.at("KCL12").size());
+    QStringList formations;
+    for (int row = 0; row < tops->rowCount(); ++row) {
+        formations << tops->item(row, 1)->text();
+        const QColor swatch = tops->item(row, 0)->background().color();
+        QCOMPARE(swatch, panel->formationColours().at(tops->item(row, 1)->text().toStdString()));
+    }
+    QCOMPARE(formations, source.at("KCL12"));
+    QCOMPARE(tops->item(0, 2)->text(), QString("0.0"));
+    QCOMPARE(tops->item(1, 2)->text(), QString("1035.6"));  // etchegoin
+    QCOMPARE(tops->item(1, 3)->text(), QString("1652.2"));
+    QVERIFY(window.findChild<QLabel*>("wellInfo")->text().contains("collar 108.7"));
+    // The column beside the 2-D view shows it too (no work area is open: its own depth range).
+    QVERIFY(!window.wellColumn()->isHidden());
+    QCOMPARE(window.wellColumn()->wellName(), QString("KCL12"));
+
+    // Select all and none.
+    panel->setAllToKrige(false);
+    QVERIFY(panel->wellsToKrige().isEmpty());
+    QVERIFY(!panel->krigeButton()->isEnabled());
+    QTest::mouseClick(panel->findChild<QToolButton*>("krigeAllButton"), Qt::LeftButton);
+    QCOMPARE(panel->wellsToKrige().size(), 69);
+    QVERIFY(panel->krigeButton()->isEnabled());
+    QSignalSpy shown(panel, &app::WellsPanel::shownChanged);
+    QTest::mouseClick(panel->findChild<QToolButton*>("showAllButton"), Qt::LeftButton);
+    QCOMPARE(panel->shownWells().size(), 69);
+    QCOMPARE(shown.size(), 1);  // one change for all
+    panel->setShown("KCL12", false);
+    QCOMPARE(panel->shownWells().size(), 68);
+    QCOMPARE(shown.size(), 2);
+
+    // A file that is no store: the error in a box, the store open before stays.
+    const QString bad = dir_.filePath("not-a-store.sqlite");
+    {
+        QFile file(bad);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("name,x,y\nthis is no database\n");
+    }
+    QVERIFY(!window.openWellStore(bad));
+    QMessageBox* box = findBox(panel, app::kErrorBoxName);
+    QVERIFY(box != nullptr);
+    QVERIFY2(box->text().contains("not-a-store.sqlite"), qPrintable(box->text()));
+    box->close();
+    QCOMPARE(model->rowCount(), 69);
+    QCOMPARE(panel->location(), store);
+    // A store that does not exist is not made.
+    QVERIFY(!window.openWellStore(dir_.filePath("missing.sqlite")));
+    QVERIFY(!QFileInfo::exists(dir_.filePath("missing.sqlite")));
+    findBox(panel, app::kErrorBoxName)->close();
+
+    // The store is remembered, and offered again in the next window.
+    window.close();
+    QCOMPARE(QSettings().value("wells/store").toString(), store);
+    app::MainWindow again;
+    QCOMPARE(again.wellsPanel()->locationEdit()->text(), store);
+}
+
+void AppTest::wellTubesAndLegendMatchGolden() {
+    if (!std::filesystem::exists(kimberlinaCsv())) {
+        QSKIP(
+            qPrintable("shared data missing: " + QString::fromStdString(kimberlinaCsv().string())));
+    }
+    const QString area = krigedFromWells(kNearWells, "near-wells", {8, 6, 10});
+    app::MainWindow window;
+    window.resize(1100, 760);
+    window.show();
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.openPath(area);
+    QVERIFY(opened.wait(kWait));
+    QVERIFY(window.openWellStore(kimberlinaStore()));
+    app::WellsPanel* panel = window.wellsPanel();
+    QVERIFY(panel->showEnabled());
+    scene::Scene* scene = window.scene();
+    QVERIFY(scene != nullptr);
+    QVERIFY(scene->categorical());
+    QVERIFY(scene->wells().empty());
+
+    // Checking Show draws the wells, in the store's colours, z = elevation - depth.
+    app::SceneView3D* view = window.view3d();
+    QSignalSpy rendered(view, &app::SceneView3D::frameRendered);
+    for (const QString& name : kNearWells) {
+        panel->setShown(name, true);
+    }
+    QVERIFY(rendered.size() >= kNearWells.size());
+    QCOMPARE(scene->wells().size(), std::size_t(kNearWells.size()));
+    QVERIFY(scene->wellsVisible());
+    const scene::WellDisplay& roe = scene->wells()[2];
+    QCOMPARE(QString::fromStdString(roe.name), QString("Roe3"));
+    const wells::WellRecord* record = panel->record("Roe3");
+    QVERIFY(record != nullptr);
+    QCOMPARE(roe.collarZ, *record->header.elevation);
+    QCOMPARE(roe.intervals.size(), record->tops.size());
+    // The tubes take the legend's colours, which a work area kriged from the store keeps from it.
+    const std::map<std::string, QColor> colours = window.wellColours();
+    const std::vector<workarea::Formation>& formations = window.workArea()->manifest.formations;
+    const std::vector<render::Rgb> legend = scene::formationColors(formations);
+    QCOMPARE(legend.size(), formations.size());
+    for (std::size_t i = 0; i < formations.size(); ++i) {
+        const QColor store = panel->formationColours().at(formations[i].name);
+        QCOMPARE(colours.at(formations[i].name), store);
+        QVERIFY(closeTo(QColor::fromRgbF(legend[i].r, legend[i].g, legend[i].b), store, 1));
+    }
+    for (std::size_t i = 0; i < roe.intervals.size(); ++i) {
+        QCOMPARE(roe.intervals[i].topZ, *record->header.elevation - record->tops[i].top);
+        const QColor colour = colours.at(record->tops[i].formation);
+        QCOMPARE(QColor(roe.intervals[i].colour[0], roe.intervals[i].colour[1],
+                        roe.intervals[i].colour[2]),
+                 colour);
+    }
+    // Unchecking one takes it out again.
+    rendered.clear();
+    panel->setShown("KerncoXX", false);
+    QCOMPARE(scene->wells().size(), std::size_t(kNearWells.size() - 1));
+    QVERIFY(!rendered.isEmpty());
+    panel->setShown("KerncoXX", true);
+
+    // The picture: the bottom z slice as a floor, the tubes and their names, the legend; the
+    // view at a fixed size so that the golden does not depend on the window's layout.
+    for (const scene::SliceId id : scene->slices()) {
+        scene->setSliceVisible(id, scene->sliceAxis(id) == scene::SliceAxis::TimeSlice);
+        if (scene->sliceAxis(id) == scene::SliceAxis::TimeSlice) {
+            scene->setSliceIndex(id, 0);
+        }
+    }
+    window.showVolume(false);
+    view->setFixedSize(640, 400);
+    QTRY_COMPARE(view->size(), QSize(640, 400));
+    scene->resetCamera();
+    view->renderNow();
+    const QImage shot = view->grabFramebuffer();
+    QCOMPARE(shot.size(), QSize(640, 400));
+    const QString tubes = compareWithGolden(shot, "well-tubes", 8);
+    QVERIFY2(tubes.isEmpty(), qPrintable(tubes));
+
+    // The wells panel on its own at a fixed size: the list with its checks, a well's tops with
+    // their colour swatches.
+    // Opened by a relative path, so that the picture holds no temporary folder's name.
+    app::WellsPanel alone;
+    alone.resize(540, 560);
+    alone.show();
+    const QString cwd = QDir::currentPath();
+    const auto back = qScopeGuard([&cwd] { QDir::setCurrent(cwd); });
+    QDir::setCurrent(QFileInfo(kimberlinaStore()).absolutePath());
+    QVERIFY(alone.openStore(QFileInfo(kimberlinaStore()).fileName()));
+    for (const QString& name : kNearWells) {
+        alone.setShown(name, true);
+    }
+    alone.selectWell("Roe3");
+    QVERIFY(QTest::qWaitForWindowExposed(&alone));
+    const QString panelGolden = compareWithGolden(alone.grab().toImage(), "wells-panel", 8);
+    QVERIFY2(panelGolden.isEmpty(), qPrintable(panelGolden));
+
+    // A seismic work area: the Show checks are off limits, and say why.
+    opened.clear();
+    window.openPath(workArea_);
+    QVERIFY(opened.wait(kWait));
+    QVERIFY(!panel->showEnabled());
+    QStandardItem* show = panel->wellModel()->item(0, app::WellsPanel::ShowColumn);
+    QVERIFY(!show->isEnabled());
+    QVERIFY2(show->toolTip().contains("kriged (georeferenced) work area"),
+             qPrintable(show->toolTip()));
+    QVERIFY(!panel->findChild<QToolButton*>("showAllButton")->isEnabled());
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+    // Back in a kriged one, the wells checked are drawn again.
+    opened.clear();
+    window.openPath(area);
+    QVERIFY(opened.wait(kWait));
+    QVERIFY(panel->showEnabled());
+    QCOMPARE(window.scene()->wells().size(), std::size_t(kNearWells.size()));
+}
+
+void AppTest::wellColumnShowsTheSelectedWell() {
+    if (!std::filesystem::exists(kimberlinaCsv())) {
+        QSKIP(
+            qPrintable("shared data missing: " + QString::fromStdString(kimberlinaCsv().string())));
+    }
+    const QString area = krigedFromWells(kNearWells, "column-wells", {8, 6, 10});
+    app::MainWindow window;
+    window.resize(1100, 760);
+    window.show();
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.openPath(area);
+    QVERIFY(opened.wait(kWait));
+    QVERIFY(window.openWellStore(kimberlinaStore()));
+    app::WellsPanel* panel = window.wellsPanel();
+    app::WellColumnWidget* column = window.wellColumn();
+    QVERIFY(column->isHidden());
+    auto* tabs = window.findChild<QTabWidget*>("viewTabs");
+    QVERIFY(tabs != nullptr);
+    tabs->setCurrentWidget(window.findChild<QWidget*>("view2dPage"));
+    panel->selectWell("RoeXX");
+    QVERIFY(!column->isHidden());
+    QCOMPARE(column->wellName(), QString("RoeXX"));
+
+    // The column's rows are the well's tops, in order, in the store's colours.
+    const wells::WellRecord* record = panel->record("RoeXX");
+    QVERIFY(record != nullptr);
+    QCOMPARE(column->rows().size(), record->tops.size());
+    for (std::size_t i = 0; i < record->tops.size(); ++i) {
+        QCOMPARE(column->rows()[i].formation, QString::fromStdString(record->tops[i].formation));
+        QCOMPARE(column->rows()[i].top, record->tops[i].top);
+        QCOMPARE(column->rows()[i].colour, window.wellColours().at(record->tops[i].formation));
+        if (i > 0) {
+            QVERIFY(column->rows()[i].top >= column->rows()[i - 1].top);
+        }
+    }
+
+    // The 2-D view shows the x section through the well.
+    app::SliceView2D* view = window.view2d();
+    const scene::SurveyFrame& frame = window.scene()->frame();
+    QCOMPARE(view->axis(), scene::SliceAxis::InLine);
+    const auto expectedIndex = std::clamp<std::int64_t>(
+        std::llround(frame.indexOf(scene::SliceAxis::InLine, record->header.x)), 0,
+        frame.count(scene::SliceAxis::InLine) - 1);
+    QCOMPARE(view->index(), expectedIndex);
+    QCOMPARE(window.scene()->sliceIndex(*window.sliceIn2d()), expectedIndex);
+
+    // Its z axis is the 2-D view's: an elevation stands at the same height in both.
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY(column->mapping().has_value());
+    const workarea::GridAxis& z = window.workArea()->manifest.grid[2];
+    const double rows = view->sliceImage().height();
+    const double offset =
+        column->mapTo(&window, QPoint(0, 0)).y() - view->mapTo(&window, QPoint(0, 0)).y();
+    for (const double fraction : {0.1, 0.5, 0.9}) {
+        const double elevation = z.first + fraction * z.step * (z.count - 1);
+        const double c = rows - 0.5 - (elevation - z.first) / z.step;
+        const double inView = view->widgetPosition({0.0, c}).y();
+        QVERIFY2(std::abs(column->yOf(elevation) + offset - inView) < 1.0,
+                 qPrintable(QString("z %1: %2 in the column, %3 in the view")
+                                .arg(elevation)
+                                .arg(column->yOf(elevation) + offset)
+                                .arg(inView)));
+    }
+    // Zooming the 2-D view takes the column along.
+    const auto before = *column->mapping();
+    view->setVisibleRect(QRectF(0, 0, view->sliceImage().width(), rows / 2.0));
+    QTRY_VERIFY(column->mapping() && !(*column->mapping() == before));
+
+    // Painted: at each interval's mid-height its colour (or that of a later interval drawn over
+    // it, where tops overlap), formations top to bottom.
+    view->showWholeSlice();
+    window.showWellInSection({});  // no well: the column goes
+    QVERIFY(column->isHidden());
+    panel->selectWell("Roe3");
+    panel->selectWell("RoeXX");
+    QTRY_VERIFY(column->mapping().has_value());
+    const QImage painted = column->grab().toImage();
+    const double middle = (column->barLeft() + column->barRight()) / 2.0;
+    int checked = 0;
+    for (std::size_t i = 0; i < column->rows().size(); ++i) {
+        const QRectF bar = column->barRect(i);
+        const double plotBottom = column->height() - app::WellColumnWidget::kBottomMargin;
+        if (bar.height() < 4.0 || bar.center().y() < app::WellColumnWidget::kTopMargin ||
+            bar.center().y() > plotBottom) {
+            continue;  // too thin to hit, or beyond the section's z range
+        }
+        const QPointF at(middle, bar.center().y());
+        bool onLine = false;
+        for (std::size_t j = 0; j < column->rows().size(); ++j) {
+            const double y = column->yOf(*record->header.elevation - column->rows()[j].top);
+            onLine = onLine || std::abs(y - at.y()) < 2.0;
+        }
+        if (onLine) {
+            continue;
+        }
+        QColor expected;
+        for (std::size_t j = 0; j < column->rows().size(); ++j) {
+            if (column->barRect(j).contains(at)) {
+                expected = column->rows()[j].colour;
+            }
+        }
+        const QColor got = painted.pixelColor(at.toPoint());
+        QVERIFY2(closeTo(got, expected, 2), qPrintable(QString("%1 at y %2: %3, expected %4")
+                                                           .arg(column->rows()[i].formation)
+                                                           .arg(at.y())
+                                                           .arg(got.name(), expected.name())));
+        ++checked;
+    }
+    QVERIFY2(checked >= 6, qPrintable(QString("%1 intervals checked").arg(checked)));
+}
+
+void AppTest::krigingFromWindowOpensTheResult() {
+    if (!std::filesystem::exists(kimberlinaCsv())) {
+        QSKIP(
+            qPrintable("shared data missing: " + QString::fromStdString(kimberlinaCsv().string())));
+    }
+    const QString folder = dir_.filePath("krige-window");
+    QVERIFY(QDir().mkpath(folder));
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QVERIFY(window.openWellStore(kimberlinaStore()));
+    app::WellsPanel* panel = window.wellsPanel();
+    panel->setAllToKrige(false);
+    for (const QString& name : kNearWells) {
+        panel->setToKrige(name, true);
+    }
+    panel->setShown("Roe3", true);
+    panel->setShown("RoeXX", true);
+    QPointer<app::KrigeDialog> dialog = window.krige();
+    QVERIFY(dialog != nullptr);
+    QCOMPARE(dialog->wells(), kNearWells);
+    // seis krige's defaults for formation tops: indicator kriging, the bounds the samples' box.
+    QCOMPARE(dialog->input(), app::KrigeDialog::Input::FormationTops);
+    QCOMPARE(dialog->method(), borehole::Method::Indicator);
+    dialog->setSpacing(100.0);
+    const borehole::SampleSet samples = dialog->samples();
+    QVERIFY(samples.categorical());
+    double zLow = HUGE_VAL, zHigh = -HUGE_VAL;
+    for (const borehole::Sample& s : samples.samples) {
+        zLow = std::min(zLow, s.z);
+        zHigh = std::max(zHigh, s.z);
+    }
+    QCOMPARE(dialog->grid().first[2], std::round(zLow * 10.0) / 10.0);
+    QCOMPARE(dialog->grid().last[2], std::round(zHigh * 10.0) / 10.0);
+    dialog->setGridCounts({6, 5, 8});
+    const QString target = QDir(folder).filePath("from-window");
+    dialog->setTarget(target);
+    QSignalSpy ended(dialog.data(), &app::KrigeDialog::krigingEnded);
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    QTest::mouseClick(dialog->runButton(), Qt::LeftButton);
+    QVERIFY(dialog->running() || !ended.isEmpty());
+    QVERIFY(ended.wait(kWait) || !ended.isEmpty());
+    QCOMPARE(ended.front().at(0).toBool(), true);
+    QVERIFY(opened.wait(kWait));
+    // The result opens as a work area, its manifest listing the formations of the samples.
+    QCOMPARE(QFileInfo(QString::fromStdString(window.workArea()->path)), QFileInfo(target));
+    const workarea::Manifest& m = window.workArea()->manifest;
+    QCOMPARE(m.kind, workarea::WorkAreaKind::Kriged);
+    QCOMPARE(m.dims(), (std::array<std::int64_t, 3>{6, 5, 8}));
+    QCOMPARE(m.formations.size(), samples.formations.size());
+    QVERIFY(m.formations.size() >= 10);
+    for (std::size_t i = 0; i < m.formations.size(); ++i) {
+        QCOMPARE(m.formations[i].name, samples.formations[i].name);
+        QCOMPARE(m.formations[i].code, samples.formations[i].code);
+    }
+    QVERIFY2(QString::fromStdString(m.krigingJson).contains("\"command\":\"seisview\"") &&
+                 QString::fromStdString(m.krigingJson).contains("PACIFIC_STATESXX"),
+             m.krigingJson.c_str());
+    QVERIFY(window.scene()->categorical());
+    // The wells checked Show are drawn in it.
+    QCOMPARE(window.scene()->wells().size(), std::size_t{2});
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+    QTRY_VERIFY(dialog.isNull());  // closed on success, as the conversion dialog is
+}
+
+void AppTest::cancelledKrigingLeavesNothing() {
+    if (!std::filesystem::exists(kimberlinaCsv())) {
+        QSKIP(
+            qPrintable("shared data missing: " + QString::fromStdString(kimberlinaCsv().string())));
+    }
+    const QString folder = dir_.filePath("krige-cancel");
+    QVERIFY(QDir().mkpath(folder));
+    app::MainWindow window;
+    window.show();
+    QVERIFY(window.openWellStore(kimberlinaStore()));
+    app::KrigeDialog* dialog = window.krige();  // every well: a few seconds of kriging
+    QVERIFY(dialog != nullptr);
+    QCOMPARE(dialog->wells().size(), 69);
+    dialog->setGridCounts({100, 100, 60});
+    const QString target = QDir(folder).filePath("cancelled");
+    dialog->setTarget(target);
+    QSignalSpy ended(dialog, &app::KrigeDialog::krigingEnded);
+    dialog->run();
+    QVERIFY(dialog->running());
+    QVERIFY(dialog->cancelButton()->isEnabled());
+    QVERIFY(!dialog->runButton()->isEnabled());
+    QTest::mouseClick(dialog->cancelButton(), Qt::LeftButton);
+    QVERIFY(ended.wait(kWait));
+    QCOMPARE(ended.front().at(0).toBool(), false);
+    QCOMPARE(ended.front().at(1).toBool(), true);
+    QVERIFY(!QFileInfo::exists(target));
+    // No hidden partial folder either.
+    QCOMPARE(QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+             QStringList{});
+    QVERIFY(dialog->isVisible());  // the user can try again
+    QVERIFY(dialog->runButton()->isEnabled());
+    QVERIFY2(dialog->statusText().contains("Cancelled"), qPrintable(dialog->statusText()));
+    QVERIFY(findBox(dialog, app::kErrorBoxName) == nullptr);
+    QVERIFY(window.workArea() == nullptr);
+}
+
+namespace {
+
+// gstat's fit criterion, sum N/h^2 (gamma_model - gamma)^2.
+double weightedSquares(const std::vector<borehole::VariogramBin>& bins,
+                       const borehole::Variogram& model) {
+    double sum = 0.0;
+    for (const borehole::VariogramBin& b : bins) {
+        if (b.distance > 0.0) {
+            const double r = model.semivarianceAt(b.distance) - b.semivariance;
+            sum += static_cast<double>(b.pairs) / (b.distance * b.distance) * r * r;
+        }
+    }
+    return sum;
+}
+
+// Whether a colour close to `colour` is within a pixel of `at`.
+bool colourNear(const QImage& image, const QPointF& at, const QColor& colour, int tolerance) {
+    for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+            const QPoint p(static_cast<int>(std::floor(at.x())) + dx,
+                           static_cast<int>(std::floor(at.y())) + dy);
+            if (image.rect().contains(p) && closeTo(image.pixelColor(p), colour, tolerance)) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+void AppTest::variogramPlotShowsFit() {
+    if (!std::filesystem::exists(kimberlinaCsv())) {
+        QSKIP(
+            qPrintable("shared data missing: " + QString::fromStdString(kimberlinaCsv().string())));
+    }
+    const auto store = std::shared_ptr<wells::WellStore>(
+        wells::WellStore::openExisting(kimberlinaStore().toStdString()));
+    app::KrigeDialog dialog(store, kNearWells);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    app::VariogramPlot* plot = dialog.plot();
+    const std::vector<borehole::VariogramBin>& bins = dialog.experimental();
+    QVERIFY(bins.size() >= 5);
+    QCOMPARE(plot->experimental().size(), bins.size());
+    // The defaults of seis krige: no nugget, the indicators' variance as the sill.
+    QCOMPARE(dialog.nuggetSpin()->value(), 0.0);
+    QVERIFY(dialog.sillSpin()->value() > 0.0 && dialog.sillSpin()->value() <= 0.25);
+    QVERIFY(plot->model().has_value());
+
+    // Every bin's dot, and the model's curve where it runs clear of them.
+    const auto curveShown = [&](const QImage& image, int* checked) {
+        int shown = 0;
+        *checked = 0;
+        for (int i = 10; i < app::VariogramPlot::kCurveSteps; i += 10) {
+            const QPointF point = plot->curve()[i + 1];
+            const QPointF at = plot->toWidget(point.x(), point.y());
+            bool nearDot = false;
+            for (const borehole::VariogramBin& b : bins) {
+                const QPointF dot = plot->toWidget(b.distance, b.semivariance);
+                nearDot = nearDot || QLineF(dot, at).length() < 10.0;
+            }
+            if (nearDot || !plot->plotArea().contains(at)) {
+                continue;
+            }
+            ++*checked;
+            shown += colourNear(image, at, app::VariogramPlot::curveColour(), 60);
+        }
+        return shown;
+    };
+    QImage shot = plot->grab().toImage();
+    for (const borehole::VariogramBin& b : bins) {
+        const QPointF at = plot->toWidget(b.distance, b.semivariance);
+        QVERIFY2(closeTo(shot.pixelColor(at.toPoint()), app::VariogramPlot::pointColour(), 30),
+                 qPrintable(QString("bin at %1: %2")
+                                .arg(b.distance)
+                                .arg(shot.pixelColor(at.toPoint()).name())));
+    }
+    int checked = 0;
+    int shown = curveShown(shot, &checked);
+    QVERIFY2(checked >= 5 && shown >= checked - 1,
+             qPrintable(QString("curve at %1 of %2 points").arg(shown).arg(checked)));
+
+    // A parameter changes the curve at once.
+    const QVector<QPointF> before = plot->curve();
+    const double range = dialog.rangeSpin()->value();
+    dialog.rangeSpin()->setValue(range * 3.0);
+    QCOMPARE(plot->model()->structures().back().range, dialog.rangeSpin()->value());
+    QVERIFY(plot->curve()[20].y() < before[20].y());  // a longer range rises more slowly
+    shot = plot->grab().toImage();
+    shown = curveShown(shot, &checked);
+    QVERIFY2(checked >= 5 && shown >= checked - 1,
+             qPrintable(QString("new curve at %1 of %2 points").arg(shown).arg(checked)));
+    const QPointF old = plot->toWidget(before[20].x(), before[20].y());
+    const QPointF now = plot->toWidget(plot->curve()[20].x(), plot->curve()[20].y());
+    QVERIFY(QLineF(old, now).length() > 4.0);
+    QVERIFY(!colourNear(shot, old, app::VariogramPlot::curveColour(), 60));
+
+    // Fit: the fields take the fitted model, which fits the bins no worse than the start.
+    const double initial = weightedSquares(bins, dialog.variogram());
+    QTest::mouseClick(dialog.fitButton(), Qt::LeftButton);
+    QVERIFY2(dialog.statusText().startsWith("Fitted"), qPrintable(dialog.statusText()));
+    const borehole::Variogram fitted = dialog.variogram();
+    QCOMPARE(plot->model()->describe(), fitted.describe());
+    QVERIFY(std::abs(dialog.rangeSpin()->value() - range * 3.0) > 1e-6);
+    QVERIFY2(weightedSquares(bins, fitted) <= initial * 1.0001,
+             qPrintable(QString("%1 after the fit, %2 before")
+                            .arg(weightedSquares(bins, fitted))
+                            .arg(initial)));
+    // Another model type changes the curve too.
+    const QVector<QPointF> sphere = plot->curve();
+    dialog.modelCombo()->setCurrentIndex(dialog.modelCombo()->findText("exponential"));
+    QVERIFY(plot->curve()[30].y() != sphere[30].y());
+    // Inverse distance weighting has no variogram.
+    dialog.methodCombo()->setCurrentIndex(
+        dialog.methodCombo()->findData(static_cast<int>(borehole::Method::Idw)));
+    QVERIFY(!plot->model().has_value());
 }
 
 int main(int argc, char** argv) {

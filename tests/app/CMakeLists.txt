@@ -4,7 +4,13 @@
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(app_tests AppTest.cpp)
 set_target_properties(app_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(app_tests PRIVATE seisview_app Qt5::Test)
+# The wells tests read the shared data (seisview::test::sharedData) and compare the window with
+# golden images under golden/ (SEISVIEW_UPDATE_GOLDEN=1 rewrites them; a failing image goes to
+# output/ in the build).
+target_link_libraries(app_tests PRIVATE seisview_app seisview_test_support Qt5::Test)
+target_compile_definitions(app_tests PRIVATE
+  SEISVIEW_APP_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SEISVIEW_APP_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
 vtk_module_autoinit(TARGETS app_tests MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
                     VTK::InteractionStyle)
 set(app_test_functions
@@ -25,7 +31,13 @@ set(app_test_functions
   exportWritesPngsOfChosenSize
   settingsPersistBetweenRuns
   bigVolumeIsPreparedOffTheGuiThread
-  krigedWorkAreaIsShownAsASurveyIs)
+  krigedWorkAreaIsShownAsASurveyIs
+  wellsPanelListsTheStoresWells
+  wellTubesAndLegendMatchGolden
+  wellColumnShowsTheSelectedWell
+  krigingFromWindowOpensTheResult
+  cancelledKrigingLeavesNothing
+  variogramPlotShowsFit)
 # Under the sanitizers, LeakSanitizer finds 1.1 KB that libdbus (Qt's platform theme) and Mesa's
 # DRI driver never free; the driver is unloaded before LeakSanitizer reports, so no suppression
 # can name it. ASan and UBSan stay on; leak checking is off for these tests alone (seisview's own

@@ -315,8 +315,40 @@ TEST_F(RenderKriged, SeismicOptionsAndPositionsOutsideTheGridExit2) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// A store's wells drawn as tubes in the kriged work area: the picture changes where they stand.
+TEST_F(RenderKriged, DrawsTheWellsOfAStore) {
+    const fs::path tops = dir_ / "tops.csv";
+    std::ofstream(tops) << "name,x,y,altitude,top,base,formation\n"
+                        << "W1,300,300,0,0,130,sand\nW1,300,300,0,130,280,shale\n"
+                        << "W1,300,300,0,280,400,basement\nW2,700,700,0,0,150,sand\n"
+                        << "W2,700,700,0,150,400,shale\n";
+    const std::string store = (dir_ / "wells.sqlite").string();
+    ASSERT_TRUE(exitedWith(run({"wells", "import", tops.string(), store}), 0));
+    const fs::path plain = dir_ / "plain.png";
+    ASSERT_TRUE(exitedWith(render({"-o", plain.string(), "--size", "160x120"}), 0));
+    const fs::path withWells = dir_ / "wells.png";
+    const RunResult r = render({"-o", withWells.string(), "--size", "160x120", "--wells", store,
+                                "--json", "--reference", plain.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["wells"], 2);
+    EXPECT_GT(j["reference"]["rmse"].get<double>(), 0.5) << "the tubes and names changed nothing";
+    const RunResult one = render({"-o", (dir_ / "one.png").string(), "--size", "160x120", "--wells",
+                                  store, "--well", "W2", "--json"});
+    ASSERT_TRUE(exitedWith(one, 0)) << one;
+    ASSERT_TRUE(parseJson(one.out, j)) << one;
+    EXPECT_EQ(j["wells"], 1);
+    const RunResult unknown =
+        render({"-o", (dir_ / "no.png").string(), "--wells", store, "--well", "W9"});
+    EXPECT_TRUE(exitedWith(unknown, 1)) << unknown;
+    EXPECT_TRUE(containsInsensitive(unknown.err, "no well 'W9'")) << unknown;
+    EXPECT_FALSE(fs::exists(dir_ / "no.png"));
+}
+
 TEST_F(RenderCommand, KrigedOptionsAreRefusedForASurvey) {
     const std::string out = (dir_ / "x.png").string();
+    expectUsage(render({"-o", out, "--wells", (dir_ / "none.sqlite").string()}), "kriged");
     expectUsage(render({"-o", out, "--z", "100"}), "--inline, --crossline and --time");
     expectUsage(render({"-o", out, "--array", "variance"}), "kriged");
 }

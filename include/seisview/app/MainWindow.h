@@ -83,10 +83,11 @@ class MainWindow : public QMainWindow {
     /// Shows a well's column beside the 2-D view and, with a kriged work area open, moves the
     /// 2-D view's section (an x or y section: the one shown, else x) through it.
     void showWellInSection(const QString& name);
-    /// The colours wells are drawn in (tubes, the column): where a kriged work area with
-    /// formations is open, its own formation colours (those of its slices and legend) by name, so
-    /// that a tube and the model around it agree; the store's colours for every other formation.
+    /// The colours wells are drawn in (tubes, the column): where a kriged work area is open, the
+    /// scene's colours of its formations (scene::formationColors: the store's, when it was kriged
+    /// from a store), so that a tube and the model around it agree; the store's for the others.
     std::map<std::string, QColor> wellColours() const;
+    std::map<std::string, scene::Rgb8> sceneWellColours() const;
 
     WorkAreaPanel* workAreaPanel() const;
     HeadersPanel* headersPanel() const;

@@ -30,12 +30,6 @@ namespace seisview::app {
 /// A store colour ("#rrggbb"); grey when it is not one.
 QColor formationColour(const std::string& colour);
 
-/// A well as the scene draws it: the collar at its elevation, z = elevation - depth; one interval
-/// per top with a base, the last top without one down to the total depth when that is known.
-/// nullopt for a well without an elevation (it cannot be placed in z).
-std::optional<scene::WellDisplay> wellDisplayOf(const wells::WellRecord& well,
-                                                const std::map<std::string, QColor>& colours);
-
 class WellsPanel : public QWidget {
     Q_OBJECT
   public:

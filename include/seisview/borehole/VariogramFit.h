@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "seisview/borehole/Kriging.h"
 #include "seisview/borehole/Samples.h"
 #include "seisview/borehole/Variogram.h"
 
@@ -62,5 +63,19 @@ struct FitResult {
 /// are fewer usable bins than parameters (sills plus ranges) or `initial` is empty.
 FitResult fitVariogram(const std::vector<VariogramBin>& bins, const Variogram& initial,
                        FitWeights weights = FitWeights::PairsOverDistanceSquared);
+
+/// Where modelling starts when the user gives no model, the same for `seis krige` and the window.
+struct ModellingDefaults {
+    /// The values the variogram models: the samples, or for indicator kriging the indicator (1 or
+    /// 0) of the commonest formation, whose variance p (1 - p) is the largest of the indicators'.
+    std::vector<Sample> modelled;
+    double mean = 0.0;      // of the samples' values: simple kriging's default mean
+    double variance = 0.0;  // of the modelled values (n - 1): the default total sill
+    /// The diagonal of the samples' bounding box, the vertical extent divided by the anisotropy's
+    /// vertical ratio: gstat's default cutoff is a third of it, the default range a ninth.
+    double diagonal = 0.0;
+};
+ModellingDefaults modellingDefaults(const SampleSet& samples, Method method,
+                                    const Anisotropy& anisotropy);
 
 }  // namespace seisview::borehole

@@ -3,8 +3,13 @@
 // scene needs nothing of the store.
 
 #include <array>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "seisview/wells/WellStore.h"
+#include "seisview/workarea/Manifest.h"
 
 namespace seisview::scene {
 
@@ -26,5 +31,19 @@ struct WellDisplay {
     // known, an overlap once (the higher interval's), nothing above the collar.
     std::vector<Interval> intervals;
 };
+
+using Rgb8 = std::array<unsigned char, 3>;
+
+/// The colours formations take in a work area's scene, by name: those the work area holds in the
+/// colours its slices and legend show (formationColors), the store's others in the store's
+/// colour, so a borehole's formations match the sections around it.
+std::map<std::string, Rgb8> wellColours(const workarea::Manifest& workArea,
+                                        const std::vector<wells::FormationRecord>& formations);
+
+/// A store's well as the scene draws it: its tops as intervals (z = elevation - depth; the last
+/// one's base the total depth when the top has none; a formation not in `colours` grey). Nullopt
+/// when the well has no collar elevation, so it cannot be placed in z.
+std::optional<WellDisplay> wellDisplayOf(const wells::WellRecord& well,
+                                         const std::map<std::string, Rgb8>& colours);
 
 }  // namespace seisview::scene
