@@ -139,7 +139,10 @@ struct Label {
     vtkNew<vtkCoordinate> collar;
     vtkNew<vtkTextMapper> mapper;
     vtkNew<vtkActor2D> actor;
+    int size[2] = {-1, -1};  // the text's pixels, measured on the first frame
 };
+
+constexpr int kLabelGapPixels = 2;  // between two names shown side by side
 
 }  // namespace
 
@@ -168,7 +171,9 @@ struct WellActors::Impl {
     }
 
     // A label is an overlay (never hidden by the volume or the slices), and an overlay of a point
-    // behind a perspective camera would show mirrored: those are hidden for this frame.
+    // behind a perspective camera would show mirrored: those are hidden for this frame. Names
+    // that would overlap one nearer the camera are hidden too (nearest first, then in the order
+    // given), so a crowd of wells stays readable; turning or zooming brings them back.
     void placeLabels() {
         vtkCamera* camera = renderer->GetActiveCamera();
         double position[3];
@@ -176,12 +181,46 @@ struct WellActors::Impl {
         camera->GetPosition(position);
         camera->GetDirectionOfProjection(direction);
         const bool perspective = camera->GetParallelProjection() == 0;
+        struct Candidate {
+            Label* label;
+            double ahead;
+            double box[4];  // x0, y0, x1, y1 in display pixels
+        };
+        std::vector<Candidate> candidates;
         for (const auto& label : labels) {
+            label->actor->SetVisibility(0);
             double ahead = 0.0;
             for (int c = 0; c < 3; ++c) {
                 ahead += (label->world[c] - position[c]) * direction[c];
             }
-            label->actor->SetVisibility(visible && (!perspective || ahead > 0.0) ? 1 : 0);
+            if (!visible || (perspective && ahead <= 0.0)) {
+                continue;
+            }
+            if (label->size[0] < 0) {
+                label->mapper->GetSize(renderer, label->size);
+
+            }
+            const double* at = label->collar->GetComputedDoubleDisplayValue(renderer);
+
+            const double halfWidth = label->size[0] / 2.0 + kLabelGapPixels;
+            const double bottom = at[1] + kLabelOffsetPixels - kLabelGapPixels;
+            candidates.push_back({label.get(),
+                                  ahead,
+                                  {at[0] - halfWidth, bottom, at[0] + halfWidth,
+                                   bottom + label->size[1] + 2.0 * kLabelGapPixels}});
+        }
+        std::stable_sort(candidates.begin(), candidates.end(),
+                         [](const Candidate& a, const Candidate& b) { return a.ahead < b.ahead; });
+        std::vector<const Candidate*> shown;
+        for (const Candidate& c : candidates) {
+            const bool overlaps = std::any_of(shown.begin(), shown.end(), [&](const Candidate* o) {
+                return c.box[0] < o->box[2] && o->box[0] < c.box[2] && c.box[1] < o->box[3] &&
+                       o->box[1] < c.box[3];
+            });
+            if (!overlaps) {
+                c.label->actor->SetVisibility(1);
+                shown.push_back(&c);
+            }
         }
     }
 

@@ -425,6 +425,26 @@ TEST(WellSceneRender, NamesShowAboveTheCollarsAndHidingRemovesEverything) {
     EXPECT_TRUE(sameImage(s.frame(), without));
 }
 
+// Two wells side by side whose names would overlap: the nearer (here the first) keeps its name,
+// the other's is hidden; far enough apart, both show.
+TEST(WellSceneRender, NamesThatWouldOverlapShowOnlyOnce) {
+    Shown s;
+    s.wellsAlone();
+    s.lookAlong(SliceAxis::TimeSlice, 500.0);
+    const WellDisplay first = wellThrough("Kimberlina-1", 1900.0, 5400.0);
+    WellDisplay second = wellThrough("Kimberlina-2", 1900.0, 5400.0);
+    s.scene.setWells({first});
+    const render::Image alone = s.frame();
+    s.scene.setWells({first, second});
+    EXPECT_TRUE(sameImage(s.frame(), alone)) << "the second name drawn over the first";
+    // Apart: the second's name shows above its own collar.
+    second.x = 2600.0;
+    s.scene.setWells({first, second});
+    const render::Image apart = s.frame();
+    EXPECT_GT(textAbove(apart, s.at(first.x, first.y, first.collarZ), 5, 25), 15);
+    EXPECT_GT(textAbove(apart, s.at(second.x, second.y, second.collarZ), 5, 25), 15);
+}
+
 TEST(WellSceneRender, ReplacingTheWellsReplacesTheirColours) {
     Shown s;
     s.wellsAlone();
