@@ -14,6 +14,7 @@
 #include "seisview/app/ErrorMessage.h"
 #include "seisview/app/MainWindow.h"
 #include "seisview/app/WellsPanel.h"
+#include "seisview/wells/WellStore.h"
 
 int main(int argc, char** argv) {
     // VTK needs an OpenGL 3.2 core context; it must be the default before the application exists.
@@ -64,7 +65,10 @@ int main(int argc, char** argv) {
         } else if (parser.isSet(screenshot)) {
             const auto* box = window.findChild<QMessageBox*>(seisview::app::kErrorBoxName);
             std::fprintf(stderr, "seisview: %s\n",
-                         qPrintable(box != nullptr ? box->text() : parser.value(wellStore)));
+                         qPrintable(box != nullptr
+                                        ? box->text()
+                                        : QString::fromStdString(seisview::wells::redactedLocation(
+                                              parser.value(wellStore).toStdString()))));
             return 1;
         }
     } else if (!parser.isSet(screenshot)) {

@@ -7,6 +7,48 @@
 
 namespace seisview::borehole::csv {
 
+std::size_t firstNonUtf8(std::string_view text) {
+    const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+    const std::size_t n = text.size();
+    std::size_t i = 0;
+    while (i < n) {
+        const unsigned char c = s[i];
+        std::size_t length = 0;
+        unsigned lowest = 0;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        } else if ((c & 0xE0) == 0xC0) {
+            length = 2;
+            lowest = 0x80;
+        } else if ((c & 0xF0) == 0xE0) {
+            length = 3;
+            lowest = 0x800;
+        } else if ((c & 0xF8) == 0xF0 && c <= 0xF4) {
+            length = 4;
+            lowest = 0x10000;
+        } else {
+            return i;
+        }
+        if (i + length > n) {
+            return i;
+        }
+        unsigned code = c & (0xFF >> (length + 1));
+        for (std::size_t k = 1; k < length; ++k) {
+            if ((s[i + k] & 0xC0) != 0x80) {
+                return i;
+            }
+            code = (code << 6) | (s[i + k] & 0x3F);
+        }
+        // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8.
+        if (code < lowest || (code >= 0xD800 && code <= 0xDFFF) || code > 0x10FFFF) {
+            return i;
+        }
+        i += length;
+    }
+    return std::string_view::npos;
+}
+
 std::string_view trim(std::string_view s, std::string_view chars) {
     const auto first = s.find_first_not_of(chars);
     if (first == std::string_view::npos) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,9 @@
 #include "seisview/borehole/Samples.h"
 
 namespace seisview::borehole::csv {
+
+/// The index of the first byte of `text` that is not part of valid UTF-8, npos when all is.
+std::size_t firstNonUtf8(std::string_view text);
 
 struct Row {
     std::vector<std::string> fields;
@@ -79,6 +83,14 @@ class CsvReader {
         ++line_;
         if (line_ == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
             text.erase(0, 3);  // UTF-8 byte-order mark
+        }
+        if (const std::size_t bad = firstNonUtf8(text); bad != std::string::npos) {
+            // Names go into stores and JSON, which hold UTF-8 text only.
+            char byte[8];
+            std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+            throw BoreholeError(path_, line_,
+                                std::string("is not UTF-8 text (byte ") + byte + " at column " +
+                                    std::to_string(bad + 1) + "): save the file as UTF-8");
         }
         if (!in_.eof()) {
             text.push_back('\n');

@@ -218,7 +218,7 @@ bool isTopsTable(const std::string& path) {
     return headerOf(path).formationTops();
 }
 
-std::vector<WellHead> readWellHeads(const std::string& path, const ReadOptions& options) {
+WellHeadTable readWellHeads(const std::string& path, const ReadOptions& options) {
     CsvReader reader(path);
     const Header header = readHeader(reader, path);
     const int iname = findAny(header, path, {"name", "well"});
@@ -243,11 +243,14 @@ std::vector<WellHead> readWellHeads(const std::string& path, const ReadOptions& 
                                 " (a well-head table has name, x, y, elevation, total_depth, crs)");
     }
     BadRows bad(path, options.skipBadRows);
-    std::vector<WellHead> heads;
+    WellHeadTable table;
+    table.path = path;
+    std::vector<WellHead>& heads = table.heads;
     std::unordered_map<std::string, std::int64_t> seen;
     Row row;
     std::string why;
     while (reader.next(row)) {
+        ++table.rows;
         if (row.fields.size() != header.keys.size()) {
             bad.add(row.line, rowFieldCount(row, header));
             continue;
@@ -295,10 +298,13 @@ std::vector<WellHead> readWellHeads(const std::string& path, const ReadOptions& 
         }
         heads.push_back(std::move(head));
     }
+    bad.record(table.skippedRows, table.notes);
     if (heads.empty()) {
-        throw BoreholeError(path, 0, "no well heads");
+        throw BoreholeError(path, 0,
+                            table.rows == 0 ? std::string("no well heads")
+                                            : "no good well heads: " + bad.summary());
     }
-    return heads;
+    return table;
 }
 
 SampleSet sampleTops(const TopsTable& table, const ReadOptions& options) {

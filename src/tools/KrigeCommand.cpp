@@ -162,8 +162,8 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
             borehole::parseVariogram(c.model, anisotropy);
         }
         if ((!c.property.empty() || !c.wells.empty()) && !wells::isWellStoreLocation(c.samples)) {
-            throw UsageError("--property and --wells choose from a well store; " + c.samples +
-                             " is not one");
+            throw UsageError("--property and --wells choose from a well store; " +
+                             wells::redactedLocation(c.samples) + " is not one");
         }
         if (c.grid.size() != 3) {
             throw UsageError("--grid takes NX,NY,NZ");
@@ -184,7 +184,7 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
                                                : borehole::CoincidentPolicy::Mean;
     const borehole::SampleSet set = readKrigingSamples(c, read);
     if (set.samples.empty()) {
-        throw borehole::BoreholeError(c.samples, 0, "holds no samples");
+        throw borehole::BoreholeError(set.path, 0, "holds no samples");
     }
     borehole::KrigeOptions options;
     borehole::GriddingOptions& g = options.gridding;
@@ -266,7 +266,7 @@ int run(const KrigeCommand& c, const Console& console, std::ostream& out, std::o
         g.grid.first[i] = bounds[2 * i];
         g.grid.last[i] = bounds[2 * i + 1];
         if (c.bounds.empty() && c.grid[i] > 1 && !(bounds[2 * i + 1] > bounds[2 * i])) {
-            throw std::invalid_argument(c.samples + ": the samples do not spread along " +
+            throw std::invalid_argument(set.path + ": the samples do not spread along " +
                                         std::string(1, "xyz"[i]) +
                                         ": give --bounds, or one node along that axis");
         }

@@ -111,7 +111,8 @@ int runImport(const ImportCommand& c, std::ostream& out) {
     options.read.skipBadRows = c.skipBadRows;
     options.striplogName = c.well;
     options.crs = c.crs;
-    if (c.x || c.y || c.elevation || c.totalDepth) {
+    options.striplogTotalDepth = c.totalDepth;
+    if (c.x || c.y || c.elevation) {
         if (!c.x || !c.y || !c.elevation) {
             throw std::invalid_argument(
                 "a striplog's well position takes --x, --y and --elevation together");

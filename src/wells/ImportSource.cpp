@@ -11,9 +11,18 @@
 namespace seisview::wells {
 namespace {
 
+// The shortest text that reads back as the same double.
 std::string shortest(double v) {
+    for (int digits = 6; digits < 17; ++digits) {
+        std::ostringstream s;
+        s.precision(digits);
+        s << v;
+        if (std::stod(s.str()) == v) {
+            return s.str();
+        }
+    }
     std::ostringstream s;
-    s.precision(15);
+    s.precision(17);
     s << v;
     return s.str();
 }
@@ -79,13 +88,14 @@ ImportData fromSamples(const borehole::SampleSet& set, const std::string& path) 
     }
     for (const auto& s : set.samples) {
         const std::string name = s.well >= 0 ? set.wells[static_cast<std::size_t>(s.well)]
-                                             : stem + "@" + shortest(s.x) + "," + shortest(s.y);
+                                             : stem + "@" + shortest(s.x) + "_" + shortest(s.y);
         const auto [it, added] = index.emplace(name, data.wells.size());
         if (added) {
             ImportWell well;
             well.header.name = name;
             well.header.x = s.x;
             well.header.y = s.y;
+            well.positionForNewOnly = true;  // a log's first sample never moves a stored collar
             data.wells.push_back(std::move(well));
         }
         ValueRecord v;
@@ -103,11 +113,13 @@ ImportData fromSamples(const borehole::SampleSet& set, const std::string& path) 
     return data;
 }
 
-ImportData fromHeads(const std::vector<borehole::WellHead>& heads, const std::string& path) {
+ImportData fromHeads(const borehole::WellHeadTable& table) {
     ImportData data;
-    data.source = path;
-    data.rows = heads.size();
-    for (const auto& head : heads) {
+    data.source = table.path;
+    data.rows = table.rows;
+    data.skippedRows = table.skippedRows;
+    data.notes = table.notes;
+    for (const auto& head : table.heads) {
         ImportWell well;
         well.header = {head.name, head.x, head.y, head.elevation, head.crs, head.totalDepth};
         data.wells.push_back(std::move(well));
@@ -129,6 +141,9 @@ ImportData readImportSource(const std::string& path, const SourceOptions& given)
         if (options.striplogWell) {
             position = *options.striplogWell;
         }
+        if (options.striplogTotalDepth) {
+            position.totalDepth = options.striplogTotalDepth;
+        }
         position.name =
             !options.striplogName.empty()
                 ? options.striplogName
@@ -137,7 +152,7 @@ ImportData readImportSource(const std::string& path, const SourceOptions& given)
         data = fromTopsTable(borehole::readStriplog(path, position, options.read),
                              options.striplogWell.has_value(), position.totalDepth);
     } else if (borehole::isWellHeadTable(path)) {
-        data = fromHeads(borehole::readWellHeads(path, options.read), path);
+        data = fromHeads(borehole::readWellHeads(path, options.read));
     } else {
         data = fromSamples(borehole::readSampleCsv(path, options.read), path);
     }

@@ -212,7 +212,11 @@ class PostgresConnection final : public Connection {
                 secrets_.push_back(percentDecoded(raw));
             }
         }
-        conn_ = PQconnectdb(uri.c_str());
+        // A server that does not answer fails in seconds, not the system's TCP minutes; the
+        // connection string's own connect_timeout wins (libpq takes the last value given).
+        const char* keys[] = {"connect_timeout", "dbname", nullptr};
+        const char* values[] = {"10", uri.c_str(), nullptr};
+        conn_ = PQconnectdbParams(keys, values, /*expand_dbname=*/1);
         if (conn_ == nullptr) {
             throw WellStoreError(location_, "cannot connect: out of memory");
         }

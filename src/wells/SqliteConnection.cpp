@@ -57,6 +57,8 @@ class SqliteConnection final : public Connection {
             db_ = nullptr;
             throw WellStoreError(path_, "cannot open: " + message);
         }
+        // Before the first read, so that opening while another process commits waits for it.
+        sqlite3_busy_timeout(db_, kBusyTimeoutMs);
         try {
             // Opening reads nothing: the first statement finds a file that is not a database.
             char* error = nullptr;
@@ -70,7 +72,6 @@ class SqliteConnection final : public Connection {
                 }
                 throw WellStoreError(path_, "cannot read: " + message);
             }
-            sqlite3_busy_timeout(db_, kBusyTimeoutMs);
             execute("PRAGMA foreign_keys = ON");
         } catch (...) {
             sqlite3_close_v2(db_);

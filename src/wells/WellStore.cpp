@@ -73,6 +73,28 @@ bool ordersFormations(double top, const std::optional<double>& base) {
     return base && *base > top;
 }
 
+/// The stratigraphic order of every formation, worked out again over the store's tops.
+void updateStratigraphicOrder(Connection& c) {
+    std::map<std::string, std::vector<double>> depths;
+    std::vector<std::string> names;
+    std::map<std::string, std::int64_t> ids;
+    for (const auto& row : c.query("SELECT id, name FROM formations")) {
+        ids[asText(row[1])] = asInteger(row[0]);
+        names.push_back(asText(row[1]));
+    }
+    for (const auto& row : c.query("SELECT f.name, t.top_depth, t.base_depth FROM tops t"
+                                   " JOIN formations f ON f.id = t.formation_id")) {
+        const double top = asReal(row[1]);
+        if (ordersFormations(top, asOptionalReal(row[2]))) {
+            depths[asText(row[0])].push_back(top);
+        }
+    }
+    std::int64_t order = 0;
+    for (const auto& name : orderedByKey(depths, names)) {
+        c.query("UPDATE formations SET strat_order = $2 WHERE id = $1", {ids.at(name), ++order});
+    }
+}
+
 class Transaction {
   public:
     explicit Transaction(Connection& c) : c_(c) { c_.beginWrite(); }
@@ -250,7 +272,7 @@ ImportReport WellStore::import(const ImportData& data) {
         } else {
             id = asInteger(found[0][0]);
             // Only what this import gives replaces what is stored.
-            if (well.hasPosition) {
+            if (well.hasPosition && !well.positionForNewOnly) {
                 c.query("UPDATE wells SET x = $2, y = $3 WHERE id = $1", {id, h.x, h.y});
             }
             if (h.elevation) {
@@ -294,24 +316,7 @@ ImportReport WellStore::import(const ImportData& data) {
         report.values += well.values.size();
     }
 
-    // The stratigraphic order over everything now stored.
-    std::map<std::string, std::vector<double>> depths;
-    std::vector<std::string> allNames;
-    for (const auto& [name, id] : formationId) {
-        allNames.push_back(name);
-    }
-    for (const auto& row : c.query("SELECT f.name, t.top_depth, t.base_depth FROM tops t"
-                                   " JOIN formations f ON f.id = t.formation_id")) {
-        const double top = asReal(row[1]);
-        if (ordersFormations(top, asOptionalReal(row[2]))) {
-            depths[asText(row[0])].push_back(top);
-        }
-    }
-    std::int64_t order = 0;
-    for (const auto& name : orderedByKey(depths, allNames)) {
-        c.query("UPDATE formations SET strat_order = $2 WHERE id = $1",
-                {formationId.at(name), ++order});
-    }
+    updateStratigraphicOrder(c);
     c.query("UPDATE imports SET wells = $2, tops = $3, well_values = $4 WHERE id = $1",
             {importId, static_cast<std::int64_t>(data.wells.size()),
              static_cast<std::int64_t>(report.tops), static_cast<std::int64_t>(report.values)});
@@ -328,9 +333,14 @@ std::vector<WellSummary> WellStore::wells() const {
         s.header = {asText(row[1]),         asReal(row[2]), asReal(row[3]),
                     asOptionalReal(row[4]), asText(row[5]), asOptionalReal(row[6])};
     }
+    // Three reads: rows of a well another session adds in between are left out, not an error.
     for (const auto& row : c.query("SELECT t.well_id, f.name FROM tops t JOIN formations f"
                                    " ON f.id = t.formation_id ORDER BY t.well_id, t.seq")) {
-        WellSummary& s = byId.at(asInteger(row[0]));
+        const auto it = byId.find(asInteger(row[0]));
+        if (it == byId.end()) {
+            continue;
+        }
+        WellSummary& s = it->second;
         ++s.tops;
         const std::string name = asText(row[1]);
         if (std::find(s.formations.begin(), s.formations.end(), name) == s.formations.end()) {
@@ -339,7 +349,11 @@ std::vector<WellSummary> WellStore::wells() const {
     }
     for (const auto& row : c.query("SELECT well_id, property, count(*) FROM well_values"
                                    " GROUP BY well_id, property")) {
-        WellSummary& s = byId.at(asInteger(row[0]));
+        const auto it = byId.find(asInteger(row[0]));
+        if (it == byId.end()) {
+            continue;
+        }
+        WellSummary& s = it->second;
         s.values += asInteger(row[2]);
         s.properties.push_back(asText(row[1]));
     }

@@ -217,6 +217,31 @@ TEST(Samples, BadRowsNameFileLineAndColumn) {
     EXPECT_EQ(errorOf([&] { sb::readSampleCsv(quote); }).line(), 3);
 }
 
+// Names go into well stores and JSON: text that is not UTF-8 (a Latin-1 export) is refused at
+// its line, the byte named, in every form of file.
+TEST(Samples, TextThatIsNotUtf8IsRefusedAtItsLine) {
+    TempDir dir;
+    const std::string latin1 =
+        write(dir, "latin1.csv", "x,y,z,formation\n1,2,3,sand\n4,5,6,M\xFCller\n");
+    const auto e = errorOf([&] { sb::readSampleCsv(latin1); });
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_TRUE(contains(e.what(), "not UTF-8")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "0xFC")) << e.what();
+    const std::string tops =
+        write(dir, "tops.csv", "name,x,y,altitude,top,base,formation\nB\xE9,1,2,0,0,5,sand\n");
+    EXPECT_EQ(errorOf([&] { sb::readTopsTable(tops); }).line(), 2);
+    // Real UTF-8, a byte-order mark and all, reads.
+    const std::string utf8 =
+        write(dir, "utf8.csv", "\xEF\xBB\xBFx,y,z,formation\n1,2,3,M\xC3\xBCller\n");
+    EXPECT_EQ(sb::readSampleCsv(utf8).formations.at(0).name, "M\xC3\xBCller");
+    // Overlong forms and surrogates are not UTF-8 either.
+    for (const char* bad : {"\xC0\xAF", "\xED\xA0\x80", "\xF5\x80\x80\x80", "\xE2\x82"}) {
+        const std::string path =
+            write(dir, "bad.csv", std::string("x,y,z,formation\n1,2,3,a") + bad + "\n");
+        EXPECT_EQ(errorOf([&] { sb::readSampleCsv(path); }).line(), 2) << bad;
+    }
+}
+
 TEST(Samples, SkipBadRowsCountsThemInANote) {
     TempDir dir;
     const auto path = write(dir, "s.csv",

@@ -111,6 +111,14 @@ TEST(WellsCli, StriplogsWithTheirPositionsGiven) {
     EXPECT_EQ(well["tops"][4]["formation"], "dieter");
     EXPECT_EQ(well["tops"][4]["top"], 130.0);
     EXPECT_EQ(well["tops"][4]["base"], 160.0);  // the total depth
+    // The total depth alone, for a well the store places: the last base follows it.
+    const auto deeper = run({"wells", "import", borehole("gempy_striplog/beta_strip.tops").string(),
+                             store, "--well", "beta", "--total-depth", "175"});
+    ASSERT_TRUE(exitedWith(deeper, 0)) << deeper;
+    ASSERT_TRUE(parseJson(run({"wells", "show", store, "beta", "--json"}).out, well));
+    EXPECT_EQ(well["x"], 10.0);
+    EXPECT_EQ(well["total_depth"], 175.0);
+    EXPECT_EQ(well["tops"][4]["base"], 175.0);
     // No position and no such well in the store: refused, and a store made for it removed.
     const std::string fresh = (dir / "fresh.sqlite").string();
     const auto refused =

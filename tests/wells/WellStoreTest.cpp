@@ -425,6 +425,46 @@ TEST_P(WellStoreTest, ValuesAreStoredDownWellsAndReadAsSamples) {
     EXPECT_EQ(fromStore.formations.size(), fromFile.formations.size());
 }
 
+// A log down a stored well (its samples a little off the collar) adds values; the collar, from
+// the well's head, stays where it is. A new well of the log is placed at its first sample.
+TEST_P(WellStoreTest, ALogNeverMovesAStoredCollar) {
+    SEISVIEW_REQUIRE_SHARED(borehole("gempy_striplog/alpha_strip.tops"));
+    const auto store = open();
+    importGempy(*store);
+    const fs::path log = dir_ / "gamma-ray.csv";
+    writeText(log,
+              "well,x,y,z,gr\nalpha,0.4,-0.3,-10,55\nalpha,0.5,-0.2,-20,61\n"
+              "zeta,30,5,-10,40\n");
+    const auto report = store->import(readImportSource(log.string()));
+    EXPECT_EQ(report.wellsUpdated, 1u);
+    EXPECT_EQ(report.wellsAdded, 1u);
+    const auto alpha = store->well("alpha");
+    EXPECT_EQ(alpha->header.x, 0.0);
+    EXPECT_EQ(alpha->header.y, 0.0);
+    ASSERT_EQ(alpha->values.size(), 2u);
+    EXPECT_EQ(alpha->values[0].x, 0.4);
+    EXPECT_EQ(alpha->tops.size(), 5u);  // the log leaves the tops alone
+    EXPECT_EQ(store->well("zeta")->header.x, 30.0);
+}
+
+// A well-head table's bad rows are refused, or skipped and reported when asked.
+TEST_P(WellStoreTest, WellHeadsWithBadRows) {
+    const fs::path heads = dir_ / "heads.csv";
+    writeText(heads, "name,x,y,elevation\nW1,10,20,5\nW2,east,20,5\nW3,30,40,\n");
+    EXPECT_THROW(readImportSource(heads.string()), borehole::BoreholeError);
+    SourceOptions options;
+    options.read.skipBadRows = true;
+    const auto data = readImportSource(heads.string(), options);
+    EXPECT_EQ(data.rows, 3u);
+    EXPECT_EQ(data.skippedRows, 1u);
+    ASSERT_EQ(data.notes.size(), 1u);
+    EXPECT_TRUE(contains(data.notes[0], "line 3")) << data.notes[0];
+    const auto store = open();
+    store->import(data);
+    EXPECT_EQ(store->wells().size(), 2u);
+    EXPECT_FALSE(store->well("W3")->header.elevation);  // empty: unknown
+}
+
 TEST_P(WellStoreTest, RemovingAWellRemovesItsTopsAndValues) {
     SEISVIEW_REQUIRE_SHARED(borehole("gempy_striplog/alpha_strip.tops"));
     const auto store = open();

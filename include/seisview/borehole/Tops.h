@@ -88,10 +88,18 @@ struct WellHead {
     std::int64_t line = 0;
 };
 
+struct WellHeadTable {
+    std::string path;
+    std::vector<WellHead> heads;
+    std::uint64_t rows = 0;
+    std::uint64_t skippedRows = 0;
+    std::vector<std::string> notes;
+};
+
 /// Reads a well-head table: name (or well), x, y, and optionally elevation (or altitude, kb),
 /// total_depth (or td), crs. Any other column is an error naming it. A name twice is an error
-/// naming both lines.
-std::vector<WellHead> readWellHeads(const std::string& path, const ReadOptions& options = {});
+/// naming both lines. Bad rows as readTopsTable.
+WellHeadTable readWellHeads(const std::string& path, const ReadOptions& options = {});
 
 /// True for a table with name (or well), x and y columns but no z and no top: a well-head table.
 bool isWellHeadTable(const std::string& path);

@@ -89,6 +89,8 @@ struct WellSummary {
 struct ImportWell {
     WellHeader header;
     bool hasPosition = true;  // false: keep the stored x, y, elevation (a striplog's tops)
+    /// The position places a new well but never moves a stored one (a log's first sample).
+    bool positionForNewOnly = false;
     bool replaceTops = false;
     std::vector<TopRecord> tops;
     std::vector<ValueRecord> values;
@@ -174,12 +176,15 @@ class WellStore {
 /// Reads a file in any form the store imports, told apart by its header: a formation-top table,
 /// a striplog of one well (its head from `striplogWell`, or the store when the well is there:
 /// `hasPosition` false), a well-head table, or a samples CSV (x, y, z, value or formation, with
-/// a well column, or grouped into wells by their exact x, y, named `<file stem>@<x>,<y>`).
+/// a well column, or grouped into wells by their exact x, y, named `<file stem>@<x>_<y>`; a
+/// samples file places new wells but never moves stored ones).
 struct SourceOptions {
     borehole::ReadOptions read;  // skipBadRows is honoured; coincident samples are all kept
     std::optional<borehole::WellPosition> striplogWell;
     std::string striplogName;  // the well a striplog belongs to; default: the file's stem
-    std::string crs;           // given to every well the file defines
+    /// A striplog's total depth (the base of its last top) when its position is the store's.
+    std::optional<double> striplogTotalDepth;
+    std::string crs;  // given to every well the file defines
 };
 ImportData readImportSource(const std::string& path, const SourceOptions& options = {});
 
