@@ -300,10 +300,12 @@ int runShow(const ShowCommand& c, std::ostream& out) {
 // In the store's order (wells as imported, tops by depth): the table krige reads gives the same
 // samples as the store itself.
 std::string exportTops(const wells::WellStore& store, const std::vector<std::string>& names,
-                       std::size_t& rows) {
+                       std::size_t& rows, std::vector<std::string>& notes) {
     std::ostringstream csv;
     csv << "name,x,y,altitude,top,base,formation\n";
-    for (const auto& in : store.topsTable(names).intervals) {
+    const borehole::TopsTable table = store.topsTable(names);
+    notes = table.notes;
+    for (const auto& in : table.intervals) {
         csv << csvField(in.well) << "," << exact(in.x) << "," << exact(in.y) << ","
             << exact(in.altitude) << "," << exact(in.top) << ","
             << (in.base ? exact(*in.base) : std::string()) << "," << csvField(in.formation) << "\n";
@@ -359,6 +361,11 @@ std::string exportValues(const wells::WellStore& store, const ExportCommand& c, 
 
 std::string exportHeads(const wells::WellStore& store, const std::vector<std::string>& names,
                         std::size_t& rows) {
+    for (const auto& name : names) {
+        if (!store.well(name)) {
+            throw wells::WellStoreError(store.location(), "no well '" + name + "'");
+        }
+    }
     std::ostringstream csv;
     csv << "name,x,y,elevation,total_depth,crs\n";
     for (const auto& w : store.wells()) {
@@ -378,7 +385,8 @@ std::string exportHeads(const wells::WellStore& store, const std::vector<std::st
 int runExport(const ExportCommand& c, std::ostream& out) {
     const auto store = wells::WellStore::openExisting(c.store);
     std::size_t rows = 0;
-    const std::string text = c.table == "tops"     ? exportTops(*store, c.wells, rows)
+    std::vector<std::string> notes;
+    const std::string text = c.table == "tops"     ? exportTops(*store, c.wells, rows, notes)
                              : c.table == "values" ? exportValues(*store, c, rows)
                                                    : exportHeads(*store, c.wells, rows);
     if (rows == 0) {
@@ -388,6 +396,9 @@ int runExport(const ExportCommand& c, std::ostream& out) {
                                   [&](std::ostream& file) { file << text; });
     out << c.output << ": " << rows << " rows of " << c.table << " from " << store->location()
         << "\n";
+    for (const auto& note : notes) {
+        out << "  note: " << note << "\n";
+    }
     return kSuccess;
 }
 

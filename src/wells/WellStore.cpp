@@ -493,9 +493,15 @@ borehole::TopsTable WellStore::topsTable(const std::vector<std::string>& names) 
         for (const auto& name : noElevation) {
             list += (list.empty() ? "" : ", ") + quoted(name);
         }
-        throw WellStoreError(location(), "no collar elevation for " + list +
-                                             ": their tops cannot be placed in z (import their "
-                                             "heads with an elevation)");
+        // Wells asked for by name must all be there; of the whole store, the others are used.
+        if (!names.empty() || table.intervals.empty()) {
+            throw WellStoreError(location(), "no collar elevation for " + list +
+                                                 ": their tops cannot be placed in z (import "
+                                                 "their heads with an elevation)");
+        }
+        table.notes.push_back(std::to_string(noElevation.size()) +
+                              (noElevation.size() == 1 ? " well" : " wells") +
+                              " without a collar elevation left out: " + list);
     }
     table.rows = table.intervals.size();
     for (const auto& f : formations()) {

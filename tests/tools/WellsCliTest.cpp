@@ -203,6 +203,24 @@ TEST(WellsCli, ExportedTopsImportAndKrigeAsTheSource) {
     }
     EXPECT_TRUE(volumes[0] == volumes[1]) << "the store's kriging differs from the file's";
     EXPECT_TRUE(volumes[2] == volumes[1]) << "the export's kriging differs from the file's";
+    // A well whose tops the store cannot place in z (its head has no elevation) is left out of
+    // the whole store's export, and said so; asked for by name, it is an error.
+    const fs::path heads = dir / "heads.csv";
+    std::ofstream(heads) << "name,x,y,elevation\nNew-1,300000,3930000,\n";
+    ASSERT_TRUE(exitedWith(run({"wells", "import", heads.string(), store}), 0));
+    ASSERT_TRUE(
+        exitedWith(run({"wells", "import", borehole("gempy_striplog/alpha_strip.tops").string(),
+                        store, "--well", "New-1"}),
+                   0));
+    const auto partial = run({"wells", "export", store, "-o", (dir / "tops2.csv").string()});
+    ASSERT_TRUE(exitedWith(partial, 0)) << partial;
+    EXPECT_NE(partial.out.find("721 rows of tops"), std::string::npos) << partial.out;
+    EXPECT_NE(partial.out.find("without a collar elevation left out: 'New-1'"), std::string::npos)
+        << partial.out;
+    const auto named =
+        run({"wells", "export", store, "-o", (dir / "tops3.csv").string(), "--wells", "New-1"});
+    EXPECT_TRUE(exitedWith(named, 1)) << named;
+    EXPECT_FALSE(fs::exists(dir / "tops3.csv"));
     // Only some wells.
     const auto some = run({"krige", store, (dir / "some").string(), "--grid", "6,6,4", "--wells",
                            "KCL12,11,33XX", "--method", "indicator", "--json"});

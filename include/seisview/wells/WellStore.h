@@ -69,7 +69,7 @@ struct ValueRecord {
 
 struct WellRecord {
     WellHeader header;
-    std::vector<TopRecord> tops;      // by depth
+    std::vector<TopRecord> tops;      // from the collar down, as imported
     std::vector<ValueRecord> values;  // by property, then as imported
     std::string source;               // the file last imported into this well
     std::string importedAt;           // when (UTC, ISO 8601)
@@ -153,7 +153,8 @@ class WellStore {
     bool removeWell(const std::string& name);
 
     /// Every top of the chosen wells (all when `names` is empty) as a table to sample, by well
-    /// then depth; wells without an elevation are an error naming them.
+    /// (as imported) then from the collar down. A chosen well without an elevation is an error
+    /// naming it; of the whole store, such wells are left out and named in the table's notes.
     borehole::TopsTable topsTable(const std::vector<std::string>& names = {}) const;
     /// The samples of one property of the chosen wells (all when empty), as readSampleCsv would
     /// give them from a CSV of those rows (formations coded by median z, coincident samples
