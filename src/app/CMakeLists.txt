@@ -4,6 +4,7 @@
 # rendering").
 set(app_headers
   ${PROJECT_SOURCE_DIR}/include/seisview/app/AmplitudeHistogram.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/AxisTicks.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/ColorBarWidget.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/ConvertJob.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/CreateWorkAreaDialog.h
@@ -23,6 +24,7 @@ set(app_headers
 add_library(seisview_app
   ${app_headers}
   AmplitudeHistogram.cpp
+  AxisTicks.cpp
   ColorBarWidget.cpp
   ConvertJob.cpp
   CreateWorkAreaDialog.cpp

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seisview/app/AxisTicks.h"
 #include "seisview/app/WorkAreaText.h"
 
 namespace seisview::app {
@@ -16,21 +17,6 @@ constexpr int kBottomMargin = 40;
 constexpr int kTopMargin = 8;
 constexpr int kRightMargin = 12;
 constexpr int kColorSteps = 1024;
-
-// A tick step of 1, 2 or 5 times a power of ten giving about `wanted` ticks over `span`.
-double niceStep(double span, int wanted) {
-    const double raw = std::abs(span) / std::max(wanted, 1);
-    if (raw <= 0.0) {
-        return 1.0;
-    }
-    const double power = std::pow(10.0, std::floor(std::log10(raw)));
-    for (const double factor : {1.0, 2.0, 5.0}) {
-        if (factor * power >= raw) {
-            return factor * power;
-        }
-    }
-    return 10.0 * power;
-}
 
 }  // namespace
 
@@ -341,7 +327,7 @@ void SliceView2D::paintTo(QPainter& painter, const QRect& area) const {
         };
         const double a = valueAt(first);
         const double b = valueAt(last);
-        const double step = niceStep(b - a, horizontal ? 6 : 8);
+        const double step = niceTickStep(b - a, horizontal ? 6 : 8);
         const double lo = std::min(a, b);
         const double hi = std::max(a, b);
         for (double value = std::ceil(lo / step) * step; value <= hi; value += step) {

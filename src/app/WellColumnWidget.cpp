@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "seisview/app/VariogramPlot.h"
+#include "seisview/app/AxisTicks.h"
 
 namespace seisview::app {
 namespace {

@@ -6,16 +6,15 @@
 #include <QPointF>
 #include <QVector>
 #include <QWidget>
+
 #include <optional>
 #include <vector>
+#include "seisview/app/AxisTicks.h"
 
 #include "seisview/borehole/Variogram.h"
 #include "seisview/borehole/VariogramFit.h"
 
 namespace seisview::app {
-
-/// A tick step of 1, 2 or 5 times a power of ten giving about `wanted` ticks over `span`.
-double niceTickStep(double span, int wanted);
 
 class VariogramPlot : public QWidget {
     Q_OBJECT
