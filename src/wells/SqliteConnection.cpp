@@ -82,7 +82,7 @@ class SqliteConnection final : public Connection {
 
     ~SqliteConnection() override {
         for (auto& entry : statements_) {
-            sqlite3_finalize(entry.second);
+            sqlite3_finalize(entry.second.statement);
         }
         // An open transaction is rolled back by closing.
         sqlite3_close_v2(db_);
@@ -104,7 +104,8 @@ class SqliteConnection final : public Connection {
     }
 
     std::vector<Row> query(const std::string& sql, const std::vector<Value>& params) override {
-        sqlite3_stmt* statement = prepare(sql);
+        const Prepared& prepared = prepare(sql);
+        sqlite3_stmt* statement = prepared.statement;
         // Reset whatever happens: a statement left stepping holds its read lock.
         struct Reset {
             sqlite3_stmt* s;
@@ -113,7 +114,7 @@ class SqliteConnection final : public Connection {
                 sqlite3_clear_bindings(s);
             }
         } reset{statement};
-        bind(statement, sql, params);
+        bind(prepared, sql, params);
 
         std::vector<Row> rows;
         const int columns = sqlite3_column_count(statement);
@@ -171,7 +172,16 @@ class SqliteConnection final : public Connection {
         throw WellStoreError(path_, message + " (in \"" + sqlHead(sql) + "\")");
     }
 
-    sqlite3_stmt* prepare(const std::string& sql) {
+    // A statement with the number each of its placeholders spells: SQLite takes $1 as a named
+    // parameter and numbers names in order of first appearance, so "$2 ... $1" would bind the
+    // first value to $2. Looked up once here (a name lookup walks all the names).
+    struct Prepared {
+        sqlite3_stmt* statement = nullptr;
+        std::vector<std::size_t> numbers;  // of parameter index i + 1
+        std::size_t highest = 0;
+    };
+
+    const Prepared& prepare(const std::string& sql) {
         const auto found = statements_.find(sql);
         if (found != statements_.end()) {
             return found->second;
@@ -185,44 +195,51 @@ class SqliteConnection final : public Connection {
         if (statement == nullptr) {
             fail("no statement to run", sql);
         }
-        for (; tail != nullptr && *tail != '\0'; ++tail) {
-            if (!std::isspace(static_cast<unsigned char>(*tail)) && *tail != ';') {
-                sqlite3_finalize(statement);
-                fail("query runs one statement; use execute for several", sql);
+        Prepared prepared;
+        prepared.statement = statement;
+        try {
+            for (; tail != nullptr && *tail != '\0'; ++tail) {
+                if (!std::isspace(static_cast<unsigned char>(*tail)) && *tail != ';') {
+                    fail("query runs one statement; use execute for several", sql);
+                }
             }
+            const int count = sqlite3_bind_parameter_count(statement);
+            for (int i = 1; i <= count; ++i) {
+                const char* name = sqlite3_bind_parameter_name(statement, i);
+                std::size_t number = 0;
+                const char* end =
+                    name != nullptr ? name + std::char_traits<char>::length(name) : name;
+                if (name == nullptr || name[0] != '$' ||
+                    std::from_chars(name + 1, end, number).ptr != end || number == 0) {
+                    fail(std::string("placeholder ") + (name != nullptr ? name : "?") +
+                             " is not one of $1, $2, ...",
+                         sql);
+                }
+                prepared.numbers.push_back(number);
+                prepared.highest = std::max(prepared.highest, number);
+            }
+        } catch (...) {
+            sqlite3_finalize(statement);
+            throw;
         }
-        statements_.emplace(sql, statement);
-        return statement;
+        return statements_.emplace(sql, std::move(prepared)).first->second;
     }
 
-    // SQLite takes $1 as a named parameter and numbers names in order of first appearance, so
-    // "$2 ... $1" would bind the first value to $2: bind each name by the number it spells.
-    void bind(sqlite3_stmt* statement, const std::string& sql,
+    void bind(const Prepared& prepared, const std::string& sql,
               const std::vector<Value>& params) const {
-        const int count = sqlite3_bind_parameter_count(statement);
-        std::size_t highest = 0;
-        for (int i = 1; i <= count; ++i) {
-            const char* name = sqlite3_bind_parameter_name(statement, i);
-            std::size_t number = 0;
-            const char* end = name != nullptr ? name + std::char_traits<char>::length(name) : name;
-            if (name == nullptr || name[0] != '$' ||
-                std::from_chars(name + 1, end, number).ptr != end || number == 0) {
-                fail(std::string("placeholder ") + (name != nullptr ? name : "?") +
-                         " is not one of $1, $2, ...",
-                     sql);
-            }
-            if (number > params.size()) {
-                fail("placeholder $" + std::to_string(number) + " but " +
-                         std::to_string(params.size()) + " parameters given",
-                     sql);
-            }
-            highest = std::max(highest, number);
-            bindOne(statement, i, params[number - 1], sql);
-        }
-        if (highest != params.size()) {
-            fail(std::to_string(params.size()) + " parameters given for placeholders up to $" +
-                     std::to_string(highest),
+        if (prepared.highest > params.size()) {
+            fail("placeholder $" + std::to_string(prepared.highest) + " but " +
+                     std::to_string(params.size()) + " parameters given",
                  sql);
+        }
+        if (prepared.highest != params.size()) {
+            fail(std::to_string(params.size()) + " parameters given for placeholders up to $" +
+                     std::to_string(prepared.highest),
+                 sql);
+        }
+        for (std::size_t i = 0; i < prepared.numbers.size(); ++i) {
+            bindOne(prepared.statement, static_cast<int>(i + 1), params[prepared.numbers[i] - 1],
+                    sql);
         }
     }
 
@@ -268,7 +285,7 @@ class SqliteConnection final : public Connection {
 
     std::string path_;
     sqlite3* db_ = nullptr;
-    std::unordered_map<std::string, sqlite3_stmt*> statements_;
+    std::unordered_map<std::string, Prepared> statements_;
 };
 
 }  // namespace

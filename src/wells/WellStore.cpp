@@ -95,6 +95,48 @@ void updateStratigraphicOrder(Connection& c) {
     }
 }
 
+// Rows inserted many to a statement: one round trip to a server for hundreds of rows, not one
+// each (85,000 samples took 33 times as long as psql's \copy one by one).
+class RowInserter {
+  public:
+    RowInserter(Connection& c, std::string head, std::size_t columns)
+        : c_(c), head_(std::move(head)), columns_(columns) {}
+    void add(std::vector<Value> row) {
+        for (auto& v : row) {
+            params_.push_back(std::move(v));
+        }
+        if (++rows_ == kRowsPerStatement) {
+            flush();
+        }
+    }
+    void flush() {
+        if (rows_ == 0) {
+            return;
+        }
+        std::string sql = head_ + " VALUES ";
+        std::size_t n = 0;
+        for (std::size_t r = 0; r < rows_; ++r) {
+            sql += r == 0 ? "(" : ", (";
+            for (std::size_t k = 0; k < columns_; ++k) {
+                sql += (k == 0 ? "$" : ", $") + std::to_string(++n);
+            }
+            sql += ")";
+        }
+        c_.query(sql, params_);
+        params_.clear();
+        rows_ = 0;
+    }
+
+  private:
+    // Well under both databases' limits on parameters (SQLite 32766, PostgreSQL 65535).
+    static constexpr std::size_t kRowsPerStatement = 256;
+    Connection& c_;
+    std::string head_;
+    std::size_t columns_;
+    std::vector<Value> params_;
+    std::size_t rows_ = 0;
+};
+
 class Transaction {
   public:
     explicit Transaction(Connection& c) : c_(c) { c_.beginWrite(); }
@@ -289,30 +331,32 @@ ImportReport WellStore::import(const ImportData& data) {
         }
         if (well.replaceTops) {
             c.query("DELETE FROM tops WHERE well_id = $1", {id});
+            RowInserter tops(
+                c, "INSERT INTO tops (well_id, seq, formation_id, top_depth, base_depth)", 5);
             std::int64_t seq = 0;
             for (const auto& top : well.tops) {
-                c.query(
-                    "INSERT INTO tops (well_id, seq, formation_id, top_depth, base_depth)"
-                    " VALUES ($1, $2, $3, $4, $5)",
+                tops.add(
                     {id, ++seq, formationId.at(top.formation), top.top, optionalReal(top.base)});
             }
+            tops.flush();
             report.tops += well.tops.size();
         }
         std::set<std::string> replaced;
         std::map<std::string, std::int64_t> seqOf;
+        RowInserter values(
+            c, "INSERT INTO well_values (well_id, property, seq, x, y, z, value, formation_id)", 8);
         for (const auto& value : well.values) {
             if (replaced.insert(value.property).second) {
+                values.flush();  // rows of this property inserted before are not deleted
                 c.query("DELETE FROM well_values WHERE well_id = $1 AND property = $2",
                         {id, value.property});
             }
             const Value formation =
                 value.formation.empty() ? Value{} : Value{formationId.at(value.formation)};
-            c.query(
-                "INSERT INTO well_values (well_id, property, seq, x, y, z, value, formation_id)"
-                " VALUES ($1, $2, $3, $4, $5, $6, $7, $8)",
-                {id, value.property, ++seqOf[value.property], value.x, value.y, value.z,
-                 value.formation.empty() ? optionalReal(value.value) : Value{}, formation});
+            values.add({id, value.property, ++seqOf[value.property], value.x, value.y, value.z,
+                        value.formation.empty() ? optionalReal(value.value) : Value{}, formation});
         }
+        values.flush();
         report.values += well.values.size();
     }
 
