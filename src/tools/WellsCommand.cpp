@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "Commands.h"
+#include "seisview/borehole/Tops.h"
 #include "seisview/tools/Seis.h"
 #include "seisview/wells/WellStore.h"
 #include "seisview/workarea/AtomicFile.h"
@@ -107,6 +108,17 @@ std::string csvField(const std::string& s) {
 }
 
 int runImport(const ImportCommand& c, std::ostream& out) {
+    if (wells::isWellStoreLocation(c.source)) {
+        throw std::invalid_argument(wells::redactedLocation(c.source) +
+                                    " is a well store, not a file to import: the file comes "
+                                    "first, then the store (seis wells import FILE STORE)");
+    }
+    const bool wellOptions = !c.well.empty() || c.x || c.y || c.elevation || c.totalDepth;
+    if (wellOptions && !borehole::isStriplog(c.source)) {
+        throw std::invalid_argument(c.source +
+                                    ": --well, --x, --y, --elevation and --total-depth are for a "
+                                    "striplog of one well; this file names its wells itself");
+    }
     wells::SourceOptions options;
     options.read.skipBadRows = c.skipBadRows;
     options.striplogName = c.well;

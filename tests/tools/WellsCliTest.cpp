@@ -80,6 +80,16 @@ TEST(WellsCli, ImportsListsAndShowsAnSqliteStore) {
         EXPECT_NE(show.out.find(formation), std::string::npos) << formation;
     }
     EXPECT_NE(show.out.find("108.71"), std::string::npos) << show.out;  // the collar elevation
+    // The store and the file the wrong way round, or a striplog's options on a table: said so.
+    const auto swapped = run({"wells", "import", store, (dir / "other.sqlite").string()});
+    EXPECT_TRUE(exitedWith(swapped, 1)) << swapped;
+    EXPECT_TRUE(containsInsensitive(swapped.err, "is a well store, not a file to import"))
+        << swapped.err;
+    EXPECT_FALSE(fs::exists(dir / "other.sqlite"));
+    const auto misplaced = run({"wells", "import", borehole("subsurface_kim_ready.csv").string(),
+                                store, "--well", "KCL12"});
+    EXPECT_TRUE(exitedWith(misplaced, 1)) << misplaced;
+    EXPECT_TRUE(containsInsensitive(misplaced.err, "for a striplog")) << misplaced.err;
     const auto missing = run({"wells", "show", store, "KCL99"});
     EXPECT_TRUE(exitedWith(missing, 1)) << missing;
     EXPECT_TRUE(containsInsensitive(missing.err, "no well 'KCL99'")) << missing.err;
