@@ -198,7 +198,6 @@ struct WellActors::Impl {
             }
             if (label->size[0] < 0) {
                 label->mapper->GetSize(renderer, label->size);
-
             }
             const double* at = label->collar->GetComputedDoubleDisplayValue(renderer);
 

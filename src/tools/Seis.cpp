@@ -42,7 +42,8 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             err << "seis: " << e.what() << "\n";
         }
         if (parsed.empty()) {
-            err << "usage: seis <synth|scan|headers|convert|krige|wells|info|list|delete|render> ...; "
+            err << "usage: seis <synth|scan|headers|convert|krige|wells|info|list|delete|render> "
+                   "...; "
                    "see seis "
                    "--help\n";
         }
