@@ -43,9 +43,7 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         }
         if (parsed.empty()) {
             err << "usage: seis <synth|scan|headers|convert|krige|wells|info|list|delete|render> "
-                   "...; "
-                   "see seis "
-                   "--help\n";
+                   "...; see seis --help\n";
         }
         for (const CLI::App* command : parsed) {
             err << "usage: see seis " << command->get_name() << " --help\n";
