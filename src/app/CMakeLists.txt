@@ -10,6 +10,7 @@ set(app_headers
   ${PROJECT_SOURCE_DIR}/include/seisview/app/CreateWorkAreaDialog.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/ErrorMessage.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/HeadersPanel.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/JobProgress.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/KrigeDialog.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/MainWindow.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SceneView3D.h

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "seisview/app/ErrorMessage.h"
+#include "seisview/app/JobProgress.h"
 
 namespace seisview::app {
 
@@ -79,15 +80,7 @@ void ConvertJob::start(const QString& source, const QString& target,
     const std::string targetPath = target.toStdString();
     watcher_.setFuture(QtConcurrent::run([this, sourcePath, targetPath, options] {
         ConvertOutcome outcome;
-        const auto report = [this](const workarea::ConvertProgress& p) {
-            QMetaObject::invokeMethod(
-                this,
-                [this, fraction = p.fraction, seconds = p.seconds] {
-                    emit progress(fraction, seconds);
-                },
-                Qt::QueuedConnection);
-            return !cancelRequested_.load();
-        };
+        const auto report = relayProgress(this, &ConvertJob::progress, cancelRequested_);
         try {
             outcome.result = workarea::convertToWorkArea(sourcePath, targetPath, options, report);
         } catch (const workarea::ConversionCancelled&) {

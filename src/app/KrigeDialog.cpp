@@ -29,6 +29,7 @@
 #include <exception>
 
 #include "seisview/app/ErrorMessage.h"
+#include "seisview/app/JobProgress.h"
 #include "seisview/app/VariogramPlot.h"
 #include "seisview/borehole/Tops.h"
 #include "seisview/wells/WellStore.h"
@@ -107,15 +108,7 @@ void KrigeJob::start(borehole::SampleSet samples, const QString& target,
     const std::string targetPath = target.toStdString();
     watcher_.setFuture(QtConcurrent::run([this, set, targetPath, options] {
         KrigeOutcome outcome;
-        const auto report = [this](const borehole::GriddingProgress& p) {
-            QMetaObject::invokeMethod(
-                this,
-                [this, fraction = p.fraction, seconds = p.seconds] {
-                    emit progress(fraction, seconds);
-                },
-                Qt::QueuedConnection);
-            return !cancelRequested_.load();
-        };
+        const auto report = relayProgress(this, &KrigeJob::progress, cancelRequested_);
         try {
             outcome.result = borehole::krigeToWorkArea(*set, targetPath, options, report);
         } catch (const borehole::KrigingCancelled&) {
