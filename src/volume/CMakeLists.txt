@@ -1,5 +1,6 @@
 # volume: in-memory and memory-mapped volumes, and work areas opened for viewing. No VTK, no Qt.
 add_library(seisview_volume
+  Section.cpp
   Volume.cpp
   WorkAreaVolume.cpp)
 add_library(seisview::volume ALIAS seisview_volume)
