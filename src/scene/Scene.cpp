@@ -7,11 +7,11 @@
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkImageData.h>
 #include <vtkImageProperty.h>
-#include <vtkImageSlice.h>
-#include <vtkImageSliceMapper.h>
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "SectionProp.h"
 #include "WellActors.h"
 #include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/scene/VtkBridge.h"
@@ -38,6 +39,9 @@ namespace seisview::scene {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Every region of VTK's 27 cropping regions but the box in the middle (vtkVolumeMapper.h names
+// the subvolume, fences and crosses, not this one).
+constexpr int kCropInvertedSubVolume = 0x7ffffff & ~VTK_CROP_SUBVOLUME;
 
 constexpr SliceAxis kSliceAxes[] = {SliceAxis::InLine, SliceAxis::CrossLine, SliceAxis::TimeSlice};
 
@@ -55,14 +59,25 @@ int worldAxis(SliceAxis axis) {
 }
 
 struct Slice {
-    SliceAxis axis = SliceAxis::InLine;
+    SliceKind kind = SliceKind::Axis;
+    SliceAxis axis = SliceAxis::InLine;  // Axis: its axis and index
     std::int64_t index = 0;
+    SlicePlane plane;            // Plane: a world point and the unit normal
+    std::vector<MapNode> nodes;  // RandomLine
+    volume::Section section;     // what it samples now
     ColorMap colorMap;
-    vtkNew<vtkImageSlice> prop;
-    vtkNew<vtkImageSliceMapper> mapper;
     vtkNew<vtkImageProperty> property;
     vtkSmartPointer<vtkLookupTable> table;
+    std::unique_ptr<SectionProp> drawn;
 };
+
+std::array<double, 3> unit(const std::array<double, 3>& v, const char* what) {
+    const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(length > 0.0) || !std::isfinite(length)) {
+        throw std::invalid_argument(std::string(what) + " must be a non-zero, finite direction");
+    }
+    return {v[0] / length, v[1] / length, v[2] / length};
+}
 
 Scene::ValueStats statsOf(const volume::Volume& volume) {
     Scene::ValueStats stats;
@@ -160,6 +175,9 @@ struct Scene::Impl {
     double interactiveSampleDistanceFactor = 2.0;
     bool interactiveAdaptive = true;
     std::optional<IndexBox> box;
+    bool boxInverted = false;
+    std::vector<ClipPlane> clipPlanes;
+    bool clipSlices = false;
     std::vector<SliceId> boxSlices;
     double azimuthDeg = 45.0;
     double elevationDeg = 30.0;
@@ -172,6 +190,8 @@ struct Scene::Impl {
         return *found->second;
     }
     const Slice& slice(SliceId id) const { return const_cast<Impl*>(this)->slice(id); }
+    const Slice& axisSlice(SliceId id) const;  // throws std::logic_error for another kind
+    SliceId add(std::unique_ptr<Slice> slice);
 
     double smallestSpacing() const {
         const std::array<double, 3> h = frame.dataSpacing();  // the same three for seismic
@@ -370,6 +390,14 @@ struct Scene::Impl {
             if (m == nullptr) {
                 continue;
             }
+            vtkNew<vtkPlaneCollection> planes;
+            for (const ClipPlane& c : clipPlanes) {
+                vtkNew<vtkPlane> plane;  // keeps the side its normal points to, in the world
+                plane->SetOrigin(c.point.data());
+                plane->SetNormal(c.normal.data());
+                planes->AddItem(plane);
+            }
+            m->SetClippingPlanes(clipPlanes.empty() ? nullptr : planes.GetPointer());
             if (!box) {
                 m->CroppingOff();
                 continue;
@@ -382,9 +410,89 @@ struct Scene::Impl {
                                        h[1] * static_cast<double>(box->crosslines[1]),
                                        h[2] * static_cast<double>(box->inlines[0]),
                                        h[2] * static_cast<double>(box->inlines[1]));
-            m->SetCroppingRegionFlagsToSubVolume();
+            if (boxInverted) {
+                m->SetCroppingRegionFlags(kCropInvertedSubVolume);
+            } else {
+                m->SetCroppingRegionFlagsToSubVolume();
+            }
             m->CroppingOn();
         }
+    }
+
+    // The box or the planes changed: the mappers are told, clipped slices sampled again.
+    void clipChanged() {
+        applyBox();
+        if (clipSlices) {
+            for (auto& [id, slice] : slices) {
+                resample(*slice);
+            }
+        }
+    }
+
+    // Whether an index point is kept by the volume box and the clip planes.
+    bool keptByClip(const volume::IndexPoint& p) const {
+        if (box) {
+            constexpr double kSlack = 1e-9;
+            const bool inside = p[0] >= static_cast<double>(box->samples[0]) - kSlack &&
+                                p[0] <= static_cast<double>(box->samples[1]) + kSlack &&
+                                p[1] >= static_cast<double>(box->crosslines[0]) - kSlack &&
+                                p[1] <= static_cast<double>(box->crosslines[1]) + kSlack &&
+                                p[2] >= static_cast<double>(box->inlines[0]) - kSlack &&
+                                p[2] <= static_cast<double>(box->inlines[1]) + kSlack;
+            if (inside == boxInverted) {
+                return false;
+            }
+        }
+        if (clipPlanes.empty()) {
+            return true;
+        }
+        const std::array<double, 3> w = frame.worldOf(p[0], p[1], p[2]);
+        for (const ClipPlane& c : clipPlanes) {
+            const double side = c.normal[0] * (w[0] - c.point[0]) +
+                                c.normal[1] * (w[1] - c.point[1]) +
+                                c.normal[2] * (w[2] - c.point[2]);
+            if (side < 0.0) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    // Samples the slice's section again (after a move, another array shown, a new clip) and
+    // redraws it.
+    void resample(Slice& slice) {
+        const volume::Dims& dims = workArea.volume.dims();
+        switch (slice.kind) {
+            case SliceKind::Axis:
+                slice.section = frame.axisSection(dims, slice.axis, slice.index);
+                break;
+            case SliceKind::Plane:
+                slice.section = volume::planeSection(dims, frame.indexMetric(),
+                                                     frame.indexOf(slice.plane.point),
+                                                     frame.sectionPlaneAxes(slice.plane.normal));
+                break;
+            case SliceKind::RandomLine: {
+                std::vector<volume::IndexPoint> at;
+                for (const MapNode& node : slice.nodes) {
+                    at.push_back(frame.mapIndexOf(node[0], node[1]));
+                }
+                slice.section = volume::randomLineSection(dims, frame.indexMetric(),
+                                                          frame.verticalDataAxis(), at);
+                break;
+            }
+        }
+        std::vector<float> values = volume::sampleSection(shownVolume(), slice.section);
+        if (clipSlices && (box || !clipPlanes.empty())) {
+            for (std::int64_t c = 0; c < slice.section.columnCount(); ++c) {
+                for (std::int64_t r = 0; r < slice.section.rows; ++r) {
+                    if (!keptByClip(slice.section.pointAt(c, static_cast<double>(r)))) {
+                        values[static_cast<std::size_t>(c * slice.section.rows + r)] =
+                            std::numeric_limits<float>::quiet_NaN();
+                    }
+                }
+            }
+        }
+        slice.drawn->show(slice.section, values, frame);
     }
 
     void followSlices() {
@@ -399,7 +507,8 @@ struct Scene::Impl {
             std::vector<std::int64_t> at;
             for (SliceId id : boxSlices) {
                 const auto found = slices.find(id);
-                if (found != slices.end() && found->second->axis == axis) {
+                if (found != slices.end() && found->second->kind == SliceKind::Axis &&
+                    found->second->axis == axis) {
                     at.push_back(found->second->index);
                 }
             }
@@ -410,14 +519,13 @@ struct Scene::Impl {
             *byDataAxis[static_cast<std::size_t>(frame.dataAxis(axis))] = {*lo, *hi};
         }
         box = b;
-        applyBox();
+        clipChanged();
     }
 
     void updateSliceTable(Slice& s) {
         s.table = vtkSmartPointer<vtkLookupTable>::Take(newLookupTable(s.colorMap));
-        if (hasNonFinite()) {
-            s.table->SetNanColor(0.0, 0.0, 0.0, 0.0);  // no estimate there: see through it
-        }
+        // NaN: no estimate, outside the volume or clipped away. See through it.
+        s.table->SetNanColor(0.0, 0.0, 0.0, 0.0);
         s.property->SetLookupTable(s.table);
         s.property->UseLookupTableScalarRangeOn();
     }
@@ -430,14 +538,6 @@ struct Scene::Impl {
                           static_cast<double>(d.inlines - 1));
         return {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
                 std::max(a[1], b[1]), std::min(a[2], b[2]), std::max(a[2], b[2])};
-    }
-
-    // A point on a slice's plane.
-    std::array<double, 3> onSlice(const Slice& slice) const {
-        std::array<double, 3> index{0.0, 0.0, 0.0};
-        index[static_cast<std::size_t>(frame.dataAxis(slice.axis))] =
-            static_cast<double>(slice.index);
-        return frame.worldOf(index[0], index[1], index[2]);
     }
 
     void lookFrom(const std::array<double, 3>& direction, const std::array<double, 3>& up) {
@@ -613,7 +713,7 @@ void Scene::showArray(const std::string& name) {
     }
     const bool codesChanged = wasCategorical != s.categorical();
     for (auto& [id, slice] : s.slices) {
-        slice->mapper->SetInputData(s.image);
+        s.resample(*slice);
         slice->colorMap = codesChanged || s.categorical()
                               ? s.defaultColorMap()
                               : ColorMap{slice->colorMap.stops, s.amplitudes};
@@ -638,36 +738,49 @@ bool Scene::legendVisible() const {
 // --- Slices ---------------------------------------------------------------------------------
 
 SliceId Scene::addSlice(SliceAxis axis, std::int64_t index) {
-    Impl& s = *impl_;
     auto slice = std::make_unique<Slice>();
+    slice->kind = SliceKind::Axis;
     slice->axis = axis;
-    slice->colorMap = s.defaultColorMap();
-    slice->mapper->SetInputData(s.image);
-    slice->mapper->SliceFacesCameraOff();
-    slice->mapper->SliceAtFocalPointOff();
-    slice->mapper->SetOrientation(s.frame.dataAxis(axis));
-    slice->property->SetInterpolationTypeToNearest();  // a sample is a sample: no smoothing
-    slice->property->SetOpacity(1.0);
-    s.updateSliceTable(*slice);
-    slice->prop->SetMapper(slice->mapper);
-    slice->prop->SetProperty(slice->property);
-    slice->prop->SetUserMatrix(s.dataToWorld);
-    const SliceId id = s.nextSlice++;
-    Slice& placed = *slice;
-    s.slices.emplace(id, std::move(slice));
-    s.renderer->AddViewProp(placed.prop);
-    setSliceIndex(id, index);
-    return id;
+    slice->index = std::clamp<std::int64_t>(index, 0, impl_->frame.count(axis) - 1);
+    return impl_->add(std::move(slice));
 }
 
 SliceId Scene::addSliceAt(SliceAxis axis, double surveyValue) {
     return addSlice(axis, std::llround(impl_->frame.indexOf(axis, surveyValue)));
 }
 
+SliceId Scene::addPlane(const SlicePlane& plane) {
+    auto slice = std::make_unique<Slice>();
+    slice->kind = SliceKind::Plane;
+    slice->plane = {plane.point, unit(plane.normal, "a plane's normal")};
+    return impl_->add(std::move(slice));
+}
+
+SliceId Scene::addRandomLine(const std::vector<MapNode>& nodes) {
+    if (nodes.empty()) {
+        throw std::invalid_argument("a random line needs at least one node");
+    }
+    auto slice = std::make_unique<Slice>();
+    slice->kind = SliceKind::RandomLine;
+    slice->nodes = nodes;
+    return impl_->add(std::move(slice));
+}
+
+SliceId Scene::Impl::add(std::unique_ptr<Slice> slice) {
+    slice->colorMap = defaultColorMap();
+    slice->property->SetInterpolationTypeToNearest();  // a sample is a sample: no smoothing
+    slice->property->SetOpacity(1.0);
+    updateSliceTable(*slice);
+    slice->drawn = std::make_unique<SectionProp>(renderer, slice->property);
+    resample(*slice);
+    const SliceId id = nextSlice++;
+    slices.emplace(id, std::move(slice));
+    return id;
+}
+
 void Scene::removeSlice(SliceId id) {
     Impl& s = *impl_;
-    Slice& slice = s.slice(id);
-    s.renderer->RemoveViewProp(slice.prop);
+    (void)s.slice(id);  // throws for an unknown slice
     s.slices.erase(id);
     for (auto& p : s.primary) {
         if (p == id) {
@@ -692,7 +805,7 @@ std::vector<SliceId> Scene::slices() const {
 std::vector<SliceId> Scene::slices(SliceAxis axis) const {
     std::vector<SliceId> ids;
     for (const auto& [id, slice] : impl_->slices) {
-        if (slice->axis == axis) {
+        if (slice->kind == SliceKind::Axis && slice->axis == axis) {
             ids.push_back(id);
         }
     }
@@ -707,23 +820,38 @@ bool Scene::hasSlice(SliceId id) const {
     return impl_->slices.count(id) != 0;
 }
 
+SliceKind Scene::sliceKind(SliceId id) const {
+    return impl_->slice(id).kind;
+}
+
+const Slice& Scene::Impl::axisSlice(SliceId id) const {
+    const Slice& s = slice(id);
+    if (s.kind != SliceKind::Axis) {
+        throw std::logic_error("slice " + std::to_string(id) + " is not an axis slice");
+    }
+    return s;
+}
+
 SliceAxis Scene::sliceAxis(SliceId id) const {
-    return impl_->slice(id).axis;
+    return impl_->axisSlice(id).axis;
 }
 std::int64_t Scene::sliceIndex(SliceId id) const {
-    return impl_->slice(id).index;
+    return impl_->axisSlice(id).index;
 }
 double Scene::slicePosition(SliceId id) const {
-    const Slice& slice = impl_->slice(id);
+    const Slice& slice = impl_->axisSlice(id);
     return impl_->frame.surveyValueOf(slice.axis, static_cast<double>(slice.index));
 }
 
 void Scene::setSliceIndex(SliceId id, std::int64_t index) {
     Impl& s = *impl_;
-    Slice& slice = s.slice(id);
-    const std::int64_t count = s.frame.count(slice.axis);
-    slice.index = std::clamp<std::int64_t>(index, 0, count - 1);
-    slice.mapper->SetSliceNumber(static_cast<int>(slice.index));
+    Slice& slice = const_cast<Slice&>(s.axisSlice(id));
+    const std::int64_t clamped = std::clamp<std::int64_t>(index, 0, s.frame.count(slice.axis) - 1);
+    if (clamped == slice.index && !slice.section.empty()) {
+        return;
+    }
+    slice.index = clamped;
+    s.resample(slice);
     if (std::find(s.boxSlices.begin(), s.boxSlices.end(), id) != s.boxSlices.end()) {
         s.followSlices();
     }
@@ -734,23 +862,111 @@ void Scene::setSlicePosition(SliceId id, double surveyValue) {
     setSliceIndex(id, std::llround(impl_->frame.indexOf(axis, surveyValue)));
 }
 
+SlicePlane Scene::slicePlane(SliceId id) const {
+    const Impl& s = *impl_;
+    const Slice& slice = s.slice(id);
+    switch (slice.kind) {
+        case SliceKind::Plane:
+            return slice.plane;
+        case SliceKind::Axis: {
+            std::array<double, 3> index{0.0, 0.0, 0.0};
+            index[static_cast<std::size_t>(s.frame.dataAxis(slice.axis))] =
+                static_cast<double>(slice.index);
+            return {s.frame.worldOf(index[0], index[1], index[2]), sliceNormal(id)};
+        }
+        case SliceKind::RandomLine:
+            break;
+    }
+    throw std::logic_error("slice " + std::to_string(id) + " is a random line, not a plane");
+}
+
+void Scene::setSlicePlane(SliceId id, const SlicePlane& plane) {
+    Impl& s = *impl_;
+    Slice& slice = s.slice(id);
+    if (slice.kind != SliceKind::Plane) {
+        throw std::logic_error("slice " + std::to_string(id) + " is not an oblique plane");
+    }
+    slice.plane = {plane.point, unit(plane.normal, "a plane's normal")};
+    s.resample(slice);
+}
+
+const std::vector<MapNode>& Scene::randomLineNodes(SliceId id) const {
+    const Slice& slice = impl_->slice(id);
+    if (slice.kind != SliceKind::RandomLine) {
+        throw std::logic_error("slice " + std::to_string(id) + " is not a random line");
+    }
+    return slice.nodes;
+}
+
+void Scene::setRandomLineNodes(SliceId id, const std::vector<MapNode>& nodes) {
+    Impl& s = *impl_;
+    Slice& slice = s.slice(id);
+    if (slice.kind != SliceKind::RandomLine) {
+        throw std::logic_error("slice " + std::to_string(id) + " is not a random line");
+    }
+    if (nodes.empty()) {
+        throw std::invalid_argument("a random line needs at least one node");
+    }
+    slice.nodes = nodes;
+    s.resample(slice);
+}
+
+const volume::Section& Scene::sliceSection(SliceId id) const {
+    return impl_->slice(id).section;
+}
+
 void Scene::moveSliceToWorldPoint(SliceId id, const std::array<double, 3>& world) {
-    const std::array<double, 3> index = impl_->frame.indexOf(world);
-    setSliceIndex(
-        id, std::llround(index[static_cast<std::size_t>(impl_->frame.dataAxis(sliceAxis(id)))]));
+    Impl& s = *impl_;
+    Slice& slice = s.slice(id);
+    if (slice.kind == SliceKind::Axis) {
+        const std::array<double, 3> index = s.frame.indexOf(world);
+        setSliceIndex(id,
+                      std::llround(index[static_cast<std::size_t>(s.frame.dataAxis(slice.axis))]));
+    } else if (slice.kind == SliceKind::Plane) {
+        // Along the normal, onto the point.
+        const std::array<double, 3>& n = slice.plane.normal;
+        std::array<double, 3>& p = slice.plane.point;
+        const double along =
+            n[0] * (world[0] - p[0]) + n[1] * (world[1] - p[1]) + n[2] * (world[2] - p[2]);
+        setSlicePlane(id, {{p[0] + along * n[0], p[1] + along * n[1], p[2] + along * n[2]}, n});
+    }
+    // A random line is moved by its nodes.
 }
 
 std::array<double, 3> Scene::sliceNormal(SliceId id) const {
-    std::array<double, 3> n{0.0, 0.0, 0.0};
-    n[static_cast<std::size_t>(worldAxis(sliceAxis(id)))] = 1.0;
-    return n;
+    const Impl& s = *impl_;
+    const Slice& slice = s.slice(id);
+    switch (slice.kind) {
+        case SliceKind::Axis: {
+            std::array<double, 3> n{0.0, 0.0, 0.0};
+            n[static_cast<std::size_t>(worldAxis(slice.axis))] = 1.0;
+            return n;
+        }
+        case SliceKind::Plane:
+            return slice.plane.normal;
+        case SliceKind::RandomLine:
+            break;
+    }
+    // A random line's first segment, horizontal.
+    if (slice.nodes.size() < 2) {
+        return {1.0, 0.0, 0.0};
+    }
+    const auto a = s.frame.mapIndexOf(slice.nodes[0][0], slice.nodes[0][1]);
+    const auto b = s.frame.mapIndexOf(slice.nodes[1][0], slice.nodes[1][1]);
+    const auto wa = s.frame.worldOf(a[0], a[1], a[2]);
+    const auto wb = s.frame.worldOf(b[0], b[1], b[2]);
+    const double dx = wb[0] - wa[0];
+    const double dy = wb[1] - wa[1];
+    const double length = std::hypot(dx, dy);
+    return length > 0.0 ? std::array<double, 3>{-dy / length, dx / length, 0.0}
+                        : std::array<double, 3>{1.0, 0.0, 0.0};
 }
 
 void Scene::setSliceVisible(SliceId id, bool visible) {
-    impl_->slice(id).prop->SetVisibility(visible ? 1 : 0);
+    impl_->slice(id).drawn->setVisible(visible);
 }
 bool Scene::sliceVisible(SliceId id) const {
-    return impl_->slice(id).prop->GetVisibility() != 0;
+    return impl_->slice(id).drawn->visible();
 }
 void Scene::setSliceOpacity(SliceId id, double opacity) {
     impl_->slice(id).property->SetOpacity(std::clamp(opacity, 0.0, 1.0));
@@ -767,11 +983,11 @@ ColorMap Scene::sliceColorMap(SliceId id) const {
     return impl_->slice(id).colorMap;
 }
 vtkProp3D* Scene::sliceProp(SliceId id) const {
-    return impl_->slice(id).prop;
+    return impl_->slice(id).drawn->prop();
 }
 std::optional<SliceId> Scene::sliceOfProp(const vtkProp* prop) const {
     for (const auto& [id, slice] : impl_->slices) {
-        if (static_cast<const vtkProp*>(slice->prop.GetPointer()) == prop) {
+        if (slice->drawn->owns(prop)) {
             return id;
         }
     }
@@ -870,10 +1086,41 @@ void Scene::setVolumeBox(const std::optional<IndexBox>& box) {
     } else {
         s.box.reset();
     }
-    s.applyBox();
+    s.clipChanged();
 }
 std::optional<IndexBox> Scene::volumeBox() const {
     return impl_->box;
+}
+void Scene::setVolumeBoxInverted(bool inverted) {
+    impl_->boxInverted = inverted;
+    impl_->clipChanged();
+}
+bool Scene::volumeBoxInverted() const {
+    return impl_->boxInverted;
+}
+void Scene::setClipPlanes(const std::vector<ClipPlane>& planes) {
+    std::vector<ClipPlane> kept;
+    for (const ClipPlane& plane : planes) {
+        kept.push_back({plane.point, unit(plane.normal, "a clip plane's normal")});
+    }
+    impl_->clipPlanes = std::move(kept);
+    impl_->clipChanged();
+}
+const std::vector<ClipPlane>& Scene::clipPlanes() const {
+    return impl_->clipPlanes;
+}
+void Scene::setSlicesClipped(bool clipped) {
+    Impl& s = *impl_;
+    if (clipped == s.clipSlices) {
+        return;
+    }
+    s.clipSlices = clipped;
+    for (auto& [id, slice] : s.slices) {
+        s.resample(*slice);
+    }
+}
+bool Scene::slicesClipped() const {
+    return impl_->clipSlices;
 }
 void Scene::setVolumeBoxBetweenSlices(const std::vector<SliceId>& slices) {
     for (SliceId id : slices) {
@@ -1030,39 +1277,22 @@ std::optional<ScenePick> Scene::pick(double displayX, double displayY) const {
         a[c] = nearPoint[c] / nearPoint[3];
         b[c] = farPoint[c] / farPoint[3];
     }
-    const std::array<double, 6> bounds = s.worldBounds();
     std::optional<ScenePick> best;
     double bestT = std::numeric_limits<double>::infinity();
     for (const auto& [id, slice] : s.slices) {
-        if (slice->prop->GetVisibility() == 0) {
+        if (!slice->drawn->visible()) {
             continue;
         }
-        const int axis = worldAxis(slice->axis);
-        const std::array<double, 3> on = s.onSlice(*slice);
-        const double denominator = b[axis] - a[axis];
-        if (denominator == 0.0) {
+        const auto hit = slice->drawn->intersect(a, b);
+        if (!hit || hit->t >= bestT) {
             continue;
         }
-        const double t = (on[axis] - a[axis]) / denominator;
-        if (!(t >= 0.0 && t <= 1.0) || t >= bestT) {
-            continue;
-        }
-        std::array<double, 3> hit{};
-        bool inside = true;
-        for (int c = 0; c < 3; ++c) {
-            hit[c] = c == axis ? on[c] : a[c] + t * (b[c] - a[c]);
-            inside = inside && (c == axis || (hit[c] >= bounds[2 * c] - 1e-9 &&
-                                              hit[c] <= bounds[2 * c + 1] + 1e-9));
-        }
-        if (!inside) {
-            continue;
-        }
-        const auto point = surveyPointAt(hit);
+        const auto point = surveyPointAt(hit->world);
         if (!point) {
             continue;
         }
-        bestT = t;
-        best = ScenePick{id, hit, *point};
+        bestT = hit->t;
+        best = ScenePick{id, hit->world, *point};
     }
     return best;
 }

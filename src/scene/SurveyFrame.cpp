@@ -274,3 +274,82 @@ std::array<double, 16> SurveyFrame::dataToWorld() const {
 }
 
 }  // namespace seisview::scene
+
+namespace seisview::scene {
+
+namespace {
+
+// The world displacement of one index step along data axis `a`.
+std::array<double, 3> indexStep(const SurveyFrame& frame, int a) {
+    std::array<double, 3> unit{0.0, 0.0, 0.0};
+    unit[static_cast<std::size_t>(a)] = 1.0;
+    const auto p = frame.worldOf(unit[0], unit[1], unit[2]);
+    const auto o = frame.worldOf(0.0, 0.0, 0.0);
+    return {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
+}
+
+double dot3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+}  // namespace
+
+std::array<double, 3> SurveyFrame::metricDirectionOf(
+    const std::array<double, 3>& worldDirection) const {
+    const std::array<double, 3> h = indexMetric();
+    std::array<double, 3> m{};
+    for (int a = 0; a < 3; ++a) {
+        const auto i = static_cast<std::size_t>(a);
+        m[i] = dot3(worldDirection, indexStep(*this, a)) / h[i];
+    }
+    return m;
+}
+
+std::array<double, 3> SurveyFrame::worldDirectionOf(
+    const std::array<double, 3>& metricDirection) const {
+    const std::array<double, 3> h = indexMetric();
+    std::array<double, 3> w{0.0, 0.0, 0.0};
+    for (int a = 0; a < 3; ++a) {
+        const auto i = static_cast<std::size_t>(a);
+        const auto step = indexStep(*this, a);
+        for (std::size_t k = 0; k < 3; ++k) {
+            w[k] += metricDirection[i] * step[k] / h[i];
+        }
+    }
+    return w;
+}
+
+volume::Section SurveyFrame::axisSection(const volume::Dims& dims, SliceAxis axis,
+                                         std::int64_t index) const {
+    const int fixed = dataAxis(axis);
+    int across = 0;
+    int down = 0;
+    bool downReversed = false;
+    if (axis == SliceAxis::TimeSlice) {
+        across = dataAxis(SliceAxis::InLine);
+        down = dataAxis(SliceAxis::CrossLine);
+        downReversed = indexStep(*this, down)[1] > 0.0;  // rows down the map: -Y
+    } else {
+        across = dataAxis(axis == SliceAxis::InLine ? SliceAxis::CrossLine : SliceAxis::InLine);
+        down = verticalDataAxis();
+        downReversed = indexStep(*this, down)[2] > 0.0;  // rows down the world: -Z
+    }
+    return volume::axisSection(dims, indexMetric(), fixed, index, across, down, downReversed);
+}
+
+volume::PlaneAxes SurveyFrame::sectionPlaneAxes(const std::array<double, 3>& worldNormal) const {
+    return volume::planeAxes(metricDirectionOf(worldNormal), metricDirectionOf({0.0, 0.0, -1.0}),
+                             metricDirectionOf({0.0, -1.0, 0.0}),
+                             metricDirectionOf({1.0, 0.0, 0.0}));
+}
+
+volume::IndexPoint SurveyFrame::mapIndexOf(double inlineValue, double crosslineValue) const {
+    volume::IndexPoint p{0.0, 0.0, 0.0};
+    p[static_cast<std::size_t>(dataAxis(SliceAxis::InLine))] =
+        indexOf(SliceAxis::InLine, inlineValue);
+    p[static_cast<std::size_t>(dataAxis(SliceAxis::CrossLine))] =
+        indexOf(SliceAxis::CrossLine, crosslineValue);
+    return p;
+}
+
+}  // namespace seisview::scene

@@ -88,10 +88,13 @@ void writeFailure(const std::string& name, const render::Image& actual,
     }
 }
 
+std::string goldenPath(const std::string& name) {
+    return (std::filesystem::path(SEISVIEW_SCENE_GOLDEN) / (name + ".png")).string();
+}
+
 ::testing::AssertionResult matchesGolden(const render::Image& image, const std::string& name,
                                          double tolerance) {
-    const std::filesystem::path golden =
-        std::filesystem::path(SEISVIEW_SCENE_GOLDEN) / (name + ".png");
+    const std::filesystem::path golden = goldenPath(name);
     const char* update = std::getenv("SEISVIEW_UPDATE_GOLDEN");
     if (update != nullptr && std::string(update) == "1") {
         scene::writePng(image, golden.string());
@@ -124,8 +127,7 @@ void writeFailure(const std::string& name, const render::Image& actual,
 }
 
 bool differsFromGolden(const render::Image& image, const std::string& name, double tolerance) {
-    const std::filesystem::path golden =
-        std::filesystem::path(SEISVIEW_SCENE_GOLDEN) / (name + ".png");
+    const std::filesystem::path golden = goldenPath(name);
     const render::Image expected = scene::readPng(golden.string());
     const render::Image rounded = asPng(image);
     return render::compareImages(rounded, expected).maxDifference > tolerance + 1e-6;

@@ -42,6 +42,9 @@ std::filesystem::path testOutputFolder();
 ::testing::AssertionResult matchesGolden(const render::Image& image, const std::string& name,
                                          double tolerance = 2.0);
 
+/// The file of golden image NAME (tests/scene/golden/NAME.png).
+std::string goldenPath(const std::string& name);
+
 /// Whether the image differs from the golden by more than `tolerance` (never rewrites it): to show
 /// that the comparison catches a given mistake.
 bool differsFromGolden(const render::Image& image, const std::string& name, double tolerance = 2.0);

@@ -41,6 +41,28 @@ std::optional<RendererKind> rendererFromName(const std::string& name);
 /// A slice, valid until removed. Ids are never reused within a scene.
 using SliceId = int;
 
+/// What a slice cuts through the volume: an axis slice (an InLine, CrossLine or TimeSlice at an
+/// index), an oblique plane, or a random line (vertical panels through map nodes). Every kind is
+/// sampled by volume::Section's one sampler and drawn the same way.
+enum class SliceKind { Axis, Plane, RandomLine };
+
+/// A plane in the world: a point on it and its unit normal.
+struct SlicePlane {
+    std::array<double, 3> point{};
+    std::array<double, 3> normal{0.0, 0.0, 1.0};
+};
+
+/// A map position along the InLine and CrossLine axes: inline and crossline numbers, or a kriged
+/// grid's x and y.
+using MapNode = std::array<double, 2>;
+
+/// A plane that clips the volume rendering (and, if asked, the slices): it keeps the points p of
+/// the world with dot(normal, p - point) >= 0, as a vtkPlane does as a mapper's clipping plane.
+struct ClipPlane {
+    std::array<double, 3> point{};
+    std::array<double, 3> normal{0.0, 0.0, 1.0};
+};
+
 /// Inclusive index ranges of the part of the volume that is rendered, fastest axis first whatever
 /// the fields' names: for a kriged work area `samples` is x, `crosslines` y and `inlines` z.
 struct IndexBox {
@@ -140,6 +162,15 @@ class Scene {
     SliceId addSlice(SliceAxis axis, std::int64_t index);
     /// Adds a slice at a line number, time or grid coordinate (the nearest position).
     SliceId addSliceAt(SliceAxis axis, double surveyValue);
+    /// Adds an oblique plane (world coordinates; any orientation, sampled trilinearly): drawn
+    /// where it cuts the volume, nothing where it misses it. Throws std::invalid_argument for a
+    /// zero normal.
+    SliceId addPlane(const SlicePlane& plane);
+    /// Adds a random line through map nodes (a vertical section between two of them): traces no
+    /// further apart than a bin, through every node, every sample of the vertical axis. Nodes
+    /// outside the survey are drawn see-through there. Throws std::invalid_argument without
+    /// nodes.
+    SliceId addRandomLine(const std::vector<MapNode>& nodes);
     void removeSlice(SliceId id);
     std::vector<SliceId> slices() const;
     std::vector<SliceId> slices(SliceAxis axis) const;
@@ -147,14 +178,28 @@ class Scene {
     std::optional<SliceId> primarySlice(SliceAxis axis) const;
     bool hasSlice(SliceId id) const;
 
+    SliceKind sliceKind(SliceId id) const;
+    // Axis slices only (std::logic_error for another kind).
     SliceAxis sliceAxis(SliceId id) const;
     std::int64_t sliceIndex(SliceId id) const;
     double slicePosition(SliceId id) const;                 // line number, ms or x, y, z
     void setSliceIndex(SliceId id, std::int64_t index);     // clamped into the volume
     void setSlicePosition(SliceId id, double surveyValue);  // nearest position
-    /// Moves the slice to the position nearest to a world point (dragging).
+    /// An axis slice's or an oblique plane's plane in the world (std::logic_error for a random
+    /// line); setSlicePlane moves and turns an oblique one.
+    SlicePlane slicePlane(SliceId id) const;
+    void setSlicePlane(SliceId id, const SlicePlane& plane);
+    /// A random line's nodes (std::logic_error for another kind).
+    const std::vector<MapNode>& randomLineNodes(SliceId id) const;
+    void setRandomLineNodes(SliceId id, const std::vector<MapNode>& nodes);
+    /// What the slice samples now, column after column as the 2-D view shows it (axis slices:
+    /// SurveyFrame::axisSection): the same section the 2-D view and extraction take.
+    const volume::Section& sliceSection(SliceId id) const;
+    /// Moves the slice to the position nearest to a world point (dragging): an axis slice along
+    /// its axis, a plane along its normal; a random line stays.
     void moveSliceToWorldPoint(SliceId id, const std::array<double, 3>& world);
-    /// The slice's normal in the world (unit), for dragging along it.
+    /// The slice's normal in the world (unit), for dragging along it (a random line: its first
+    /// segment's, horizontal).
     std::array<double, 3> sliceNormal(SliceId id) const;
 
     void setSliceVisible(SliceId id, bool visible);
@@ -163,7 +208,8 @@ class Scene {
     double sliceOpacity(SliceId id) const;
     void setSliceColorMap(SliceId id, const ColorMap& map);
     ColorMap sliceColorMap(SliceId id) const;
-    /// The slice's prop (a vtkImageSlice), e.g. for a picker's pick list.
+    /// The slice's prop (a vtkImageSlice; a random line's first panel), e.g. for a picker's pick
+    /// list; null for a plane that misses the volume.
     vtkProp3D* sliceProp(SliceId id) const;
     std::optional<SliceId> sliceOfProp(const vtkProp* prop) const;
 
@@ -207,6 +253,18 @@ class Scene {
     /// Renders only this part of the volume (cropping planes); nullopt: the whole volume.
     void setVolumeBox(const std::optional<IndexBox>& box);
     std::optional<IndexBox> volumeBox() const;
+    /// Renders what lies outside the volume box instead of inside it (VTK's inverted
+    /// sub-volume cropping), in every renderer alike.
+    void setVolumeBoxInverted(bool inverted);
+    bool volumeBoxInverted() const;
+    /// Planes that clip the volume in every renderer alike (the mappers' clipping planes),
+    /// keeping what both they and the box keep. Throws std::invalid_argument for a zero normal.
+    void setClipPlanes(const std::vector<ClipPlane>& planes);
+    const std::vector<ClipPlane>& clipPlanes() const;
+    /// Whether the slices are clipped by the box and the planes too (see-through where clipped
+    /// away). Off by default.
+    void setSlicesClipped(bool clipped);
+    bool slicesClipped() const;
     /// Renders only the box between the given slices, and keeps following them as they move: on
     /// each axis with two or more of them, from the lowest to the highest; other axes whole.
     void setVolumeBoxBetweenSlices(const std::vector<SliceId>& slices);

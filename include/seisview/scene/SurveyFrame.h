@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <string>
 
+#include "seisview/volume/Section.h"
 #include "seisview/workarea/Manifest.h"
 
 namespace seisview::scene {
@@ -90,6 +91,29 @@ struct SurveyFrame {
     /// permutation of the axes) and a translation, so that distances are the same in the data and
     /// in the world, which VTK's mappers need for their sample and unit distances.
     std::array<double, 16> dataToWorld() const;
+
+    // --- Sections (volume/Section.h) in this frame's world -----------------------------------
+    /// The length of one index step along each index axis in world units (dataSpacing()): the
+    /// metric that makes sections' distances and planes world ones.
+    volume::IndexMetric indexMetric() const { return dataSpacing(); }
+    /// An axis slice as the scene and the 2-D view show it: an InLine's columns along the
+    /// crosslines, a CrossLine's along the inlines, rows down the vertical axis from its top (time
+    /// down; a kriged grid's z from its highest node); a TimeSlice (kriged: horizontal) as a map,
+    /// columns along the inlines (x), rows from the highest crossline (y) down. Throws
+    /// volume::VolumeError for an index outside the volume.
+    volume::Section axisSection(const volume::Dims& dims, SliceAxis axis, std::int64_t index) const;
+    /// The in-plane directions (index metric space) of a plane with this world normal, as the
+    /// 2-D view shows it: rows down the screen along the world's down (or, for a horizontal
+    /// plane, along -Y, a map), columns along +X where they can be.
+    volume::PlaneAxes sectionPlaneAxes(const std::array<double, 3>& worldNormal) const;
+    /// A direction in the world as one in index metric space, and back.
+    std::array<double, 3> metricDirectionOf(const std::array<double, 3>& worldDirection) const;
+    std::array<double, 3> worldDirectionOf(const std::array<double, 3>& metricDirection) const;
+    /// The index point of a map position given along the InLine and CrossLine axes (line numbers,
+    /// or a kriged grid's x and y); its vertical coordinate 0.
+    volume::IndexPoint mapIndexOf(double inlineValue, double crosslineValue) const;
+    /// The index axis that points down the screen in vertical sections (seismic 0, kriged 2).
+    int verticalDataAxis() const { return dataAxis(SliceAxis::TimeSlice); }
 };
 
 }  // namespace seisview::scene
