@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "CacheFile.h"
+#include "ClipIntervals.h"
 #include "EmptySpace.h"
 #include "RayRun.h"
 
@@ -588,8 +589,6 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const float threshold = static_cast<float>(options.terminationOpacity);
     const int blockSize = g.block;
 
-    const IndexBox box = renderedBox(dims, options.crop);  // where the rays run
-
     // What the batched run needs about the volume; each ray adds its start and step.
     const bool fastRun =
         codes != nullptr && detail::fitsFastRun(dims.samples, dims.crosslines, dims.inlines);
@@ -616,12 +615,6 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                                            runTemplate.transparentLow, runTemplate.transparentSpan);
     }
 
-    double perSpacing[3];
-    for (int a = 0; a < 3; ++a) {
-        perSpacing[a] = 1.0 / placement_.spacing[a];
-    }
-    const bool boxEmpty =
-        !(box.lo[0] <= box.hi[0] && box.lo[1] <= box.hi[1] && box.lo[2] <= box.hi[2]);
     // The block of a clamped position: a shift for the usual power-of-two block sizes, where a
     // 64-bit division would cost a sparse frame's rays several of them each.
     int blockShift = -1;
@@ -634,50 +627,22 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
         const auto voxel = static_cast<std::int64_t>(clamped);
         return blockShift >= 0 ? voxel >> blockShift : voxel / blockSize;
     };
-    const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {
-        ++r.rays;
-        if (boxEmpty) {
-            return;
-        }
-        // The ray in index space, and where it enters and leaves the box (a slab test through
-        // the inverse directions, which the block stepping below needs as well).
-        double o[3];
-        double d[3];
-        double inverse[3];
-        double entry = 0.0;
-        double exit = limit;
-        for (int a = 0; a < 3; ++a) {
-            o[a] = (ray.origin[a] - placement_.origin[a]) * perSpacing[a];
-            d[a] = ray.direction[a] * perSpacing[a];
-            if (d[a] == 0.0) {
-                inverse[a] = std::numeric_limits<double>::infinity();
-                if (!(o[a] >= box.lo[a] && o[a] <= box.hi[a])) {
-                    return;
-                }
-                continue;
-            }
-            inverse[a] = 1.0 / d[a];
-            const double t0 = (box.lo[a] - o[a]) * inverse[a];
-            const double t1 = (box.hi[a] - o[a]) * inverse[a];
-            entry = std::max(entry, std::min(t0, t1));
-            exit = std::min(exit, std::max(t0, t1));
-        }
-        if (!(exit > entry)) {
-            return;
-        }
-        ++r.raysHit;
+    const IndexBox volumeBox = renderedBox(dims, std::nullopt);
+    // One kept interval [entry, exit] of a ray (o, d, inverse: the ray in index space),
+    // composited into `color`; true where the ray reached the termination opacity in it.
+    const auto walk = [&](const double* o, const double* d, const double* inverse, double entry,
+                          double exit, RenderReport& r, float* color) {
         // Segments of dt from the entry, each sampled at its middle; the last one may be shorter.
         const double span = exit - entry;
         const auto whole = static_cast<std::int64_t>(std::floor(span / dt));
         const double rest = span - static_cast<double>(whole) * dt;
         const std::int64_t total = whole + (rest > 1e-9 * dt ? 1 : 0);
-        float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
         const auto sampleAt = [&](std::int64_t k) {
             return k < whole ? entry + (static_cast<double>(k) + 0.5) * dt
                              : entry + static_cast<double>(whole) * dt + 0.5 * rest;
         };
-        // Samples keep their places from the box's entry; those outside the visible box are
-        // not looked at.
+        // Samples keep their places from the interval's entry; those outside the visible box
+        // are not looked at.
         double visibleEntry = entry;
         double visibleExit = exit;
         for (int a = 0; a < 3; ++a) {
@@ -693,7 +658,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             visibleExit = std::min(visibleExit, std::max(t0, t1));
         }
         if (!anyVisible || !(visibleExit > visibleEntry)) {
-            return;
+            return false;
         }
         const double perSample = 1.0 / dt;
         // The index of the first sample at or past ray parameter t.
@@ -918,8 +883,28 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 }
             }
         }
-        if (color[3] >= threshold && k < stop) {
-            ++r.raysEndedEarly;
+        return color[3] >= threshold && k < stop;
+    };
+    const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {
+        ++r.rays;
+        // Where the clip keeps the ray: entry and exit distances, no copy of the volume.
+        const detail::IndexRay index = detail::indexRay(ray, placement_);
+        const detail::KeptIntervals kept =
+            detail::clipIntervals(ray, index, volumeBox, options.crop, options.cropInverted,
+                                  options.clipPlanes, 0.0, limit);
+        if (kept.count == 0) {
+            return;
+        }
+        ++r.raysHit;
+        float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        for (int i = 0; i < kept.count; ++i) {
+            // Front to back; opaque after the first interval, the second one is hidden.
+            if ((i > 0 && color[3] >= threshold) ||
+                walk(index.o, index.d, index.inverse, kept.interval[i].entry, kept.interval[i].exit,
+                     r, color)) {
+                ++r.raysEndedEarly;
+                break;
+            }
         }
         for (int c = 0; c < 4; ++c) {
             out[c] = color[c];

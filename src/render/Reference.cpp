@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "ClipIntervals.h"
+
 namespace seisview::render {
 namespace {
 
@@ -109,7 +111,7 @@ Image renderReference(const volume::Volume& volume, const Placement& placement,
     const double step = options.stepVoxels * smallest;
     const unsigned threads =
         std::max(1u, options.threads != 0 ? options.threads : std::thread::hardware_concurrency());
-    const IndexBox box = renderedBox(volume.dims(), options.crop);
+    const IndexBox box = renderedBox(volume.dims(), std::nullopt);
     std::atomic<int> nextRow{0};
     std::vector<RenderReport> reports(threads);
     const auto work = [&](unsigned worker) {
@@ -119,17 +121,15 @@ Image renderReference(const volume::Volume& volume, const Placement& placement,
             for (int column = 0; column < width; ++column) {
                 ++r.rays;
                 const Ray ray = rays.ray(column, row);
-                double entry;
-                double exit;
-                if (!intersectBox(ray, placement, box, entry, exit)) {
-                    continue;
-                }
-                entry = std::max(entry, 0.0);  // a camera inside the volume starts at its eye
-                if (depth != nullptr) {
-                    exit = std::min(
-                        exit, depth->distance[static_cast<std::size_t>(row) * width + column]);
-                }
-                if (!(exit > entry)) {
+                // From the eye (a camera inside the volume) to the depth image's distance.
+                const double limit =
+                    depth != nullptr
+                        ? depth->distance[static_cast<std::size_t>(row) * width + column]
+                        : std::numeric_limits<double>::infinity();
+                const detail::KeptIntervals kept =
+                    detail::clipIntervals(ray, placement, box, options.crop, options.cropInverted,
+                                          options.clipPlanes, 0.0, limit);
+                if (kept.count == 0) {
                     continue;
                 }
                 ++r.raysHit;
@@ -137,33 +137,39 @@ Image renderReference(const volume::Volume& volume, const Placement& placement,
                 double green = 0.0;
                 double blue = 0.0;
                 double alpha = 0.0;
-                // Segments of `step` (the last one shorter), each sampled at its middle.
-                const auto segments = static_cast<std::int64_t>(std::ceil((exit - entry) / step));
-                for (std::int64_t s = 0; s < segments; ++s) {
-                    const double t0 = entry + static_cast<double>(s) * step;
-                    const double length = std::min(step, exit - t0);
-                    const double t = t0 + 0.5 * length;
-                    const Vec3 world = ray.origin + ray.direction * t;
-                    const Vec3 index{(world.x - placement.origin.x) / placement.spacing.x,
-                                     (world.y - placement.origin.y) / placement.spacing.y,
-                                     (world.z - placement.origin.z) / placement.spacing.z};
-                    const double value = trilinear(volume, index);
-                    ++r.samples;
-                    if (std::isnan(value)) {
-                        ++r.nonFiniteSamples;
-                        continue;
+                // Front to back through each kept interval; a gap between two adds nothing.
+                for (int i = 0; i < kept.count; ++i) {
+                    const double entry = kept.interval[i].entry;
+                    const double exit = kept.interval[i].exit;
+                    // Segments of `step` (the last one shorter), each sampled at its middle.
+                    const auto segments =
+                        static_cast<std::int64_t>(std::ceil((exit - entry) / step));
+                    for (std::int64_t s = 0; s < segments; ++s) {
+                        const double t0 = entry + static_cast<double>(s) * step;
+                        const double length = std::min(step, exit - t0);
+                        const double t = t0 + 0.5 * length;
+                        const Vec3 world = ray.origin + ray.direction * t;
+                        const Vec3 index{(world.x - placement.origin.x) / placement.spacing.x,
+                                         (world.y - placement.origin.y) / placement.spacing.y,
+                                         (world.z - placement.origin.z) / placement.spacing.z};
+                        const double value = trilinear(volume, index);
+                        ++r.samples;
+                        if (std::isnan(value)) {
+                            ++r.nonFiniteSamples;
+                            continue;
+                        }
+                        const double a = correctedOpacity(transfer.opacity.evaluate(value), length,
+                                                          transfer.unitDistance);
+                        if (a <= 0.0) {
+                            continue;
+                        }
+                        const Rgb c = transfer.color.evaluate(value);
+                        const double weight = (1.0 - alpha) * a;
+                        red += weight * c.r;
+                        green += weight * c.g;
+                        blue += weight * c.b;
+                        alpha += weight;
                     }
-                    const double a = correctedOpacity(transfer.opacity.evaluate(value), length,
-                                                      transfer.unitDistance);
-                    if (a <= 0.0) {
-                        continue;
-                    }
-                    const Rgb c = transfer.color.evaluate(value);
-                    const double weight = (1.0 - alpha) * a;
-                    red += weight * c.r;
-                    green += weight * c.g;
-                    blue += weight * c.b;
-                    alpha += weight;
                 }
                 float* p = image.pixel(column, row);
                 p[0] = static_cast<float>(red);

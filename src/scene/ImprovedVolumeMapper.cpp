@@ -9,6 +9,8 @@
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkRayCastImageDisplayHelper.h>
 #include <vtkRenderWindow.h>
@@ -26,6 +28,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "seisview/render/RayCaster.h"
 #include "seisview/scene/VtkBridge.h"
@@ -35,6 +38,35 @@ namespace seisview::scene {
 vtkStandardNewMacro(ImprovedVolumeMapper);
 
 namespace {
+
+// The cropping region flags that keep every region but the central one: the sub-volume kept
+// outside (0x7ffdfff). VTK names VTK_CROP_SUBVOLUME but not its inverse.
+constexpr int kCropInvertedSubVolume = 0x7ffffff & ~VTK_CROP_SUBVOLUME;
+
+// A vtkPlane clipping plane (world coordinates; VTK's mappers keep the side its normal points
+// to) as the ray caster's: in the placed frame, p = R^T (world - t), the world first mirrored
+// across X = 0 where the view is.
+render::ClipPlane clipPlaneOf(vtkPlane* plane, const PlacedView& view) {
+    double normal[3];
+    double origin[3];
+    plane->GetNormal(normal);
+    plane->GetOrigin(origin);
+    if (view.mirrored) {
+        normal[0] = -normal[0];
+        origin[0] = -origin[0];
+    }
+    const auto& R = view.rotation;  // row-major
+    render::ClipPlane clip;
+    render::Vec3 point;
+    for (int c = 0; c < 3; ++c) {
+        clip.normal[c] = R[c] * normal[0] + R[3 + c] * normal[1] + R[6 + c] * normal[2];
+        point[c] = R[c] * (origin[0] - view.translation[0]) +
+                   R[3 + c] * (origin[1] - view.translation[1]) +
+                   R[6 + c] * (origin[2] - view.translation[2]);
+    }
+    clip.offset = render::dot(clip.normal, point);
+    return clip;
+}
 
 bool samePlacement(const render::Placement& a, const render::Placement& b) {
     for (int c = 0; c < 3; ++c) {
@@ -174,8 +206,9 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         const volume::Dims dims = SyncSource();
         vtkImageData* input = vtkImageData::SafeDownCast(GetInput());
 
-        // The part to render: VTK's sub-volume cropping, planes in the image data's coordinates,
-        // handed to the ray caster as a box of index coordinates (no copy).
+        // The part to render: VTK's sub-volume cropping, kept inside or outside, planes in the
+        // image data's coordinates, handed to the ray caster as a box of index coordinates (no
+        // copy).
         double origin[3];
         double spacing[3];
         input->GetOrigin(origin);
@@ -183,24 +216,32 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         int extent[6];
         input->GetExtent(extent);
         std::optional<render::IndexBox> crop;
+        bool cropInverted = false;
         if (GetCropping()) {
-            if (GetCroppingRegionFlags() != VTK_CROP_SUBVOLUME) {
-                throw std::invalid_argument("only sub-volume cropping is supported");
+            const int flags = GetCroppingRegionFlags();
+            if (flags != VTK_CROP_SUBVOLUME && flags != kCropInvertedSubVolume) {
+                throw std::invalid_argument(
+                    "only sub-volume cropping (the sub-volume kept or removed) is supported");
             }
+            cropInverted = flags == kCropInvertedSubVolume;
             const double* planes = GetCroppingRegionPlanes();
             const std::int64_t n[3] = {dims.samples, dims.crosslines, dims.inlines};
             render::IndexBox box;
+            bool empty = false;
             for (int a = 0; a < 3; ++a) {
                 const double lo = (planes[2 * a] - origin[a]) / spacing[a] - extent[2 * a];
                 const double hi = (planes[2 * a + 1] - origin[a]) / spacing[a] - extent[2 * a];
                 box.lo[a] = std::max(0.0, std::min(lo, hi));
                 box.hi[a] = std::min(static_cast<double>(n[a] - 1), std::max(lo, hi));
-                if (box.lo[a] > box.hi[a]) {
-                    lastImage_ = render::Image();
-                    return;  // the cropping region is empty: nothing to draw
-                }
+                empty = empty || box.lo[a] > box.hi[a];
             }
-            crop = box;
+            if (empty && !cropInverted) {
+                lastImage_ = render::Image();
+                return;  // the cropping region is empty: nothing to draw
+            }
+            if (!empty) {
+                crop = box;  // an empty one kept outside removes nothing
+            }
         }
 
         // Where it sits, and the camera in the frame where it is axis-aligned.
@@ -211,6 +252,14 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         const render::Camera worldCamera = cameraOf(camera);
         const PlacedView view = placedView(prop->GetMatrix(), firstPoint, spacing, worldCamera);
         SyncCaster(view.placement);
+        std::vector<render::ClipPlane> clipPlanes;
+        if (vtkPlaneCollection* planes = GetClippingPlanes()) {
+            vtkCollectionSimpleIterator cookie;
+            planes->InitTraversal(cookie);
+            while (vtkPlane* plane = planes->GetNextPlane(cookie)) {
+                clipPlanes.push_back(clipPlaneOf(plane, view));
+            }
+        }
 
         vtkVolumeProperty* property = prop->GetProperty();
         if (property != in.property || property->GetMTime() != in.propertyTime ||
@@ -253,6 +302,8 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         render::RenderOptions options;
         options.sampleDistance = SampleDistance;
         options.crop = crop;
+        options.cropInverted = cropInverted && crop.has_value();
+        options.clipPlanes = std::move(clipPlanes);
         const double allocated = prop->GetAllocatedRenderTime();
         lastInteractive_ = allocated < InteractiveTimeThreshold;
         if (lastInteractive_ && InteractiveAdaptive) {

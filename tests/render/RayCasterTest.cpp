@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <random>
+#include <vector>
 
 namespace seisview::render {
 namespace {
@@ -514,6 +516,184 @@ TEST(RayCaster, CroppingRendersOnlyTheBoxLikeACopyOfIt) {
     const Image nothing = whole.render(camera, transfer, 16, 16, options);
     for (float v : nothing.rgba) {
         ASSERT_EQ(v, 0.0f);
+    }
+}
+
+// The clips the tests below render: a box kept inside and outside, one and two planes, and a
+// box kept outside with a plane, on the 48 x 40 x 32 test volume.
+struct NamedClip {
+    const char* name;
+    std::optional<IndexBox> crop;
+    bool inverted = false;
+    std::vector<ClipPlane> planes;
+
+    RenderOptions applied(RenderOptions options) const {
+        options.crop = crop;
+        options.cropInverted = inverted;
+        options.clipPlanes = planes;
+        return options;
+    }
+    ReferenceOptions applied(ReferenceOptions options) const {
+        options.crop = crop;
+        options.cropInverted = inverted;
+        options.clipPlanes = planes;
+        return options;
+    }
+};
+
+std::vector<NamedClip> testClips(const IndexBox& box = {{10.0, 6.0, 4.0}, {36.0, 30.0, 26.0}}) {
+    const ClipPlane oblique{normalized(Vec3{1.0, -0.7, 0.4}), 8.0};
+    const ClipPlane across{{0.0, 0.0, -1.0}, -20.5};  // z <= 20.5
+    return {{"box", box, false, {}},
+            {"inverted box", box, true, {}},
+            {"one plane", std::nullopt, false, {oblique}},
+            {"two planes", std::nullopt, false, {oblique, across}},
+            {"inverted box and a plane", box, true, {across}}};
+}
+
+TEST(RayCaster, ClipsLikeTheReference) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    const Camera camera = obliqueCamera(dims);
+    RayCaster caster(volume, {});
+    RenderOptions options;
+    options.sampleDistance = 0.25;
+    const Image whole = caster.render(camera, transfer, 64, 64, options);
+    for (const NamedClip& clip : testClips()) {
+        SCOPED_TRACE(clip.name);
+        RenderReport report;
+        const Image image =
+            caster.render(camera, transfer, 64, 64, clip.applied(options), nullptr, &report);
+        const Image reference =
+            renderReference(volume, {}, camera, transfer, 64, 64, clip.applied(ReferenceOptions{}));
+        // The tolerances of the unclipped comparison (AgreesWithTheReference).
+        const ImageError error = compareImages(image, reference);
+        EXPECT_LT(error.rmse, 1.0);
+        EXPECT_LT(error.maxDifference, 8.0);
+        EXPECT_GT(report.raysHit, 0u);
+        EXPECT_GT(compareImages(image, whole).rmse, 3.0);  // it did clip
+    }
+    // A plane that keeps the whole volume changes nothing; one that keeps none of it draws
+    // nothing and no ray hits.
+    NamedClip none{"keeps all", std::nullopt, false, {{{0.0, 1.0, 0.0}, -0.5}}};
+    EXPECT_EQ(caster.render(camera, transfer, 64, 64, none.applied(options)).rgba, whole.rgba);
+    NamedClip all{"keeps nothing", std::nullopt, false, {{{0.0, 1.0, 0.0}, 39.5}}};
+    RenderReport report;
+    const Image nothing =
+        caster.render(camera, transfer, 64, 64, all.applied(options), nullptr, &report);
+    EXPECT_EQ(report.raysHit, 0u);
+    for (float v : nothing.rgba) {
+        ASSERT_EQ(v, 0.0f);
+    }
+    // A box kept outside that holds the whole volume leaves nothing; one outside it, everything.
+    NamedClip around{"around", IndexBox{{-1.0, -1.0, -1.0}, {50.0, 50.0, 50.0}}, true, {}};
+    EXPECT_EQ(caster.render(camera, transfer, 16, 16, around.applied(options)).rgba,
+              std::vector<float>(16 * 16 * 4, 0.0f));
+    NamedClip beside{"beside", IndexBox{{60.0, 0.0, 0.0}, {70.0, 10.0, 10.0}}, true, {}};
+    EXPECT_EQ(caster.render(camera, transfer, 64, 64, beside.applied(options)).rgba, whole.rgba);
+}
+
+TEST(RayCaster, EmptySpaceSkippingAndEarlyTerminationWorkInsideAClip) {
+    const volume::Dims dims{48, 40, 32};
+    const auto spot = brightSpotVolume(dims);
+    TransferFunction sparse = seismicTransfer();
+    sparse.opacity = {};
+    sparse.opacity.addPoint(1.2, 0.0);
+    sparse.opacity.addPoint(1.6, 0.8);
+    RayCaster caster(spot, {});
+    Camera behind = obliqueCamera(dims);
+    behind.position = behind.focalPoint * 2.0 - behind.position;
+    // A box through the bright spot (around 28.8, 16, 16), which then shows inside it and on
+    // both sides outside it.
+    for (const NamedClip& clip : testClips({{26.0, 10.0, 8.0}, {33.0, 24.0, 26.0}})) {
+        for (int block : {4, 8}) {
+            for (const Camera& camera : {obliqueCamera(dims), behind}) {
+                SCOPED_TRACE(::testing::Message() << clip.name << ", block " << block);
+                RenderOptions skip;
+                skip.blockSize = block;
+                RenderOptions every = skip;
+                every.emptySpaceSkipping = false;
+                RenderReport skipped;
+                RenderReport full;
+                const Image a =
+                    caster.render(camera, sparse, 48, 48, clip.applied(skip), nullptr, &skipped);
+                const Image b =
+                    caster.render(camera, sparse, 48, 48, clip.applied(every), nullptr, &full);
+                EXPECT_EQ(a.rgba, b.rgba);  // bit for bit, as without a clip
+                EXPECT_GT(skipped.blocksLeapt, 0u);
+                EXPECT_LT(skipped.samples, full.samples);
+            }
+        }
+    }
+    // An opaque function ends rays at the threshold inside the clip as well, and in the part
+    // before an inverted box (the part after it is not walked).
+    const auto volume = seismicVolume(dims);
+    TransferFunction dense = seismicTransfer();
+    dense.opacity = {};
+    dense.opacity.addPoint(-2.0, 0.9);
+    dense.opacity.addPoint(2.0, 0.9);
+    RayCaster opaque(volume, {});
+    for (const NamedClip& clip : testClips()) {
+        SCOPED_TRACE(clip.name);
+        RenderOptions early;
+        RenderOptions never;
+        never.terminationOpacity = 2.0;
+        RenderReport stopped;
+        RenderReport all;
+        const Image a = opaque.render(obliqueCamera(dims), dense, 32, 32, clip.applied(early),
+                                      nullptr, &stopped);
+        const Image b =
+            opaque.render(obliqueCamera(dims), dense, 32, 32, clip.applied(never), nullptr, &all);
+        EXPECT_GT(stopped.raysEndedEarly, 0u);
+        EXPECT_EQ(all.raysEndedEarly, 0u);
+        EXPECT_LT(stopped.samples, all.samples / 2);
+        EXPECT_LT(compareImages(a, b).maxDifference, 0.01 * 255 + 1e-3);
+    }
+}
+
+TEST(RayCaster, APlaneThroughHalfTheVolumeEqualsTheCropOfThatHalf) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    // Placed away from the origin with uneven spacing: the planes are in world coordinates.
+    const Placement placement{{100.0, -50.0, 7.0}, {2.0, 1.5, 0.5}};
+    Camera camera = obliqueCamera(dims);
+    const auto toWorld = [&](const Vec3& index) {
+        return Vec3{placement.origin.x + index.x * placement.spacing.x,
+                    placement.origin.y + index.y * placement.spacing.y,
+                    placement.origin.z + index.z * placement.spacing.z};
+    };
+    camera.position = toWorld(camera.position);
+    camera.focalPoint = toWorld(camera.focalPoint);
+    RayCaster caster(volume, placement);
+    const struct {
+        ClipPlane plane;
+        IndexBox half;
+    } cases[] = {
+        // x <= 100 + 2 * 23.5: samples 0 .. 23.5.
+        {{{-1.0, 0.0, 0.0}, -147.0}, {{0.0, 0.0, 0.0}, {23.5, 39.0, 31.0}}},
+        // z >= 7 + 0.5 * 15: inlines 15 .. 31.
+        {{{0.0, 0.0, 2.0}, 29.0}, {{0.0, 0.0, 15.0}, {47.0, 39.0, 31.0}}},
+    };
+    for (const auto& c : cases) {
+        for (Quantization q : {Quantization::Float, Quantization::Bits16}) {
+            SCOPED_TRACE(quantizationName(q));
+            RenderOptions options;
+            options.quantization = q;
+            RenderOptions byPlane = options;
+            byPlane.clipPlanes = {c.plane};
+            RenderOptions byBox = options;
+            byBox.crop = c.half;
+            const Image plane = caster.render(camera, transfer, 48, 48, byPlane);
+            const Image box = caster.render(camera, transfer, 48, 48, byBox);
+            // The same rays and samples; the entries come from different arithmetic.
+            const ImageError error = compareImages(plane, box);
+            EXPECT_LT(error.rmse, 0.05);
+            EXPECT_LE(error.maxDifference, 1.0);
+            EXPECT_GT(compareImages(plane, caster.render(camera, transfer, 48, 48, options)).rmse,
+                      3.0);
+        }
     }
 }
 

@@ -123,6 +123,47 @@ TEST(Reference, CameraInsideTheVolumeStartsAtTheEye) {
     EXPECT_NEAR(image.pixel(0, 0)[3], 1.0 - std::pow(0.95, 10.0), 1e-6);
 }
 
+TEST(Reference, ClipsKeepTheirPartOfTheRayAndTheGapAddsNothing) {
+    // Along x through a constant slab of voxel points 0..40, placed with spacing 2 (so world x
+    // is twice the index; the ray enters at t = 10): opacity depends only on the length kept.
+    const volume::Dims dims{41, 5, 5};
+    const auto volume = constantVolume(dims, 1.0f);
+    const double alpha = 0.1;
+    const TransferFunction transfer = constantTransfer(alpha, 1.0);
+    const Placement placement{{0.0, 0.0, 0.0}, {2.0, 1.0, 1.0}};
+    const Camera camera = alongX(dims);
+    const auto opacityOf = [&](const ReferenceOptions& options, RenderReport* report = nullptr) {
+        return renderReference(volume, placement, camera, transfer, 1, 1, options, nullptr, report)
+            .pixel(0, 0)[3];
+    };
+    const auto expected = [&](double length) { return 1.0 - std::pow(1.0 - alpha, length); };
+    EXPECT_NEAR(opacityOf({}), expected(80.0), 1e-6);
+    // Kept outside the samples 10..20: 20 + 40 world units, walked as two intervals.
+    ReferenceOptions inverted;
+    inverted.crop = IndexBox{{10.0, 0.0, 0.0}, {20.0, 4.0, 4.0}};
+    inverted.cropInverted = true;
+    RenderReport report;
+    EXPECT_NEAR(opacityOf(inverted, &report), expected(60.0), 1e-6);
+    EXPECT_EQ(report.samples, (20u + 40u) * 16u);  // steps of 1/16 world unit
+    // A plane keeping world x >= 30 (index 15), with a normal of any length; then also a tilted
+    // one keeping x <= 70, crossing the ray there.
+    ReferenceOptions planes;
+    planes.clipPlanes = {{{3.0, 0.0, 0.0}, 90.0}};
+    EXPECT_NEAR(opacityOf(planes), expected(50.0), 1e-6);
+    const Vec3 tilted = normalized(Vec3{-1.0, 0.6, -0.3});
+    const Vec3 onRay{70.0, camera.position.y, camera.position.z};
+    planes.clipPlanes.push_back({tilted, dot(tilted, onRay)});
+    EXPECT_NEAR(opacityOf(planes), expected(40.0), 1e-6);
+    // Both: the inverted box cuts 30..40 out of 30..70.
+    planes.crop = inverted.crop;
+    planes.cropInverted = true;
+    EXPECT_NEAR(opacityOf(planes), expected(30.0), 1e-6);
+    // Removing everything: nothing drawn, no ray hits.
+    planes.clipPlanes = {{{1.0, 0.0, 0.0}, 81.0}};
+    EXPECT_EQ(opacityOf(planes, &report), 0.0f);
+    EXPECT_EQ(report.raysHit, 0u);
+}
+
 TEST(Reference, NonFiniteSamplesAreTransparentAndCounted) {
     const volume::Dims dims{21, 3, 3};
     std::vector<float> samples(dims.count(), 1.0f);

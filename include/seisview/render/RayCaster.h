@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "seisview/render/QuantizedVolume.h"
 #include "seisview/render/Reference.h"
@@ -30,6 +31,14 @@ struct RenderOptions {
     /// Renders only the part of the volume inside this box (VTK's sub-volume cropping): rays
     /// start and end on its faces. No copy, no new quantisation or min-max grid.
     std::optional<IndexBox> crop;
+    /// Keeps the part of the volume outside `crop` instead (VTK's cropping region flags
+    /// 0x7ffdfff: every region but the centre): a ray crossing the box is walked before it and
+    /// after it, the gap adding nothing.
+    bool cropInverted = false;
+    /// Keeps only what lies on the kept side of every plane (see ClipPlane), as VTK's mappers do
+    /// their clipping planes. Like the crop, each ray's entry and exit move: the empty-space
+    /// skipping and early termination work inside the clip as without it.
+    std::vector<ClipPlane> clipPlanes;
 };
 
 /// Fixed-point trilinear weights: 16 fraction bits, w0 + w1 = 2^16 exactly.

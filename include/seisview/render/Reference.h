@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "seisview/render/Camera.h"
 #include "seisview/render/Image.h"
@@ -27,10 +28,23 @@ struct IndexBox {
     Vec3 hi;
 };
 
+/// A clipping plane: keeps the points p with dot(normal, p) >= offset, p in the renderer's world
+/// (the placement's coordinates, origin + index * spacing). The normal need not be of unit length.
+/// VTK's volume mappers keep the side of a clipping vtkPlane (origin o, normal n) that its normal
+/// points to, dot(n, p - o) >= 0 (vtkFixedPointVolumeRayCastMapper's
+/// ClipRayAgainstClippingPlanes; the GPU mapper discards dot(n, o - p) > 0): {n, dot(n, o)}, with
+/// n and o taken into the placement's coordinates (ImprovedVolumeMapper does that).
+struct ClipPlane {
+    Vec3 normal;
+    double offset = 0.0;
+};
+
 struct ReferenceOptions {
-    double stepVoxels = 1.0 / 16.0;  // in units of the smallest spacing
-    unsigned threads = 0;            // 0: one per core
-    std::optional<IndexBox> crop;    // as RenderOptions::crop
+    double stepVoxels = 1.0 / 16.0;     // in units of the smallest spacing
+    unsigned threads = 0;               // 0: one per core
+    std::optional<IndexBox> crop;       // as RenderOptions::crop
+    bool cropInverted = false;          // as RenderOptions::cropInverted
+    std::vector<ClipPlane> clipPlanes;  // as RenderOptions::clipPlanes
 };
 
 /// What a render did, so that a benchmark shows where the time goes.

@@ -2,7 +2,9 @@
 // seisview's ray caster as a VTK volume mapper, interchangeable with
 // vtkFixedPointVolumeRayCastMapper and vtkGPUVolumeRayCastMapper: it takes the vtkVolumeProperty's
 // RGB transfer function, scalar opacity and unit distance, the prop's matrix, cropping (the
-// sub-volume region), and the renderer's allocated time (interactive frames are coarser). It
+// sub-volume region, or with the region flags 0x7ffdfff everything outside it), the clipping
+// planes (vtkPlanes in world coordinates, each keeping the side its normal points to, as VTK's
+// mappers do), and the renderer's allocated time (interactive frames are coarser). It
 // renders the active camera with render::RayCaster, ends rays at the opaque geometry already in
 // the depth buffer, and draws the image through vtkRayCastImageDisplayHelper.
 //
