@@ -6,6 +6,7 @@ add_executable(scene_tests
   SceneRenderTest.cpp
   SceneTest.cpp
   SceneTestSupport.cpp
+  SectionSceneTest.cpp
   WellSceneTest.cpp)
 set_target_properties(scene_tests PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(scene_tests PRIVATE seisview::offscreen seisview::scene seisview::workarea
