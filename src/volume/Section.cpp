@@ -308,9 +308,46 @@ std::vector<float> sampleSection(const Volume& volume, const Section& section) {
     }
     values.reserve(static_cast<std::size_t>(section.columnCount()) *
                    static_cast<std::size_t>(section.rows));
+    // Rows one index step apart along one axis: a column that starts on a voxel and stays inside
+    // is the voxels themselves (axis slices, random lines through traces), read directly.
+    int stepAxis = -1;
+    for (int a = 0; a < 3; ++a) {
+        const double d = section.down[static_cast<std::size_t>(a)];
+        if (d == 1.0 || d == -1.0) {
+            stepAxis = stepAxis == -1 ? a : 3;
+        } else if (d != 0.0) {
+            stepAxis = 3;
+        }
+    }
+    const auto n = sizes(volume.dims());
+    const float* data = volume.data();
     for (std::int64_t c = 0; c < section.columnCount(); ++c) {
+        const IndexPoint& start = section.columns[static_cast<std::size_t>(c)];
+        bool onVoxels = stepAxis >= 0 && stepAxis < 3;
+        std::int64_t at[3] = {0, 0, 0};
+        for (std::size_t a = 0; a < 3 && onVoxels; ++a) {
+            at[a] = static_cast<std::int64_t>(start[a]);
+            onVoxels = static_cast<double>(at[a]) == start[a] && at[a] >= 0 && at[a] < n[a];
+        }
+        if (onVoxels) {
+            const auto axis = static_cast<std::size_t>(stepAxis);
+            const auto step = static_cast<std::int64_t>(section.down[axis]);
+            const std::int64_t end = at[axis] + step * (section.rows - 1);
+            onVoxels = end >= 0 && end < n[axis];
+        }
+        if (!onVoxels) {
+            for (std::int64_t r = 0; r < section.rows; ++r) {
+                values.push_back(sampleAt(volume, section.pointAt(c, static_cast<double>(r))));
+            }
+            continue;
+        }
+        const std::uint64_t first = volume.index(at[0], at[1], at[2]);
+        const std::int64_t strides[3] = {1, n[0], n[0] * n[1]};
+        const std::int64_t stride =
+            static_cast<std::int64_t>(section.down[static_cast<std::size_t>(stepAxis)]) *
+            strides[stepAxis];
         for (std::int64_t r = 0; r < section.rows; ++r) {
-            values.push_back(sampleAt(volume, section.pointAt(c, static_cast<double>(r))));
+            values.push_back(data[static_cast<std::int64_t>(first) + r * stride]);
         }
     }
     return values;

@@ -231,5 +231,43 @@ TEST(Section, SamplingAtTheExtremes) {
     EXPECT_THROW(axisSection(thin, kMetric, 0, 0, 0, 2), VolumeError);
 }
 
+// Columns on voxels are read directly; every other point is interpolated. Both give what sampleAt
+// gives, NaN included.
+TEST(Section, SamplingASectionIsSamplingEachOfItsPoints) {
+    const Dims dims{9, 7, 6};
+    std::vector<float> noise(dims.count());
+    std::mt19937 random(5);
+    std::uniform_real_distribution<float> any(-1, 1);
+    for (float& v : noise) {
+        v = any(random);
+    }
+    noise[100] = std::numeric_limits<float>::quiet_NaN();
+    const Volume volume = Volume::fromSamples(dims, noise);
+    std::vector<Section> sections = {
+        axisSection(dims, kMetric, 2, 3, 1, 0), axisSection(dims, kMetric, 0, 4, 2, 1, true),
+        axisSection(dims, kMetric, 1, 6, 0, 2, true),
+        randomLineSection(dims, kMetric, 0, {{0, -1, 0}, {0, 6, 2}, {0, 3, 5.5}, {0, 9, 5}}),
+        planeSection(dims, kMetric, {4, 3, 2},
+                     planeAxes({0.3, 1, -0.2}, {1, 0, 0}, {0, -1, 0}, {0, 0, 1}))};
+    // A column that runs out of the volume half way.
+    Section partly = axisSection(dims, kMetric, 2, 1, 1, 0);
+    partly.columns[2][0] = 4.0;
+    sections.push_back(partly);
+    for (const Section& section : sections) {
+        const std::vector<float> values = sampleSection(volume, section);
+        for (std::int64_t c = 0; c < section.columnCount(); ++c) {
+            for (std::int64_t r = 0; r < section.rows; ++r) {
+                const float expected = sampleAt(volume, section.pointAt(c, double(r)));
+                const float got = values[std::size_t(c * section.rows + r)];
+                if (std::isnan(expected)) {
+                    ASSERT_TRUE(std::isnan(got)) << c << "," << r;
+                } else {
+                    ASSERT_EQ(got, expected) << c << "," << r;
+                }
+            }
+        }
+    }
+}
+
 }  // namespace
 }  // namespace seisview::volume
