@@ -1,6 +1,7 @@
 # tools: the `seis` command. The library holds the subcommands; main() only wires the streams.
 add_library(seisview_tools
   ConvertCommand.cpp
+  ExportCommand.cpp
   HeadersCommand.cpp
   Interrupt.cpp
   KrigeCommand.cpp

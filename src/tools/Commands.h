@@ -38,6 +38,9 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console);
 void addWorkAreaCommands(CLI::App& app, Action& action);
 /// `seis krige` (KrigeCommand.cpp): borehole samples onto a grid, into a kriged work area.
 void addKrigeCommand(CLI::App& app, Action& action, const Console& console);
+/// `seis export` (ExportCommand.cpp): a sub-volume or a random line out as SEG-Y, .vti or a work
+/// area.
+void addExportCommand(CLI::App& app, Action& action, const Console& console);
 /// `seis wells` (WellsCommand.cpp): import, list, show, export and remove in a well store.
 void addWellsCommand(CLI::App& app, Action& action);
 void addScanCommand(CLI::App& app, Action& action);

@@ -19,6 +19,7 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     addConvertCommand(app, action, console);
     addWorkAreaCommands(app, action);
     addKrigeCommand(app, action, console);
+    addExportCommand(app, action, console);
     addWellsCommand(app, action);
 #ifdef SEISVIEW_WITH_RENDER_COMMAND
     addRenderCommand(app, action);
@@ -42,7 +43,8 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             err << "seis: " << e.what() << "\n";
         }
         if (parsed.empty()) {
-            err << "usage: seis <synth|scan|headers|convert|krige|wells|info|list|delete|render> "
+            err << "usage: seis "
+                   "<synth|scan|headers|convert|krige|export|wells|info|list|delete|render> "
                    "...; see seis --help\n";
         }
         for (const CLI::App* command : parsed) {

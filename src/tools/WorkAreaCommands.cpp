@@ -54,6 +54,28 @@ std::string krigingMethod(const workarea::Manifest& m) {
     return kriging["method"].get<std::string>();
 }
 
+// "from /abs/wa: inlines 1003 to 1008, ...": what an extracted work area was taken from, or ""
+// for one made from its source.
+std::string extractionText(const workarea::Manifest& m) {
+    const auto e = nlohmann::json::parse(m.extractionJson, nullptr, false);
+    if (!e.is_object() || !e.contains("work_area") || !e["work_area"].is_string()) {
+        return "";
+    }
+    std::ostringstream text;
+    text << "from " << e["work_area"].get<std::string>();
+    const char* separator = ": ";
+    for (const char* key : {"inlines", "crosslines", "times", "x", "y", "z"}) {
+        const auto range = e.find(key);
+        if (range != e.end() && range->is_array() && range->size() == 2 &&
+            (*range)[0].is_number() && (*range)[1].is_number()) {
+            text << separator << key << " " << (*range)[0].get<double>() << " to "
+                 << (*range)[1].get<double>();
+            separator = ", ";
+        }
+    }
+    return text.str();
+}
+
 void printKrigedInfo(std::ostream& out, const std::string& path, const workarea::Manifest& m,
                      const workarea::SourceStatus& source) {
     const auto dims = m.dims();
@@ -65,8 +87,11 @@ void printKrigedInfo(std::ostream& out, const std::string& path, const workarea:
         << gridAxisText(m.grid[0]) << ", " << gridAxisText(m.grid[1]) << ", "
         << gridAxisText(m.grid[2]) << "\n"
         << "  method        " << (method.empty() ? "not recorded" : method) << "\n"
-        << "  samples from  " << m.source.path << " (" << m.source.size << " bytes)\n"
-        << "  estimate      " << m.volume.array << ": min " << s.min << ", max " << s.max
+        << "  samples from  " << m.source.path << " (" << m.source.size << " bytes)\n";
+    if (const std::string extracted = extractionText(m); !extracted.empty()) {
+        out << "  extracted     " << extracted << "\n";
+    }
+    out << "  estimate      " << m.volume.array << ": min " << s.min << ", max " << s.max
         << ", mean " << s.mean << ", rms " << s.rms << "\n";
     for (const workarea::ExtraArray& a : m.arrays) {
         out << "  array         " << a.name << " in " << a.path
@@ -111,8 +136,11 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
             const workarea::Statistics& s = m.statistics;
             out << absolutePath(info->path) << "\n"
                 << "  source        " << m.source.path << " (" << m.source.size << " bytes, format "
-                << m.source.format << ", " << m.source.endian << "-endian)\n"
-                << "  inlines       " << axisText(m.inlines) << "\n"
+                << m.source.format << ", " << m.source.endian << "-endian)\n";
+            if (const std::string extracted = extractionText(m); !extracted.empty()) {
+                out << "  extracted     " << extracted << "\n";
+            }
+            out << "  inlines       " << axisText(m.inlines) << "\n"
                 << "  crosslines    " << axisText(m.crosslines) << "\n"
                 << "  samples       " << m.samples.count << " at " << m.samples.intervalUs
                 << " us from " << m.samples.firstMs << " ms\n"

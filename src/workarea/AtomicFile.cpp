@@ -28,8 +28,14 @@ void writeFileAtomically(const std::string& file, const std::string& what,
     temporary += ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(writes++);
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (out) {
-            write(out);
+        try {
+            if (out) {
+                write(out);
+            }
+        } catch (...) {  // a failed or cancelled writer leaves no temporary file behind
+            out.close();
+            fs::remove(temporary, error);
+            throw;
         }
         out.close();
         if (!out) {

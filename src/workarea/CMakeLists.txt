@@ -5,6 +5,7 @@ add_library(seisview_workarea
   AtomicFile.cpp
   Converter.cpp
   Manifest.cpp
+  SurveyMap.cpp
   Vti.cpp
   WorkArea.cpp
   Workers.cpp

@@ -68,6 +68,18 @@ ordered_json statisticsJson(const Statistics& s) {
             {"overflowed", s.overflowed}};
 }
 
+// An extracted work area's "extracted_from": what it was taken from, kept as written.
+void writeExtractionJson(const Manifest& m, ordered_json& j) {
+    if (m.extractionJson.empty()) {
+        return;
+    }
+    const auto extraction = ordered_json::parse(m.extractionJson, nullptr, false);
+    if (!extraction.is_object()) {
+        throw WorkAreaError(kManifestName, "the extraction description is not a JSON object");
+    }
+    j["extracted_from"] = extraction;
+}
+
 // The kriged work area's own keys: the grid, the arrays beside the estimate, the formations
 // and what the kriging did.
 void writeKrigedJson(const Manifest& m, ordered_json& j) {
@@ -196,6 +208,7 @@ std::string toJson(const Manifest& m) {
         j["source"] = {{"path", m.source.path},
                        {"size", m.source.size},
                        {"mtime_ns", m.source.modificationTimeNs}};
+        writeExtractionJson(m, j);
         return j.dump(2) + "\n";
     }
     j["inline"] = axisJson(m.inlines);
@@ -239,6 +252,7 @@ std::string toJson(const Manifest& m) {
                      {"offset_byte", m.source.offsetByte},
                      {"endian", m.source.endianOption},
                      {"format", m.source.formatOption}}}};
+    writeExtractionJson(m, j);
     return j.dump(2) + "\n";
 }
 
@@ -300,6 +314,12 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
             m.source.offsetByte = o.value("offset_byte", 37);
             m.source.endianOption = o.value("endian", "auto");
             m.source.formatOption = o.value("format", "auto");
+        }
+        if (j.contains("extracted_from")) {
+            if (!j["extracted_from"].is_object()) {
+                throw WorkAreaError(origin, "the manifest's extracted_from is not a JSON object");
+            }
+            m.extractionJson = j["extracted_from"].dump();
         }
         const auto dims = m.dims();
         std::uint64_t plane = 0;

@@ -1,3 +1,4 @@
-add_executable(volume_tests SectionTest.cpp VolumeTest.cpp)
-target_link_libraries(volume_tests PRIVATE seisview::volume seisview_test_support GTest::gtest_main)
+add_executable(volume_tests ExtractTest.cpp SectionTest.cpp VolumeTest.cpp)
+target_link_libraries(volume_tests PRIVATE seisview::volume seisview::segy seisview_test_support
+                                           GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(volume_tests DISCOVERY_TIMEOUT 60)

@@ -57,6 +57,19 @@ TEST(Manifest, RoundTripsThroughJson) {
     EXPECT_EQ(back.sampleCount(), 75u * 18 * 23);
 }
 
+TEST(Manifest, AnExtractedWorkAreaSaysWhatItWasTakenFrom) {
+    Manifest m = sample();
+    EXPECT_EQ(nlohmann::json::parse(toJson(m)).count("extracted_from"), 0u);
+    m.extractionJson = R"({"work_area":"/areas/big","inlines":[111,120]})";
+    const std::string text = toJson(m);
+    EXPECT_EQ(nlohmann::json::parse(text)["extracted_from"]["work_area"], "/areas/big");
+    const Manifest back = manifestFromJson(text, "test");
+    EXPECT_EQ(nlohmann::json::parse(back.extractionJson), nlohmann::json::parse(m.extractionJson));
+    auto j = nlohmann::json::parse(text);
+    j["extracted_from"] = "/areas/big";
+    EXPECT_THROW(manifestFromJson(j.dump(), "test"), WorkAreaError);
+}
+
 TEST(Manifest, MalformedManifestsNameTheFile) {
     for (const std::string text : {"", "{", "{\"format_version\": 1}", "[1, 2]"}) {
         try {

@@ -133,6 +133,9 @@ struct Manifest {
     std::uint64_t duplicateTraces = 0;           // left out: the first trace at a position is kept
     std::string traceMaskPath = kTraceMaskName;  // uint8 per trace, crossline fastest: 1 present
     Statistics statistics;
+    /// A work area taken out of another (`seis export`): what it was taken from (the work area,
+    /// the ranges), a JSON object in text written as it is; empty for one made from its source.
+    std::string extractionJson;
 
     /// The volume's node counts, fastest first: (samples, crosslines, inlines) for a seismic
     /// work area, (x, y, z) for a kriged one.
