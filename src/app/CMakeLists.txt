@@ -14,6 +14,7 @@ set(app_headers
   ${PROJECT_SOURCE_DIR}/include/seisview/app/KrigeDialog.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/MainWindow.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SceneView3D.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/SectionTools.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SlicesPanel.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SliceView2D.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/TransferFunctionEditor.h
@@ -34,6 +35,7 @@ add_library(seisview_app
   KrigeDialog.cpp
   MainWindow.cpp
   SceneView3D.cpp
+  SectionTools.cpp
   SlicesPanel.cpp
   SliceView2D.cpp
   TransferFunctionEditor.cpp
@@ -50,7 +52,8 @@ target_link_libraries(seisview_app PUBLIC seisview::segy seisview::workarea seis
                                           seisview::scene seisview::borehole seisview::wells
                                           seisview_options Qt5::Widgets
                                           Qt5::Concurrent VTK::GUISupportQt
-                                          VTK::InteractionStyle VTK::RenderingOpenGL2)
+                                          VTK::InteractionStyle VTK::InteractionWidgets
+                                          VTK::RenderingOpenGL2)
 
 add_executable(seisview main.cpp)
 target_link_libraries(seisview PRIVATE seisview_app)

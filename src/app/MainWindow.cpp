@@ -32,6 +32,7 @@
 #include "seisview/app/HeadersPanel.h"
 #include "seisview/app/KrigeDialog.h"
 #include "seisview/app/SceneView3D.h"
+#include "seisview/app/SectionTools.h"
 #include "seisview/app/SliceView2D.h"
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
@@ -125,6 +126,7 @@ struct MainWindow::Private {
     QDockWidget* wellsDock = nullptr;
     WellsPanel* wells = nullptr;
     WellColumnWidget* column = nullptr;
+    SectionTools* sections = nullptr;  // the Sections and Clip menus
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_unique<Private>()) {
@@ -282,6 +284,22 @@ void MainWindow::setupViews() {
         d_->frameLabel->setText(tr("%1 frame %2 ms")
                                     .arg(coarse ? tr("interactive") : tr("still"))
                                     .arg(seconds * 1000.0, 0, 'f', 1));
+    });
+    d_->sections = new SectionTools(this, d_->view3d, d_->view2d);
+    connect(d_->sections, &SectionTools::sceneChanged, this, render3d);
+    connect(d_->sections, &SectionTools::sliceAdded, this, [this](scene::SliceId id) {
+        d_->slices->showAddedSlice(id);
+        showSliceIn2d(id);
+    });
+    connect(d_->sections, &SectionTools::timeSliceWanted, this, [this] {
+        if (d_->scene == nullptr) {
+            return;
+        }
+        const auto times = d_->scene->slices(scene::SliceAxis::TimeSlice);
+        const scene::SliceId id =
+            times.empty() ? d_->slices->addSlice(scene::SliceAxis::TimeSlice) : times.front();
+        showSliceIn2d(id);
+        d_->ui.viewTabs->setCurrentWidget(d_->ui.view2dPage);
     });
     connect(d_->view3d, &SceneView3D::hovered, d_->cursorLabel, &QLabel::setText);
     connect(d_->view2d, &SliceView2D::hovered, d_->cursorLabel, &QLabel::setText);
@@ -475,6 +493,7 @@ void MainWindow::showWellInSection(const QString& name) {
     // The section shown, when it is one of x or y; else the x section (z slices are maps).
     std::optional<scene::SliceId> id;
     if (d_->slice2d && scene.hasSlice(*d_->slice2d) &&
+        scene.sliceKind(*d_->slice2d) == scene::SliceKind::Axis &&
         scene.sliceAxis(*d_->slice2d) != scene::SliceAxis::TimeSlice) {
         id = d_->slice2d;
     } else if (const auto primary = scene.primarySlice(scene::SliceAxis::InLine)) {
@@ -506,7 +525,14 @@ void MainWindow::showWellInSection(const QString& name) {
 void MainWindow::alignWellColumn() {
     WellColumnWidget* column = d_->column;
     const SliceView2D* view = d_->view2d;
-    const bool vertical = view->axis() != scene::SliceAxis::TimeSlice;
+    // Rows down the vertical axis alone (x and y sections, random lines; not maps or tilted
+    // planes): the column's z can line up with them.
+    const volume::Section& section = view->section();
+    const auto up = static_cast<std::size_t>(view->frame().verticalDataAxis());
+    bool vertical = !section.empty() && section.down[up] != 0.0;
+    for (std::size_t a = 0; a < 3; ++a) {
+        vertical = vertical && (a == up || section.down[a] == 0.0);
+    }
     if (column->isHidden() || d_->area == nullptr ||
         d_->area->manifest.kind != workarea::WorkAreaKind::Kriged || !vertical ||
         view->sliceImage().isNull() || !column->elevation()) {
@@ -561,6 +587,10 @@ SlicesPanel* MainWindow::slicesPanel() const {
     return d_->slices;
 }
 
+SectionTools* MainWindow::sectionTools() const {
+    return d_->sections;
+}
+
 TransferFunctionEditor* MainWindow::transferEditor() const {
     return d_->transfer;
 }
@@ -575,7 +605,11 @@ void MainWindow::showSliceIn2d(scene::SliceId id) {
     }
     d_->slice2d = id;
     d_->view2d->setColorMap(d_->scene->sliceColorMap(id));
-    d_->view2d->setSlice(d_->scene->sliceAxis(id), d_->scene->sliceIndex(id));
+    if (d_->scene->sliceKind(id) == scene::SliceKind::Axis) {
+        d_->view2d->setSlice(d_->scene->sliceAxis(id), d_->scene->sliceIndex(id));
+    } else {
+        d_->view2d->setSection(d_->scene->sliceSection(id));
+    }
 }
 
 void MainWindow::setRenderer(scene::RendererKind kind) {
@@ -828,6 +862,7 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
     abandonVolumePreparation();
     d_->view3d->setScene(nullptr);
     d_->slices->setScene(nullptr);
+    d_->sections->setScene(nullptr);
     d_->view2d->setWorkArea(nullptr);
     d_->slice2d.reset();
     d_->scene.reset();
@@ -893,6 +928,7 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         d_->slices->setVolumeColorMap(d_->scene->volumeColorMap(d_->transfer->preset()));
         d_->slices->setScene(d_->scene.get());
         d_->view3d->setScene(d_->scene.get());
+        d_->sections->setScene(d_->scene.get());
         if (const auto inlineSlice = d_->scene->primarySlice(scene::SliceAxis::InLine)) {
             showSliceIn2d(*inlineSlice);
         }

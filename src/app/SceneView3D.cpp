@@ -1,10 +1,15 @@
 #include "seisview/app/SceneView3D.h"
 
 #include <QVTKInteractor.h>
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImplicitPlaneRepresentation.h>
+#include <vtkImplicitPlaneWidget2.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <QMouseEvent>
@@ -28,7 +33,43 @@ std::array<double, 3> minus(const std::array<double, 3>& a, const std::array<dou
 
 }  // namespace
 
-SceneView3D::SceneView3D(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
+struct SceneView3D::Handles {
+    vtkNew<vtkImplicitPlaneWidget2> planeWidget;
+    vtkNew<vtkImplicitPlaneRepresentation> planeRepresentation;
+    std::optional<scene::SliceId> plane;
+    vtkNew<vtkBoxWidget2> boxWidget;
+    vtkNew<vtkBoxRepresentation> boxRepresentation;
+    vtkNew<vtkImplicitPlaneWidget2> clipWidget;
+    vtkNew<vtkImplicitPlaneRepresentation> clipRepresentation;
+
+    // The volume's world bounds (what a handle is placed over).
+    static std::array<double, 6> boundsOf(const scene::Scene& scene,
+                                          const std::optional<scene::IndexBox>& box) {
+        const volume::Dims& d = scene.workArea().volume.dims();
+        const scene::IndexBox whole{{0, d.samples - 1}, {0, d.crosslines - 1}, {0, d.inlines - 1}};
+        const scene::IndexBox b = box.value_or(whole);
+        const auto p = scene.frame().worldOf(double(b.samples[0]), double(b.crosslines[0]),
+                                             double(b.inlines[0]));
+        const auto q = scene.frame().worldOf(double(b.samples[1]), double(b.crosslines[1]),
+                                             double(b.inlines[1]));
+        return {std::min(p[0], q[0]), std::max(p[0], q[0]), std::min(p[1], q[1]),
+                std::max(p[1], q[1]), std::min(p[2], q[2]), std::max(p[2], q[2])};
+    }
+    static void placePlane(vtkImplicitPlaneRepresentation* r, std::array<double, 6> bounds,
+                           const std::array<double, 3>& origin,
+                           const std::array<double, 3>& normal) {
+        r->SetPlaceFactor(1.0);
+        r->PlaceWidget(bounds.data());
+        r->SetOrigin(origin[0], origin[1], origin[2]);
+        r->SetNormal(normal[0], normal[1], normal[2]);
+        r->OutlineTranslationOff();
+        r->ScaleEnabledOff();
+        r->SetTubing(0);
+    }
+};
+
+SceneView3D::SceneView3D(QWidget* parent)
+    : QVTKOpenGLNativeWidget(parent), handles_(std::make_unique<Handles>()) {
     setObjectName("sceneView3D");
     vtkNew<vtkGenericOpenGLRenderWindow> window;
     setRenderWindow(window);
@@ -39,10 +80,136 @@ SceneView3D::SceneView3D(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
     window->AddObserver(vtkCommand::EndEvent, this, &SceneView3D::onRendered);
     setMouseTracking(true);
     setToolTip({});
+    Handles& h = *handles_;
+    h.planeWidget->SetRepresentation(h.planeRepresentation);
+    h.boxWidget->SetRepresentation(h.boxRepresentation);
+    h.boxWidget->RotationEnabledOff();  // the box stays along the survey's axes
+    h.clipWidget->SetRepresentation(h.clipRepresentation);
+    h.clipRepresentation->DrawPlaneOff();  // the cut itself shows where it is
+    for (vtkAbstractWidget* w : {static_cast<vtkAbstractWidget*>(h.planeWidget),
+                                 static_cast<vtkAbstractWidget*>(h.boxWidget),
+                                 static_cast<vtkAbstractWidget*>(h.clipWidget)}) {
+        w->SetInteractor(interactor());
+        w->AddObserver(vtkCommand::InteractionEvent, this, &SceneView3D::onHandleMoved);
+        w->AddObserver(vtkCommand::StartInteractionEvent, this, &SceneView3D::onStartInteraction);
+        w->AddObserver(vtkCommand::EndInteractionEvent, this, &SceneView3D::onEndInteraction);
+    }
 }
 
 SceneView3D::~SceneView3D() {
     setScene(nullptr);
+}
+
+void SceneView3D::editPlane(std::optional<scene::SliceId> id) {
+    Handles& h = *handles_;
+    if (scene_ == nullptr || !id || !scene_->hasSlice(*id) ||
+        scene_->sliceKind(*id) != scene::SliceKind::Plane) {
+        h.plane.reset();
+        h.planeWidget->Off();
+        renderNow();
+        return;
+    }
+    h.plane = id;
+    const scene::SlicePlane plane = scene_->slicePlane(*id);
+    Handles::placePlane(h.planeRepresentation, Handles::boundsOf(*scene_, std::nullopt),
+                        plane.point, plane.normal);
+    h.planeWidget->On();
+    renderNow();
+}
+std::optional<scene::SliceId> SceneView3D::editedPlane() const {
+    return handles_->plane;
+}
+
+void SceneView3D::setClipBoxHandle(bool on) {
+    Handles& h = *handles_;
+    if (!on || scene_ == nullptr) {
+        h.boxWidget->Off();
+        renderNow();
+        return;
+    }
+    std::array<double, 6> bounds = Handles::boundsOf(*scene_, scene_->volumeBox());
+    h.boxRepresentation->SetPlaceFactor(1.0);
+    h.boxRepresentation->PlaceWidget(bounds.data());
+    h.boxWidget->On();
+    renderNow();
+}
+bool SceneView3D::clipBoxHandle() const {
+    return handles_->boxWidget->GetEnabled() != 0;
+}
+
+void SceneView3D::setClipPlaneHandle(bool on) {
+    Handles& h = *handles_;
+    if (!on || scene_ == nullptr) {
+        h.clipWidget->Off();
+        if (scene_ != nullptr && !scene_->clipPlanes().empty()) {
+            scene_->setClipPlanes({});
+            emit clipChanged();
+        }
+        renderNow();
+        return;
+    }
+    const std::array<double, 6> bounds = Handles::boundsOf(*scene_, std::nullopt);
+    const std::array<double, 3> centre{0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+                                       0.5 * (bounds[4] + bounds[5])};
+    // Keeps the first inlines' half to begin with.
+    const scene::ClipPlane plane = scene_->clipPlanes().empty()
+                                       ? scene::ClipPlane{centre, {-1.0, 0.0, 0.0}}
+                                       : scene_->clipPlanes().front();
+    Handles::placePlane(h.clipRepresentation, bounds, plane.point, plane.normal);
+    scene_->setClipPlanes({plane});
+    h.clipWidget->On();
+    emit clipChanged();
+    renderNow();
+}
+bool SceneView3D::clipPlaneHandle() const {
+    return handles_->clipWidget->GetEnabled() != 0;
+}
+
+bool SceneView3D::onHandle(const QPoint& position) const {
+    const auto display = toDisplay(position);
+    const int x = static_cast<int>(display[0]);
+    const int y = static_cast<int>(display[1]);
+    const Handles& h = *handles_;
+    const auto over = [&](vtkAbstractWidget* widget, vtkWidgetRepresentation* representation) {
+        return widget->GetEnabled() != 0 &&
+               representation->ComputeInteractionState(x, y, 0) != 0;  // 0: outside
+    };
+    return over(h.planeWidget, h.planeRepresentation) || over(h.boxWidget, h.boxRepresentation) ||
+           over(h.clipWidget, h.clipRepresentation);
+}
+
+void SceneView3D::onHandleMoved(vtkObject* caller, unsigned long, void*) {
+    if (scene_ == nullptr) {
+        return;
+    }
+    Handles& h = *handles_;
+    if (caller == h.planeWidget.GetPointer() && h.plane && scene_->hasSlice(*h.plane)) {
+        scene::SlicePlane plane;
+        h.planeRepresentation->GetOrigin(plane.point.data());
+        h.planeRepresentation->GetNormal(plane.normal.data());
+        scene_->setSlicePlane(*h.plane, plane);
+        emit sliceDragged(*h.plane);
+    } else if (caller == h.clipWidget.GetPointer()) {
+        scene::ClipPlane plane;
+        h.clipRepresentation->GetOrigin(plane.point.data());
+        h.clipRepresentation->GetNormal(plane.normal.data());
+        scene_->setClipPlanes({plane});
+        emit clipChanged();
+    } else if (caller == h.boxWidget.GetPointer()) {
+        vtkNew<vtkPolyData> hexahedron;
+        h.boxRepresentation->GetPolyData(hexahedron);
+        double b[6];
+        hexahedron->GetBounds(b);
+        // The world box to whole samples and lines, fastest index axis first.
+        const auto lo = scene_->frame().indexOf({b[0], b[2], b[4]});
+        const auto hi = scene_->frame().indexOf({b[1], b[3], b[5]});
+        std::array<std::array<std::int64_t, 2>, 3> range{};
+        for (std::size_t a = 0; a < 3; ++a) {
+            range[a] = {std::llround(std::min(lo[a], hi[a])), std::llround(std::max(lo[a], hi[a]))};
+        }
+        scene_->setVolumeBox(scene::IndexBox{range[0], range[1], range[2]});
+        emit clipChanged();
+    }
 }
 
 void SceneView3D::setScene(scene::Scene* scene) {
@@ -52,6 +219,10 @@ void SceneView3D::setScene(scene::Scene* scene) {
     }
     scene_ = scene;
     drag_.reset();
+    handles_->plane.reset();
+    handles_->planeWidget->Off();
+    handles_->boxWidget->Off();
+    handles_->clipWidget->Off();
     if (scene_ != nullptr) {
         window->AddRenderer(scene_->renderer());
         scene_->resetCamera();
@@ -152,7 +323,8 @@ bool SceneView3D::event(QEvent* event) {
         const Qt::KeyboardModifiers modifiers =
             mouse->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier | Qt::AltModifier);
         if (event->type() == QEvent::MouseButtonPress && mouse->button() == Qt::LeftButton &&
-            (modifiers == Qt::NoModifier || modifiers == Qt::ControlModifier)) {
+            (modifiers == Qt::NoModifier || modifiers == Qt::ControlModifier) &&
+            !onHandle(mouse->pos())) {
             const auto display = toDisplay(mouse->pos());
             const auto pick = scene_->pick(display[0], display[1]);
             if (pick && pick->slice) {

@@ -1,5 +1,6 @@
 #include "seisview/app/SliceView2D.h"
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -18,9 +19,46 @@ constexpr int kTopMargin = 8;
 constexpr int kRightMargin = 12;
 constexpr int kColorSteps = 1024;
 
+/// `value` with at most `decimals` decimals, trailing zeros dropped: 1012.5, 1012, 0.
+QString rounded(double value, int decimals) {
+    QString text = QString::number(value, 'f', decimals);
+    if (text.contains('.')) {
+        while (text.endsWith('0')) {
+            text.chop(1);
+        }
+        if (text.endsWith('.')) {
+            text.chop(1);
+        }
+    }
+    return text == "-0" ? QString("0") : text;
+}
+
+/// Whether a section's rows run down index axis `axis` alone, every column from the same index
+/// along it.
+bool rowsRunAlong(const volume::Section& section, int axis) {
+    const auto a = static_cast<std::size_t>(axis);
+    for (std::size_t other = 0; other < 3; ++other) {
+        if (other != a && section.down[other] != 0.0) {
+            return false;
+        }
+    }
+    if (section.down[a] == 0.0 || section.columns.empty()) {
+        return false;
+    }
+    const double start = section.columns.front()[a];
+    return std::all_of(section.columns.begin(), section.columns.end(),
+                       [&](const volume::IndexPoint& p) { return std::abs(p[a] - start) < 1e-9; });
+}
+
+/// " (unit)", or nothing without one.
+QString unitSuffix(const std::string& unit) {
+    return unit.empty() ? QString() : QString(" (%1)").arg(QString::fromStdString(unit));
+}
+
 }  // namespace
 
 SliceView2D::SliceView2D(QWidget* parent) : QWidget(parent) {
+    qRegisterMetaType<MapNodes>("seisview::app::MapNodes");
     setObjectName("sliceView2D");
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
@@ -34,17 +72,50 @@ void SliceView2D::setWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         frame_ = scene::SurveyFrame::fromManifest(area_->manifest);
         volume_ = area_->volume;
     }
+    // A general section belongs to the volume it was made for.
+    axisSlice_ = true;
+    section_ = volume::Section();
     index_ = 0;
+    pickedNodes_.clear();
     rebuild();
     showWholeSlice();
 }
 
 void SliceView2D::setSlice(scene::SliceAxis axis, std::int64_t index) {
-    const bool sameShape = axis == axis_;
+    const bool sameShape = axisSlice_ && axis == axis_;
+    axisSlice_ = true;
     axis_ = axis;
     index_ = index;
     rebuild();
     if (!sameShape) {
+        showWholeSlice();
+    }
+    update();
+}
+
+void SliceView2D::setSection(const volume::Section& section) {
+    const QSize before = image_.size();
+    axisSlice_ = false;
+    section_ = section;
+    // Rows along the vertical axis run down the world, as in the axis slices: a kriged random
+    // line, made from z's first (lowest) node, is turned over.
+    const int vertical = frame_.verticalDataAxis();
+    if (!section_.empty() && rowsRunAlong(section_, vertical)) {
+        volume::IndexPoint step{0.0, 0.0, 0.0};
+        step[static_cast<std::size_t>(vertical)] =
+            section_.down[static_cast<std::size_t>(vertical)];
+        const double rise =
+            frame_.worldOf(step[0], step[1], step[2])[2] - frame_.worldOf(0, 0, 0)[2];
+        if (rise > 0.0) {
+            const auto v = static_cast<std::size_t>(vertical);
+            for (volume::IndexPoint& column : section_.columns) {
+                column[v] += static_cast<double>(section_.rows - 1) * section_.down[v];
+            }
+            section_.down[v] = -section_.down[v];
+        }
+    }
+    rebuild();
+    if (image_.size() != before) {
         showWholeSlice();
     }
     update();
@@ -64,14 +135,22 @@ void SliceView2D::setColorMap(const scene::ColorMap& map) {
 }
 
 void SliceView2D::rebuild() {
+    values_.clear();
     if (area_ == nullptr || volume_.empty()) {
         image_ = QImage();
         return;
     }
-    const volume::Volume& v = volume_;
-    const volume::Dims& dims = v.dims();
-    const std::int64_t count = frame_.count(axis_);
-    index_ = std::clamp<std::int64_t>(index_, 0, count - 1);
+    if (axisSlice_) {
+        const std::int64_t count = frame_.count(axis_);
+        index_ = std::clamp<std::int64_t>(index_, 0, std::max<std::int64_t>(count - 1, 0));
+        section_ = frame_.axisSection(volume_.dims(), axis_, index_);
+    }
+    measureSection();
+    if (section_.empty()) {  // a plane that misses the volume
+        image_ = QImage();
+        return;
+    }
+    values_ = volume::sampleSection(volume_, section_);
 
     // The colour map as a table; the scene's colour function defines it.
     const render::ColorFunction colors = scene::colorFunction(colorMap_);
@@ -85,87 +164,73 @@ void SliceView2D::rebuild() {
                         static_cast<int>(std::lround(std::clamp(c.b, 0.0, 1.0) * 255)));
     }
     const double scale = high > low ? (kColorSteps - 1) / (high - low) : 0.0;
-    const auto colorOf = [&](float value) {
-        const double position = std::isfinite(value) ? (value - low) * scale : 0.0;
+    // No value (NaN: no estimate, outside the volume): transparent, so the background shows.
+    const auto colorOf = [&](float value) -> QRgb {
+        if (!std::isfinite(value)) {
+            return 0u;
+        }
+        const double position = (value - low) * scale;
         return table[static_cast<std::size_t>(std::clamp(position, 0.0, kColorSteps - 1.0))];
     };
-
-    if (frame_.kriged) {
-        // No estimate (NaN): transparent, so the background shows. Rows from the top: z and y
-        // increase upwards.
-        const auto kriged = [&](float value) { return std::isfinite(value) ? colorOf(value) : 0u; };
-        switch (axis_) {
-            case scene::SliceAxis::InLine: {  // constant x: y across, z up
-                image_ = QImage(dims.crosslines, dims.inlines, QImage::Format_ARGB32);
-                const std::vector<float> slice = v.timeSlice(index_);  // [z][y]
-                for (std::int64_t z = 0; z < dims.inlines; ++z) {
-                    auto* line = reinterpret_cast<QRgb*>(image_.scanLine(dims.inlines - 1 - z));
-                    for (std::int64_t y = 0; y < dims.crosslines; ++y) {
-                        line[y] = kriged(slice[z * dims.crosslines + y]);
-                    }
-                }
-                break;
-            }
-            case scene::SliceAxis::CrossLine: {  // constant y: x across, z up
-                image_ = QImage(dims.samples, dims.inlines, QImage::Format_ARGB32);
-                const std::vector<float> slice = v.crosslineSlice(index_);  // [z][x]
-                for (std::int64_t z = 0; z < dims.inlines; ++z) {
-                    auto* line = reinterpret_cast<QRgb*>(image_.scanLine(dims.inlines - 1 - z));
-                    for (std::int64_t x = 0; x < dims.samples; ++x) {
-                        line[x] = kriged(slice[z * dims.samples + x]);
-                    }
-                }
-                break;
-            }
-            case scene::SliceAxis::TimeSlice: {  // constant z: a map, x across, y up
-                image_ = QImage(dims.samples, dims.crosslines, QImage::Format_ARGB32);
-                const float* slice = v.inlineSlice(index_);  // [y][x]
-                for (std::int64_t y = 0; y < dims.crosslines; ++y) {
-                    auto* line = reinterpret_cast<QRgb*>(image_.scanLine(dims.crosslines - 1 - y));
-                    for (std::int64_t x = 0; x < dims.samples; ++x) {
-                        line[x] = kriged(slice[y * dims.samples + x]);
-                    }
-                }
-                break;
-            }
+    const auto columns = static_cast<int>(section_.columnCount());
+    const auto rows = static_cast<int>(section_.rows);
+    image_ = QImage(columns, rows, QImage::Format_ARGB32);
+    for (int r = 0; r < rows; ++r) {
+        auto* line = reinterpret_cast<QRgb*>(image_.scanLine(r));
+        for (int c = 0; c < columns; ++c) {
+            line[c] = colorOf(values_[static_cast<std::size_t>(c) * rows + r]);
         }
+    }
+}
+
+void SliceView2D::measureSection() {
+    columnDistance_.clear();
+    distanceUnit_.clear();
+    rowsAlongVertical_ = false;
+    rowDistance_ = 0.0;
+    if (section_.empty() || axisSlice_) {
         return;
     }
-
-    switch (axis_) {
-        case scene::SliceAxis::InLine: {  // crosslines across, samples down
-            image_ = QImage(dims.crosslines, dims.samples, QImage::Format_RGB32);
-            const float* slice = v.inlineSlice(index_);
-            for (std::int64_t s = 0; s < dims.samples; ++s) {
-                auto* line = reinterpret_cast<QRgb*>(image_.scanLine(s));
-                for (std::int64_t xl = 0; xl < dims.crosslines; ++xl) {
-                    line[xl] = colorOf(slice[xl * dims.samples + s]);
-                }
-            }
-            break;
+    // The length of one index step along each axis. Seismic: on the map only (the bin sizes
+    // where the survey has coordinates, else one bin), as interpreters measure a line.
+    std::array<double, 3> length{0.0, 0.0, 0.0};
+    if (frame_.kriged) {
+        for (std::size_t a = 0; a < 3; ++a) {
+            length[a] = std::abs(frame_.grid[a].step);
         }
-        case scene::SliceAxis::CrossLine: {  // inlines across, samples down
-            image_ = QImage(dims.inlines, dims.samples, QImage::Format_RGB32);
-            const std::vector<float> slice = v.crosslineSlice(index_);
-            for (std::int64_t s = 0; s < dims.samples; ++s) {
-                auto* line = reinterpret_cast<QRgb*>(image_.scanLine(s));
-                for (std::int64_t il = 0; il < dims.inlines; ++il) {
-                    line[il] = colorOf(slice[il * dims.samples + s]);
-                }
-            }
-            break;
+        distanceUnit_ = QString::fromStdString(frame_.grid[0].unit);
+    } else {
+        const auto& coordinates = area_->manifest.coordinates;
+        const bool metric = coordinates.has_value() && coordinates->inlineSpacing > 0.0 &&
+                            coordinates->crosslineSpacing > 0.0;
+        length[static_cast<std::size_t>(frame_.dataAxis(scene::SliceAxis::InLine))] =
+            metric ? coordinates->inlineSpacing : 1.0;
+        length[static_cast<std::size_t>(frame_.dataAxis(scene::SliceAxis::CrossLine))] =
+            metric ? coordinates->crosslineSpacing : 1.0;
+        distanceUnit_ = metric ? tr("m") : tr("bins");
+    }
+    const auto measured = [&](const volume::IndexPoint& d) {
+        double sum = 0.0;
+        for (std::size_t a = 0; a < 3; ++a) {
+            sum += d[a] * length[a] * d[a] * length[a];
         }
-        case scene::SliceAxis::TimeSlice: {  // a map: inlines across, crosslines up
-            image_ = QImage(dims.inlines, dims.crosslines, QImage::Format_RGB32);
-            const std::vector<float> slice = v.timeSlice(index_);
-            for (std::int64_t xl = 0; xl < dims.crosslines; ++xl) {
-                auto* line = reinterpret_cast<QRgb*>(image_.scanLine(dims.crosslines - 1 - xl));
-                for (std::int64_t il = 0; il < dims.inlines; ++il) {
-                    line[il] = colorOf(slice[il * dims.crosslines + xl]);
-                }
-            }
-            break;
-        }
+        return std::sqrt(sum);
+    };
+    columnDistance_.reserve(section_.columns.size());
+    columnDistance_.push_back(0.0);
+    for (std::size_t c = 1; c < section_.columns.size(); ++c) {
+        const volume::IndexPoint& a = section_.columns[c - 1];
+        const volume::IndexPoint& b = section_.columns[c];
+        columnDistance_.push_back(columnDistance_.back() +
+                                  measured({b[0] - a[0], b[1] - a[1], b[2] - a[2]}));
+    }
+    const int vertical = frame_.verticalDataAxis();
+    rowsAlongVertical_ = rowsRunAlong(section_, vertical);
+    // Down a tilted seismic plane, time and map distance have no common unit: rows are counted.
+    const bool downMixesTime =
+        !frame_.kriged && section_.down[static_cast<std::size_t>(vertical)] != 0.0;
+    if (!rowsAlongVertical_ && !downMixesTime) {
+        rowDistance_ = measured(section_.down);
     }
 }
 
@@ -194,82 +259,153 @@ QPointF SliceView2D::toImage(const QPointF& position) const {
             visible_.top() + (position.y() - plot.top()) / plot.height() * visible_.height()};
 }
 
-QPointF SliceView2D::widgetPosition(const QPointF& imagePoint) const {
-    const QRectF plot = plotArea(rect());
+QPointF SliceView2D::toPlot(const QRectF& plot, const QPointF& imagePoint) const {
     return {plot.left() + (imagePoint.x() - visible_.left()) / visible_.width() * plot.width(),
             plot.top() + (imagePoint.y() - visible_.top()) / visible_.height() * plot.height()};
 }
 
+QPointF SliceView2D::widgetPosition(const QPointF& imagePoint) const {
+    return toPlot(plotArea(rect()), imagePoint);
+}
+
+volume::IndexPoint SliceView2D::indexPointAt(double column, double row) const {
+    const std::vector<volume::IndexPoint>& columns = section_.columns;
+    if (columns.empty()) {
+        return {0.0, 0.0, 0.0};
+    }
+    volume::IndexPoint p = columns.front();
+    if (columns.size() > 1) {
+        const double c =
+            std::clamp(std::floor(column), 0.0, static_cast<double>(columns.size() - 2));
+        const auto i = static_cast<std::size_t>(c);
+        const double t = column - c;
+        for (std::size_t a = 0; a < 3; ++a) {
+            p[a] = columns[i][a] + t * (columns[i + 1][a] - columns[i][a]);
+        }
+    }
+    for (std::size_t a = 0; a < 3; ++a) {
+        p[a] += row * section_.down[a];
+    }
+    return p;
+}
+
 double SliceView2D::horizontalValue(double x) const {
-    if (frame_.kriged) {  // y across constant-x sections, else x
-        return frame_.surveyValueOf(axis_ == scene::SliceAxis::InLine ? scene::SliceAxis::CrossLine
-                                                                      : scene::SliceAxis::InLine,
-                                    x);
-    }
-    return axis_ == scene::SliceAxis::InLine ? frame_.crosslineNumber(x) : frame_.inlineNumber(x);
-}
-
-double SliceView2D::verticalValue(double y) const {
-    if (frame_.kriged) {  // z up the sections, y up the map; rows count from the top
-        return frame_.surveyValueOf(axis_ == scene::SliceAxis::TimeSlice
-                                        ? scene::SliceAxis::CrossLine
-                                        : scene::SliceAxis::TimeSlice,
-                                    image_.height() - 1 - y);
-    }
-    if (axis_ == scene::SliceAxis::TimeSlice) {
-        return frame_.crosslineNumber(image_.height() - 1 - y);
-    }
-    return frame_.timeMs(y);
-}
-
-QString SliceView2D::horizontalTitle() const {
-    if (frame_.kriged) {
+    if (axisSlice_) {  // crosslines across inlines, inlines (kriged x) across the rest
         const scene::SliceAxis across = axis_ == scene::SliceAxis::InLine
                                             ? scene::SliceAxis::CrossLine
                                             : scene::SliceAxis::InLine;
-        const std::string unit = frame_.axisUnit(across);
-        return QString(frame_.axisName(across)) +
-               (unit.empty() ? QString() : QString(" (%1)").arg(QString::fromStdString(unit)));
+        return frame_.surveyValueOf(
+            across, indexPointAt(x, 0.0)[static_cast<std::size_t>(frame_.dataAxis(across))]);
+    }
+    const std::size_t n = columnDistance_.size();
+    if (n < 2) {
+        return n == 1 ? columnDistance_.front() : 0.0;
+    }
+    const double c = std::clamp(std::floor(x), 0.0, static_cast<double>(n - 2));
+    const auto i = static_cast<std::size_t>(c);
+    return columnDistance_[i] + (x - c) * (columnDistance_[i + 1] - columnDistance_[i]);
+}
+
+double SliceView2D::verticalValue(double y) const {
+    if (axisSlice_ || rowsAlongVertical_) {  // time (kriged z) down; the map's crosslines (y)
+        const scene::SliceAxis down = axisSlice_ && axis_ == scene::SliceAxis::TimeSlice
+                                          ? scene::SliceAxis::CrossLine
+                                          : scene::SliceAxis::TimeSlice;
+        return frame_.surveyValueOf(
+            down, indexPointAt(0.0, y)[static_cast<std::size_t>(frame_.dataAxis(down))]);
+    }
+    return rowDistance_ > 0.0 ? y * rowDistance_ : y;
+}
+
+QString SliceView2D::horizontalTitle() const {
+    if (!axisSlice_) {
+        return tr("distance along the section") + unitSuffix(distanceUnit_.toStdString());
+    }
+    const scene::SliceAxis across =
+        axis_ == scene::SliceAxis::InLine ? scene::SliceAxis::CrossLine : scene::SliceAxis::InLine;
+    if (frame_.kriged) {
+        return QString(frame_.axisName(across)) + unitSuffix(frame_.axisUnit(across));
     }
     return axis_ == scene::SliceAxis::InLine ? tr("crossline") : tr("inline");
 }
 
 QString SliceView2D::verticalTitle() const {
-    if (frame_.kriged) {
-        const scene::SliceAxis up = axis_ == scene::SliceAxis::TimeSlice
-                                        ? scene::SliceAxis::CrossLine
-                                        : scene::SliceAxis::TimeSlice;
-        const std::string unit = frame_.axisUnit(up);
-        return QString(frame_.axisName(up)) +
-               (unit.empty() ? QString() : QString(" (%1)").arg(QString::fromStdString(unit)));
+    if (!axisSlice_ && !rowsAlongVertical_) {
+        return rowDistance_ > 0.0
+                   ? tr("distance down the plane") + unitSuffix(distanceUnit_.toStdString())
+                   : tr("rows down the plane");
     }
-    return axis_ == scene::SliceAxis::TimeSlice
+    const scene::SliceAxis up = axisSlice_ && axis_ == scene::SliceAxis::TimeSlice
+                                    ? scene::SliceAxis::CrossLine
+                                    : scene::SliceAxis::TimeSlice;
+    if (frame_.kriged) {
+        return QString(frame_.axisName(up)) + unitSuffix(frame_.axisUnit(up));
+    }
+    return up == scene::SliceAxis::CrossLine
                ? tr("crossline")
                : QString::fromStdString(frame_.samples.unit.empty() ? "ms" : frame_.samples.unit);
 }
 
 std::array<std::int64_t, 3> SliceView2D::voxelOf(int x, int y) const {
-    if (frame_.kriged) {  // (x, y, z); rows from the top, z and y upwards
-        const std::int64_t up = image_.height() - 1 - y;
-        switch (axis_) {
-            case scene::SliceAxis::InLine:
-                return {index_, x, up};
-            case scene::SliceAxis::CrossLine:
-                return {x, index_, up};
-            case scene::SliceAxis::TimeSlice:
-                break;
+    // An axis section's points lie on voxels.
+    const volume::IndexPoint p = section_.pointAt(x, y);
+    return {std::llround(p[0]), std::llround(p[1]), std::llround(p[2])};
+}
+
+QString SliceView2D::mapLabel(const volume::IndexPoint& point) const {
+    const auto valueOf = [&](scene::SliceAxis axis) {
+        return rounded(
+            frame_.surveyValueOf(axis, point[static_cast<std::size_t>(frame_.dataAxis(axis))]), 1);
+    };
+    return valueOf(scene::SliceAxis::InLine) + "/" + valueOf(scene::SliceAxis::CrossLine);
+}
+
+QString SliceView2D::describeSectionPoint(int column, int row) const {
+    const volume::IndexPoint p = section_.pointAt(column, row);
+    const float value =
+        values_[static_cast<std::size_t>(column) * static_cast<std::size_t>(section_.rows) +
+                static_cast<std::size_t>(row)];
+    const QString along = tr("%1 along the section")
+                              .arg(rounded(columnDistance_[static_cast<std::size_t>(column)], 1) +
+                                   (distanceUnit_.isEmpty() ? QString() : " " + distanceUnit_));
+    if (frame_.kriged) {
+        std::array<double, 3> where{};
+        const scene::SliceAxis axes[] = {scene::SliceAxis::InLine, scene::SliceAxis::CrossLine,
+                                         scene::SliceAxis::TimeSlice};
+        for (std::size_t a = 0; a < 3; ++a) {
+            where[a] = frame_.surveyValueOf(axes[a],
+                                            p[static_cast<std::size_t>(frame_.dataAxis(axes[a]))]);
         }
-        return {x, up, index_};
+        return describeGridPoint(frame_, where, value, area_->manifest, formationCodes_) + ", " +
+               along;
     }
-    switch (axis_) {
-        case scene::SliceAxis::InLine:
-            return {y, x, index_};
-        case scene::SliceAxis::CrossLine:
-            return {y, index_, x};
-        case scene::SliceAxis::TimeSlice:
-            break;
+    const volume::Dims& dims = volume_.dims();
+    const std::array<std::int64_t, 3> sizes = {dims.samples, dims.crosslines, dims.inlines};
+    bool inside = true;
+    for (std::size_t a = 0; a < 3; ++a) {
+        inside = inside && p[a] > -1e-6 && p[a] < static_cast<double>(sizes[a] - 1) + 1e-6;
     }
-    return {index_, image_.height() - 1 - y, x};
+    // A point on a trace that was missing says so, as on the axis slices.
+    bool missing = false;
+    const double crossline = std::nearbyint(p[1]);
+    const double inlineIndex = std::nearbyint(p[2]);
+    if (inside && std::abs(p[1] - crossline) < 1e-6 && std::abs(p[2] - inlineIndex) < 1e-6) {
+        const auto trace = static_cast<std::size_t>(inlineIndex) *
+                               static_cast<std::size_t>(frame_.crosslines.count) +
+                           static_cast<std::size_t>(crossline);
+        missing = trace < area_->traceMask.size() && area_->traceMask[trace] == 0;
+    }
+    const QString what = std::isfinite(value) ? QString::number(value, 'g', 5)
+                         : inside             ? tr("no value")
+                                              : tr("outside the survey");
+    return tr("inline %1, crossline %2, %3 %4: %5%6, %7")
+        .arg(rounded(frame_.inlineNumber(p[2]), 1))
+        .arg(rounded(frame_.crosslineNumber(p[1]), 1))
+        .arg(rounded(frame_.timeMs(p[0]), 1))
+        .arg(QString::fromStdString(frame_.axisUnit(scene::SliceAxis::TimeSlice)))
+        .arg(what)
+        .arg(missing ? tr(" (missing trace)") : QString())
+        .arg(along);
 }
 
 QString SliceView2D::describe(const QPointF& position) const {
@@ -281,6 +417,9 @@ QString SliceView2D::describe(const QPointF& position) const {
     const int y = static_cast<int>(std::floor(at.y()));
     if (x < 0 || y < 0 || x >= image_.width() || y >= image_.height()) {
         return {};
+    }
+    if (!axisSlice_) {
+        return describeSectionPoint(x, y);
     }
     const auto [sample, crossline, inlineIndex] = voxelOf(x, y);
     const float value = volume_.at(sample, crossline, inlineIndex);
@@ -306,18 +445,140 @@ QString SliceView2D::describe(const QPointF& position) const {
         .arg(missing ? tr(" (missing trace)") : QString());
 }
 
+bool SliceView2D::mapShown() const {
+    return axisSlice_ && axis_ == scene::SliceAxis::TimeSlice && !image_.isNull();
+}
+
+std::optional<std::array<double, 2>> SliceView2D::mapNodeAt(const QPointF& position) const {
+    if (!mapShown() || !plotArea(rect()).contains(position)) {
+        return std::nullopt;
+    }
+    const QPointF at = toImage(position);
+    const int x = static_cast<int>(std::floor(at.x()));
+    const int y = static_cast<int>(std::floor(at.y()));
+    if (x < 0 || y < 0 || x >= image_.width() || y >= image_.height()) {
+        return std::nullopt;
+    }
+    // The pixel's own trace: a map section's points lie on them.
+    const volume::IndexPoint p = section_.pointAt(x, y);
+    const auto valueOf = [&](scene::SliceAxis axis) {
+        return frame_.surveyValueOf(axis, p[static_cast<std::size_t>(frame_.dataAxis(axis))]);
+    };
+    return std::array<double, 2>{valueOf(scene::SliceAxis::InLine),
+                                 valueOf(scene::SliceAxis::CrossLine)};
+}
+
+QPointF SliceView2D::mapImagePointOf(const std::array<double, 2>& node) const {
+    // The map's columns run along the inlines (kriged x), its rows along the crosslines (y).
+    const auto across = static_cast<std::size_t>(frame_.dataAxis(scene::SliceAxis::InLine));
+    const auto down = static_cast<std::size_t>(frame_.dataAxis(scene::SliceAxis::CrossLine));
+    const volume::IndexPoint p = frame_.mapIndexOf(node[0], node[1]);
+    const volume::IndexPoint& first = section_.columns.front();
+    const double columnStep =
+        section_.columns.size() > 1 ? section_.columns[1][across] - first[across] : 1.0;
+    const double rowStep = section_.down[down] != 0.0 ? section_.down[down] : 1.0;
+    return {(p[across] - first[across]) / columnStep + 0.5,
+            (p[down] - first[down]) / rowStep + 0.5};
+}
+
+void SliceView2D::setNodePicking(bool on) {
+    nodePicking_ = on;
+    if (!on) {
+        pickedNodes_.clear();
+        hoverAt_.reset();
+    }
+    if (on) {
+        setCursor(Qt::CrossCursor);
+    } else {
+        unsetCursor();
+    }
+    update();
+}
+
+void SliceView2D::addNodeAt(const QPointF& position) {
+    // The same trace twice in a row adds nothing to the line.
+    if (const auto node = mapNodeAt(position);
+        node.has_value() && (pickedNodes_.empty() || pickedNodes_.back() != *node)) {
+        pickedNodes_.push_back(*node);
+        update();
+    }
+}
+
+void SliceView2D::finishRandomLine() {
+    if (pickedNodes_.size() < 2) {
+        return;  // one node is no line yet
+    }
+    MapNodes nodes;
+    nodes.swap(pickedNodes_);
+    update();
+    emit randomLineDrawn(nodes);
+}
+
+void SliceView2D::paintNodeMarks(QPainter& painter, const QRectF& plot) const {
+    if (axisSlice_ || section_.nodeColumns.empty()) {
+        return;
+    }
+    const QFontMetrics metrics = painter.fontMetrics();
+    painter.save();
+    painter.setClipRect(plot);
+    for (const std::int64_t column : section_.nodeColumns) {
+        if (column < 0 || column >= section_.columnCount()) {
+            continue;
+        }
+        const double x = toPlot(plot, {static_cast<double>(column) + 0.5, 0.0}).x();
+        if (x < plot.left() || x > plot.right()) {
+            continue;
+        }
+        painter.setPen(QPen(Qt::black, 1.5));
+        painter.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+        // The label on a light box, readable over any colour map; kept inside the plot.
+        const QString label = mapLabel(section_.columns[static_cast<std::size_t>(column)]);
+        const double width = metrics.horizontalAdvance(label) + 6.0;
+        const double left = std::clamp(x - width / 2.0, plot.left(), plot.right() - width);
+        const QRectF box(left, plot.top() + 2.0, width, metrics.height() + 2.0);
+        painter.fillRect(box, QColor(255, 255, 255, 210));
+        painter.drawText(box, Qt::AlignCenter, label);
+    }
+    painter.restore();
+}
+
+void SliceView2D::paintPickedNodes(QPainter& painter, const QRectF& plot) const {
+    if (!mapShown() || pickedNodes_.empty()) {
+        return;
+    }
+    QPolygonF line;
+    for (const std::array<double, 2>& node : pickedNodes_) {
+        line << toPlot(plot, mapImagePointOf(node));
+    }
+    painter.save();
+    painter.setClipRect(plot);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(Qt::yellow, 2.0));
+    painter.drawPolyline(line);
+    painter.setPen(QPen(Qt::black, 1.0));
+    painter.setBrush(Qt::yellow);
+    for (const QPointF& node : line) {
+        painter.drawEllipse(node, 4.0, 4.0);
+    }
+    painter.restore();
+}
+
 void SliceView2D::paintTo(QPainter& painter, const QRect& area) const {
     painter.fillRect(area, palette().window());
     if (image_.isNull()) {
-        painter.drawText(area, Qt::AlignCenter, tr("No work area open"));
+        painter.drawText(area, Qt::AlignCenter,
+                         area_ == nullptr ? tr("No work area open")
+                                          : tr("The section does not cross the volume"));
         return;
     }
     const QRectF plot = plotArea(area);
     painter.drawImage(plot, image_, visible_);
+    paintNodeMarks(painter, plot);
+    paintPickedNodes(painter, plot);
     painter.setPen(palette().text().color());
     painter.drawRect(plot);
 
-    // Ticks at round survey values; a pixel's centre carries its value.
+    // Ticks at round values; a pixel's centre carries its value.
     const QFontMetrics metrics = painter.fontMetrics();
     const auto drawTicks = [&](bool horizontal) {
         const double first = horizontal ? visible_.left() : visible_.top();
@@ -327,22 +588,38 @@ void SliceView2D::paintTo(QPainter& painter, const QRect& area) const {
         };
         const double a = valueAt(first);
         const double b = valueAt(last);
+        if (!(std::abs(b - a) > 0.0)) {
+            return;  // a section of one column has no extent to mark
+        }
+        const bool linear = !horizontal || horizontalIsLinear();
+        // Where an axis that only grows (the distance along a random line) takes a value.
+        const auto positionOf = [&](double value) {
+            if (linear) {
+                return first + (value - a) / (b - a) * (last - first);
+            }
+            double lo = first;
+            double hi = last;
+            for (int i = 0; i < 60; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                (valueAt(mid) < value ? lo : hi) = mid;
+            }
+            return 0.5 * (lo + hi);
+        };
         const double step = niceTickStep(b - a, horizontal ? 6 : 8);
         const double lo = std::min(a, b);
         const double hi = std::max(a, b);
         for (double value = std::ceil(lo / step) * step; value <= hi; value += step) {
-            const double c = first + (value - a) / (b - a) * (last - first);
+            const double c = positionOf(value);
+            const QString label = QString::number(value, 'g', 6);
             if (horizontal) {
                 const double x = plot.left() + (c - first) / (last - first) * plot.width();
                 painter.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + 4));
-                const QString label = QString::number(value, 'g', 6);
                 painter.drawText(QPointF(x - metrics.horizontalAdvance(label) / 2.0,
                                          plot.bottom() + 4 + metrics.ascent()),
                                  label);
             } else {
                 const double y = plot.top() + (c - first) / (last - first) * plot.height();
                 painter.drawLine(QPointF(plot.left() - 4, y), QPointF(plot.left(), y));
-                const QString label = QString::number(value, 'g', 6);
                 painter.drawText(QPointF(plot.left() - 6 - metrics.horizontalAdvance(label),
                                          y + metrics.ascent() / 2.0),
                                  label);
@@ -351,12 +628,17 @@ void SliceView2D::paintTo(QPainter& painter, const QRect& area) const {
     };
     drawTicks(true);
     drawTicks(false);
-    const QString title = tr("%1 %2")
-                              .arg(frame_.axisName(axis_))
-                              .arg(frame_.surveyValueOf(axis_, static_cast<double>(index_)));
+    QString title;
+    if (axisSlice_) {
+        title = tr("%1 %2")
+                    .arg(frame_.axisName(axis_))
+                    .arg(frame_.surveyValueOf(axis_, static_cast<double>(index_)));
+    } else if (!section_.nodeColumns.empty()) {
+        title = tr("random line, %1 nodes").arg(section_.nodeColumns.size());
+    }
     painter.drawText(
         QRectF(plot.left(), plot.bottom() + 4 + metrics.height(), plot.width(), metrics.height()),
-        Qt::AlignCenter, horizontalTitle() + "    (" + title + ")");
+        Qt::AlignCenter, horizontalTitle() + (title.isEmpty() ? QString() : "    (" + title + ")"));
     painter.save();
     painter.translate(area.left() + metrics.height() / 2.0 + 2, plot.center().y());
     painter.rotate(-90);
@@ -380,9 +662,23 @@ void SliceView2D::paintEvent(QPaintEvent*) {
         painter.setPen(QPen(Qt::yellow, 1, Qt::DashLine));
         painter.drawRect(rubberBand_.normalized());
     }
+    // The segment the next click would add.
+    if (nodePicking_ && mapShown() && !pickedNodes_.empty() && hoverAt_.has_value()) {
+        const QRectF plot = plotArea(rect());
+        const QPointF last = toPlot(plot, mapImagePointOf(pickedNodes_.back()));
+        painter.setClipRect(plot);
+        painter.setPen(QPen(Qt::yellow, 1, Qt::DashLine));
+        painter.drawLine(last, *hoverAt_);
+    }
 }
 
 void SliceView2D::mousePressEvent(QMouseEvent* event) {
+    if (nodePicking_ && event->button() == Qt::LeftButton && mapShown()) {
+        // A click adds a node instead of starting a zoom rectangle.
+        dragButton_ = Qt::NoButton;
+        addNodeAt(event->localPos());
+        return;
+    }
     dragButton_ = event->button();
     pressAt_ = event->pos();
     pressVisible_ = visible_;
@@ -401,6 +697,12 @@ void SliceView2D::mouseMoveEvent(QMouseEvent* event) {
         visible_ = pressVisible_.translated(-shift);
         update();
     }
+    if (nodePicking_) {
+        hoverAt_ = event->localPos();
+        if (!pickedNodes_.empty()) {
+            update();
+        }
+    }
     emit hovered(describe(event->localPos()));
 }
 
@@ -416,7 +718,13 @@ void SliceView2D::mouseReleaseEvent(QMouseEvent* event) {
     dragButton_ = Qt::NoButton;
 }
 
-void SliceView2D::mouseDoubleClickEvent(QMouseEvent*) {
+void SliceView2D::mouseDoubleClickEvent(QMouseEvent* event) {
+    // The double click's first press has placed the last node already, as a rule.
+    if (nodePicking_ && event->button() == Qt::LeftButton && mapShown()) {
+        addNodeAt(event->localPos());
+        finishRandomLine();
+        return;
+    }
     showWholeSlice();
 }
 
@@ -426,7 +734,35 @@ void SliceView2D::wheelEvent(QWheelEvent* event) {
     setVisibleRect(QRectF(about + (visible_.topLeft() - about) * factor, visible_.size() * factor));
 }
 
+void SliceView2D::keyPressEvent(QKeyEvent* event) {
+    if (nodePicking_) {
+        switch (event->key()) {
+            case Qt::Key_Backspace:
+                if (!pickedNodes_.empty()) {
+                    pickedNodes_.pop_back();
+                    update();
+                }
+                return;
+            case Qt::Key_Return:
+            case Qt::Key_Enter:
+                finishRandomLine();
+                return;
+            case Qt::Key_Escape:
+                pickedNodes_.clear();
+                update();
+                return;
+            default:
+                break;
+        }
+    }
+    QWidget::keyPressEvent(event);
+}
+
 void SliceView2D::leaveEvent(QEvent*) {
+    if (hoverAt_.has_value()) {
+        hoverAt_.reset();
+        update();
+    }
     emit hovered({});
 }
 

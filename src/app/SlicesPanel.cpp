@@ -114,15 +114,22 @@ void SlicesPanel::rebuild() {
 }
 
 void SlicesPanel::addRow(scene::SliceId id) {
-    const scene::SliceAxis axis = scene_->sliceAxis(id);
     const scene::SurveyFrame& frame = scene_->frame();
     auto* box = new QWidget(this);
     auto* grid = new QGridLayout(box);
     grid->setContentsMargins(2, 4, 2, 4);
-
-    auto* title = new QLabel(
-        QString("<b>%1</b>").arg(frame.kriged ? frame.axisTitle(axis) : scene::sliceAxisName(axis)),
-        box);
+    const scene::SliceKind kind = scene_->sliceKind(id);
+    QString name;
+    if (kind == scene::SliceKind::Axis) {
+        const scene::SliceAxis axis = scene_->sliceAxis(id);
+        name = frame.kriged ? frame.axisTitle(axis) : scene::sliceAxisName(axis);
+    } else if (kind == scene::SliceKind::Plane) {
+        name = tr("oblique plane");
+    } else {
+        name = tr("random line, %n node(s)", nullptr,
+                  static_cast<int>(scene_->randomLineNodes(id).size()));
+    }
+    auto* title = new QLabel(QString("<b>%1</b>").arg(name), box);
     auto* visible = new QCheckBox(tr("shown"), box);
     visible->setChecked(scene_->sliceVisible(id));
     auto* toView2d = new QToolButton(box);
@@ -135,6 +142,11 @@ void SlicesPanel::addRow(scene::SliceId id) {
     grid->addWidget(toView2d, 0, 2);
     grid->addWidget(remove, 0, 3);
 
+    if (kind != scene::SliceKind::Axis) {
+        addSectionControls(id, box, grid);
+        return;
+    }
+    const scene::SliceAxis axis = scene_->sliceAxis(id);
     // Positions in survey units; the spin box steps by the line step or the sample interval.
     const std::int64_t count = frame.count(axis);
     const double first = frame.surveyValueOf(axis, 0.0);
@@ -159,6 +171,44 @@ void SlicesPanel::addRow(scene::SliceId id) {
     grid->addWidget(position, 1, 0, 1, 2);
     grid->addWidget(slider, 1, 2, 1, 2);
 
+    addSectionControls(id, box, grid, 2);
+    auto* bounds = new QCheckBox(tr("bounds volume"), box);
+    bounds->setObjectName(QString("sliceBounds%1").arg(id));
+    bounds->setToolTip(
+        tr("With \"Only between the bounding slices\" on, the volume is rendered "
+           "between this slice and the other bounding ones of its axis"));
+    bounds->setChecked(true);
+    grid->addWidget(bounds, 3, 0, 1, 4);
+    rows_.at(id).position = position;
+    rows_.at(id).slider = slider;
+    rows_.at(id).bounds = bounds;
+
+    connect(position, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this, id](double value) {
+                scene_->setSlicePosition(id, value);
+                syncPositions();  // snapped to the nearest line or sample
+                emit sliceMoved(id);
+                emit sceneChanged();
+            });
+    connect(slider, &QSlider::valueChanged, this, [this, id](int index) {
+        scene_->setSliceIndex(id, index);
+        syncPositions();
+        emit sliceMoved(id);
+        emit sceneChanged();
+    });
+    connect(bounds, &QCheckBox::toggled, this, [this] {
+        if (boxCheck_->isChecked()) {
+            updateBox();
+            emit sceneChanged();
+        }
+    });
+}
+
+void SlicesPanel::addSectionControls(scene::SliceId id, QWidget* box, QGridLayout* grid,
+                                     int gridRow) {
+    auto* visible = qobject_cast<QCheckBox*>(grid->itemAtPosition(0, 1)->widget());
+    auto* toView2d = qobject_cast<QToolButton*>(grid->itemAtPosition(0, 2)->widget());
+    auto* remove = qobject_cast<QToolButton*>(grid->itemAtPosition(0, 3)->widget());
     auto* opacity = new QDoubleSpinBox(box);
     opacity->setRange(0.0, 1.0);
     opacity->setSingleStep(0.1);
@@ -176,31 +226,10 @@ void SlicesPanel::addRow(scene::SliceId id) {
     if (volumeColorMap_) {
         scene_->setSliceColorMap(id, *volumeColorMap_);
     }
-    auto* bounds = new QCheckBox(tr("bounds volume"), box);
-    bounds->setObjectName(QString("sliceBounds%1").arg(id));
-    bounds->setToolTip(
-        tr("With \"Only between the bounding slices\" on, the volume is rendered "
-           "between this slice and the other bounding ones of its axis"));
-    bounds->setChecked(true);
-    grid->addWidget(opacity, 2, 0, 1, 2);
-    grid->addWidget(colorMap, 2, 2, 1, 2);
-    grid->addWidget(bounds, 3, 0, 1, 4);
+    grid->addWidget(opacity, gridRow, 0, 1, 2);
+    grid->addWidget(colorMap, gridRow, 2, 1, 2);
     rowsLayout_->insertWidget(rowsLayout_->count() - 1, box);
-    rows_[id] = Row{box, position, slider, colorMap, bounds};
-
-    connect(position, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-            [this, id](double value) {
-                scene_->setSlicePosition(id, value);
-                syncPositions();  // snapped to the nearest line or sample
-                emit sliceMoved(id);
-                emit sceneChanged();
-            });
-    connect(slider, &QSlider::valueChanged, this, [this, id](int index) {
-        scene_->setSliceIndex(id, index);
-        syncPositions();
-        emit sliceMoved(id);
-        emit sceneChanged();
-    });
+    rows_[id] = Row{box, nullptr, nullptr, colorMap, nullptr};
     connect(visible, &QCheckBox::toggled, this, [this, id](bool on) {
         scene_->setSliceVisible(id, on);
         emit sceneChanged();
@@ -224,12 +253,6 @@ void SlicesPanel::addRow(scene::SliceId id) {
         emit sliceChanged(id);
         emit sceneChanged();
     });
-    connect(bounds, &QCheckBox::toggled, this, [this] {
-        if (boxCheck_->isChecked()) {
-            updateBox();
-            emit sceneChanged();
-        }
-    });
     connect(toView2d, &QToolButton::clicked, this, [this, id] { emit showIn2d(id); });
     connect(remove, &QToolButton::clicked, this, [this, id] {
         scene_->removeSlice(id);
@@ -246,11 +269,22 @@ void SlicesPanel::syncPositions() {
         return;
     }
     for (auto& [id, row] : rows_) {
+        if (row.position == nullptr) {
+            continue;  // an oblique plane or a random line has no position along an axis
+        }
         const QSignalBlocker blockSpin(row.position);
         const QSignalBlocker blockSlider(row.slider);
         row.position->setValue(scene_->slicePosition(id));
         row.slider->setValue(static_cast<int>(scene_->sliceIndex(id)));
     }
+}
+
+void SlicesPanel::showAddedSlice(scene::SliceId id) {
+    if (scene_ == nullptr || !scene_->hasSlice(id) || rows_.count(id) != 0) {
+        return;
+    }
+    addRow(id);
+    emit sceneChanged();
 }
 
 scene::SliceId SlicesPanel::addSlice(scene::SliceAxis axis) {
@@ -298,7 +332,7 @@ QCheckBox* SlicesPanel::boundsCheck(scene::SliceId id) const {
 std::vector<scene::SliceId> SlicesPanel::boundingSlices() const {
     std::vector<scene::SliceId> chosen;
     for (const auto& [id, row] : rows_) {
-        if (row.bounds->isChecked()) {
+        if (row.bounds != nullptr && row.bounds->isChecked()) {
             chosen.push_back(id);
         }
     }

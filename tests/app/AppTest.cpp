@@ -65,6 +65,7 @@
 #include "seisview/app/KrigeDialog.h"
 #include "seisview/app/MainWindow.h"
 #include "seisview/app/SceneView3D.h"
+#include "seisview/app/SectionTools.h"
 #include "seisview/app/SliceView2D.h"
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
@@ -205,6 +206,8 @@ class AppTest : public QObject {
     void krigingFromWindowOpensTheResult();
     void cancelledKrigingLeavesNothing();
     void variogramPlotShowsFit();
+    void sectionsFromTheMenus();
+    void clipFromTheMenus();
 
   private:
     /// A window with the tiny work area open.
@@ -1992,6 +1995,92 @@ void AppTest::variogramPlotShowsFit() {
     dialog.methodCombo()->setCurrentIndex(
         dialog.methodCombo()->findData(static_cast<int>(borehole::Method::Idw)));
     QVERIFY(!plot->model().has_value());
+}
+
+void AppTest::sectionsFromTheMenus() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::SectionTools* tools = window->sectionTools();
+    const auto lastOfKind = [scene](scene::SliceKind kind) {
+        std::optional<scene::SliceId> found;
+        for (const scene::SliceId id : scene->slices()) {
+            if (scene->sliceKind(id) == kind) {
+                found = id;
+            }
+        }
+        return found;
+    };
+    // An oblique plane: in the scene, in the slices panel, in the 2-D view, its handle on.
+    window->findChild<QAction*>("actionAddPlane")->trigger();
+    const auto plane = lastOfKind(scene::SliceKind::Plane);
+    QVERIFY(plane.has_value());
+    QVERIFY(window->slicesPanel()->colorMapCombo(*plane) != nullptr);
+    QVERIFY(window->slicesPanel()->positionSpin(*plane) == nullptr);
+    QCOMPARE(window->sliceIn2d(), plane);
+    QVERIFY(!window->view2d()->showsAxisSlice());
+    QCOMPARE(window->view2d()->section().columnCount(), scene->sliceSection(*plane).columnCount());
+    QCOMPARE(window->view3d()->editedPlane(), plane);
+    window->view3d()->renderNow();
+
+    // Typed nodes make a random line; text that is not nodes, or a node off the survey, is
+    // refused with a message.
+    const scene::SliceId line = tools->addRandomLine("100,300 : 130,310 : 146,319");
+    QCOMPARE(scene->randomLineNodes(line).size(), std::size_t{3});
+    QCOMPARE(window->sliceIn2d(), line);
+    QCOMPARE(window->view2d()->section().nodeColumns.size(), std::size_t{3});
+    QVERIFY_EXCEPTION_THROWN(tools->addRandomLine("100,300:oops"), std::invalid_argument);
+    QVERIFY_EXCEPTION_THROWN(tools->addRandomLine("100,300:200,310"), std::invalid_argument);
+
+    // Drawn on the map: the 2-D view turns to a time slice; two clicks and Enter make a line.
+    tools->drawRandomLineAction()->trigger();
+    app::SliceView2D* view = window->view2d();
+    QVERIFY(view->showsAxisSlice());
+    QCOMPARE(view->axis(), scene::SliceAxis::TimeSlice);
+    QVERIFY(view->nodePicking());
+    // The map's columns are the inlines, its rows the crosslines from the last one down.
+    QTest::mouseClick(view, Qt::LeftButton, {}, view->widgetPosition({2.5, 3.5}).toPoint());
+    QTest::mouseClick(view, Qt::LeftButton, {}, view->widgetPosition({20.5, 15.5}).toPoint());
+    QTest::keyClick(view, Qt::Key_Return);
+    QVERIFY(!view->nodePicking());
+    const auto drawn = lastOfKind(scene::SliceKind::RandomLine);
+    QVERIFY(drawn.has_value() && *drawn != line);
+    const std::vector<scene::MapNode> expected = {{104.0, 316.0}, {140.0, 304.0}};
+    QCOMPARE(scene->randomLineNodes(*drawn), expected);
+    QCOMPARE(window->sliceIn2d(), drawn);
+    window->view3d()->renderNow();
+}
+
+void AppTest::clipFromTheMenus() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::SectionTools* tools = window->sectionTools();
+    app::SceneView3D* view = window->view3d();
+    window->showVolume(true);
+    tools->clipBoxAction()->trigger();
+    QVERIFY(view->clipBoxHandle());
+    scene->setVolumeBox(scene::IndexBox{{10, 40}, {4, 15}, {5, 18}});
+    tools->invertBoxAction()->trigger();
+    QVERIFY(scene->volumeBoxInverted());
+    tools->clipPlaneAction()->trigger();
+    QVERIFY(view->clipPlaneHandle());
+    QCOMPARE(scene->clipPlanes().size(), std::size_t{1});
+    tools->clipSlicesAction()->trigger();
+    QVERIFY(scene->slicesClipped());
+    view->renderNow();
+    const auto* mapper =
+        scene::ImprovedVolumeMapper::SafeDownCast(scene->volumeProp()->GetMapper());
+    QVERIFY(mapper != nullptr);
+    QVERIFY2(mapper->GetLastError().empty(), mapper->GetLastError().c_str());
+    // Off again: the plane goes, the box goes, the volume is whole.
+    tools->clipPlaneAction()->trigger();
+    QVERIFY(scene->clipPlanes().empty());
+    QVERIFY(!view->clipPlaneHandle());
+    tools->clipBoxAction()->trigger();
+    QVERIFY(!scene->volumeBox().has_value());
+    QVERIFY(!view->clipBoxHandle());
+    view->renderNow();
 }
 
 int main(int argc, char** argv) {

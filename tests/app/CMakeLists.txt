@@ -37,7 +37,9 @@ set(app_test_functions
   wellColumnShowsTheSelectedWell
   krigingFromWindowOpensTheResult
   cancelledKrigingLeavesNothing
-  variogramPlotShowsFit)
+  variogramPlotShowsFit
+  sectionsFromTheMenus
+  clipFromTheMenus)
 # Under the sanitizers, LeakSanitizer finds 1.1 KB that libdbus (Qt's platform theme) and Mesa's
 # DRI driver never free; the driver is unloaded before LeakSanitizer reports, so no suppression
 # can name it. ASan and UBSan stay on; leak checking is off for these tests alone (seisview's own
@@ -53,3 +55,12 @@ foreach(function IN LISTS app_test_functions)
   set_tests_properties(app.${function} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 240
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;${app_sanitizer_environment}")
 endforeach()
+
+# The 2-D view on its own: it paints with QPainter alone, so Qt's offscreen platform serves and
+# no X server is started (the test sets QT_QPA_PLATFORM=offscreen itself when run by hand).
+add_executable(slice_view_2d_tests SliceView2DTest.cpp)
+set_target_properties(slice_view_2d_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(slice_view_2d_tests PRIVATE seisview_app Qt5::Test)
+add_test(NAME app.sliceView2D COMMAND slice_view_2d_tests)
+set_tests_properties(app.sliceView2D PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${app_sanitizer_environment}")

@@ -25,6 +25,7 @@ class CreateWorkAreaDialog;
 class HeadersPanel;
 class KrigeDialog;
 class SceneView3D;
+class SectionTools;
 class SliceView2D;
 class SlicesPanel;
 class TransferFunctionEditor;
@@ -96,6 +97,7 @@ class MainWindow : public QMainWindow {
     SceneView3D* view3d() const;
     SliceView2D* view2d() const;
     SlicesPanel* slicesPanel() const;
+    SectionTools* sectionTools() const;
     TransferFunctionEditor* transferEditor() const;
 
   signals:

@@ -8,6 +8,7 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QImage>
+#include <memory>
 #include <optional>
 
 #include "seisview/scene/Scene.h"
@@ -40,10 +41,27 @@ class SceneView3D : public QVTKOpenGLNativeWidget {
     /// from `grabbed` (the widget point where the slice was picked).
     void dragSlice(scene::SliceId id, const QPoint& grabbed, const QPoint& position);
 
+    // Handles (VTK's 3-D widgets) that edit the scene; a left press on one goes to it, not to
+    // the slice beneath.
+    /// A plane handle on oblique plane `id` (nullopt: none): dragging the plane moves it, its
+    /// arrow turns it (scene::Scene::setSlicePlane).
+    void editPlane(std::optional<scene::SliceId> id);
+    std::optional<scene::SliceId> editedPlane() const;
+    /// A box handle on the volume box (the whole volume when there is none): dragging its faces
+    /// sets the scene's volume box, in whole samples and lines.
+    void setClipBoxHandle(bool on);
+    bool clipBoxHandle() const;
+    /// A plane handle that clips the volume (the scene's one clip plane); off removes the clip
+    /// plane.
+    void setClipPlaneHandle(bool on);
+    bool clipPlaneHandle() const;
+
   signals:
     void frameRendered(double seconds, bool interactive);
     void hovered(const QString& description);
     void sliceDragged(scene::SliceId id);
+    /// The volume box or the clip plane was changed by its handle.
+    void clipChanged();
 
   protected:
     bool event(QEvent* event) override;
@@ -53,6 +71,8 @@ class SceneView3D : public QVTKOpenGLNativeWidget {
     void onEndInteraction(vtkObject*, unsigned long, void*);
     void onRendered(vtkObject*, unsigned long, void*);
     std::array<double, 2> toDisplay(const QPoint& position) const;
+    bool onHandle(const QPoint& position) const;
+    void onHandleMoved(vtkObject* caller, unsigned long, void*);
 
     scene::Scene* scene_ = nullptr;
     bool interacting_ = false;
@@ -63,6 +83,8 @@ class SceneView3D : public QVTKOpenGLNativeWidget {
         std::array<double, 3> start;  // world point picked
     };
     std::optional<Drag> drag_;
+    struct Handles;
+    std::unique_ptr<Handles> handles_;
 };
 
 }  // namespace seisview::app

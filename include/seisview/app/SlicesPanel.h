@@ -16,6 +16,7 @@ class QCheckBox;
 class QComboBox;
 class QPushButton;
 class QDoubleSpinBox;
+class QGridLayout;
 class QSlider;
 class QVBoxLayout;
 
@@ -40,6 +41,8 @@ class SlicesPanel : public QWidget {
     /// Whether the slice bounds the volume when boxCheck() is on (all do until unchecked).
     QCheckBox* boundsCheck(scene::SliceId id) const;
     std::vector<scene::SliceId> boundingSlices() const;
+    /// A row for a slice added to the scene elsewhere (an oblique plane, a random line).
+    void showAddedSlice(scene::SliceId id);
     /// Adds a slice through the middle of `axis` (what the Add buttons do).
     scene::SliceId addSlice(scene::SliceAxis axis);
 
@@ -72,6 +75,9 @@ class SlicesPanel : public QWidget {
     };
     void rebuild();
     void addRow(scene::SliceId id);
+    /// What every slice's row has: opacity and colour map (at grid row `gridRow`), and what the
+    /// shown, 2-D and remove buttons in its first row do.
+    void addSectionControls(scene::SliceId id, QWidget* box, QGridLayout* grid, int gridRow = 1);
     void updateBox();
 
     scene::Scene* scene_ = nullptr;

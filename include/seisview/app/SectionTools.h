@@ -1,0 +1,81 @@
+#pragma once
+// The window's sections and clipping, in two menus. Sections: an oblique plane through the middle
+// of the volume, moved and turned by its handle in 3-D; a random line given as inline,crossline
+// pairs (a kriged grid's x,y) or drawn by clicking nodes on a time slice in the 2-D view (two
+// nodes: a vertical section between two map points); the data of the clip box, of the box
+// between the bounding slices or of the random line shown, exported as SEG-Y, .vti or a work
+// area. Clip: the box with its handle, kept inside or outside, a clip plane with its handle, and
+// the slices clipped with the volume.
+
+#include <QObject>
+#include <QString>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "seisview/scene/Scene.h"
+
+class QAction;
+class QMainWindow;
+class QMenu;
+
+namespace seisview::app {
+
+class SceneView3D;
+class SliceView2D;
+
+class SectionTools : public QObject {
+    Q_OBJECT
+  public:
+    /// Adds the Sections and Clip menus to the window's menu bar.
+    SectionTools(QMainWindow* window, SceneView3D* view3d, SliceView2D* view2d);
+
+    /// The scene to work on (not owned; null disables the menus). Clears the clip handles.
+    void setScene(scene::Scene* scene);
+    /// What the box between slices is (the slices panel's bounding slices).
+    void setBoundingSlices(std::function<std::vector<scene::SliceId>()> boundingSlices);
+
+    /// Adds an oblique plane through the middle of the volume, facing the camera's side, with
+    /// its handle on.
+    scene::SliceId addPlane();
+    /// Adds a random line from "IL,XL:IL,XL[:...]" (a kriged grid's "x,y:x,y"). Throws
+    /// std::invalid_argument saying what is wrong with the text.
+    scene::SliceId addRandomLine(const QString& nodes);
+    /// The nodes of "IL,XL:IL,XL[:...]"; throws std::invalid_argument.
+    static std::vector<scene::MapNode> parseNodes(const QString& text);
+
+    QMenu* sectionsMenu() const { return sections_; }
+    QMenu* clipMenu() const { return clip_; }
+    QAction* drawRandomLineAction() const { return drawLine_; }
+    QAction* clipBoxAction() const { return clipBox_; }
+    QAction* invertBoxAction() const { return invertBox_; }
+    QAction* clipPlaneAction() const { return clipPlane_; }
+    QAction* clipSlicesAction() const { return clipSlices_; }
+
+  signals:
+    /// A slice was added here: the slices panel gets a row for it, the 2-D view shows it.
+    void sliceAdded(scene::SliceId id);
+    /// The user wants to draw a random line: the 2-D view should show a time slice.
+    void timeSliceWanted();
+    void sceneChanged();
+
+  private:
+    void askRandomLine();
+    void setClipBox(bool on);
+
+    QMainWindow* window_;
+    SceneView3D* view3d_;
+    SliceView2D* view2d_;
+    scene::Scene* scene_ = nullptr;
+    std::function<std::vector<scene::SliceId>()> boundingSlices_;
+    QMenu* sections_;
+    QMenu* clip_;
+    QAction* drawLine_;
+    QAction* clipBox_;
+    QAction* invertBox_;
+    QAction* clipPlane_;
+    QAction* clipSlices_;
+};
+
+}  // namespace seisview::app

@@ -1,0 +1,209 @@
+#include "seisview/app/SectionTools.h"
+
+#include <QAction>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
+#include <QStringList>
+#include <cmath>
+#include <stdexcept>
+
+#include "seisview/app/ErrorMessage.h"
+#include "seisview/app/SceneView3D.h"
+#include "seisview/app/SliceView2D.h"
+
+namespace seisview::app {
+
+SectionTools::SectionTools(QMainWindow* window, SceneView3D* view3d, SliceView2D* view2d)
+    : QObject(window), window_(window), view3d_(view3d), view2d_(view2d) {
+    sections_ = window->menuBar()->addMenu(tr("Se&ctions"));
+    sections_->setObjectName("menuSections");
+    QAction* plane = sections_->addAction(tr("Add an &oblique plane"));
+    plane->setObjectName("actionAddPlane");
+    plane->setToolTip(tr("A plane through the middle of the volume: drag it or its arrow in 3-D"));
+    connect(plane, &QAction::triggered, this, [this] { addPlane(); });
+    QAction* line = sections_->addAction(tr("Add a &random line…"));
+    line->setObjectName("actionAddRandomLine");
+    connect(line, &QAction::triggered, this, &SectionTools::askRandomLine);
+    drawLine_ = sections_->addAction(tr("&Draw a random line on the time slice"));
+    drawLine_->setObjectName("actionDrawRandomLine");
+    drawLine_->setCheckable(true);
+    drawLine_->setToolTip(
+        tr("Click its nodes on the time slice in the 2-D view; Enter or a double click ends it"));
+    connect(drawLine_, &QAction::toggled, this, [this](bool on) {
+        if (on) {
+            emit timeSliceWanted();
+        }
+        view2d_->setNodePicking(on);
+    });
+    connect(view2d_, &SliceView2D::randomLineDrawn, this,
+            [this](const std::vector<std::array<double, 2>>& nodes) {
+                drawLine_->setChecked(false);
+                if (scene_ == nullptr || nodes.empty()) {
+                    return;
+                }
+                const scene::SliceId id = scene_->addRandomLine(nodes);
+                emit sliceAdded(id);
+                emit sceneChanged();
+            });
+
+    clip_ = window->menuBar()->addMenu(tr("C&lip"));
+    clip_->setObjectName("menuClip");
+    clipBox_ = clip_->addAction(tr("Clip &box"));
+    clipBox_->setObjectName("actionClipBox");
+    clipBox_->setCheckable(true);
+    clipBox_->setToolTip(tr("Render only inside a box: drag its faces in 3-D"));
+    connect(clipBox_, &QAction::toggled, this, &SectionTools::setClipBox);
+    invertBox_ = clip_->addAction(tr("Keep what lies &outside the box"));
+    invertBox_->setObjectName("actionInvertClip");
+    invertBox_->setCheckable(true);
+    connect(invertBox_, &QAction::toggled, this, [this](bool on) {
+        if (scene_ != nullptr) {
+            scene_->setVolumeBoxInverted(on);
+            emit sceneChanged();
+        }
+    });
+    clipPlane_ = clip_->addAction(tr("Clip &plane"));
+    clipPlane_->setObjectName("actionClipPlane");
+    clipPlane_->setCheckable(true);
+    clipPlane_->setToolTip(tr("Cut the volume by a plane: drag it or turn its arrow in 3-D"));
+    connect(clipPlane_, &QAction::toggled, this, [this](bool on) {
+        view3d_->setClipPlaneHandle(on);
+        emit sceneChanged();
+    });
+    clipSlices_ = clip_->addAction(tr("Clip the &slices too"));
+    clipSlices_->setObjectName("actionClipSlices");
+    clipSlices_->setCheckable(true);
+    connect(clipSlices_, &QAction::toggled, this, [this](bool on) {
+        if (scene_ != nullptr) {
+            scene_->setSlicesClipped(on);
+            emit sceneChanged();
+        }
+    });
+    connect(view3d_, &SceneView3D::clipChanged, this, &SectionTools::sceneChanged);
+    setScene(nullptr);
+}
+
+void SectionTools::setScene(scene::Scene* scene) {
+    scene_ = scene;
+    for (QAction* action : {clipBox_, invertBox_, clipPlane_, clipSlices_, drawLine_}) {
+        const QSignalBlocker block(action);
+        action->setChecked(false);
+    }
+    view2d_->setNodePicking(false);
+    sections_->setEnabled(scene != nullptr);
+    clip_->setEnabled(scene != nullptr);
+}
+
+void SectionTools::setBoundingSlices(std::function<std::vector<scene::SliceId>()> slices) {
+    boundingSlices_ = std::move(slices);
+}
+
+scene::SliceId SectionTools::addPlane() {
+    if (scene_ == nullptr) {
+        throw std::logic_error("no work area is open");
+    }
+    const volume::Dims& d = scene_->workArea().volume.dims();
+    const std::array<double, 3> centre = scene_->frame().worldOf(
+        0.5 * double(d.samples - 1), 0.5 * double(d.crosslines - 1), 0.5 * double(d.inlines - 1));
+    // Vertical, across the default view's line of sight (it looks from the first inlines and the
+    // last crosslines), so that it faces the user.
+    const scene::SliceId id = scene_->addPlane({centre, {1.0, -1.0, 0.0}});
+    view3d_->editPlane(id);
+    emit sliceAdded(id);
+    emit sceneChanged();
+    return id;
+}
+
+std::vector<scene::MapNode> SectionTools::parseNodes(const QString& text) {
+    std::vector<scene::MapNode> nodes;
+    const QStringList pairs = text.split(':', Qt::SkipEmptyParts);
+    for (const QString& pair : pairs) {
+        const QStringList values = pair.split(',');
+        bool okA = false;
+        bool okB = false;
+        const double a = values.size() == 2 ? values[0].trimmed().toDouble(&okA) : 0.0;
+        const double b = values.size() == 2 ? values[1].trimmed().toDouble(&okB) : 0.0;
+        if (!okA || !okB || !std::isfinite(a) || !std::isfinite(b)) {
+            throw std::invalid_argument("'" + pair.trimmed().toStdString() +
+                                        "' is not a node: give IL,XL pairs separated by ':'");
+        }
+        nodes.push_back({a, b});
+    }
+    if (nodes.empty()) {
+        throw std::invalid_argument("no nodes: give IL,XL pairs separated by ':'");
+    }
+    return nodes;
+}
+
+scene::SliceId SectionTools::addRandomLine(const QString& text) {
+    if (scene_ == nullptr) {
+        throw std::logic_error("no work area is open");
+    }
+    const std::vector<scene::MapNode> nodes = parseNodes(text);
+    const scene::SurveyFrame& frame = scene_->frame();
+    for (const scene::MapNode& node : nodes) {
+        const double i = frame.indexOf(scene::SliceAxis::InLine, node[0]);
+        const double j = frame.indexOf(scene::SliceAxis::CrossLine, node[1]);
+        const auto outside = [](double index, std::int64_t count) {
+            return index < -1e-6 || index > static_cast<double>(count - 1) + 1e-6;
+        };
+        if (outside(i, frame.count(scene::SliceAxis::InLine)) ||
+            outside(j, frame.count(scene::SliceAxis::CrossLine))) {
+            throw std::invalid_argument(QString("the node %1,%2 lies outside the survey")
+                                            .arg(node[0])
+                                            .arg(node[1])
+                                            .toStdString());
+        }
+    }
+    const scene::SliceId id = scene_->addRandomLine(nodes);
+    emit sliceAdded(id);
+    emit sceneChanged();
+    return id;
+}
+
+void SectionTools::askRandomLine() {
+    if (scene_ == nullptr) {
+        return;
+    }
+    const scene::SurveyFrame& frame = scene_->frame();
+    const QString label =
+        frame.kriged ? tr("Nodes as x,y pairs separated by ':' (two nodes: a vertical section)")
+                     : tr("Nodes as inline,crossline pairs separated by ':' (two nodes: a "
+                          "vertical section between them)");
+    const auto first = [&](scene::SliceAxis axis) { return frame.surveyValueOf(axis, 0.0); };
+    const auto last = [&](scene::SliceAxis axis) {
+        return frame.surveyValueOf(axis, static_cast<double>(frame.count(axis) - 1));
+    };
+    const QString example = QString("%1,%2:%3,%4")
+                                .arg(first(scene::SliceAxis::InLine))
+                                .arg(first(scene::SliceAxis::CrossLine))
+                                .arg(last(scene::SliceAxis::InLine))
+                                .arg(last(scene::SliceAxis::CrossLine));
+    bool ok = false;
+    const QString text =
+        QInputDialog::getText(window_, tr("Random line"), label, QLineEdit::Normal, example, &ok);
+    if (!ok) {
+        return;
+    }
+    try {
+        addRandomLine(text);
+    } catch (const std::exception& e) {
+        showError(window_, tr("Random line"), messageOf(e));
+    }
+}
+
+void SectionTools::setClipBox(bool on) {
+    if (scene_ == nullptr) {
+        return;
+    }
+    if (!on) {
+        scene_->setVolumeBox(std::nullopt);
+    }
+    view3d_->setClipBoxHandle(on);
+    emit sceneChanged();
+}
+
+}  // namespace seisview::app
