@@ -291,6 +291,16 @@ void MainWindow::setupViews() {
         d_->slices->showAddedSlice(id);
         showSliceIn2d(id);
     });
+    d_->sections->setBoundingSlices([this] { return d_->slices->boundingSlices(); });
+    d_->sections->setSliceIn2d([this] { return d_->slice2d; });
+    connect(d_->sections, &SectionTools::exportFinished, this,
+            [this](bool written, const QString& message) {
+                if (written) {
+                    statusBar()->showMessage(message, 10000);
+                } else {
+                    showError(this, tr("Export data"), message);
+                }
+            });
     connect(d_->sections, &SectionTools::timeSliceWanted, this, [this] {
         if (d_->scene == nullptr) {
             return;

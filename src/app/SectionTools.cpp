@@ -1,18 +1,24 @@
 #include "seisview/app/SectionTools.h"
 
 #include <QAction>
+#include <QFileDialog>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPointer>
+#include <QProgressDialog>
 #include <QStringList>
+#include <QtConcurrent>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "seisview/app/ErrorMessage.h"
 #include "seisview/app/SceneView3D.h"
 #include "seisview/app/SliceView2D.h"
+#include "seisview/volume/Extract.h"
 
 namespace seisview::app {
 
@@ -48,6 +54,25 @@ SectionTools::SectionTools(QMainWindow* window, SceneView3D* view3d, SliceView2D
                 emit sliceAdded(id);
                 emit sceneChanged();
             });
+
+    QMenu* data = sections_->addMenu(tr("&Export data"));
+    data->setObjectName("menuExportData");
+    const std::pair<const char*, ExportWhat> exports[] = {
+        {QT_TR_NOOP("The &clip box…"), ExportWhat::ClipBox},
+        {QT_TR_NOOP("The &box between the bounding slices…"), ExportWhat::BoxBetweenSlices},
+        {QT_TR_NOOP("The &random line…"), ExportWhat::RandomLine}};
+    for (const auto& [text, what] : exports) {
+        QAction* action = data->addAction(tr(text));
+        connect(action, &QAction::triggered, this, [this, what = what] { askExport(what); });
+    }
+    connect(&exportWatcher_, &QFutureWatcher<ExportOutcome>::finished, this, [this] {
+        if (exportProgress_ != nullptr) {
+            exportProgress_->deleteLater();
+            exportProgress_ = nullptr;
+        }
+        const ExportOutcome outcome = exportWatcher_.result();
+        emit exportFinished(outcome.written, outcome.message);
+    });
 
     clip_ = window->menuBar()->addMenu(tr("C&lip"));
     clip_->setObjectName("menuClip");
@@ -86,6 +111,11 @@ SectionTools::SectionTools(QMainWindow* window, SceneView3D* view3d, SliceView2D
     setScene(nullptr);
 }
 
+SectionTools::~SectionTools() {
+    exportCancel_ = true;  // the job reads a copy of the work area, but reports to this
+    exportWatcher_.waitForFinished();
+}
+
 void SectionTools::setScene(scene::Scene* scene) {
     scene_ = scene;
     for (QAction* action : {clipBox_, invertBox_, clipPlane_, clipSlices_, drawLine_}) {
@@ -99,6 +129,149 @@ void SectionTools::setScene(scene::Scene* scene) {
 
 void SectionTools::setBoundingSlices(std::function<std::vector<scene::SliceId>()> slices) {
     boundingSlices_ = std::move(slices);
+}
+
+void SectionTools::setSliceIn2d(std::function<std::optional<scene::SliceId>()> sliceIn2d) {
+    sliceIn2d_ = std::move(sliceIn2d);
+}
+
+bool SectionTools::exportData(ExportWhat what, const QString& target) {
+    const auto refuse = [this](const QString& why) {
+        emit exportFinished(false, why);
+        return false;
+    };
+    if (scene_ == nullptr) {
+        return refuse(tr("No work area is open."));
+    }
+    if (exporting()) {
+        return refuse(tr("An export is running."));
+    }
+    const volume::Dims& dims = scene_->workArea().volume.dims();
+    volume::ExtractBox box = volume::ExtractBox::whole(dims);
+    std::vector<volume::LineNode> nodes;
+    switch (what) {
+        case ExportWhat::ClipBox: {
+            const auto clip = scene_->volumeBox();
+            if (!clip || scene_->volumeBoxInverted()) {
+                return refuse(tr("There is no clip box (kept inside) to export."));
+            }
+            box.axes = {volume::IndexRange{clip->samples[0], clip->samples[1]},
+                        volume::IndexRange{clip->crosslines[0], clip->crosslines[1]},
+                        volume::IndexRange{clip->inlines[0], clip->inlines[1]}};
+            break;
+        }
+        case ExportWhat::BoxBetweenSlices: {
+            // Per axis with two or more bounding slices, from the lowest to the highest.
+            std::array<std::vector<std::int64_t>, 3> at;
+            for (const scene::SliceId id :
+                 boundingSlices_ ? boundingSlices_() : std::vector<scene::SliceId>{}) {
+                if (scene_->hasSlice(id) && scene_->sliceKind(id) == scene::SliceKind::Axis) {
+                    const auto a =
+                        static_cast<std::size_t>(scene_->frame().dataAxis(scene_->sliceAxis(id)));
+                    at[a].push_back(scene_->sliceIndex(id));
+                }
+            }
+            bool bounded = false;
+            for (std::size_t a = 0; a < 3; ++a) {
+                if (at[a].size() >= 2) {
+                    const auto [lo, hi] = std::minmax_element(at[a].begin(), at[a].end());
+                    box.axes[a] = {*lo, *hi};
+                    bounded = true;
+                }
+            }
+            if (!bounded) {
+                return refuse(tr("No two bounding slices of one axis: nothing bounds a box."));
+            }
+            break;
+        }
+        case ExportWhat::RandomLine: {
+            std::optional<scene::SliceId> line = sliceIn2d_ ? sliceIn2d_() : std::nullopt;
+            if (!line || !scene_->hasSlice(*line) ||
+                scene_->sliceKind(*line) != scene::SliceKind::RandomLine) {
+                line.reset();
+                for (const scene::SliceId id : scene_->slices()) {
+                    if (scene_->sliceKind(id) == scene::SliceKind::RandomLine) {
+                        line = id;
+                    }
+                }
+            }
+            if (!line) {
+                return refuse(tr("There is no random line to export."));
+            }
+            for (const scene::MapNode& node : scene_->randomLineNodes(*line)) {
+                nodes.push_back({node[0], node[1]});
+            }
+            break;
+        }
+    }
+    // A copy: the mapped samples are shared, and stay mapped while the export reads them.
+    volume::OpenWorkArea source = scene_->workArea();
+    exportCancel_ = false;
+    exportProgress_ =
+        new QProgressDialog(tr("Exporting to %1…").arg(target), tr("Cancel"), 0, 1000, window_);
+    exportProgress_->setObjectName("exportProgress");
+    exportProgress_->setMinimumDuration(500);
+    exportProgress_->setAutoClose(false);
+    exportProgress_->setAutoReset(false);
+    connect(exportProgress_, &QProgressDialog::canceled, this, [this] { exportCancel_ = true; });
+    QPointer<QProgressDialog> dialog = exportProgress_;
+    const volume::ExtractProgress progress = [this, dialog](double fraction) {
+        QMetaObject::invokeMethod(
+            this,
+            [dialog, fraction] {
+                if (dialog != nullptr) {
+                    dialog->setValue(static_cast<int>(std::lround(fraction * 1000.0)));
+                }
+            },
+            Qt::QueuedConnection);
+        return !exportCancel_.load();
+    };
+    const std::string path = target.toStdString();
+    exportWatcher_.setFuture(QtConcurrent::run([source = std::move(source), box, nodes, what, path,
+                                                progress]() -> ExportOutcome {
+        try {
+            volume::ExtractResult result;
+            if (what == ExportWhat::RandomLine) {
+                if (volume::exportKindOf(path) != volume::ExportKind::Segy) {
+                    return {false, tr("A random line is written as SEG-Y (.sgy or .segy).")};
+                }
+                result = volume::extractRandomLine(source, nodes, box.axes[0], path, {}, progress);
+            } else {
+                switch (volume::exportKindOf(path)) {
+                    case volume::ExportKind::Segy:
+                        result = volume::extractToSegy(source, box, path, {}, progress);
+                        break;
+                    case volume::ExportKind::Vti:
+                        result = volume::extractToVti(source, box, path, {}, progress);
+                        break;
+                    case volume::ExportKind::WorkArea:
+                        result = volume::extractToWorkArea(source, box, path, {}, progress);
+                        break;
+                }
+            }
+            return {true, tr("Wrote %1 traces of %2 samples to %3")
+                              .arg(result.traces)
+                              .arg(result.samples)
+                              .arg(QString::fromStdString(result.path))};
+        } catch (const volume::ExtractCancelled&) {
+            return {false, tr("Export cancelled: nothing was written.")};
+        } catch (const std::exception& e) {
+            return {false, messageOf(e)};
+        }
+    }));
+    return true;
+}
+
+void SectionTools::askExport(ExportWhat what) {
+    const QString filter = what == ExportWhat::RandomLine
+                               ? tr("SEG-Y (*.sgy *.segy)")
+                               : tr("SEG-Y (*.sgy *.segy);;VTK image data (*.vti);;Work area "
+                                    "(a new folder) (*)");
+    const QString target = QFileDialog::getSaveFileName(window_, tr("Export data"), {}, filter);
+    if (target.isEmpty()) {
+        return;
+    }
+    exportData(what, target);
 }
 
 scene::SliceId SectionTools::addPlane() {

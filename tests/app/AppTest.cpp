@@ -77,7 +77,9 @@
 #include "seisview/borehole/Tops.h"
 #include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/segy/Error.h"
+#include "seisview/segy/SegyFile.h"
 #include "seisview/segy/Synthetic.h"
+#include "seisview/volume/WorkAreaVolume.h"
 #include "seisview/wells/WellStore.h"
 #include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Converter.h"
@@ -208,6 +210,7 @@ class AppTest : public QObject {
     void variogramPlotShowsFit();
     void sectionsFromTheMenus();
     void clipFromTheMenus();
+    void exportFromTheWindow();
 
   private:
     /// A window with the tiny work area open.
@@ -2081,6 +2084,60 @@ void AppTest::clipFromTheMenus() {
     QVERIFY(!scene->volumeBox().has_value());
     QVERIFY(!view->clipBoxHandle());
     view->renderNow();
+}
+
+void AppTest::exportFromTheWindow() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::SectionTools* tools = window->sectionTools();
+    QSignalSpy finished(tools, &app::SectionTools::exportFinished);
+    const auto exported = [&](app::SectionTools::ExportWhat what, const QString& target) {
+        const int before = finished.count();
+        if (tools->exportData(what, target)) {
+            finished.wait(kWait);
+        }
+        return finished.count() > before && finished.last().at(0).toBool();
+    };
+    // The clip box as SEG-Y: 10 inlines x 9 crosslines of 26 samples.
+    scene->setVolumeBox(scene::IndexBox{{5, 30}, {2, 10}, {3, 12}});
+    const QString box = dir_.filePath("box.sgy");
+    QVERIFY2(exported(app::SectionTools::ExportWhat::ClipBox, box),
+             qPrintable(finished.last().at(1).toString()));
+    const segy::SegyFile boxFile(box.toStdString());
+    QCOMPARE(boxFile.traceCount(), std::int64_t{90});
+    QCOMPARE(boxFile.samplesPerTrace(), std::int64_t{26});
+    // Kept outside, the box is no sub-volume: refused, with the reason.
+    scene->setVolumeBoxInverted(true);
+    QVERIFY(!exported(app::SectionTools::ExportWhat::ClipBox, dir_.filePath("outside.sgy")));
+    QVERIFY(finished.last().at(1).toString().contains("clip box"));
+    QVERIFY(!QFileInfo::exists(dir_.filePath("outside.sgy")));
+    scene->setVolumeBoxInverted(false);
+
+    // The box between two inline slices (the others bound nothing) as a new work area.
+    QVERIFY(!exported(app::SectionTools::ExportWhat::BoxBetweenSlices, dir_.filePath("none")));
+    const scene::SliceId second = window->slicesPanel()->addSlice(scene::SliceAxis::InLine);
+    scene->setSliceIndex(second, 4);
+    const QString part = dir_.filePath("between");
+    QVERIFY2(exported(app::SectionTools::ExportWhat::BoxBetweenSlices, part),
+             qPrintable(finished.last().at(1).toString()));
+    const volume::OpenWorkArea between = volume::openWorkArea(part.toStdString());
+    const auto first = scene->sliceIndex(*scene->primarySlice(scene::SliceAxis::InLine));
+    QCOMPARE(between.manifest.inlines.count, first - 4 + 1);
+    QCOMPARE(between.manifest.inlines.first, scene->frame().inlines.first + 4 * 2);
+    QCOMPARE(between.volume.at(7, 3, 0), scene->workArea().volume.at(7, 3, 4));
+
+    // The random line as a 2-D SEG-Y line; as anything but SEG-Y it is refused.
+    QVERIFY(!exported(app::SectionTools::ExportWhat::RandomLine, dir_.filePath("line.sgy")));
+    tools->addRandomLine("100,300:146,319");
+    QVERIFY(!exported(app::SectionTools::ExportWhat::RandomLine, dir_.filePath("line.vti")));
+    QVERIFY(!QFileInfo::exists(dir_.filePath("line.vti")));
+    const QString line = dir_.filePath("line.sgy");
+    QVERIFY2(exported(app::SectionTools::ExportWhat::RandomLine, line),
+             qPrintable(finished.last().at(1).toString()));
+    const segy::SegyFile lineFile(line.toStdString());
+    QCOMPARE(lineFile.traceCount(), std::int64_t{24});  // one per inline along the diagonal
+    QCOMPARE(lineFile.samplesPerTrace(), std::int64_t{tinySpec().samples});
 }
 
 int main(int argc, char** argv) {

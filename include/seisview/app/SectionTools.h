@@ -6,9 +6,13 @@
 // between the bounding slices or of the random line shown, exported as SEG-Y, .vti or a work
 // area. Clip: the box with its handle, kept inside or outside, a clip plane with its handle, and
 // the slices clipped with the volume.
+// Exports run on a worker thread over a copy of the open work area (its samples mapped, shared),
+// so closing the work area meanwhile leaves them whole.
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -19,6 +23,7 @@
 class QAction;
 class QMainWindow;
 class QMenu;
+class QProgressDialog;
 
 namespace seisview::app {
 
@@ -30,11 +35,15 @@ class SectionTools : public QObject {
   public:
     /// Adds the Sections and Clip menus to the window's menu bar.
     SectionTools(QMainWindow* window, SceneView3D* view3d, SliceView2D* view2d);
+    /// Cancels an export under way and waits for it.
+    ~SectionTools() override;
 
     /// The scene to work on (not owned; null disables the menus). Clears the clip handles.
     void setScene(scene::Scene* scene);
     /// What the box between slices is (the slices panel's bounding slices).
     void setBoundingSlices(std::function<std::vector<scene::SliceId>()> boundingSlices);
+    /// Which slice the 2-D view shows (the random line exported is that one when it is one).
+    void setSliceIn2d(std::function<std::optional<scene::SliceId>()> sliceIn2d);
 
     /// Adds an oblique plane through the middle of the volume, facing the camera's side, with
     /// its handle on.
@@ -44,6 +53,20 @@ class SectionTools : public QObject {
     scene::SliceId addRandomLine(const QString& nodes);
     /// The nodes of "IL,XL:IL,XL[:...]"; throws std::invalid_argument.
     static std::vector<scene::MapNode> parseNodes(const QString& text);
+
+    /// What can be exported as data.
+    enum class ExportWhat {
+        ClipBox,           // the volume box (kept inside)
+        BoxBetweenSlices,  // between the bounding axis slices, per axis with two or more
+        RandomLine,        // the random line in the 2-D view, else the last one added
+    };
+    /// Starts writing it to `target` on a worker thread, by its extension as `seis export`
+    /// does (.sgy/.segy, .vti, else a new work area; a random line only as SEG-Y), with progress
+    /// and Cancel; exportFinished follows. False, with exportFinished already emitted, where
+    /// there is nothing of that kind or an export is running.
+    bool exportData(ExportWhat what, const QString& target);
+    bool exporting() const { return exportWatcher_.isRunning(); }
+    void cancelExport() { exportCancel_ = true; }
 
     QMenu* sectionsMenu() const { return sections_; }
     QMenu* clipMenu() const { return clip_; }
@@ -59,9 +82,16 @@ class SectionTools : public QObject {
     /// The user wants to draw a random line: the 2-D view should show a time slice.
     void timeSliceWanted();
     void sceneChanged();
+    /// An export ended: what was written, or why not (cancelled: nothing was left behind).
+    void exportFinished(bool written, const QString& message);
 
   private:
+    struct ExportOutcome {
+        bool written = false;
+        QString message;
+    };
     void askRandomLine();
+    void askExport(ExportWhat what);
     void setClipBox(bool on);
 
     QMainWindow* window_;
@@ -69,6 +99,7 @@ class SectionTools : public QObject {
     SliceView2D* view2d_;
     scene::Scene* scene_ = nullptr;
     std::function<std::vector<scene::SliceId>()> boundingSlices_;
+    std::function<std::optional<scene::SliceId>()> sliceIn2d_;
     QMenu* sections_;
     QMenu* clip_;
     QAction* drawLine_;
@@ -76,6 +107,9 @@ class SectionTools : public QObject {
     QAction* invertBox_;
     QAction* clipPlane_;
     QAction* clipSlices_;
+    QFutureWatcher<ExportOutcome> exportWatcher_;
+    std::atomic<bool> exportCancel_{false};
+    QProgressDialog* exportProgress_ = nullptr;
 };
 
 }  // namespace seisview::app
