@@ -39,6 +39,9 @@ std::vector<std::uint8_t> readFile(const std::filesystem::path& path);
 /// Writes a whole file.
 void writeFile(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
 
+/// The names in a folder, sorted: what a failed write left behind shows as a name too many.
+std::vector<std::string> namesIn(const std::filesystem::path& folder);
+
 }  // namespace seisview::test
 
 #define SEISVIEW_REQUIRE_SHARED(path)                  \

@@ -85,14 +85,7 @@ std::map<std::string, FileState> treeState(const fs::path& root) {
     return tree;
 }
 
-std::vector<std::string> namesIn(const fs::path& folder) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder)) {
-        names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-}
+using seisview::test::namesIn;
 
 // A survey of 10 inlines (1000..1009) x 8 crosslines (2000..2007) x 60 samples every 4 ms,
 // converted to the work area "wa".

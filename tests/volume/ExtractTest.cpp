@@ -122,14 +122,7 @@ std::string refusal(F f) {
     return "(nothing thrown)";
 }
 
-std::vector<std::string> namesIn(const fs::path& folder) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder)) {
-        names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-}
+using test::namesIn;
 
 // ---------------------------------------------------------------------------------------------
 // Ranges
