@@ -21,6 +21,7 @@
 #include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/scene/OffscreenWindow.h"
 #include "seisview/scene/Scene.h"
+#include "seisview/volume/Section.h"
 #include "seisview/volume/WorkAreaVolume.h"
 #include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Manifest.h"
@@ -392,6 +393,28 @@ TEST(KrigedSceneRender, SlicesShowTheirNodesWhereTheyAre) {
         }
         s.scene.removeSlice(id);
     }
+}
+
+// A random line of a kriged grid is given in its x and y, and shows the nodes it passes where
+// they are, z up.
+TEST(KrigedSceneRender, ARandomLineShowsItsNodesWhereTheyAre) {
+    Shown s(openKriged(cube, false), options(false));
+    s.scene.setVolumeVisible(false);
+    const double y = kFirst[1] + kCj * kStep[1];
+    const SliceId line = s.scene.addRandomLine(
+        {{kFirst[0], y}, {kFirst[0] + kCi * kStep[0], y}, {kFirst[0] + (kNx - 1) * kStep[0], y}});
+    const volume::Section& section = s.scene.sliceSection(line);
+    ASSERT_EQ(section.nodeColumns.size(), 3u);
+    EXPECT_EQ(section.columnCount(), kNx);  // along x: every node of it
+    EXPECT_EQ(section.rows, kNz);
+    s.scene.setSliceColorMap(line, {ColorMapName::Grey, {0.0, 1.0}});
+    lookAlong(s, SliceAxis::CrossLine);
+    const render::Image image = s.frame();
+    const auto centre = brightCentre(image);
+    const auto expected = displayed(s.scene.renderer(), s.scene.frame().worldOf(kCi, kCj, kCk));
+    EXPECT_NEAR(centre[0], expected[0], 0.4);
+    EXPECT_NEAR(centre[1], expected[1], 0.4);
+    EXPECT_GT(centre[1], kHeight / 2.0 + 2.0) << "z points up the screen";
 }
 
 TEST(KrigedSceneRender, NaNNodesAreTransparent) {
