@@ -272,6 +272,19 @@ void MainWindow::setupViews() {
     };
     connect(d_->slices, &SlicesPanel::sliceMoved, this, follow2d);
     connect(d_->slices, &SlicesPanel::sliceChanged, this, follow2d);
+    connect(d_->slices, &SlicesPanel::sliceRemoved, this, [this](scene::SliceId id) {
+        if (d_->view3d->editedPlane() == id) {
+            d_->view3d->editPlane(std::nullopt);
+        }
+        if (d_->slice2d == id) {
+            d_->slice2d.reset();
+            const auto shown =
+                d_->scene != nullptr ? d_->scene->slices() : std::vector<scene::SliceId>{};
+            if (!shown.empty()) {
+                showSliceIn2d(shown.front());
+            }
+        }
+    });
     connect(d_->slices, &SlicesPanel::showIn2d, this, [this](scene::SliceId id) {
         showSliceIn2d(id);
         d_->ui.viewTabs->setCurrentWidget(d_->ui.view2dPage);
@@ -293,6 +306,23 @@ void MainWindow::setupViews() {
     });
     d_->sections->setBoundingSlices([this] { return d_->slices->boundingSlices(); });
     d_->sections->setSliceIn2d([this] { return d_->slice2d; });
+    // The clip box and the box between the bounding slices are one box in the scene: one at a
+    // time.
+    connect(d_->sections->clipBoxAction(), &QAction::toggled, this, [this](bool on) {
+        if (on) {
+            d_->slices->boxCheck()->setChecked(false);
+        }
+    });
+    connect(d_->slices->boxCheck(), &QCheckBox::toggled, this, [this](bool on) {
+        QAction* clipBox = d_->sections->clipBoxAction();
+        if (on && clipBox->isChecked()) {
+            const QSignalBlocker block(clipBox);
+            clipBox->setChecked(false);
+            d_->view3d->setClipBoxHandle(false);  // the box stays the slices'
+        }
+    });
+    connect(d_->sections, &SectionTools::exportCancelled, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
     connect(d_->sections, &SectionTools::exportFinished, this,
             [this](bool written, const QString& message) {
                 if (written) {

@@ -310,6 +310,10 @@ void SceneView3D::dragSlice(scene::SliceId id, const QPoint& grabbed, const QPoi
                                           drag_->start[1] + t * normal[1],
                                           drag_->start[2] + t * normal[2]};
     scene_->moveSliceToWorldPoint(id, target);
+    if (handles_->plane == id) {  // the handle goes with the plane it edits
+        const scene::SlicePlane plane = scene_->slicePlane(id);
+        handles_->planeRepresentation->SetOrigin(plane.point[0], plane.point[1], plane.point[2]);
+    }
     emit sliceDragged(id);
 }
 

@@ -71,7 +71,11 @@ SectionTools::SectionTools(QMainWindow* window, SceneView3D* view3d, SliceView2D
             exportProgress_ = nullptr;
         }
         const ExportOutcome outcome = exportWatcher_.result();
-        emit exportFinished(outcome.written, outcome.message);
+        if (outcome.cancelled) {
+            emit exportCancelled(outcome.message);
+        } else {
+            emit exportFinished(outcome.written, outcome.message);
+        }
     });
 
     clip_ = window->menuBar()->addMenu(tr("C&lip"));
@@ -152,7 +156,7 @@ bool SectionTools::exportData(ExportWhat what, const QString& target) {
     switch (what) {
         case ExportWhat::ClipBox: {
             const auto clip = scene_->volumeBox();
-            if (!clip || scene_->volumeBoxInverted()) {
+            if (!clipBox_->isChecked() || !clip || scene_->volumeBoxInverted()) {
                 return refuse(tr("There is no clip box (kept inside) to export."));
             }
             box.axes = {volume::IndexRange{clip->samples[0], clip->samples[1]},
@@ -254,7 +258,7 @@ bool SectionTools::exportData(ExportWhat what, const QString& target) {
                               .arg(result.samples)
                               .arg(QString::fromStdString(result.path))};
         } catch (const volume::ExtractCancelled&) {
-            return {false, tr("Export cancelled: nothing was written.")};
+            return {false, tr("Export cancelled: nothing was written."), true};
         } catch (const std::exception& e) {
             return {false, messageOf(e)};
         }
@@ -372,9 +376,9 @@ void SectionTools::setClipBox(bool on) {
     if (scene_ == nullptr) {
         return;
     }
-    if (!on) {
-        scene_->setVolumeBox(std::nullopt);
-    }
+    // On, it starts as the whole volume (the box between slices gives way to it); off, the
+    // whole volume is rendered.
+    scene_->setVolumeBox(std::nullopt);
     view3d_->setClipBoxHandle(on);
     emit sceneChanged();
 }

@@ -64,8 +64,12 @@ SlicesPanel::SlicesPanel(QWidget* parent) : QWidget(parent) {
 
     // The window decides how the volume comes on (its first frame may be prepared elsewhere).
     connect(volumeCheck_, &QCheckBox::toggled, this, &SlicesPanel::volumeSwitched);
-    connect(boxCheck_, &QCheckBox::toggled, this, [this] {
-        updateBox();
+    connect(boxCheck_, &QCheckBox::toggled, this, [this](bool on) {
+        if (on) {
+            updateBox();
+        } else if (scene_ != nullptr) {
+            scene_->setVolumeBox(std::nullopt);
+        }
         emit sceneChanged();
     });
     setEnabled(false);
@@ -299,6 +303,7 @@ void SlicesPanel::updateBox() {
     if (scene_ == nullptr) {
         return;
     }
+    // Off, the box is someone else's (the window's clip box) or none: left as it is.
     if (boxCheck_->isChecked()) {
         const std::vector<scene::SliceId> chosen = boundingSlices();
         if (chosen.empty()) {
@@ -306,8 +311,6 @@ void SlicesPanel::updateBox() {
         } else {
             scene_->setVolumeBoxBetweenSlices(chosen);
         }
-    } else {
-        scene_->setVolumeBox(std::nullopt);
     }
 }
 

@@ -71,6 +71,17 @@ struct Slice {
     std::unique_ptr<SectionProp> drawn;
 };
 
+void checkNodes(const std::vector<MapNode>& nodes) {
+    if (nodes.empty()) {
+        throw std::invalid_argument("a random line needs at least one node");
+    }
+    for (const MapNode& node : nodes) {
+        if (!std::isfinite(node[0]) || !std::isfinite(node[1])) {
+            throw std::invalid_argument("a random line's nodes must be finite positions");
+        }
+    }
+}
+
 std::array<double, 3> unit(const std::array<double, 3>& v, const char* what) {
     const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (!(length > 0.0) || !std::isfinite(length)) {
@@ -432,13 +443,15 @@ struct Scene::Impl {
     // Whether an index point is kept by the volume box and the clip planes.
     bool keptByClip(const volume::IndexPoint& p) const {
         if (box) {
-            constexpr double kSlack = 1e-9;
-            const bool inside = p[0] >= static_cast<double>(box->samples[0]) - kSlack &&
-                                p[0] <= static_cast<double>(box->samples[1]) + kSlack &&
-                                p[1] >= static_cast<double>(box->crosslines[0]) - kSlack &&
-                                p[1] <= static_cast<double>(box->crosslines[1]) + kSlack &&
-                                p[2] >= static_cast<double>(box->inlines[0]) - kSlack &&
-                                p[2] <= static_cast<double>(box->inlines[1]) + kSlack;
+            // The faces are kept either way, so that slices on them (the box between slices)
+            // stay.
+            const double slack = boxInverted ? -1e-9 : 1e-9;
+            const bool inside = p[0] >= static_cast<double>(box->samples[0]) - slack &&
+                                p[0] <= static_cast<double>(box->samples[1]) + slack &&
+                                p[1] >= static_cast<double>(box->crosslines[0]) - slack &&
+                                p[1] <= static_cast<double>(box->crosslines[1]) + slack &&
+                                p[2] >= static_cast<double>(box->inlines[0]) - slack &&
+                                p[2] <= static_cast<double>(box->inlines[1]) + slack;
             if (inside == boxInverted) {
                 return false;
             }
@@ -757,9 +770,7 @@ SliceId Scene::addPlane(const SlicePlane& plane) {
 }
 
 SliceId Scene::addRandomLine(const std::vector<MapNode>& nodes) {
-    if (nodes.empty()) {
-        throw std::invalid_argument("a random line needs at least one node");
-    }
+    checkNodes(nodes);
     auto slice = std::make_unique<Slice>();
     slice->kind = SliceKind::RandomLine;
     slice->nodes = nodes;
@@ -904,9 +915,7 @@ void Scene::setRandomLineNodes(SliceId id, const std::vector<MapNode>& nodes) {
     if (slice.kind != SliceKind::RandomLine) {
         throw std::logic_error("slice " + std::to_string(id) + " is not a random line");
     }
-    if (nodes.empty()) {
-        throw std::invalid_argument("a random line needs at least one node");
-    }
+    checkNodes(nodes);
     slice.nodes = nodes;
     s.resample(slice);
 }

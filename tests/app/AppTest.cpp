@@ -2052,6 +2052,25 @@ void AppTest::sectionsFromTheMenus() {
     QCOMPARE(scene->randomLineNodes(*drawn), expected);
     QCOMPARE(window->sliceIn2d(), drawn);
     window->view3d()->renderNow();
+
+    // Removed from the panel, the plane takes its handle with it; the 2-D view shows another.
+    emit window->slicesPanel()->showIn2d(*plane);
+    window->view3d()->editPlane(plane);
+    QToolButton* remove = nullptr;
+    for (QToolButton* button : window->slicesPanel()
+                                   ->colorMapCombo(*plane)
+                                   ->parentWidget()
+                                   ->findChildren<QToolButton*>()) {
+        if (button->text() == "Remove") {
+            remove = button;
+        }
+    }
+    QVERIFY(remove != nullptr);
+    QTest::mouseClick(remove, Qt::LeftButton);
+    QVERIFY(!scene->hasSlice(*plane));
+    QVERIFY(!window->view3d()->editedPlane().has_value());
+    QVERIFY(window->sliceIn2d().has_value() && *window->sliceIn2d() != *plane);
+    window->view3d()->renderNow();
 }
 
 void AppTest::clipFromTheMenus() {
@@ -2099,7 +2118,10 @@ void AppTest::exportFromTheWindow() {
         }
         return finished.count() > before && finished.last().at(0).toBool();
     };
-    // The clip box as SEG-Y: 10 inlines x 9 crosslines of 26 samples.
+    // The clip box as SEG-Y: 10 inlines x 9 crosslines of 26 samples. Off, there is none.
+    scene->setVolumeBox(scene::IndexBox{{5, 30}, {2, 10}, {3, 12}});
+    QVERIFY(!exported(app::SectionTools::ExportWhat::ClipBox, dir_.filePath("off.sgy")));
+    tools->clipBoxAction()->trigger();
     scene->setVolumeBox(scene::IndexBox{{5, 30}, {2, 10}, {3, 12}});
     const QString box = dir_.filePath("box.sgy");
     QVERIFY2(exported(app::SectionTools::ExportWhat::ClipBox, box),

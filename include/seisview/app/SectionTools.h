@@ -56,7 +56,7 @@ class SectionTools : public QObject {
 
     /// What can be exported as data.
     enum class ExportWhat {
-        ClipBox,           // the volume box (kept inside)
+        ClipBox,           // the clip box (on, and kept inside)
         BoxBetweenSlices,  // between the bounding axis slices, per axis with two or more
         RandomLine,        // the random line in the 2-D view, else the last one added
     };
@@ -82,13 +82,16 @@ class SectionTools : public QObject {
     /// The user wants to draw a random line: the 2-D view should show a time slice.
     void timeSliceWanted();
     void sceneChanged();
-    /// An export ended: what was written, or why not (cancelled: nothing was left behind).
+    /// An export ended: what was written, or why nothing was.
     void exportFinished(bool written, const QString& message);
+    /// The user cancelled an export: nothing was left behind.
+    void exportCancelled(const QString& message);
 
   private:
     struct ExportOutcome {
         bool written = false;
         QString message;
+        bool cancelled = false;
     };
     void askRandomLine();
     void askExport(ExportWhat what);
