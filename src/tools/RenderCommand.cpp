@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
+#include <sstream>
+#include <stdexcept>
 
 #include "Commands.h"
 #include "seisview/render/Reference.h"
@@ -24,6 +26,7 @@
 #include "seisview/scene/VtkBridge.h"
 #include "seisview/scene/Wells.h"
 #include "seisview/tools/Seis.h"
+#include "seisview/volume/Extract.h"
 #include "seisview/volume/WorkAreaVolume.h"
 #include "seisview/wells/WellStore.h"
 
@@ -45,6 +48,8 @@ struct RenderOptions {
     std::optional<double> x;  // kriged work areas: slices at grid coordinates
     std::optional<double> y;
     std::optional<double> z;
+    // Random lines, each "A,B:A,B[:...]": inline and crossline numbers, or a kriged grid's x,y.
+    std::vector<std::string> randomLines;
     std::string array;  // kriged: the array shown; empty: the estimate
     int frames = 1;
     bool json = false;
@@ -129,6 +134,62 @@ std::int64_t sliceIndex(const scene::SurveyFrame& frame, scene::SliceAxis axis, 
     return std::llround(index);
 }
 
+// A random line's nodes as the scene takes them (inline and crossline numbers, or a kriged grid's
+// x and y), refused outside the survey as seis export refuses them: the scene would draw such a
+// node see-through, which on a command line is more likely a typing mistake.
+std::vector<scene::MapNode> randomLineOf(const scene::Scene& view, const std::string& text) {
+    const scene::SurveyFrame& frame = view.frame();
+    std::vector<volume::LineNode> nodes;
+    try {
+        nodes = volume::parseRandomLine("--random-line", text);
+    } catch (const std::invalid_argument& e) {
+        if (frame.kriged) {
+            throw UsageError("--random-line " + text +
+                             ": give X,Y:X,Y[:X,Y...], grid coordinates (this work area is a "
+                             "kriged grid)");
+        }
+        throw UsageError(e.what());
+    }
+    if (!frame.kriged) {
+        try {
+            (void)volume::randomLineNodes(view.workArea().manifest, nodes);
+        } catch (const volume::ExtractError& e) {
+            throw UsageError(e.what());
+        }
+    } else {
+        // Extract's check is for line numbers; the same one on the grid's x and y.
+        const auto span = [&](scene::SliceAxis axis) {
+            const double first = frame.surveyValueOf(axis, 0.0);
+            const double last =
+                frame.surveyValueOf(axis, static_cast<double>(frame.count(axis) - 1));
+            std::ostringstream s;
+            s << std::min(first, last) << " to " << std::max(first, last);
+            return s.str();
+        };
+        const auto inside = [&](scene::SliceAxis axis, double value) {
+            const double index = frame.indexOf(axis, value);
+            return index >= -1e-9 && index <= static_cast<double>(frame.count(axis) - 1) + 1e-9;
+        };
+        for (std::size_t k = 0; k < nodes.size(); ++k) {
+            const volume::LineNode& n = nodes[k];
+            if (!inside(scene::SliceAxis::InLine, n.inlineNumber) ||
+                !inside(scene::SliceAxis::CrossLine, n.crosslineNumber)) {
+                std::ostringstream message;
+                message << "--random-line: node " << k + 1 << " (" << n.inlineNumber << ","
+                        << n.crosslineNumber << ") is outside the grid: x "
+                        << span(scene::SliceAxis::InLine) << ", y "
+                        << span(scene::SliceAxis::CrossLine);
+                throw UsageError(message.str());
+            }
+        }
+    }
+    std::vector<scene::MapNode> map;
+    for (const volume::LineNode& n : nodes) {
+        map.push_back({n.inlineNumber, n.crosslineNumber});
+    }
+    return map;
+}
+
 int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     const std::smatch size = [&] {
         std::smatch m;
@@ -197,6 +258,9 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     if (o.timeMs) {
         view.addSlice(scene::SliceAxis::TimeSlice,
                       sliceIndex(view.frame(), scene::SliceAxis::TimeSlice, *o.timeMs, "--time"));
+    }
+    for (const std::string& line : o.randomLines) {
+        view.addRandomLine(randomLineOf(view, line));
     }
     std::size_t wellsDrawn = 0;
     if (!o.wells.empty()) {
@@ -341,11 +405,28 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         j["array"] = view.shownArray();
         j["sample_distance"] =
             reference ? nlohmann::ordered_json() : nlohmann::ordered_json(view.sampleDistance());
+        // Axis slices by axis name, as before; random lines, which have no one position, apart.
         nlohmann::ordered_json slices = nlohmann::ordered_json::object();
+        nlohmann::ordered_json randomLines = nlohmann::ordered_json::array();
         for (scene::SliceId id : view.slices()) {
-            slices[view.frame().axisName(view.sliceAxis(id))] = view.slicePosition(id);
+            switch (view.sliceKind(id)) {
+                case scene::SliceKind::Axis:
+                    slices[view.frame().axisName(view.sliceAxis(id))] = view.slicePosition(id);
+                    break;
+                case scene::SliceKind::RandomLine: {
+                    nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
+                    for (const scene::MapNode& node : view.randomLineNodes(id)) {
+                        nodes.push_back({node[0], node[1]});
+                    }
+                    randomLines.push_back(nodes);
+                    break;
+                }
+                case scene::SliceKind::Plane:
+                    break;  // no option makes one
+            }
         }
         j["slices"] = slices;
+        j["random_lines"] = randomLines;
         if (error) {
             j["reference"] = {
                 {"path", o.reference},
@@ -399,6 +480,11 @@ void addRenderCommand(CLI::App& app, Action& action) {
     command->add_option("--crossline", o->crosslineNumber,
                         "a crossline section at this crossline number");
     command->add_option("--time", o->timeMs, "a time slice at this time (ms)");
+    command
+        ->add_option("--random-line", o->randomLines,
+                     "a random line through the nodes IL,XL:IL,XL[:IL,XL...] (line numbers; "
+                     "kriged work areas: X,Y grid coordinates); may be given again")
+        ->allow_extra_args(false);
     command->add_option("--x", o->x,
                         "kriged work areas: a section of constant x at this x (grid coordinates)");
     command->add_option("--y", o->y,

@@ -2,6 +2,7 @@
 # line, the GLX stand-ins exported to GLEW).
 add_executable(scene_tests
   ColorMapsTest.cpp
+  ExportedVtiTest.cpp
   KrigedSceneTest.cpp
   SceneRenderTest.cpp
   SceneTest.cpp
@@ -9,11 +10,13 @@ add_executable(scene_tests
   SectionSceneTest.cpp
   WellSceneTest.cpp)
 set_target_properties(scene_tests PROPERTIES ENABLE_EXPORTS ON)
+# VTK::IOXML: exported .vti files read back as ParaView reads them (ExportedVtiTest).
 target_link_libraries(scene_tests PRIVATE seisview::offscreen seisview::scene seisview::workarea
-                                          seisview_test_support GTest::gtest_main
+                                          seisview::volume seisview_test_support GTest::gtest_main
                                           VTK::RenderingCore VTK::RenderingVolume
                                           VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
-                                          VTK::CommonCore VTK::CommonDataModel)
+                                          VTK::CommonCore VTK::CommonDataModel
+                                          VTK::IOXML)
 vtk_module_autoinit(TARGETS scene_tests
                     MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 target_compile_definitions(scene_tests PRIVATE

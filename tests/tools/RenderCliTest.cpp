@@ -1,6 +1,6 @@
 // seis render, run as a child process: the image, the JSON report, the metrics against a
 // reference, and refusals with exit status 1 (input) or 2 (command line); a kriged work area made
-// by seis krige, its slices by --x, --y, --z and its arrays.
+// by seis krige, its slices by --x, --y, --z and its arrays; random lines in both.
 
 #include <gtest/gtest.h>
 
@@ -193,6 +193,70 @@ TEST_F(RenderCommand, BrokenInputsExit1) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// A random line through line numbers: drawn (the picture changes with nothing else visible), its
+// nodes listed in the JSON beside the axis slices, which keep their keys.
+TEST_F(RenderCommand, DrawsARandomLineAndListsItsNodes) {
+    const fs::path plain = dir_ / "plain.png";
+    ASSERT_TRUE(exitedWith(
+        render({"-o", plain.string(), "--size", "64x48", "--transfer", "transparent"}), 0));
+    const fs::path line = dir_ / "line.png";
+    RunResult r =
+        render({"-o", line.string(), "--size", "64x48", "--transfer", "transparent", "--json",
+                "--random-line", "502,2001:516,2010.5:528,2003", "--reference", plain.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    EXPECT_EQ(pngSize(line), (std::pair<int, int>{64, 48}));
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["random_lines"], json::parse("[[[502, 2001], [516, 2010.5], [528, 2003]]]"));
+    EXPECT_TRUE(j["slices"].is_object());
+    EXPECT_TRUE(j["slices"].empty());
+    EXPECT_GT(j["reference"]["rmse"].get<double>(), 1.0) << "the random line drew nothing";
+
+    // With an axis slice and a second line (a vertical section between two map points).
+    r = render({"-o", line.string(), "--size", "64x48", "--json", "--inline", "510",
+                "--random-line", "502,2001:516,2010.5:528,2003", "--random-line",
+                "500,2011:530,2000"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["slices"], json::parse(R"({"inline": 510.0})"));
+    ASSERT_EQ(j["random_lines"].size(), 2u);
+    EXPECT_EQ(j["random_lines"][1], json::parse("[[500, 2011], [530, 2000]]"));
+    // Without one, the key is there and empty.
+    r = render({"-o", line.string(), "--size", "16x12", "--json"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["random_lines"], json::array());
+}
+
+// The reference renderer's rays stop at the random line as at any slice.
+TEST_F(RenderCommand, TheReferenceRendererAgreesWithARandomLine) {
+    const auto withLine = [&](std::vector<std::string> args) {
+        args.insert(args.end(),
+                    {"--size", "48x40", "--random-line", "502,2001:516,2010.5:528,2003"});
+        return render(args);
+    };
+    const fs::path ours = dir_ / "ours.png";
+    ASSERT_TRUE(exitedWith(withLine({"-o", ours.string()}), 0));
+    const RunResult r = withLine({"-o", (dir_ / "truth.png").string(), "--renderer", "reference",
+                                  "--json", "--reference", ours.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_LT(j["reference"]["rmse"].get<double>(), 2.0);
+}
+
+TEST_F(RenderCommand, RandomLineNodesOutsideTheSurveyExit2) {
+    const std::string out = (dir_ / "x.png").string();
+    expectUsage(render({"-o", out, "--random-line", "500,2000:540,2003"}),
+                "--random-line: node 2 (540,2003) is outside the survey: inlines 500 to 530, "
+                "crosslines 2000 to 2011");
+    expectUsage(render({"-o", out, "--random-line", "510,2005:510,1999.5"}),
+                "node 2 (510,1999.5) is outside the survey");
+    expectUsage(render({"-o", out, "--random-line", "500;2000"}), "INLINE,CROSSLINE");
+    expectUsage(render({"-o", out, "--random-line", "500,x"}), "--random-line");
+    EXPECT_FALSE(fs::exists(out));
+}
+
 // Nine boreholes 400 m apart, a sample every 25 m down each: sand above about -120 m, shale
 // above about -260 m, basement below, the contacts dipping to the east. Kriged by `seis krige`
 // onto 11 x 11 x 9 nodes (every 100 m in x and y, 50 m in z), samples only within 200 m: the
@@ -312,6 +376,35 @@ TEST_F(RenderKriged, SeismicOptionsAndPositionsOutsideTheGridExit2) {
     expectUsage(render({"-o", out, "--z", "100"}), "outside the grid (-400 to 0)");
     expectUsage(render({"-o", out, "--x", "-500"}), "--x");
     expectUsage(render({"-o", out, "--array", "porosity"}), "estimate, variance, rounded_code");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+// A random line through the grid's x and y: drawn, listed, and refused outside the grid.
+TEST_F(RenderKriged, DrawsARandomLineInGridCoordinates) {
+    const fs::path plain = dir_ / "plain.png";
+    ASSERT_TRUE(exitedWith(
+        render({"-o", plain.string(), "--size", "64x48", "--transfer", "transparent"}), 0));
+    const fs::path line = dir_ / "line.png";
+    const RunResult r =
+        render({"-o", line.string(), "--size", "64x48", "--transfer", "transparent", "--json",
+                "--random-line", "100,500:500,900:900,450", "--reference", plain.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["random_lines"], json::parse("[[[100, 500], [500, 900], [900, 450]]]"));
+    EXPECT_TRUE(j["slices"].empty());
+    EXPECT_GT(j["reference"]["rmse"].get<double>(), 1.0) << "the random line drew nothing";
+
+    const std::string out = (dir_ / "x.png").string();
+    const RunResult outside = render({"-o", out, "--random-line", "100,500:1200,500"});
+    EXPECT_TRUE(exitedWith(outside, 2)) << outside;
+    EXPECT_TRUE(containsInsensitive(
+        outside.err,
+        "--random-line: node 2 (1200,500) is outside the grid: x 0 to 1000, y 0 to 1000"))
+        << outside;
+    const RunResult bad = render({"-o", out, "--random-line", "100;500"});
+    EXPECT_TRUE(exitedWith(bad, 2)) << bad;
+    EXPECT_TRUE(containsInsensitive(bad.err, "X,Y")) << bad;
     EXPECT_FALSE(fs::exists(out));
 }
 
