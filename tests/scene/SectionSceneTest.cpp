@@ -163,6 +163,32 @@ TEST(ClipGolden, APlaneClipsEveryRendererAlike) {
     EXPECT_EQ(render::compareImages(s.frame(), whole).maxDifference, 0.0);
 }
 
+// With decreasing inlines the prop's matrix mirrors the data: the plane still clips the same
+// world half in every renderer, and the half it keeps is the one its normal points to.
+TEST(ClipGolden, APlaneClipsAMirroredSurveyAlike) {
+    volume::OpenWorkArea mirrored = test::syntheticWorkArea();
+    mirrored.manifest.inlines = {146, 100, -2, kInlines};
+    Shown s(std::move(mirrored));
+    s.showSlices(false);
+    const render::Image whole = s.frame();
+    ClipPlane plane = obliqueClip(s.scene);
+    s.scene.setClipPlanes({plane});
+    const render::Image ours = s.frame();
+    EXPECT_GT(render::compareImages(ours, whole).rmse, 1.0);
+    EXPECT_TRUE(s.improved()->GetLastError().empty()) << s.improved()->GetLastError();
+    for (RendererKind kind : {RendererKind::VtkFixed, RendererKind::VtkGpu}) {
+        SCOPED_TRACE(rendererName(kind));
+        s.scene.setRendererKind(kind);
+        expectClose(s.frame(), ours, kind, "clip-mirrored", Tolerance{5.0, 0.15});
+    }
+    // A plane that keeps the whole volume leaves the picture as it was.
+    s.scene.setRendererKind(RendererKind::Improved);
+    plane.point = s.scene.frame().worldOf(0, 0, 0);
+    plane.normal = {0.0, 0.0, -1.0};  // time down: every sample lies below the first
+    s.scene.setClipPlanes({{{plane.point[0], plane.point[1], plane.point[2] + 1.0}, plane.normal}});
+    EXPECT_EQ(render::compareImages(s.frame(), whole).maxDifference, 0.0);
+}
+
 TEST(ClipGolden, SlicesAreClippedWithTheVolumeWhenAsked) {
     Shown s;
     s.scene.setVolumeVisible(false);
