@@ -34,3 +34,12 @@ endif()
 # Synthetic boreholes for bench/run_krige_bench.sh (seis krige against R gstat).
 add_executable(krige_boreholes krige_boreholes.cpp)
 target_link_libraries(krige_boreholes PRIVATE seisview_options)
+
+# seisview's section sampler against vtkImageReslice (bench/run_section_bench.sh): no rendering,
+# so no OSMesa.
+if(SEISVIEW_WITH_VTK)
+  add_executable(section_bench section_bench.cpp)
+  target_link_libraries(section_bench PRIVATE
+    seisview::volume seisview_options benchmark::benchmark
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ImagingCore)
+endif()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -129,7 +130,8 @@ Section planeSection(const Dims& dims, const IndexMetric& metric, const IndexPoi
     // Work in metric space, where the axes are orthonormal.
     const Vec origin{point[0] * metric[0], point[1] * metric[1], point[2] * metric[2]};
     const Vec normal = cross(axes.across, axes.down);
-    const double tolerance = 1e-9 * std::max({metric[0], metric[1], metric[2]});
+    // As far past a face as sampleAt still samples: 1e-6 index steps.
+    const double tolerance = 1e-6 * std::min({metric[0], metric[1], metric[2]});
 
     // The polygon where the plane cuts the box of voxel points: the crossings of its 12 edges
     // (and corners on the plane), projected onto the plane's axes.
@@ -180,13 +182,14 @@ Section planeSection(const Dims& dims, const IndexMetric& metric, const IndexPoi
     }
     const double stepAcross = unitIndexStep(axes.across, metric);
     const double stepDown = unitIndexStep(axes.down, metric);
-    // Start on a whole number of steps from the point, so that a plane through a voxel layer
-    // samples its voxels.
-    const double u0 = std::floor(lo[0] / stepAcross + 1e-9) * stepAcross;
-    const double v0 = std::floor(lo[1] / stepDown + 1e-9) * stepDown;
-    const auto columns =
-        static_cast<std::int64_t>(std::floor((hi[0] - u0) / stepAcross + 1e-9)) + 1;
-    section.rows = static_cast<std::int64_t>(std::floor((hi[1] - v0) / stepDown + 1e-9)) + 1;
+    // Steps from the index origin's place on the plane, so that a plane through a voxel layer
+    // samples its voxels wherever its point lies in it; far enough to cover the whole cut.
+    const double originU = -dot(origin, axes.across);
+    const double originV = -dot(origin, axes.down);
+    const double u0 = originU + std::floor((lo[0] - originU) / stepAcross + 1e-9) * stepAcross;
+    const double v0 = originV + std::floor((lo[1] - originV) / stepDown + 1e-9) * stepDown;
+    const auto columns = static_cast<std::int64_t>(std::ceil((hi[0] - u0) / stepAcross - 1e-9)) + 1;
+    section.rows = static_cast<std::int64_t>(std::ceil((hi[1] - v0) / stepDown - 1e-9)) + 1;
     section.rowStep = stepDown;
     for (std::size_t a = 0; a < 3; ++a) {
         section.down[a] = snapped(axes.down[a] * stepDown / metric[a]);
@@ -214,8 +217,31 @@ Section randomLineSection(const Dims& dims, const IndexMetric& metric, int verti
     if (nodes.empty()) {
         throw VolumeError("a random line needs at least one node");
     }
-    const auto n = sizes(dims);
     const auto vertical = static_cast<std::size_t>(verticalAxis);
+    // Columns no further apart than an index step: refuse lines that would take more than
+    // kMaxRandomLineColumns of them (a node far off the survey) before making any.
+    double totalSteps = 1.0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+        for (std::size_t a = 0; a < 3; ++a) {
+            if (a != vertical && !std::isfinite(nodes[k][a])) {
+                throw VolumeError("a random line's nodes must be finite positions");
+            }
+        }
+        if (k > 0) {
+            double largest = 0.0;
+            for (std::size_t a = 0; a < 3; ++a) {
+                if (a != vertical) {
+                    largest = std::max(largest, std::abs(nodes[k][a] - nodes[k - 1][a]));
+                }
+            }
+            totalSteps += std::ceil(largest);
+        }
+    }
+    if (totalSteps > static_cast<double>(kMaxRandomLineColumns)) {
+        throw VolumeError("a random line of more than " + std::to_string(kMaxRandomLineColumns) +
+                          " traces: its nodes lie too far apart");
+    }
+    const auto n = sizes(dims);
     Section section;
     section.rows = n[vertical];
     section.down[vertical] = 1.0;
@@ -261,44 +287,115 @@ Section randomLineSection(const Dims& dims, const IndexMetric& metric, int verti
     return section;
 }
 
-float sampleAt(const Volume& volume, const IndexPoint& point) {
+namespace {
+
+// The volume as the sampler reads it: sizes, strides of the fastest-first index, samples.
+struct Grid {
+    const float* data = nullptr;
+    std::int64_t n[3] = {0, 0, 0};
+    std::int64_t stride[3] = {0, 0, 0};
+    double last[3] = {0.0, 0.0, 0.0};
+};
+
+Grid gridOf(const Volume& volume) {
     const auto n = sizes(volume.dims());
-    constexpr double kOutside = 1e-6;
-    std::int64_t base[3];
-    double weight[3];  // of the voxel above
+    Grid g;
+    g.data = volume.data();
     for (std::size_t a = 0; a < 3; ++a) {
-        const double p = snapped(point[a]);
-        const auto last = static_cast<double>(n[a] - 1);
-        if (!(p >= -kOutside && p <= last + kOutside)) {
-            return std::numeric_limits<float>::quiet_NaN();
-        }
-        const double clamped = std::clamp(p, 0.0, last);
-        auto below = static_cast<std::int64_t>(std::floor(clamped));
-        if (below >= n[a] - 1) {
-            below = std::max<std::int64_t>(n[a] - 2, 0);
-        }
-        base[a] = below;
-        weight[a] = n[a] == 1 ? 0.0 : clamped - static_cast<double>(below);
+        g.n[a] = n[a];
+        g.last[a] = static_cast<double>(n[a] - 1);
+    }
+    g.stride[0] = 1;
+    g.stride[1] = n[0];
+    g.stride[2] = n[0] * n[1];
+    return g;
+}
+
+constexpr double kOutside = 1e-6;
+
+// Where a coordinate falls on axis `a`: the offset of the voxel below it and the weight of the
+// voxel above. False outside the volume (beyond kOutside). Coordinates within 1e-9 of an integer
+// are taken as that integer.
+inline bool placeOnAxis(const Grid& g, std::size_t a, double coordinate, std::int64_t& offset,
+                        double& weight) {
+    const double p = snapped(coordinate);
+    if (!(p >= -kOutside && p <= g.last[a] + kOutside)) {
+        return false;
+    }
+    const double clamped = std::clamp(p, 0.0, g.last[a]);
+    // clamped >= 0: truncation is floor.
+    auto below = static_cast<std::int64_t>(clamped);
+    if (below >= g.n[a] - 1) {
+        below = std::max<std::int64_t>(g.n[a] - 2, 0);
+    }
+    offset = below * g.stride[a];
+    weight = g.n[a] == 1 ? 0.0 : clamped - static_cast<double>(below);
+    return true;
+}
+
+// The trilinear sum over the eight voxels around `base` (the offset of the lowest), given the
+// weight of the upper voxel on each axis: NaN where a voxel with a non-zero weight is not finite.
+// A corner's weight is the product of its axes' weights, first axis first, and the corners are
+// summed in order (first axis fastest) from +0, skipping those of weight zero. Where all eight
+// voxels are finite, adding a corner of weight zero adds a zero, which changes nothing (the sum
+// is never -0), so the sum is taken without asking.
+inline float blend(const Grid& g, std::int64_t base, const double weight[3]) {
+    const double f0[2] = {1.0 - weight[0], weight[0]};
+    const double f1[2] = {1.0 - weight[1], weight[1]};
+    const double f2[2] = {1.0 - weight[2], weight[2]};
+    const double f01[4] = {f0[0] * f1[0], f0[1] * f1[0], f0[0] * f1[1], f0[1] * f1[1]};
+    // An axis of one voxel has weight 0 above: its upper corners are read at the lower one (never
+    // past the volume) and count for nothing.
+    const std::int64_t s0 = g.n[0] > 1 ? 1 : 0;
+    const std::int64_t s1 = g.n[1] > 1 ? g.stride[1] : 0;
+    const std::int64_t s2 = g.n[2] > 1 ? g.stride[2] : 0;
+    const float* at = g.data + base;
+    const float v[8] = {at[0],  at[s0],      at[s1],      at[s0 + s1],
+                        at[s2], at[s0 + s2], at[s1 + s2], at[s0 + s1 + s2]};
+    // Any voxel with an exponent of all ones (infinite or NaN) sets the top bit.
+    std::uint32_t bits[8];
+    std::memcpy(bits, v, sizeof bits);
+    std::uint32_t special = 0;
+    for (std::uint32_t b : bits) {
+        special |= (b & 0x7f800000u) + 0x00800000u;
     }
     double sum = 0.0;
+    if ((special & 0x80000000u) == 0) {
+        for (int corner = 0; corner < 8; ++corner) {
+            sum += f01[corner & 3] * f2[corner >> 2] * static_cast<double>(v[corner]);
+        }
+        return static_cast<float>(sum);
+    }
     for (int corner = 0; corner < 8; ++corner) {
-        double w = 1.0;
-        std::int64_t at[3];
-        for (std::size_t a = 0; a < 3; ++a) {
-            const bool upper = ((corner >> a) & 1) != 0;
-            w *= upper ? weight[a] : 1.0 - weight[a];
-            at[a] = base[a] + (upper ? 1 : 0);
-        }
+        const double w = f01[corner & 3] * f2[corner >> 2];
         if (w == 0.0) {
-            continue;  // a neighbour that does not count may be NaN, or past a one-voxel axis
+            continue;  // a neighbour that does not count may be NaN
         }
-        const float v = volume.at(at[0], at[1], at[2]);
-        if (!std::isfinite(v)) {
+        if (!std::isfinite(v[corner])) {
             return std::numeric_limits<float>::quiet_NaN();
         }
-        sum += w * static_cast<double>(v);
+        sum += w * static_cast<double>(v[corner]);
     }
     return static_cast<float>(sum);
+}
+
+inline float trilinear(const Grid& g, const IndexPoint& point) {
+    std::int64_t base = 0;
+    double weight[3];
+    for (std::size_t a = 0; a < 3; ++a) {
+        std::int64_t offset = 0;
+        if (!placeOnAxis(g, a, point[a], offset, weight[a])) {
+            return std::numeric_limits<float>::quiet_NaN();
+        }
+        base += offset;
+    }
+    return blend(g, base, weight);
+}
+
+}  // namespace
+
+float sampleAt(const Volume& volume, const IndexPoint& point) {
+    return trilinear(gridOf(volume), point);
 }
 
 std::vector<float> sampleSection(const Volume& volume, const Section& section) {
@@ -311,6 +408,9 @@ std::vector<float> sampleSection(const Volume& volume, const Section& section) {
     // Rows one index step apart along one axis: a column that starts on a voxel and stays inside
     // is the voxels themselves (axis slices, random lines through traces), read directly.
     int stepAxis = -1;
+    // The one axis the rows move along, if they move along one only (random lines, vertical
+    // planes): on the others every row's coordinate is the column's.
+    int movingAxis = -1;
     for (int a = 0; a < 3; ++a) {
         const double d = section.down[static_cast<std::size_t>(a)];
         if (d == 1.0 || d == -1.0) {
@@ -318,37 +418,93 @@ std::vector<float> sampleSection(const Volume& volume, const Section& section) {
         } else if (d != 0.0) {
             stepAxis = 3;
         }
+        if (d != 0.0) {
+            movingAxis = movingAxis == -1 ? a : 3;
+        }
     }
-    const auto n = sizes(volume.dims());
-    const float* data = volume.data();
+    const Grid g = gridOf(volume);
+    const auto& n = g.n;
+    const float* data = g.data;
+    const IndexPoint& down = section.down;
+    const auto rows = static_cast<std::size_t>(section.rows);
+    std::vector<float> column(rows);  // a column sampled, then appended
     for (std::int64_t c = 0; c < section.columnCount(); ++c) {
         const IndexPoint& start = section.columns[static_cast<std::size_t>(c)];
         bool onVoxels = stepAxis >= 0 && stepAxis < 3;
         std::int64_t at[3] = {0, 0, 0};
         for (std::size_t a = 0; a < 3 && onVoxels; ++a) {
-            at[a] = static_cast<std::int64_t>(start[a]);
-            onVoxels = static_cast<double>(at[a]) == start[a] && at[a] >= 0 && at[a] < n[a];
+            // In range first (false for NaN): only then is the conversion defined.
+            onVoxels = start[a] >= 0.0 && start[a] < static_cast<double>(n[a]);
+            if (onVoxels) {
+                at[a] = static_cast<std::int64_t>(start[a]);
+                onVoxels = static_cast<double>(at[a]) == start[a];
+            }
         }
         if (onVoxels) {
             const auto axis = static_cast<std::size_t>(stepAxis);
-            const auto step = static_cast<std::int64_t>(section.down[axis]);
+            const auto step = static_cast<std::int64_t>(down[axis]);
             const std::int64_t end = at[axis] + step * (section.rows - 1);
             onVoxels = end >= 0 && end < n[axis];
         }
-        if (!onVoxels) {
-            for (std::int64_t r = 0; r < section.rows; ++r) {
-                values.push_back(sampleAt(volume, section.pointAt(c, static_cast<double>(r))));
+        if (onVoxels) {
+            const std::int64_t first = at[0] + at[1] * g.stride[1] + at[2] * g.stride[2];
+            const std::int64_t stride =
+                static_cast<std::int64_t>(down[static_cast<std::size_t>(stepAxis)]) *
+                g.stride[stepAxis];
+            if (stride == 1) {
+                values.insert(values.end(), data + first, data + first + section.rows);
+            } else {
+                for (std::int64_t r = 0; r < section.rows; ++r) {
+                    column[static_cast<std::size_t>(r)] = data[first + r * stride];
+                }
+                values.insert(values.end(), column.begin(), column.end());
+            }
+            // Infinities are NaN, as sampleAt gives them.
+            for (auto v = values.end() - section.rows; v != values.end(); ++v) {
+                if (std::isinf(*v)) {
+                    *v = std::numeric_limits<float>::quiet_NaN();
+                }
             }
             continue;
         }
-        const std::uint64_t first = volume.index(at[0], at[1], at[2]);
-        const std::int64_t strides[3] = {1, n[0], n[0] * n[1]};
-        const std::int64_t stride =
-            static_cast<std::int64_t>(section.down[static_cast<std::size_t>(stepAxis)]) *
-            strides[stepAxis];
-        for (std::int64_t r = 0; r < section.rows; ++r) {
-            values.push_back(data[static_cast<std::int64_t>(first) + r * stride]);
+        // Each point as sampleAt samples it, at the coordinates pointAt gives (start + row *
+        // down on each axis).
+        if (movingAxis >= 0 && movingAxis < 3) {
+            // On the fixed axes row * down is a zero (of down's sign) for every row: place them
+            // once for the column.
+            const auto moving = static_cast<std::size_t>(movingAxis);
+            std::int64_t base = 0;
+            double weight[3] = {0.0, 0.0, 0.0};
+            bool inside = true;
+            for (std::size_t a = 0; a < 3 && inside; ++a) {
+                if (a != moving) {
+                    std::int64_t offset = 0;
+                    inside = placeOnAxis(g, a, start[a] + 0.0 * down[a], offset, weight[a]);
+                    base += offset;
+                }
+            }
+            if (!inside) {
+                values.insert(values.end(), rows, std::numeric_limits<float>::quiet_NaN());
+                continue;
+            }
+            for (std::int64_t r = 0; r < section.rows; ++r) {
+                const double row = static_cast<double>(r);
+                std::int64_t offset = 0;
+                column[static_cast<std::size_t>(r)] =
+                    placeOnAxis(g, moving, start[moving] + row * down[moving], offset,
+                                weight[moving])
+                        ? blend(g, base + offset, weight)
+                        : std::numeric_limits<float>::quiet_NaN();
+            }
+            values.insert(values.end(), column.begin(), column.end());
+            continue;
         }
+        for (std::int64_t r = 0; r < section.rows; ++r) {
+            const double row = static_cast<double>(r);
+            column[static_cast<std::size_t>(r)] = trilinear(
+                g, {start[0] + row * down[0], start[1] + row * down[1], start[2] + row * down[2]});
+        }
+        values.insert(values.end(), column.begin(), column.end());
     }
     return values;
 }

@@ -68,6 +68,31 @@ TEST(Section, ObliquePlaneOfALinearFieldIsExactAndCoversTheCut) {
             }
         }
         EXPECT_GT(finite, 0);
+        // Every point of the cut lies in the rectangle the section samples.
+        const double stepAcross =
+            section.columnCount() > 1 ? section.distance[1] - section.distance[0] : 1.0;
+        const IndexPoint& first = section.columns[0];
+        for (int probe = 0; probe < 2000; ++probe) {
+            const double a = 200.0 * unit(random);
+            const double b = 200.0 * unit(random);
+            IndexPoint p{};
+            for (int k = 0; k < 3; ++k) {
+                p[k] = point[k] + (a * axes.across[k] + b * axes.down[k]) / kMetric[k];
+            }
+            if (!inside(dims, p)) {
+                continue;
+            }
+            double u = 0.0;
+            double v = 0.0;
+            for (int k = 0; k < 3; ++k) {
+                u += (p[k] - first[k]) * kMetric[k] * axes.across[k];
+                v += (p[k] - first[k]) * kMetric[k] * axes.down[k];
+            }
+            EXPECT_GE(u, -1e-6) << trial;
+            EXPECT_LE(u, double(section.columnCount() - 1) * stepAcross + 1e-6) << trial;
+            EXPECT_GE(v, -1e-6) << trial;
+            EXPECT_LE(v, double(section.rows - 1) * section.rowStep + 1e-6) << trial;
+        }
         // Steps of at most one index on every axis, in both directions of the plane.
         for (int a = 0; a < 3; ++a) {
             EXPECT_LE(std::abs(section.down[a]), 1.0 + 1e-9);
@@ -111,6 +136,10 @@ TEST(Section, PlaneThroughOneVoxelLayerEqualsTheAxisSlice) {
         }
     }
     EXPECT_DOUBLE_EQ(plane.distance.back(), (dims.crosslines - 1) * kMetric[1]);
+    // Its point anywhere in the layer: the same voxels.
+    const Section offLattice = planeSection(dims, kMetric, {4.5, 3.5, 4.0},
+                                            planeAxes({0, 0, 1}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}));
+    EXPECT_EQ(sampleSection(volume, offLattice), a);
 
     // A time slice seen as a map: inlines across, crosslines up the screen.
     const Section map = axisSection(dims, kMetric, 0, 6, 2, 1, true);
@@ -205,6 +234,10 @@ TEST(Section, OneTraceLineAndNodesOutside) {
         EXPECT_TRUE(std::isnan(v));
     }
     EXPECT_THROW(randomLineSection(dims, kMetric, 0, {}), VolumeError);
+    EXPECT_THROW(randomLineSection(dims, kMetric, 0,
+                                   {{0, 1, 1}, {0, std::numeric_limits<double>::infinity(), 1}}),
+                 VolumeError);
+    EXPECT_THROW(randomLineSection(dims, kMetric, 0, {{0, 1, 1}, {0, 1e9, 1}}), VolumeError);
 }
 
 TEST(Section, SamplingAtTheExtremes) {
@@ -242,6 +275,7 @@ TEST(Section, SamplingASectionIsSamplingEachOfItsPoints) {
         v = any(random);
     }
     noise[100] = std::numeric_limits<float>::quiet_NaN();
+    noise[200] = std::numeric_limits<float>::infinity();
     const Volume volume = Volume::fromSamples(dims, noise);
     std::vector<Section> sections = {
         axisSection(dims, kMetric, 2, 3, 1, 0), axisSection(dims, kMetric, 0, 4, 2, 1, true),

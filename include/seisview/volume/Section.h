@@ -60,12 +60,16 @@ PlaneAxes planeAxes(const std::array<double, 3>& normal, const std::array<double
                     const std::array<double, 3>& acrossHint);
 
 /// The part of the plane through `point` (index space) spanned by the orthonormal directions
-/// `axes` (metric space) that lies inside the volume, as a rectangle of samples covering it:
-/// steps along each direction at most one index step on every axis (a plane along the index axes
-/// samples the voxels themselves, and equals axisSection where its point is on a voxel). Points
-/// of the rectangle outside the volume sample as NaN. Empty where the plane misses the volume.
+/// `axes` (metric space) that lies inside the volume, as a rectangle of samples covering all of
+/// it: steps along each direction at most one index step on every axis, on a lattice through the
+/// index origin's foot on the plane (so a plane along the index axes samples the voxels
+/// themselves, and equals axisSection wherever its point lies in the voxel layer). Points of the
+/// rectangle outside the volume sample as NaN. Empty where the plane misses the volume.
 Section planeSection(const Dims& dims, const IndexMetric& metric, const IndexPoint& point,
                      const PlaneAxes& axes);
+
+/// The most columns a random line may have (some 40 GB of samples for 1000 rows).
+constexpr std::int64_t kMaxRandomLineColumns = 10'000'000;
 
 /// A random line: vertical columns along `verticalAxis` (every index of it, first to last)
 /// through the map nodes (index points; their vertical coordinate is ignored), starting and ending
@@ -73,7 +77,8 @@ Section planeSection(const Dims& dims, const IndexMetric& metric, const IndexPoi
 /// each map axis (so a segment along a line axis takes every trace of it). Distances are measured
 /// on the map with the metric. Repeated consecutive nodes count once in the columns (each still
 /// names its column). Nodes may lie outside the volume: their points sample as NaN. Throws
-/// VolumeError without nodes.
+/// VolumeError without nodes, for a node that is not finite, or for more columns than
+/// kMaxRandomLineColumns.
 Section randomLineSection(const Dims& dims, const IndexMetric& metric, int verticalAxis,
                           const std::vector<IndexPoint>& nodes);
 
