@@ -102,6 +102,23 @@ SectionTools::SectionTools(QMainWindow* window, SceneView3D* view3d, SliceView2D
         view3d_->setClipPlaneHandle(on);
         emit sceneChanged();
     });
+    flipPlane_ = clip_->addAction(tr("&Flip the clip plane"));
+    flipPlane_->setObjectName("actionFlipClipPlane");
+    flipPlane_->setToolTip(tr("Keep the other side of the clip plane"));
+    connect(flipPlane_, &QAction::triggered, this, [this] {
+        if (scene_ == nullptr || scene_->clipPlanes().empty()) {
+            return;
+        }
+        scene::ClipPlane flipped = scene_->clipPlanes().front();
+        for (double& c : flipped.normal) {
+            c = -c;
+        }
+        scene_->setClipPlanes({flipped});
+        view3d_->setClipPlaneHandle(true);  // the handle turned with it
+        emit sceneChanged();
+    });
+    connect(clipPlane_, &QAction::toggled, flipPlane_, &QAction::setEnabled);
+    flipPlane_->setEnabled(false);
     clipSlices_ = clip_->addAction(tr("Clip the &slices too"));
     clipSlices_->setObjectName("actionClipSlices");
     clipSlices_->setCheckable(true);
@@ -126,6 +143,7 @@ void SectionTools::setScene(scene::Scene* scene) {
         const QSignalBlocker block(action);
         action->setChecked(false);
     }
+    flipPlane_->setEnabled(false);
     view2d_->setNodePicking(false);
     sections_->setEnabled(scene != nullptr);
     clip_->setEnabled(scene != nullptr);

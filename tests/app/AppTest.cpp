@@ -2088,6 +2088,10 @@ void AppTest::clipFromTheMenus() {
     tools->clipPlaneAction()->trigger();
     QVERIFY(view->clipPlaneHandle());
     QCOMPARE(scene->clipPlanes().size(), std::size_t{1});
+    const std::array<double, 3> normal = scene->clipPlanes().front().normal;
+    tools->flipClipPlaneAction()->trigger();
+    QCOMPARE(scene->clipPlanes().front().normal[0], -normal[0]);
+    QVERIFY(view->clipPlaneHandle());
     tools->clipSlicesAction()->trigger();
     QVERIFY(scene->slicesClipped());
     view->renderNow();

@@ -4,8 +4,8 @@
 // pairs (a kriged grid's x,y) or drawn by clicking nodes on a time slice in the 2-D view (two
 // nodes: a vertical section between two map points); the data of the clip box, of the box
 // between the bounding slices or of the random line shown, exported as SEG-Y, .vti or a work
-// area. Clip: the box with its handle, kept inside or outside, a clip plane with its handle, and
-// the slices clipped with the volume.
+// area. Clip: the box with its handle, kept inside or outside, a clip plane with its handle (and
+// flipped to keep its other side), and the slices clipped with the volume.
 // Exports run on a worker thread over a copy of the open work area (its samples mapped, shared),
 // so closing the work area meanwhile leaves them whole.
 
@@ -75,6 +75,7 @@ class SectionTools : public QObject {
     QAction* invertBoxAction() const { return invertBox_; }
     QAction* clipPlaneAction() const { return clipPlane_; }
     QAction* clipSlicesAction() const { return clipSlices_; }
+    QAction* flipClipPlaneAction() const { return flipPlane_; }
 
   signals:
     /// A slice was added here: the slices panel gets a row for it, the 2-D view shows it.
@@ -110,6 +111,7 @@ class SectionTools : public QObject {
     QAction* invertBox_;
     QAction* clipPlane_;
     QAction* clipSlices_;
+    QAction* flipPlane_;
     QFutureWatcher<ExportOutcome> exportWatcher_;
     std::atomic<bool> exportCancel_{false};
     QProgressDialog* exportProgress_ = nullptr;
