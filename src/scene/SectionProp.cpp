@@ -34,7 +34,7 @@ Vec worldOf(const SurveyFrame& frame, const volume::IndexPoint& p) {
 }  // namespace
 
 struct SectionProp::Panel {
-    vtkNew<vtkImageData> image;
+    vtkSmartPointer<vtkImageData> image;
     vtkNew<vtkImageSliceMapper> mapper;
     vtkNew<vtkImageSlice> prop;
     vtkNew<vtkMatrix4x4> matrix;
@@ -57,11 +57,11 @@ SectionProp::~SectionProp() {
 
 void SectionProp::show(const volume::Section& section, const std::vector<float>& values,
                        const SurveyFrame& frame) {
-    for (const auto& panel : panels_) {
-        renderer_->RemoveViewProp(panel->prop);
-    }
-    panels_.clear();
     if (section.empty()) {
+        for (const auto& panel : panels_) {
+            renderer_->RemoveViewProp(panel->prop);
+        }
+        panels_.clear();
         return;
     }
     // A plane is one panel; a random line one per segment between nodes (or one for a single
@@ -77,10 +77,29 @@ void SectionProp::show(const volume::Section& section, const std::vector<float>&
     if (spans.empty()) {
         spans.emplace_back(0, section.columnCount() - 1);
     }
-    const std::int64_t rows = section.rows;
-    for (const auto& [first, last] : spans) {
+    // Panels are kept from one showing to the next (a slice moved keeps its props), made or
+    // dropped as the count of segments changes.
+    while (panels_.size() > spans.size()) {
+        renderer_->RemoveViewProp(panels_.back()->prop);
+        panels_.pop_back();
+    }
+    while (panels_.size() < spans.size()) {
         auto panel = std::make_unique<Panel>();
-        Panel& p = *panel;
+        panel->mapper->SliceFacesCameraOff();
+        panel->mapper->SliceAtFocalPointOff();
+        panel->mapper->SetOrientationToZ();
+        panel->mapper->SetSliceNumber(0);
+        panel->prop->SetMapper(panel->mapper);
+        panel->prop->SetProperty(property_);
+        panel->prop->SetUserMatrix(panel->matrix);
+        panel->prop->SetVisibility(visible_ ? 1 : 0);
+        renderer_->AddViewProp(panel->prop);
+        panels_.push_back(std::move(panel));
+    }
+    const std::int64_t rows = section.rows;
+    for (std::size_t index = 0; index < spans.size(); ++index) {
+        const auto [first, last] = spans[index];
+        Panel& p = *panels_[index];
         p.columns = last - first + 1;
         p.rows = rows;
         p.origin = worldOf(frame, section.columns[static_cast<std::size_t>(first)]);
@@ -104,6 +123,8 @@ void SectionProp::show(const volume::Section& section, const std::vector<float>&
         normal = length > 0.0 ? Vec{normal[0] / length, normal[1] / length, normal[2] / length}
                               : Vec{0.0, 0.0, 1.0};
 
+        // A new image each time: the mapper sees a new input and uploads it again.
+        p.image = vtkSmartPointer<vtkImageData>::New();
         p.image->SetDimensions(static_cast<int>(p.columns), static_cast<int>(rows), 1);
         vtkNew<vtkFloatArray> scalars;
         scalars->SetName("values");
@@ -124,19 +145,10 @@ void SectionProp::show(const volume::Section& section, const std::vector<float>&
             p.matrix->SetElement(i, 2, normal[k]);
             p.matrix->SetElement(i, 3, p.origin[k]);
         }
+        p.matrix->Modified();
         p.mapper->SetInputData(p.image);
-        p.mapper->SliceFacesCameraOff();
-        p.mapper->SliceAtFocalPointOff();
-        p.mapper->SetOrientationToZ();
-        p.mapper->SetSliceNumber(0);
         // A panel one trace wide or one sample tall would be drawn with no width: whole pixels.
         p.mapper->SetBorder(p.columns == 1 || rows == 1 ? 1 : 0);
-        p.prop->SetMapper(p.mapper);
-        p.prop->SetProperty(property_);
-        p.prop->SetUserMatrix(p.matrix);
-        p.prop->SetVisibility(visible_ ? 1 : 0);
-        renderer_->AddViewProp(p.prop);
-        panels_.push_back(std::move(panel));
     }
 }
 

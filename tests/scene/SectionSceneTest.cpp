@@ -2,6 +2,8 @@
 // picking on it, and the clip in every renderer and on the slices (golden images).
 
 #include <vtkCamera.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
 
 #include <cmath>
 #include <string>
@@ -38,6 +40,18 @@ TEST(SectionScene, AnAxisSliceSamplesTheFramesAxisSection) {
     EXPECT_EQ(section.rows, kSamples);
     EXPECT_EQ(s.scene.sliceKind(inl), SliceKind::Axis);
     EXPECT_THROW(s.scene.randomLineNodes(inl), std::logic_error);
+    // Moved, it keeps its prop (a picker's list stays right) and the renderer no more props.
+    vtkProp3D* prop = s.scene.sliceProp(inl);
+    const int props = s.scene.renderer()->GetViewProps()->GetNumberOfItems();
+    s.scene.setSliceIndex(inl, 3);
+    EXPECT_EQ(s.scene.sliceProp(inl), prop);
+    EXPECT_EQ(s.scene.sliceSection(inl).columns[0][2], 3.0);
+    const SliceId line = s.scene.addRandomLine({{100.0, 300.0}, {140.0, 306.0}, {146.0, 331.0}});
+    EXPECT_EQ(s.scene.renderer()->GetViewProps()->GetNumberOfItems(), props + 2);  // two panels
+    s.scene.setRandomLineNodes(line, {{100.0, 300.0}, {146.0, 331.0}});
+    EXPECT_EQ(s.scene.renderer()->GetViewProps()->GetNumberOfItems(), props + 1);
+    s.scene.removeSlice(line);
+    EXPECT_EQ(s.scene.renderer()->GetViewProps()->GetNumberOfItems(), props);
 }
 
 TEST(SectionScene, AnObliquePlaneIsDrawnWhereItCutsTheVolumeAndPicked) {
