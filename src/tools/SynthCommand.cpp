@@ -20,7 +20,8 @@ void addSynthCommand(CLI::App& app, Action& action) {
     auto options = std::make_shared<SynthCommand>();
     segy::SyntheticSpec& spec = options->spec;
     CLI::App* command = app.add_subcommand(
-        "synth", "write a deterministic synthetic survey (layers, Ricker wavelet, fault, channel)");
+        "synth",
+        "write a deterministic synthetic survey (thin beds, Ricker wavelet, faults, channel)");
     command->add_option("out", options->path, "the SEG-Y file to write")->required();
     command->add_option("--inlines", spec.inlines, "number of inlines")
         ->capture_default_str()

@@ -5,6 +5,7 @@ add_executable(segy_tests
   SampleFormatTest.cpp
   SegyFileTest.cpp
   SegyioReferenceTest.cpp
+  SyntheticTest.cpp
   TextHeaderTest.cpp)
 target_link_libraries(segy_tests PRIVATE seisview::segy seisview_test_support GTest::gtest_main
                                          nlohmann_json::nlohmann_json)

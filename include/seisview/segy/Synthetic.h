@@ -1,7 +1,9 @@
 #pragma once
-// A deterministic synthetic post-stack survey: layered reflectivity convolved with a Ricker
-// wavelet, folded gently into a dome, cut by a dipping normal fault, with a sinuous channel and
-// random noise. The same seed gives the same bytes on every machine.
+// A deterministic synthetic post-stack survey by the convolutional model: an impedance log of many
+// thin blocky beds (a random walk with lithology contrasts over a compaction trend) whose
+// thicknesses vary laterally, folded into a dome over a regional dip, cut by two dipping normal
+// faults, eroded by a sinuous channel, turned into reflectivity and convolved with a Ricker
+// wavelet, plus band-limited noise. The same seed gives the same bytes on every machine.
 
 #include <cstdint>
 #include <functional>
@@ -41,13 +43,24 @@ class SyntheticModel {
     float amplitudeScale() const { return scale_; }
 
   private:
-    struct Interface {
-        double timeMs;
-        double reflectivity;
+    // The top of a bed: its time at the datum trace and how that time moves laterally.
+    struct Bed {
+        double timeMs;      // two-way time where the lateral fields are 0, before folding
+        double wedgeMs;     // shift per unit of the wedge field (sums of the beds' thinning)
+        double moundMs;     // shift per unit of the mound field
+        double domeFactor;  // share of the dome's uplift (growing with depth)
+        double impedance;   // acoustic impedance from this top down to the next
     };
+    void addWavelet(double timeMs, double amplitude, float* out, std::int64_t n) const;
+
     SyntheticSpec spec_;
-    std::vector<Interface> interfaces_;
-    std::vector<float> wavelet_;  // Ricker sampled at kWaveletOversampling per trace sample
+    std::vector<Bed> beds_;
+    std::size_t channelBed_ = 0;      // the bed whose top the channel cuts down from
+    double channelImpedance_ = 0;     // the channel fill's impedance
+    double amplitudeNorm_ = 1.0;      // reflectivity to model amplitude (sets the signal's rms)
+    double noiseSigma_ = 0.0;         // noise standard deviation in model amplitude
+    std::vector<float> wavelet_;      // Ricker sampled at kWaveletOversampling per trace sample
+    std::vector<float> noiseFilter_;  // Ricker at the trace sampling, unit energy
     int waveletHalfSamples_ = 0;
     float scale_ = 1.0f;
     float offset_ = 0.0f;
