@@ -15,10 +15,13 @@ set(app_headers
   ${PROJECT_SOURCE_DIR}/include/seisview/app/MainWindow.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SceneView3D.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SectionTools.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/Session.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SlicesPanel.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/SliceView2D.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/TransferFunctionEditor.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/UndoCommands.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/VariogramPlot.h
+  ${PROJECT_SOURCE_DIR}/include/seisview/app/VerticalExaggerationDialog.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/WellColumnWidget.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/WellsPanel.h
   ${PROJECT_SOURCE_DIR}/include/seisview/app/WorkAreaPanel.h
@@ -36,10 +39,13 @@ add_library(seisview_app
   MainWindow.cpp
   SceneView3D.cpp
   SectionTools.cpp
+  Session.cpp
   SlicesPanel.cpp
   SliceView2D.cpp
   TransferFunctionEditor.cpp
+  UndoCommands.cpp
   VariogramPlot.cpp
+  VerticalExaggerationDialog.cpp
   WellColumnWidget.cpp
   WellsPanel.cpp
   WorkAreaPanel.cpp

@@ -15,16 +15,20 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QProgressBar>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTimer>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QtConcurrent>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <utility>
 
 #include "seisview/app/AmplitudeHistogram.h"
 #include "seisview/app/CreateWorkAreaDialog.h"
@@ -33,13 +37,17 @@
 #include "seisview/app/KrigeDialog.h"
 #include "seisview/app/SceneView3D.h"
 #include "seisview/app/SectionTools.h"
+#include "seisview/app/Session.h"
 #include "seisview/app/SliceView2D.h"
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
+#include "seisview/app/UndoCommands.h"
+#include "seisview/app/VerticalExaggerationDialog.h"
 #include "seisview/app/WellColumnWidget.h"
 #include "seisview/app/WellsPanel.h"
 #include "seisview/app/WorkAreaPanel.h"
 #include "seisview/app/WorkAreaText.h"
+#include "seisview/volume/WorkAreaHistogram.h"
 #include "seisview/workarea/WorkArea.h"
 #include "ui_MainWindow.h"
 
@@ -60,11 +68,25 @@ struct OpenOutcome {
 
 constexpr int kHistogramBins = 512;
 
+// Whether a well's collar lies over a seismic survey (within half a bin of its traces): a
+// survey's scene shows only the wells it covers, where a kriged grid shows all its store's.
+bool insideSurvey(const scene::SurveyFrame& frame, const scene::WellDisplay& well) {
+    if (frame.kriged) {
+        return true;
+    }
+    const auto world = frame.worldOfMap(well.x, well.y, well.collarZ);
+    const auto index = frame.indexOf(world);
+    return index[1] >= -0.5 && index[1] <= static_cast<double>(frame.crosslines.count) - 0.5 &&
+           index[2] >= -0.5 && index[2] <= static_cast<double>(frame.inlines.count) - 0.5;
+}
+
 // Seismic time spans far more ms than a survey spans lines: exaggerate (or shrink) time so that
-// the volume is about 0.6 times as deep as it is wide, as interpreters usually look at it.
-scene::Scene::Options sceneOptions(const workarea::Manifest& m) {
+// the volume is about 0.6 times as deep as it is wide, as interpreters usually look at it, unless
+// the user set the exaggeration (`verticalScale` > 0).
+scene::Scene::Options sceneOptions(const workarea::Manifest& m, double verticalScale) {
     scene::Scene::Options options;
-    options.verticalScale = 0.6 * scene::SurveyFrame::automaticVerticalScale(m);
+    options.verticalScale =
+        verticalScale > 0.0 ? verticalScale : 0.6 * scene::SurveyFrame::automaticVerticalScale(m);
     return options;
 }
 
@@ -88,6 +110,9 @@ OpenOutcome openOnWorker(const QString& folder) {
                 // The work area stands on its own; the headers panel just stays empty.
             }
         }
+        // Read, or for a work area made before histograms were kept worked out (a pass over the
+        // volume), here rather than on the GUI thread: the scene's clips take it from the area.
+        (void)volume::amplitudeHistogram(*area);
         const workarea::Statistics& statistics = area->manifest.statistics;
         outcome.histogram =
             amplitudeHistogram(area->volume, statistics.min, statistics.max, kHistogramBins);
@@ -96,6 +121,23 @@ OpenOutcome openOnWorker(const QString& folder) {
         outcome.error = messageOf(e);
     }
     return outcome;
+}
+
+// The View menu's annotations of the 3-D view (made in the constructor), on a scene: applied to
+// each scene as it is made, so they outlast reopening and a new vertical exaggeration.
+constexpr const char* kAnnotationActions[] = {"actionShowAxes", "actionShowNorthArrow",
+                                              "actionShowColorBar"};
+void showAnnotations(const QWidget& window, scene::Scene& scene) {
+    const auto checked = [&](const char* name) {
+        const auto* action = window.findChild<QAction*>(name);
+        return action != nullptr && action->isChecked();
+    };
+    scene.setAxesVisible(checked(kAnnotationActions[0]));
+    scene.setNorthArrowVisible(checked(kAnnotationActions[1]));
+    scene.setColorBarVisible(checked(kAnnotationActions[2]));
+    if (auto* arrow = window.findChild<QAction*>(kAnnotationActions[1])) {
+        arrow->setEnabled(scene.frame().georeferenced());  // no north in line numbers
+    }
 }
 
 }  // namespace
@@ -127,6 +169,12 @@ struct MainWindow::Private {
     WellsPanel* wells = nullptr;
     WellColumnWidget* column = nullptr;
     SectionTools* sections = nullptr;  // the Sections and Clip menus
+    // Sessions and undo (Session.h, UndoCommands.h).
+    bool sessions = true;
+    double verticalScale = 0.0;             // the user's vertical exaggeration; 0: automatic
+    std::optional<Session> pendingSession;  // what a rebuild keeps, instead of the saved one
+    QAction* verticalScaleAction = nullptr;
+    std::unique_ptr<UndoController> undo;  // last: it goes first, while the panels are whole
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_unique<Private>()) {
@@ -139,6 +187,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
     tabifyDockWidget(ui.slicesDock, ui.transferDock);
     setupViews();
     setupWells();
+    setupSession();
     ui.workAreaDock->raise();
     ui.slicesDock->raise();
 
@@ -229,6 +278,7 @@ void MainWindow::setupViews() {
         {ui.actionRendererGpu, scene::RendererKind::VtkGpu}};
     for (const auto& [action, kind] : renderers) {
         d_->renderers->addAction(action);
+        action->setData(static_cast<int>(kind));  // a restored session checks its renderer's
         connect(action, &QAction::triggered, this, [this, kind = kind] { setRenderer(kind); });
     }
 
@@ -247,6 +297,22 @@ void MainWindow::setupViews() {
         connect(action, &QAction::triggered, this, [this, render3d, axis = axis] {
             if (d_->scene != nullptr) {
                 d_->scene->viewAlong(axis);
+                render3d();
+            }
+        });
+    }
+    // Axes off by default (they crowd a small view), the north arrow and the colour bar on.
+    const std::pair<QString, bool> annotations[] = {
+        {tr("Annotated &axes"), false}, {tr("&North arrow"), true}, {tr("&Colour bar"), true}};
+    for (std::size_t i = 0; i < std::size(annotations); ++i) {
+        auto* action = new QAction(annotations[i].first, this);
+        action->setObjectName(kAnnotationActions[i]);
+        action->setCheckable(true);
+        action->setChecked(annotations[i].second);
+        ui.menuView->insertAction(ui.actionShowVolume, action);
+        connect(action, &QAction::toggled, this, [this, render3d] {
+            if (d_->scene != nullptr) {
+                showAnnotations(*this, *d_->scene);
                 render3d();
             }
         });
@@ -475,18 +541,18 @@ std::map<std::string, QColor> MainWindow::wellColours() const {
 }
 
 void MainWindow::updateWells() {
-    const bool kriged =
-        d_->area != nullptr && d_->area->manifest.kind == workarea::WorkAreaKind::Kriged;
-    const bool seismic = d_->area != nullptr && !kriged;
-    d_->wells->setShowEnabled(
-        !seismic, seismic ? tr("Wells need a kriged (georeferenced) work area: a seismic work "
-                               "area is placed by its line numbers, not by map coordinates")
-                          : QString());
-    if (d_->scene == nullptr || !kriged) {
+    // A survey without coordinates has no map to place them on.
+    const bool unplaceable = d_->scene != nullptr && !d_->scene->frame().georeferenced();
+    d_->wells->setShowEnabled(!unplaceable,
+                              unplaceable ? tr("Wells need a work area on the map: this survey's "
+                                               "traces carry no coordinates")
+                                          : QString());
+    if (d_->scene == nullptr || unplaceable) {
         return;
     }
     std::vector<scene::WellDisplay> displays;
     QStringList unplaced;
+    QStringList outside;
     const std::map<std::string, scene::Rgb8> colours = sceneWellColours();
     for (const QString& name : d_->wells->shownWells()) {
         const wells::WellRecord* record = d_->wells->record(name);
@@ -494,10 +560,18 @@ void MainWindow::updateWells() {
             continue;
         }
         if (auto display = scene::wellDisplayOf(*record, colours)) {
-            displays.push_back(std::move(*display));
+            if (insideSurvey(d_->scene->frame(), *display)) {
+                displays.push_back(std::move(*display));
+            } else {
+                outside << name;
+            }
         } else {
             unplaced << name;
         }
+    }
+    if (!outside.isEmpty()) {
+        statusBar()->showMessage(tr("Not drawn, outside the survey: %1").arg(outside.join(", ")),
+                                 8000);
     }
     if (displays.empty() && d_->scene->wells().empty()) {
         return;  // nothing drawn before, nothing now: no frame to render
@@ -509,8 +583,14 @@ void MainWindow::updateWells() {
         showError(this, tr("Wells"), messageOf(e));
         return;
     }
+    const scene::SurveyFrame& frame = d_->scene->frame();
     if (!unplaced.isEmpty()) {
         statusBar()->showMessage(tr("Not drawn, no collar elevation: %1").arg(unplaced.join(", ")),
+                                 8000);
+    } else if (!frame.kriged && frame.samples.unit != "m" && frame.samples.unit != "ft" &&
+               !d_->scene->wells().empty()) {
+        statusBar()->showMessage(tr("Wells are placed in time at %1 m/s (two-way)")
+                                     .arg(scene::SurveyFrame::kTimeDepthVelocity),
                                  8000);
     }
     d_->view3d->renderNow();
@@ -690,8 +770,8 @@ void MainWindow::showArray(const QString& name) {
     const scene::Scene::ValueStats stats = scene.valueStats();
     d_->histogram = amplitudeHistogram(scene.shownVolume(), stats.min, stats.max, kHistogramBins);
     d_->transfer->setFixedRange(scene.amplitudeRange());
-    d_->transfer->setAmplitudes(scene.workArea().manifest.statistics, d_->histogram.low,
-                                d_->histogram.high, d_->histogram.counts);
+    d_->transfer->setAmplitudes(scene.amplitudeHistogram(), d_->histogram.low, d_->histogram.high,
+                                d_->histogram.counts);
     d_->slices->setVolumeColorMap(scene.volumeColorMap(d_->transfer->preset()));
     d_->view2d->setShownVolume(scene.shownVolume(), scene.categorical());
     if (d_->slice2d) {
@@ -899,6 +979,10 @@ HeadersPanel* MainWindow::headersPanel() const {
 }
 
 void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) {
+    if (!d_->pendingSession) {
+        saveSession();  // of the work area being left
+    }
+    d_->undo->clear();
     abandonVolumePreparation();
     d_->view3d->setScene(nullptr);
     d_->slices->setScene(nullptr);
@@ -941,8 +1025,31 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         alignWellColumn();
         return;
     }
+    // The work area's session: what a rebuild keeps, else what it was left as. What goes in
+    // before the scene is built: the vertical scale, the renderer, the volume, the transfer.
+    std::optional<Session> session = std::exchange(d_->pendingSession, std::nullopt);
+    QStringList sessionNotes;
+    if (!session && d_->sessions) {
+        session = readSession(QString::fromStdString(d_->area->path), &sessionNotes);
+    }
+    d_->verticalScale = session ? session->verticalScale : 0.0;
+    if (session) {
+        for (QAction* action : d_->renderers->actions()) {
+            if (session->renderer &&
+                action->data().toInt() == static_cast<int>(*session->renderer)) {
+                action->setChecked(true);
+            }
+        }
+        if (session->volumeShown) {
+            d_->ui.actionShowVolume->setChecked(*session->volumeShown);
+        }
+        if (session->transfer) {
+            d_->transfer->setPreset(*session->transfer);
+        }
+    }
     try {
-        d_->scene = std::make_unique<scene::Scene>(*d_->area, sceneOptions(d_->area->manifest));
+        d_->scene = std::make_unique<scene::Scene>(
+            *d_->area, sceneOptions(d_->area->manifest, d_->verticalScale));
         d_->scene->setTransferPreset(d_->transfer->preset());
         const QAction* chosen = d_->renderers->checkedAction();
         if (chosen == d_->ui.actionRendererFixedPoint) {
@@ -951,6 +1058,7 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
             d_->scene->setRendererKind(scene::RendererKind::VtkGpu);
         }
         d_->scene->setVolumeVisible(false);  // showVolume below, once the views have the scene
+        showAnnotations(*this, *d_->scene);
     } catch (const std::exception& e) {
         d_->scene.reset();
         showError(this, tr("Open work area"), messageOf(e));
@@ -960,8 +1068,9 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         kriged && d_->scene != nullptr
             ? std::optional<scene::AmplitudeRange>(d_->scene->amplitudeRange())
             : std::nullopt);
-    d_->transfer->setAmplitudes(d_->area->manifest.statistics, d_->histogram.low,
-                                d_->histogram.high, d_->histogram.counts);
+    d_->transfer->setAmplitudes(
+        d_->scene != nullptr ? d_->scene->amplitudeHistogram() : workarea::AmplitudeHistogram(),
+        d_->histogram.low, d_->histogram.high, d_->histogram.counts);
     d_->view2d->setWorkArea(d_->area);
     if (d_->scene != nullptr) {
         d_->view2d->setShownVolume(d_->scene->shownVolume(), d_->scene->categorical());
@@ -972,6 +1081,10 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
         if (const auto inlineSlice = d_->scene->primarySlice(scene::SliceAxis::InLine)) {
             showSliceIn2d(*inlineSlice);
         }
+        if (session) {
+            sessionNotes += applySession(*this, *session);
+        }
+        d_->undo->reset();
         if (d_->ui.actionShowVolume->isChecked()) {
             showVolume(true);
         }
@@ -987,21 +1100,27 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
     const workarea::Manifest& m = d_->area->manifest;
     setWindowTitle(
         tr("%1 - seisview").arg(QFileInfo(QString::fromStdString(d_->area->path)).fileName()));
-    if (kriged) {
+    // What of the saved session did not fit is said after what was opened.
+    const auto say = [this, &sessionNotes](const QString& message) {
         statusBar()->showMessage(
-            QString::fromStdString(d_->area->path) + ": " + describeWorkArea(m).section('\n', 0, 0),
+            sessionNotes.isEmpty()
+                ? message
+                : message + "  " + tr("Session: %1.").arg(sessionNotes.join("; ")),
             10000);
+    };
+    if (kriged) {
+        say(QString::fromStdString(d_->area->path) + ": " +
+            describeWorkArea(m).section('\n', 0, 0));
         return;
     }
-    statusBar()->showMessage(tr("%1: inlines %2-%3, crosslines %4-%5, %6 samples of %7 ms")
-                                 .arg(QString::fromStdString(d_->area->path))
-                                 .arg(m.inlines.first)
-                                 .arg(m.inlines.last)
-                                 .arg(m.crosslines.first)
-                                 .arg(m.crosslines.last)
-                                 .arg(m.samples.count)
-                                 .arg(m.samples.intervalUs / 1000.0),
-                             10000);
+    say(tr("%1: inlines %2-%3, crosslines %4-%5, %6 samples of %7 ms")
+            .arg(QString::fromStdString(d_->area->path))
+            .arg(m.inlines.first)
+            .arg(m.inlines.last)
+            .arg(m.crosslines.first)
+            .arg(m.crosslines.last)
+            .arg(m.samples.count)
+            .arg(m.samples.intervalUs / 1000.0));
 }
 
 void MainWindow::updateRecentMenu() {
@@ -1015,7 +1134,14 @@ void MainWindow::updateRecentMenu() {
 
 void MainWindow::restoreSettings() {
     QSettings settings;
-    restoreGeometry(settings.value("window/geometry").toByteArray());
+    if (!restoreGeometry(settings.value("window/geometry").toByteArray())) {
+        // First run: most of the screen, centred, whatever its size.
+        if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+            const QRect available = screen->availableGeometry();
+            setGeometry(QStyle::alignedRect(Qt::LeftToRight, Qt::AlignCenter,
+                                            available.size() * 0.8, available));
+        }
+    }
     if (!restoreState(settings.value("window/state").toByteArray())) {
         // First run: the views get most of the window. Sizes apply once the window is laid out.
         QTimer::singleShot(0, this, [this] {
@@ -1059,7 +1185,80 @@ void MainWindow::saveSettings() const {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
+    saveSession();
     event->accept();
+}
+
+// --- Sessions and undo ------------------------------------------------------------------------
+
+void MainWindow::setupSession() {
+    d_->undo = std::make_unique<UndoController>(this);
+    auto* edit = new QMenu(tr("&Edit"), this);
+    edit->setObjectName("menuEdit");
+    menuBar()->insertMenu(d_->ui.menuView->menuAction(), edit);
+    edit->addAction(d_->undo->undoAction());
+    edit->addAction(d_->undo->redoAction());
+
+    d_->verticalScaleAction = new QAction(tr("Vertical &exaggeration…"), this);
+    d_->verticalScaleAction->setObjectName("actionVerticalExaggeration");
+    d_->verticalScaleAction->setToolTip(tr("Stretch or shrink the vertical axis of the 3-D view"));
+    d_->verticalScaleAction->setEnabled(false);  // until a work area is open
+    d_->ui.menuView->insertAction(d_->ui.actionShowVolume, d_->verticalScaleAction);
+    connect(d_->verticalScaleAction, &QAction::triggered, this, [this] {
+        if (d_->scene == nullptr) {
+            return;
+        }
+        const scene::SurveyFrame& frame = d_->scene->frame();
+        const auto chosen = askVerticalExaggeration(
+            this, d_->verticalScale, frame.verticalScale,
+            QString::fromStdString(frame.axisUnit(scene::SliceAxis::TimeSlice)),
+            frame.georeferenced());
+        if (chosen) {
+            setVerticalExaggeration(*chosen);
+        }
+    });
+    connect(this, &MainWindow::workAreaOpened, d_->verticalScaleAction,
+            [this] { d_->verticalScaleAction->setEnabled(d_->scene != nullptr); });
+}
+
+void MainWindow::setVerticalExaggeration(double scale) {
+    scale = std::isfinite(scale) && scale > 0.0 ? scale : 0.0;
+    if (d_->area == nullptr || d_->scene == nullptr || opening()) {
+        return;  // it belongs to a work area's session
+    }
+    // The scene is built again at the new scale; the session carries the rest over (the camera,
+    // whose world changed, keeps its direction and is fitted again).
+    Session session = captureSession(*this);
+    session.verticalScale = scale;
+    d_->pendingSession = std::move(session);
+    showWorkArea(d_->area);
+}
+
+double MainWindow::verticalExaggeration() const {
+    return d_->verticalScale;
+}
+
+QUndoStack* MainWindow::undoStack() const {
+    return d_->undo->stack();
+}
+
+void MainWindow::setSessionsEnabled(bool enabled) {
+    d_->sessions = enabled;
+}
+
+void MainWindow::saveSession() {
+    if (!d_->sessions || d_->area == nullptr || d_->scene == nullptr) {
+        return;
+    }
+    const QString path = QString::fromStdString(d_->area->path);
+    if (sessionFilePath(path).isEmpty()) {
+        return;  // the work area is gone (deleted): nothing to come back to
+    }
+    try {
+        writeSession(path, captureSession(*this));
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("The session was not saved: %1").arg(messageOf(e)), 10000);
+    }
 }
 
 }  // namespace seisview::app

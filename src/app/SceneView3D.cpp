@@ -265,12 +265,9 @@ QString SceneView3D::describe(const QPoint& position) const {
         return describeGridPoint(scene_->frame(), p.position, p.value, scene_->workArea().manifest,
                                  scene_->categorical());
     }
-    return tr("inline %1, crossline %2, %3 ms: %4%5")
-        .arg(p.inlineNumber, 0, 'f', 0)
-        .arg(p.crosslineNumber, 0, 'f', 0)
-        .arg(p.timeMs, 0, 'f', 1)
-        .arg(p.value, 0, 'g', 5)
-        .arg(p.traceMissing ? tr(" (missing trace)") : QString());
+    return describeSeismicPoint(
+        scene_->frame(), static_cast<double>(p.sampleIndex), static_cast<double>(p.crosslineIndex),
+        static_cast<double>(p.inlineIndex), QString::number(p.value, 'g', 5), p.traceMissing);
 }
 
 void SceneView3D::dragSlice(scene::SliceId id, const QPoint& grabbed, const QPoint& position) {

@@ -6,8 +6,10 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "seisview/app/AxisTicks.h"
+#include "seisview/app/ColorBarWidget.h"
 #include "seisview/app/WorkAreaText.h"
 
 namespace seisview::app {
@@ -18,20 +20,11 @@ constexpr int kBottomMargin = 40;
 constexpr int kTopMargin = 8;
 constexpr int kRightMargin = 12;
 constexpr int kColorSteps = 1024;
-
-/// `value` with at most `decimals` decimals, trailing zeros dropped: 1012.5, 1012, 0.
-QString rounded(double value, int decimals) {
-    QString text = QString::number(value, 'f', decimals);
-    if (text.contains('.')) {
-        while (text.endsWith('0')) {
-            text.chop(1);
-        }
-        if (text.endsWith('.')) {
-            text.chop(1);
-        }
-    }
-    return text == "-0" ? QString("0") : text;
-}
+// The colour bar right of the section: its gap, width and tick length; its labels and title
+// take the room they need beyond it.
+constexpr int kColorBarGap = 14;
+constexpr int kColorBarWidth = 14;
+constexpr int kColorBarTick = 4;
 
 /// Whether a section's rows run down index axis `axis` alone, every column from the same index
 /// along it.
@@ -249,8 +242,129 @@ void SliceView2D::showWholeSlice() {
 
 QRectF SliceView2D::plotArea(const QRect& area) const {
     return QRectF(area.left() + kLeftMargin, area.top() + kTopMargin,
-                  std::max(area.width() - kLeftMargin - kRightMargin, 1),
+                  std::max(area.width() - kLeftMargin - rightMargin(), 1),
                   std::max(area.height() - kTopMargin - kBottomMargin, 1));
+}
+
+int SliceView2D::rightMargin() const {
+    if (image_.isNull()) {
+        return kRightMargin;
+    }
+    const QFontMetrics metrics = fontMetrics();
+    int widest = 0;
+    for (const BarLabel& label : colorBarTicks(std::numeric_limits<double>::infinity())) {
+        widest = std::max(widest, metrics.horizontalAdvance(label.text));
+    }
+    return kColorBarGap + kColorBarWidth + kColorBarTick + 2 + widest + 6 + metrics.height() + 2;
+}
+
+QRectF SliceView2D::colorBarRect(const QRect& area) const {
+    if (image_.isNull()) {
+        return {};
+    }
+    const QRectF plot = plotArea(area);
+    return {plot.right() + kColorBarGap, plot.top(), static_cast<double>(kColorBarWidth),
+            plot.height()};
+}
+
+QString SliceView2D::colorBarTitle() const {
+    if (area_ == nullptr) {
+        return {};
+    }
+    if (volume_.data() == area_->volume.data()) {
+        return QString::fromStdString(area_->manifest.volume.array);
+    }
+    for (const auto& [name, array] : area_->arrays) {
+        if (array.data() == volume_.data()) {
+            return QString::fromStdString(name);
+        }
+    }
+    return tr("value");
+}
+
+QStringList SliceView2D::colorBarLabels(double barHeight) const {
+    QStringList labels;
+    for (const BarLabel& label : colorBarTicks(barHeight)) {
+        labels << label.text;
+    }
+    return labels;
+}
+
+std::vector<SliceView2D::BarLabel> SliceView2D::colorBarTicks(double barHeight) const {
+    const double low = colorMap_.range.low;
+    const double high = colorMap_.range.high;
+    if (!(high > low) || !std::isfinite(high - low)) {
+        return {};
+    }
+    const auto fractionOf = [&](double value) { return (value - low) / (high - low); };
+    // Candidates from the top down; the ends of an amplitude range always show (the clip).
+    std::vector<BarLabel> candidates;
+    const bool codes = formationCodes_ && area_ != nullptr;
+    if (codes) {  // the ends are half a code beyond the first and last: names, not values
+        std::vector<workarea::Formation> formations = area_->manifest.formations;
+        std::sort(formations.begin(), formations.end(),
+                  [](const auto& a, const auto& b) { return a.code > b.code; });
+        for (const workarea::Formation& f : formations) {
+            const double fraction = fractionOf(f.code);
+            if (fraction > 0.0 && fraction < 1.0) {
+                candidates.push_back({fraction, QString::fromStdString(f.name)});
+            }
+        }
+    } else {
+        candidates.push_back({1.0, QString::number(high, 'g', 4)});
+        const double step = niceTickStep(high - low, 5);
+        for (auto k = static_cast<std::int64_t>(std::floor(high / step)); k * step > low; --k) {
+            const double fraction = fractionOf(static_cast<double>(k) * step);
+            if (fraction < 1.0) {
+                candidates.push_back({fraction, QString::number(k * step, 'g', 4)});
+            }
+        }
+        candidates.push_back({0.0, QString::number(low, 'g', 4)});
+    }
+    // None closer than a line of text to the last one kept (nor to the low end).
+    const double gap = 1.2 * fontMetrics().height() / std::max(barHeight, 1.0);
+    std::vector<BarLabel> kept;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const BarLabel& c = candidates[i];
+        const bool end = !codes && (i == 0 || i + 1 == candidates.size());
+        const bool clear = kept.empty() || kept.back().fraction - c.fraction >= gap;
+        const bool clearOfLow = codes || c.fraction >= gap;
+        if (end || (clear && clearOfLow)) {
+            kept.push_back(c);
+        }
+    }
+    return kept;
+}
+
+void SliceView2D::paintColorBar(QPainter& painter, const QRect& area) const {
+    const QRectF bar = colorBarRect(area);
+    if (bar.isEmpty()) {
+        return;
+    }
+    // The map as the section takes it (colorAt over the stops), the high end at the top.
+    constexpr int kSteps = 256;
+    QImage strip(1, kSteps, QImage::Format_RGB32);
+    for (int i = 0; i < kSteps; ++i) {
+        const double fraction = 1.0 - (i + 0.5) / kSteps;
+        strip.setPixel(0, i, toQColor(scene::colorAt(colorMap_.stops, fraction)).rgb());
+    }
+    painter.drawImage(bar, strip);
+    painter.setPen(palette().text().color());
+    painter.drawRect(bar);
+    const QFontMetrics metrics = painter.fontMetrics();
+    for (const BarLabel& label : colorBarTicks(bar.height())) {
+        const double y = bar.bottom() - label.fraction * bar.height();
+        painter.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + kColorBarTick, y));
+        painter.drawText(QPointF(bar.right() + kColorBarTick + 2, y + metrics.ascent() / 2.0 - 1),
+                         label.text);
+    }
+    painter.save();
+    painter.translate(area.right() - 2 - metrics.height() / 2.0, bar.center().y());
+    painter.rotate(-90);
+    painter.drawText(
+        QRectF(-bar.height() / 2, -metrics.height() / 2.0, bar.height(), metrics.height()),
+        Qt::AlignCenter, colorBarTitle());
+    painter.restore();
 }
 
 QPointF SliceView2D::toImage(const QPointF& position) const {
@@ -354,7 +468,7 @@ std::array<std::int64_t, 3> SliceView2D::voxelOf(int x, int y) const {
 
 QString SliceView2D::mapLabel(const volume::IndexPoint& point) const {
     const auto valueOf = [&](scene::SliceAxis axis) {
-        return rounded(
+        return compactNumber(
             frame_.surveyValueOf(axis, point[static_cast<std::size_t>(frame_.dataAxis(axis))]), 1);
     };
     return valueOf(scene::SliceAxis::InLine) + "/" + valueOf(scene::SliceAxis::CrossLine);
@@ -365,9 +479,10 @@ QString SliceView2D::describeSectionPoint(int column, int row) const {
     const float value =
         values_[static_cast<std::size_t>(column) * static_cast<std::size_t>(section_.rows) +
                 static_cast<std::size_t>(row)];
-    const QString along = tr("%1 along the section")
-                              .arg(rounded(columnDistance_[static_cast<std::size_t>(column)], 1) +
-                                   (distanceUnit_.isEmpty() ? QString() : " " + distanceUnit_));
+    const QString along =
+        tr("%1 along the section")
+            .arg(compactNumber(columnDistance_[static_cast<std::size_t>(column)], 1) +
+                 (distanceUnit_.isEmpty() ? QString() : " " + distanceUnit_));
     if (frame_.kriged) {
         std::array<double, 3> where{};
         const scene::SliceAxis axes[] = {scene::SliceAxis::InLine, scene::SliceAxis::CrossLine,
@@ -398,14 +513,7 @@ QString SliceView2D::describeSectionPoint(int column, int row) const {
     const QString what = std::isfinite(value) ? QString::number(value, 'g', 5)
                          : inside             ? tr("no value")
                                               : tr("outside the survey");
-    return tr("inline %1, crossline %2, %3 %4: %5%6, %7")
-        .arg(rounded(frame_.inlineNumber(p[2]), 1))
-        .arg(rounded(frame_.crosslineNumber(p[1]), 1))
-        .arg(rounded(frame_.timeMs(p[0]), 1))
-        .arg(QString::fromStdString(frame_.axisUnit(scene::SliceAxis::TimeSlice)))
-        .arg(what)
-        .arg(missing ? tr(" (missing trace)") : QString())
-        .arg(along);
+    return describeSeismicPoint(frame_, p[0], p[1], p[2], what, missing) + ", " + along;
 }
 
 QString SliceView2D::describe(const QPointF& position) const {
@@ -437,12 +545,9 @@ QString SliceView2D::describe(const QPointF& position) const {
     const std::size_t trace =
         static_cast<std::size_t>(inlineIndex * frame_.crosslines.count + crossline);
     const bool missing = trace < area_->traceMask.size() && area_->traceMask[trace] == 0;
-    return tr("inline %1, crossline %2, %3 ms: %4%5")
-        .arg(frame_.inlineNumber(inlineIndex))
-        .arg(frame_.crosslineNumber(crossline))
-        .arg(frame_.timeMs(sample))
-        .arg(value, 0, 'g', 5)
-        .arg(missing ? tr(" (missing trace)") : QString());
+    return describeSeismicPoint(frame_, static_cast<double>(sample), static_cast<double>(crossline),
+                                static_cast<double>(inlineIndex), QString::number(value, 'g', 5),
+                                missing);
 }
 
 bool SliceView2D::mapShown() const {
@@ -628,6 +733,7 @@ void SliceView2D::paintTo(QPainter& painter, const QRect& area) const {
     };
     drawTicks(true);
     drawTicks(false);
+    paintColorBar(painter, area);
     QString title;
     if (axisSlice_) {
         title = tr("%1 %2")

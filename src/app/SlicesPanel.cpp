@@ -246,16 +246,9 @@ void SlicesPanel::addSectionControls(scene::SliceId id, QWidget* box, QGridLayou
             });
     connect(colorMap, qOverload<int>(&QComboBox::activated), this, [this, id, colorMap](int) {
         const int choice = colorMap->currentData().toInt();
-        Row& row = rows_.at(id);
-        row.followsVolume = choice == kVolumeColorMap;
-        if (row.followsVolume && volumeColorMap_) {
-            scene_->setSliceColorMap(id, *volumeColorMap_);
-        } else if (!row.followsVolume) {
-            scene_->setSliceColorMap(
-                id, {static_cast<scene::ColorMapName>(choice), scene_->sliceColorMap(id).range});
-        }
-        emit sliceChanged(id);
-        emit sceneChanged();
+        setSliceColorMap(id, choice == kVolumeColorMap
+                                 ? std::nullopt
+                                 : std::optional(static_cast<scene::ColorMapName>(choice)));
     });
     connect(toView2d, &QToolButton::clicked, this, [this, id] { emit showIn2d(id); });
     connect(remove, &QToolButton::clicked, this, [this, id] {
@@ -340,6 +333,24 @@ std::vector<scene::SliceId> SlicesPanel::boundingSlices() const {
         }
     }
     return chosen;
+}
+
+void SlicesPanel::setSliceColorMap(scene::SliceId id, std::optional<scene::ColorMapName> map) {
+    const auto it = rows_.find(id);
+    if (scene_ == nullptr || it == rows_.end()) {
+        return;
+    }
+    Row& row = it->second;
+    row.followsVolume = !map;
+    row.colorMap->setCurrentIndex(
+        row.colorMap->findData(map ? static_cast<int>(*map) : kVolumeColorMap));
+    if (map) {
+        scene_->setSliceColorMap(id, {*map, scene_->sliceColorMap(id).range});
+    } else if (volumeColorMap_) {
+        scene_->setSliceColorMap(id, *volumeColorMap_);
+    }
+    emit sliceChanged(id);
+    emit sceneChanged();
 }
 
 bool SlicesPanel::followsVolumeColorMap(scene::SliceId id) const {

@@ -205,9 +205,10 @@ TransferFunctionEditor::TransferFunctionEditor(QWidget* parent) : QWidget(parent
     form->addRow(tr("Colour map"), colorMapCombo_);
     clipSpin_ = new QDoubleSpinBox(this);
     clipSpin_->setRange(50.0, 100.0);
-    clipSpin_->setDecimals(1);
+    clipSpin_->setDecimals(2);  // 99.95 is a clip interpreters use
     clipSpin_->setSuffix(tr(" %"));
-    clipSpin_->setToolTip(tr("Amplitudes are clipped at this percentile of |amplitude|"));
+    clipSpin_->setToolTip(
+        tr("The colour range is +- this percentile of |amplitude|: the rest saturate"));
     form->addRow(tr("Clip at"), clipSpin_);
     layout->addLayout(form);
     curve_ = new OpacityCurveWidget(this);
@@ -261,6 +262,11 @@ void TransferFunctionEditor::setPreset(const scene::TransferPreset& preset) {
     rebinHistogram();
 }
 
+void TransferFunctionEditor::applyPreset(const scene::TransferPreset& preset) {
+    setPreset(preset);
+    emit presetChanged(preset_, false);
+}
+
 void TransferFunctionEditor::showPreset() {
     const int presetIndex = presetCombo_->findText(QString::fromStdString(preset_.name));
     if (presetIndex >= 0) {
@@ -284,9 +290,10 @@ void TransferFunctionEditor::showColorMap(bool resetBar) {
     }
 }
 
-void TransferFunctionEditor::setAmplitudes(const workarea::Statistics& statistics, double low,
-                                           double high, const std::vector<std::uint64_t>& counts) {
-    statistics_ = statistics;
+void TransferFunctionEditor::setAmplitudes(const workarea::AmplitudeHistogram& amplitudes,
+                                           double low, double high,
+                                           const std::vector<std::uint64_t>& counts) {
+    amplitudes_ = amplitudes;
     histogramLow_ = low;
     histogramHigh_ = high;
     counts_ = counts;
@@ -303,7 +310,7 @@ scene::AmplitudeRange TransferFunctionEditor::range() const {
     if (fixedRange_) {
         return *fixedRange_;
     }
-    return scene::defaultAmplitudeRange(statistics_, preset_.clipPercentile);
+    return scene::defaultAmplitudeRange(amplitudes_, preset_.clipPercentile);
 }
 
 void TransferFunctionEditor::rebinHistogram() {

@@ -19,6 +19,19 @@ QString withUnit(const std::string& unit) {
 
 }  // namespace
 
+QString compactNumber(double value, int decimals) {
+    QString text = QString::number(value, 'f', decimals);
+    if (text.contains('.')) {
+        while (text.endsWith('0')) {
+            text.chop(1);
+        }
+        if (text.endsWith('.')) {
+            text.chop(1);
+        }
+    }
+    return text == "-0" ? QString("0") : text;
+}
+
 QString krigingMethod(const workarea::Manifest& m) {
     const QJsonDocument document =
         QJsonDocument::fromJson(QByteArray::fromStdString(m.krigingJson));
@@ -115,6 +128,20 @@ QString describeGridPoint(const scene::SurveyFrame& frame, const std::array<doub
         }
     }
     return where.join(", ") + ": " + what;
+}
+
+QString describeSeismicPoint(const scene::SurveyFrame& frame, double sampleIndex,
+                             double crosslineIndex, double inlineIndex, const QString& what,
+                             bool missing) {
+    QString text = tr("inline %1, crossline %2, %3%4")
+                       .arg(compactNumber(frame.inlineNumber(inlineIndex), 1))
+                       .arg(compactNumber(frame.crosslineNumber(crosslineIndex), 1))
+                       .arg(compactNumber(frame.timeMs(sampleIndex), 1))
+                       .arg(withUnit(frame.axisUnit(scene::SliceAxis::TimeSlice)));
+    if (const auto map = frame.mapOf(frame.worldOf(sampleIndex, crosslineIndex, inlineIndex))) {
+        text += tr(", X %1 Y %2").arg(map->x, 0, 'f', 1).arg(map->y, 0, 'f', 1);
+    }
+    return text + ": " + what + (missing ? tr(" (missing trace)") : QString());
 }
 
 }  // namespace seisview::app

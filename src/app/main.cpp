@@ -78,7 +78,9 @@ int main(int argc, char** argv) {
         }
     }
     if (parser.isSet(screenshot)) {
-        // For the README and for checking a build: no dialog may wait for an answer here.
+        // For the README and for checking a build: no dialog may wait for an answer here, and
+        // the picture is of the defaults, not of the last session.
+        window.setSessionsEnabled(false);
         if (parser.positionalArguments().isEmpty()) {
             std::fprintf(stderr, "seisview: --screenshot needs a work area\n");
             return 2;

@@ -222,12 +222,17 @@ KrigeResult krigeToWorkArea(const SampleSet& set, const std::string& target,
     const Method method = g.estimator.method;
     const std::vector<std::string> names = outputArrays(method, set.categorical());
     std::array<std::int64_t, 3> dims = g.grid.count;
-    const std::array<double, 3> origin = g.grid.first;
-    const std::array<double, 3> spacing = {g.grid.step(0), g.grid.step(1), g.grid.step(2)};
+    std::array<workarea::GridAxis, 3> axes;
+    static const char* axisNames[3] = {"x", "y", "z"};
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+        axes[axis] = {axisNames[axis], g.grid.first[axis], g.grid.step(static_cast<int>(axis)),
+                      dims[axis], ""};
+    }
+    const workarea::VolumePlacement placement = workarea::gridPlacement(axes[0], axes[1], axes[2]);
     std::vector<workarea::VtiLayout> layouts;
     std::uint64_t bytes = 0;
     for (const std::string& name : names) {
-        layouts.push_back(workarea::vtiLayout(dims, origin, spacing, name));
+        layouts.push_back(workarea::vtiLayout(dims, placement, name));
         bytes += layouts.back().fileSize();
     }
     workarea::WorkAreaWriter writer(target, options.overwrite, bytes + (1u << 20));
@@ -273,11 +278,8 @@ KrigeResult krigeToWorkArea(const SampleSet& set, const std::string& target,
     m.volume.array = names[0];
     m.volume.offset = layouts[0].dataOffset;
     m.volume.axes = {"x", "y", "z"};
-    static const char* axisNames[3] = {"x", "y", "z"};
-    for (int axis = 0; axis < 3; ++axis) {
-        m.grid[static_cast<std::size_t>(axis)] = {axisNames[axis], origin[axis], spacing[axis],
-                                                  dims[axis], ""};
-    }
+    m.grid = axes;
+    m.placement = placement;
     for (std::size_t a = 1; a < names.size(); ++a) {
         m.arrays.push_back(
             {names[a], names[a] + ".vti", layouts[a].dataOffset, arrayDescription(names[a])});
@@ -286,6 +288,7 @@ KrigeResult krigeToWorkArea(const SampleSet& set, const std::string& target,
         m.formations.push_back({f.code, f.name, f.colour});
     }
     m.statistics = tally.statistics();
+    workarea::addAmplitudeHistogram(writer, tally.histogram(), m.statistics);
 
     nlohmann::ordered_json k;
     k["method"] = methodName(method);

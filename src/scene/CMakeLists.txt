@@ -5,6 +5,7 @@ add_library(seisview_scene
   ImageFiles.cpp
   ImprovedVolumeMapper.cpp
   Scene.cpp
+  SceneAnnotations.cpp
   SectionProp.cpp
   SurveyFrame.cpp
   TransferPresets.cpp

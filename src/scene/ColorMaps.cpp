@@ -146,19 +146,11 @@ std::vector<ColorMapName> allColorMaps() {
     return {ColorMapName::Seismic, ColorMapName::Grey, ColorMapName::Viridis};
 }
 
-AmplitudeRange defaultAmplitudeRange(const workarea::Statistics& statistics, double percent) {
-    double clip = -1.0;
-    const double upper = std::max(percent, 100.0 - percent);
-    for (const auto& [p, value] : statistics.percentiles) {
-        if (std::fabs(p - upper) < 1e-9) {
-            clip = std::max(clip, std::fabs(value));
-        }
-        if (std::fabs(p - (100.0 - upper)) < 1e-9) {
-            clip = std::max(clip, std::fabs(value));
-        }
-    }
-    if (clip < 0.0) {  // not recorded: the largest magnitude
-        clip = std::max(std::fabs(statistics.min), std::fabs(statistics.max));
+AmplitudeRange defaultAmplitudeRange(const workarea::AmplitudeHistogram& histogram,
+                                     double percent) {
+    double clip = histogram.absolutePercentile(percent);
+    if (!(clip > 0.0)) {  // mostly zeros (dead traces): the few that are not still show
+        clip = histogram.absolutePercentile(100.0);
     }
     if (!(clip > 0.0) || !std::isfinite(clip)) {
         clip = 1.0;

@@ -1,7 +1,6 @@
 #include "seisview/scene/Scene.h"
 
 #include <vtkCamera.h>
-#include <vtkCubeAxesActor.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkFloatArray.h>
 #include <vtkGPUVolumeRayCastMapper.h>
@@ -23,16 +22,19 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "SceneAnnotations.h"
 #include "SectionProp.h"
 #include "WellActors.h"
 #include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/scene/VtkBridge.h"
+#include "seisview/volume/WorkAreaHistogram.h"
 
 namespace seisview::scene {
 
@@ -175,7 +177,7 @@ struct Scene::Impl {
 
     vtkNew<vtkVolume> volume;
     vtkNew<vtkVolumeProperty> property;
-    vtkSmartPointer<vtkCubeAxesActor> axes;
+    std::unique_ptr<SceneAnnotations> annotations;  // reads `frame`; leaves the renderer first
     vtkSmartPointer<ImprovedVolumeMapper> improved;
     vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> fixed;
     vtkSmartPointer<vtkGPUVolumeRayCastMapper> gpu;
@@ -223,9 +225,12 @@ struct Scene::Impl {
     // NaN in the shown kriged array: VTK's mappers and the slices need to be told.
     bool hasNonFinite() const { return kriged && stats[shown] && stats[shown]->nonFinite > 0; }
 
+    // Read with the work area, or worked out from an older one's volume on the first clip.
+    const workarea::AmplitudeHistogram& histogram() { return volume::amplitudeHistogram(workArea); }
+
     AmplitudeRange shownRange() {
         if (!kriged) {
-            return defaultAmplitudeRange(workArea.manifest.statistics);
+            return defaultAmplitudeRange(histogram());
         }
         if (categorical()) {
             return categoricalColorMap(formationCodes, formationColours).range;
@@ -329,6 +334,46 @@ struct Scene::Impl {
             legend->SetVisibility(show ? 1 : 0);
         }
     }
+    // What the colour bar shows: the first shown of the primary slices, else the first shown
+    // slice, else the volume's colours; nothing for formation codes, which the legend names.
+    std::optional<ColorBarContent> colorBarContent() const {
+        if (categorical()) {
+            return std::nullopt;
+        }
+        std::string title = shownArrayName();
+        if (!title.empty()) {
+            title[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(title[0])));
+        }
+        const Slice* chosen = nullptr;
+        for (const std::optional<SliceId>& id : primary) {
+            const auto found = id ? slices.find(*id) : slices.end();
+            if (found != slices.end() && found->second->drawn->visible()) {
+                chosen = found->second.get();
+                break;
+            }
+        }
+        for (auto i = slices.begin(); chosen == nullptr && i != slices.end(); ++i) {
+            if (i->second->drawn->visible()) {
+                chosen = i->second.get();
+            }
+        }
+        if (chosen != nullptr) {
+            return ColorBarContent{chosen->colorMap, title};
+        }
+        const auto& points = transfer.color.points();
+        if (points.size() < 2 || !(points.back().x > points.front().x)) {
+            return std::nullopt;
+        }
+        const double lo = points.front().x;
+        const double span = points.back().x - lo;
+        ColorStops stops;
+        for (const auto& point : points) {
+            stops.push_back({(point.x - lo) / span, point.color});
+        }
+        stops.back().fraction = 1.0;
+        return ColorBarContent{ColorMap(stops, {lo, points.back().x}), title};
+    }
+
     double effectiveSampleDistance() const {
         return sampleDistance > 0.0 ? sampleDistance : 0.5 * smallestSpacing();
     }
@@ -545,12 +590,19 @@ struct Scene::Impl {
 
     std::array<double, 6> worldBounds() const {
         const volume::Dims& d = workArea.volume.dims();
-        const auto a = frame.worldOf(0, 0, 0);
-        const auto b =
-            frame.worldOf(static_cast<double>(d.samples - 1), static_cast<double>(d.crosslines - 1),
-                          static_cast<double>(d.inlines - 1));
-        return {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
-                std::max(a[1], b[1]), std::min(a[2], b[2]), std::max(a[2], b[2])};
+        const double last[3] = {static_cast<double>(d.samples - 1),
+                                static_cast<double>(d.crosslines - 1),
+                                static_cast<double>(d.inlines - 1)};
+        std::array<double, 6> b{};
+        for (int corner = 0; corner < 8; ++corner) {  // a rotated survey's corners all count
+            const auto w = frame.worldOf((corner & 1) ? last[0] : 0.0, (corner & 2) ? last[1] : 0.0,
+                                         (corner & 4) ? last[2] : 0.0);
+            for (int a = 0; a < 3; ++a) {
+                b[2 * a] = corner == 0 ? w[a] : std::min(b[2 * a], w[a]);
+                b[2 * a + 1] = corner == 0 ? w[a] : std::max(b[2 * a + 1], w[a]);
+            }
+        }
+        return b;
     }
 
     void lookFrom(const std::array<double, 3>& direction, const std::array<double, 3>& up) {
@@ -641,6 +693,8 @@ Scene::Scene(volume::OpenWorkArea workArea, const Options& options)
         }
     }
     s.updateLegend();
+    s.annotations = std::make_unique<SceneAnnotations>(s.renderer, s.frame, d,
+                                                       [&s] { return s.colorBarContent(); });
     resetCamera();
 }
 
@@ -686,15 +740,18 @@ ColorMap Scene::defaultColorMap() const {
 }
 
 ColorMap Scene::volumeColorMap(const TransferPreset& preset) const {
-    const Impl& s = *impl_;
+    Impl& s = *impl_;
     if (s.categorical()) {
         return categoricalColorMap(s.formationCodes, s.formationColours);
     }
     if (s.kriged) {  // not amplitudes about zero: the whole range, no clip
         return {preset.colorMap, s.amplitudes};
     }
-    return {preset.colorMap,
-            defaultAmplitudeRange(s.workArea.manifest.statistics, preset.clipPercentile)};
+    return {preset.colorMap, defaultAmplitudeRange(s.histogram(), preset.clipPercentile)};
+}
+
+const workarea::AmplitudeHistogram& Scene::amplitudeHistogram() const {
+    return impl_->histogram();
 }
 
 void Scene::showArray(const std::string& name) {
@@ -946,11 +1003,16 @@ std::array<double, 3> Scene::sliceNormal(SliceId id) const {
     const Impl& s = *impl_;
     const Slice& slice = s.slice(id);
     switch (slice.kind) {
-        case SliceKind::Axis: {
-            std::array<double, 3> n{0.0, 0.0, 0.0};
-            n[static_cast<std::size_t>(worldAxis(slice.axis))] = 1.0;
-            return n;
-        }
+        case SliceKind::Axis:  // along its index axis, which a rotated survey turns on the map
+            switch (slice.axis) {
+                case SliceAxis::InLine:
+                    return s.frame.inlineDirection();
+                case SliceAxis::CrossLine:
+                    return s.frame.crosslineDirection();
+                case SliceAxis::TimeSlice:
+                    return {0.0, 0.0, 1.0};
+            }
+            break;
         case SliceKind::Plane:
             return slice.plane.normal;
         case SliceKind::RandomLine:
@@ -1151,69 +1213,66 @@ void Scene::setViewAngles(double azimuthDeg, double elevationDeg) {
     s.elevationDeg = std::clamp(elevationDeg, -89.0, 89.0);
     const double az = azimuthDeg * kPi / 180.0;
     const double el = s.elevationDeg * kPi / 180.0;
-    // Azimuth 0: on the first-inline side (-X); 90: on the last-crossline side (+Y).
-    s.lookFrom({-std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)},
-               {0.0, 0.0, 1.0});
+    // Azimuth 0: on the first-inline side; 90: on the last-crossline side (along the survey's
+    // own axes, whatever its rotation on the map).
+    const std::array<double, 3> i = s.frame.inlineDirection();
+    const std::array<double, 3> x = s.frame.crosslineDirection();
+    const double a = -std::cos(el) * std::cos(az);
+    const double b = std::cos(el) * std::sin(az);
+    s.lookFrom({a * i[0] + b * x[0], a * i[1] + b * x[1], std::sin(el)}, {0.0, 0.0, 1.0});
 }
 
 void Scene::viewAlong(SliceAxis axis) {
+    // The camera on the side from which the other line axis increases to the right, time down.
+    const auto rightOfUp = [](const std::array<double, 3>& right) {
+        return std::array<double, 3>{right[1], -right[0], 0.0};  // right x up
+    };
     switch (axis) {
-        case SliceAxis::InLine:  // crosslines increase to the right, time down
-            impl_->lookFrom({1.0, 0.0, 0.0}, {0.0, 0.0, 1.0});
+        case SliceAxis::InLine:  // crosslines increase to the right
+            impl_->lookFrom(rightOfUp(impl_->frame.crosslineDirection()), {0.0, 0.0, 1.0});
             break;
-        case SliceAxis::CrossLine:  // inlines increase to the right, time down
-            impl_->lookFrom({0.0, -1.0, 0.0}, {0.0, 0.0, 1.0});
+        case SliceAxis::CrossLine:  // inlines increase to the right
+            impl_->lookFrom(rightOfUp(impl_->frame.inlineDirection()), {0.0, 0.0, 1.0});
             break;
-        case SliceAxis::TimeSlice:  // map view: inlines to the right, crosslines up
+        case SliceAxis::TimeSlice:  // map view, north up
             impl_->lookFrom({0.0, 0.0, 1.0}, {0.0, 1.0, 0.0});
             break;
     }
 }
 
-// --- Axes -----------------------------------------------------------------------------------
+// --- Annotations ----------------------------------------------------------------------------
 
 void Scene::setAxesVisible(bool visible) {
-    Impl& s = *impl_;
-    if (visible && s.axes == nullptr) {
-        s.axes = vtkSmartPointer<vtkCubeAxesActor>::New();
-        std::array<double, 6> b = s.worldBounds();
-        s.axes->SetBounds(b.data());
-        s.axes->SetCamera(s.renderer->GetActiveCamera());
-        // World X and Y are the line numbers; world Z is -verticalScale * time, so the Z labels
-        // run from the last time at the bottom to the first at the top. A kriged grid's world
-        // is its x, y and verticalScale * z.
-        s.axes->SetXAxisRange(b[0], b[1]);
-        s.axes->SetYAxisRange(b[2], b[3]);
-        const double z =
-            s.frame.kriged ? 1.0 / s.frame.verticalScale : -1.0 / s.frame.verticalScale;
-        s.axes->SetZAxisRange(b[4] * z, b[5] * z);
-        const auto title = [&](SliceAxis axis) {
-            const std::string unit = s.frame.axisUnit(axis);
-            return std::string(s.frame.axisTitle(axis)) + (unit.empty() ? "" : " (" + unit + ")");
-        };
-        s.axes->SetXTitle(title(SliceAxis::InLine).c_str());
-        s.axes->SetYTitle(title(SliceAxis::CrossLine).c_str());
-        s.axes->SetZTitle(title(SliceAxis::TimeSlice).c_str());
-        s.axes->SetFlyModeToOuterEdges();
-        s.axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
-        s.renderer->AddActor(s.axes);
-    }
-    if (s.axes != nullptr) {
-        s.axes->SetVisibility(visible ? 1 : 0);
-    }
+    impl_->annotations->setAxesVisible(visible);
 }
-
 bool Scene::axesVisible() const {
-    return impl_->axes != nullptr && impl_->axes->GetVisibility() != 0;
+    return impl_->annotations->axesVisible();
+}
+std::array<AxisAnnotation, 3> Scene::axisAnnotations() const {
+    return impl_->annotations->axes();
+}
+void Scene::setNorthArrowVisible(bool visible) {
+    impl_->annotations->setNorthArrowVisible(visible);
+}
+bool Scene::northArrowVisible() const {
+    return impl_->annotations->northArrowVisible();
+}
+void Scene::setColorBarVisible(bool visible) {
+    impl_->annotations->setColorBarVisible(visible);
+}
+bool Scene::colorBarVisible() const {
+    return impl_->annotations->colorBarVisible();
+}
+vtkScalarBarActor* Scene::colorBar() const {
+    return impl_->annotations->colorBar();
 }
 
 // --- Wells ----------------------------------------------------------------------------------
 
 void Scene::setWells(std::vector<WellDisplay> wells) {
     Impl& s = *impl_;
-    if (!s.kriged) {
-        throw std::logic_error(
-            "wells are shown in kriged work areas; seismic work areas are not georeferenced yet");
+    if (!s.frame.georeferenced()) {
+        throw std::logic_error("the survey has no coordinates: wells cannot be placed in it");
     }
     const std::array<double, 6> volume = s.worldBounds();
     s.wellActors.set(std::move(wells), s.frame, volume);
@@ -1251,6 +1310,9 @@ std::optional<SurveyPoint> Scene::surveyPointAt(const std::array<double, 3>& wor
             s.frame.surveyValueOf(axis, static_cast<double>(nearest[s.frame.dataAxis(axis)]));
     }
     p.value = s.shownVolume().at(nearest[0], nearest[1], nearest[2]);
+    p.map = s.frame.mapOf(s.frame.worldOf(static_cast<double>(nearest[0]),
+                                          static_cast<double>(nearest[1]),
+                                          static_cast<double>(nearest[2])));
     if (s.kriged) {
         return p;  // a grid has no traces
     }

@@ -56,6 +56,12 @@ SurveyFrame SurveyFrame::fromManifest(const workarea::Manifest& manifest, double
     f.crosslines = manifest.crosslines;
     f.samples = manifest.samples;
     f.verticalScale = verticalScale;
+    if (const auto map = workarea::SurveyMap::of(manifest)) {
+        f.bins = map->binGrid();
+        if (f.bins) {
+            f.mapOrigin = f.bins->origin;
+        }
+    }
     return f;
 }
 
@@ -71,10 +77,16 @@ double SurveyFrame::automaticVerticalScale(const workarea::Manifest& m) {
                    ? horizontal / vertical
                    : 1.0;
     }
+    std::optional<workarea::BinGrid> bins;
+    if (const auto map = workarea::SurveyMap::of(m)) {
+        bins = map->binGrid();
+    }
     const double inlines =
-        std::fabs(static_cast<double>(m.inlines.step)) * static_cast<double>(m.inlines.count - 1);
-    const double crosslines = std::fabs(static_cast<double>(m.crosslines.step)) *
-                              static_cast<double>(m.crosslines.count - 1);
+        (bins ? bins->inlineSpacing : std::fabs(static_cast<double>(m.inlines.step))) *
+        static_cast<double>(m.inlines.count - 1);
+    const double crosslines =
+        (bins ? bins->crosslineSpacing : std::fabs(static_cast<double>(m.crosslines.step))) *
+        static_cast<double>(m.crosslines.count - 1);
     const double time = m.samples.intervalUs / 1000.0 * static_cast<double>(m.samples.count - 1);
     const double horizontal = std::max({inlines, crosslines, 1.0});
     return time > 0.0 ? horizontal / time : 1.0;
@@ -181,6 +193,14 @@ std::array<double, 3> SurveyFrame::worldOf(double i0, double i1, double i2) cons
         return {grid[0].first + i0 * grid[0].step, grid[1].first + i1 * grid[1].step,
                 verticalScale * (grid[2].first + i2 * grid[2].step)};
     }
+    if (bins) {  // relative to the origin first: no cancellation of map coordinates' millions
+        const workarea::BinGrid& b = *bins;
+        const double u = i2 * b.inlineSpacing;
+        const double v = i1 * b.crosslineSpacing;
+        return {(b.origin.x - mapOrigin.x) + u * b.inlineDirection.x + v * b.crosslineDirection.x,
+                (b.origin.y - mapOrigin.y) + u * b.inlineDirection.y + v * b.crosslineDirection.y,
+                -verticalScale * timeMs(i0)};
+    }
     return {inlineNumber(i2), crosslineNumber(i1), -verticalScale * timeMs(i0)};
 }
 
@@ -189,6 +209,14 @@ std::array<double, 3> SurveyFrame::indexOf(const std::array<double, 3>& world) c
         return {(world[0] - grid[0].first) / grid[0].step,
                 (world[1] - grid[1].first) / grid[1].step,
                 (world[2] / verticalScale - grid[2].first) / grid[2].step};
+    }
+    if (bins) {
+        const workarea::BinGrid& b = *bins;
+        const double dx = world[0] - (b.origin.x - mapOrigin.x);
+        const double dy = world[1] - (b.origin.y - mapOrigin.y);
+        return {sampleIndexOf(-world[2] / verticalScale),
+                (dx * b.crosslineDirection.x + dy * b.crosslineDirection.y) / b.crosslineSpacing,
+                (dx * b.inlineDirection.x + dy * b.inlineDirection.y) / b.inlineSpacing};
     }
     return {sampleIndexOf(-world[2] / verticalScale), crosslineIndexOf(world[1]),
             inlineIndexOf(world[0])};
@@ -213,30 +241,23 @@ std::array<double, 16> SurveyFrame::indexToWorld() const {
                 0.0,
                 1.0};
     }
-    // Columns: the sample axis goes to -Z, the crossline axis to Y, the inline axis to X.
+    // Columns: the sample axis goes to -Z, the crossline and inline axes along the map.
     const double dz = -verticalScale * samples.intervalUs / 1000.0;
-    return {0.0,
-            0.0,
-            static_cast<double>(inlines.step),
-            static_cast<double>(inlines.first),
-            0.0,
-            static_cast<double>(crosslines.step),
-            0.0,
-            static_cast<double>(crosslines.first),
-            dz,
-            0.0,
-            0.0,
-            -verticalScale * samples.firstMs,
-            0.0,
-            0.0,
-            0.0,
-            1.0};
+    const std::array<double, 3> o = worldOf(0.0, 0.0, 0.0);
+    const std::array<double, 3> x = worldOf(0.0, 1.0, 0.0);
+    const std::array<double, 3> i = worldOf(0.0, 0.0, 1.0);
+    return {0.0, x[0] - o[0], i[0] - o[0], o[0], 0.0, x[1] - o[1], i[1] - o[1], o[1],
+            dz,  0.0,         0.0,         o[2], 0.0, 0.0,         0.0,         1.0};
 }
 
 std::array<double, 3> SurveyFrame::dataSpacing() const {
     if (kriged) {
         return {std::fabs(grid[0].step), std::fabs(grid[1].step),
                 verticalScale * std::fabs(grid[2].step)};
+    }
+    if (bins) {
+        return {verticalScale * samples.intervalUs / 1000.0, bins->crosslineSpacing,
+                bins->inlineSpacing};
     }
     return {verticalScale * samples.intervalUs / 1000.0,
             std::fabs(static_cast<double>(crosslines.step)),
@@ -263,14 +284,12 @@ std::array<double, 16> SurveyFrame::dataToWorld() const {
                 0.0,
                 1.0};
     }
-    // The sample axis to -Z, the crossline axis to +-Y, the inline axis to +-X (the sign of the
-    // step; a survey with one decreasing axis is mirrored, which the improved mapper refuses).
-    const double x = inlines.step > 0 ? 1.0 : -1.0;
-    const double y = crosslines.step > 0 ? 1.0 : -1.0;
-    return {0.0,  0.0, x,   static_cast<double>(inlines.first),
-            0.0,  y,   0.0, static_cast<double>(crosslines.first),
-            -1.0, 0.0, 0.0, -verticalScale * samples.firstMs,
-            0.0,  0.0, 0.0, 1.0};
+    // The sample axis to -Z, the crossline and inline axes along their map directions (a survey
+    // whose inline x crossline points down is mirrored, which the mappers handle).
+    const std::array<double, 3> x = crosslineDirection();
+    const std::array<double, 3> i = inlineDirection();
+    const std::array<double, 3> o = worldOf(0.0, 0.0, 0.0);
+    return {0.0, x[0], i[0], o[0], 0.0, x[1], i[1], o[1], -1.0, 0.0, 0.0, o[2], 0.0, 0.0, 0.0, 1.0};
 }
 
 }  // namespace seisview::scene
@@ -293,6 +312,53 @@ double dot3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
 }
 
 }  // namespace
+
+std::array<double, 3> SurveyFrame::inlineDirection() const {
+    if (bins) {
+        return {bins->inlineDirection.x, bins->inlineDirection.y, 0.0};
+    }
+    const auto step = indexStep(*this, dataAxis(SliceAxis::InLine));
+    const double length = std::hypot(step[0], step[1]);
+    return {step[0] / length, step[1] / length, 0.0};
+}
+
+std::array<double, 3> SurveyFrame::crosslineDirection() const {
+    if (bins) {
+        return {bins->crosslineDirection.x, bins->crosslineDirection.y, 0.0};
+    }
+    const auto step = indexStep(*this, dataAxis(SliceAxis::CrossLine));
+    const double length = std::hypot(step[0], step[1]);
+    return {step[0] / length, step[1] / length, 0.0};
+}
+
+bool SurveyFrame::mirrored() const {
+    const auto i = inlineDirection();
+    const auto x = crosslineDirection();
+    return i[0] * x[1] - i[1] * x[0] < 0.0;
+}
+
+std::optional<workarea::MapPoint> SurveyFrame::mapOf(const std::array<double, 3>& world) const {
+    if (!georeferenced()) {
+        return std::nullopt;
+    }
+    return workarea::MapPoint{world[0] + mapOrigin.x, world[1] + mapOrigin.y};
+}
+
+std::array<double, 3> SurveyFrame::worldOfMap(double x, double y, double elevation) const {
+    if (kriged) {
+        return {x - mapOrigin.x, y - mapOrigin.y, verticalScale * elevation};
+    }
+    if (!bins) {
+        throw std::logic_error("the survey has no coordinates: its world is line numbers");
+    }
+    double below = -elevation;  // metres below elevation 0
+    if (samples.unit == "ft") {
+        below /= 0.3048;
+    } else if (samples.unit != "m") {  // two-way time, ms
+        below *= 2000.0 / kTimeDepthVelocity;
+    }
+    return {x - mapOrigin.x, y - mapOrigin.y, -verticalScale * below};
+}
 
 std::array<double, 3> SurveyFrame::metricDirectionOf(
     const std::array<double, 3>& worldDirection) const {
@@ -328,7 +394,9 @@ volume::Section SurveyFrame::axisSection(const volume::Dims& dims, SliceAxis axi
     if (axis == SliceAxis::TimeSlice) {
         across = dataAxis(SliceAxis::InLine);
         down = dataAxis(SliceAxis::CrossLine);
-        downReversed = indexStep(*this, down)[1] > 0.0;  // rows down the map: -Y
+        // Rows down the screen so that the map is not mirrored: with crosslines to the left of
+        // the inlines (as X and Y), from the last crossline down.
+        downReversed = !mirrored();
     } else {
         across = dataAxis(axis == SliceAxis::InLine ? SliceAxis::CrossLine : SliceAxis::InLine);
         down = verticalDataAxis();

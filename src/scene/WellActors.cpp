@@ -89,16 +89,9 @@ std::vector<Segment> segmentsOf(const WellDisplay& well) {
     return segments;
 }
 
-// A point of the work area's coordinates in the world, through the same frame as the volume's
-// samples.
+// A borehole's point (map X/Y, elevation) in the world, through the same frame as the samples.
 std::array<double, 3> worldAt(const SurveyFrame& frame, double x, double y, double z) {
-    std::array<double, 3> index{};
-    const std::pair<SliceAxis, double> along[] = {
-        {SliceAxis::InLine, x}, {SliceAxis::CrossLine, y}, {SliceAxis::TimeSlice, z}};
-    for (const auto& [axis, value] : along) {
-        index[static_cast<std::size_t>(frame.dataAxis(axis))] = frame.indexOf(axis, value);
-    }
-    return frame.worldOf(index[0], index[1], index[2]);
+    return frame.worldOfMap(x, y, z);
 }
 
 // The holes as tubes: in their colours, or (`coloured` false) the dark rim around them.

@@ -18,6 +18,7 @@ struct ConvertCommand {
     ScanArguments scan;
     bool force = false;
     unsigned threads = 0;
+    std::string verticalUnit = "ms";
     bool json = false;
 };
 
@@ -42,6 +43,12 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
     command->add_option("--threads", options->threads, "decoding threads (0: one per core)")
         ->capture_default_str()
         ->check(CLI::Range(0u, 256u));
+    command
+        ->add_option("--vertical-unit", options->verticalUnit,
+                     "ms for time; m or ft for a depth survey (its sample interval read in "
+                     "thousandths of the unit)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"ms", "m", "ft"}));
     command->add_flag("--json", options->json, "print one JSON object");
     command->callback([options, &action, console] {
         action = [options, console](std::ostream& out, std::ostream& err) {
@@ -52,6 +59,7 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
             convert.formatOption = options->scan.format;
             convert.overwrite = options->force;
             convert.threads = options->threads;
+            convert.verticalUnit = options->verticalUnit;
             const InterruptGuard guard;
             bool drew = false;
             const auto progress = [&](const workarea::ConvertProgress& p) {

@@ -16,6 +16,7 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "Commands.h"
 #include "seisview/render/Reference.h"
@@ -42,12 +43,17 @@ struct RenderOptions {
     std::string renderer = "improved";
     double sampleDistance = 0.0;
     std::string transfer = "seismic-strong";
-    std::optional<double> inlineNumber;
-    std::optional<double> crosslineNumber;
-    std::optional<double> timeMs;
-    std::optional<double> x;  // kriged work areas: slices at grid coordinates
-    std::optional<double> y;
-    std::optional<double> z;
+    // Slices, any number per axis, in the order given.
+    std::vector<double> inlineNumbers;
+    std::vector<double> crosslineNumbers;
+    std::vector<double> times;
+    std::vector<double> x;  // kriged work areas: slices at grid coordinates
+    std::vector<double> y;
+    std::vector<double> z;
+    bool noVolume = false;
+    bool axes = false;
+    bool northArrow = false;
+    bool colorBar = false;
     // Random lines, each "A,B:A,B[:...]": inline and crossline numbers, or a kriged grid's x,y.
     std::vector<std::string> randomLines;
     std::string array;  // kriged: the array shown; empty: the estimate
@@ -215,12 +221,12 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     // A kriged grid has no lines or times, a survey no x, y, z: the other kind's options are
     // refused rather than guessed at.
     const bool kriged = view.frame().kriged;
-    if (kriged && (o.inlineNumber || o.crosslineNumber || o.timeMs)) {
+    if (kriged && (!o.inlineNumbers.empty() || !o.crosslineNumbers.empty() || !o.times.empty())) {
         throw UsageError(
             "--inline, --crossline and --time are for seismic work areas; place the slices of "
             "this kriged one with --x, --y and --z (grid coordinates)");
     }
-    if (!kriged && (o.x || o.y || o.z || !o.array.empty())) {
+    if (!kriged && (!o.x.empty() || !o.y.empty() || !o.z.empty() || !o.array.empty())) {
         throw UsageError(
             "--x, --y, --z and --array are for kriged work areas; place the slices of this "
             "seismic one with --inline, --crossline and --time");
@@ -237,27 +243,16 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         }
         view.showArray(o.array);
     }
-    const std::pair<const std::optional<double>&, const char*> gridSlices[] = {
-        {o.x, "--x"}, {o.y, "--y"}, {o.z, "--z"}};
-    for (std::size_t a = 0; a < 3 && kriged; ++a) {
-        const auto axis = static_cast<scene::SliceAxis>(a);  // InLine, CrossLine, TimeSlice
-        if (gridSlices[a].first) {
-            view.addSlice(
-                axis, sliceIndex(view.frame(), axis, *gridSlices[a].first, gridSlices[a].second));
+    // Axis by axis (InLine, CrossLine, TimeSlice), each axis's slices in the order given.
+    const std::pair<const std::vector<double>&, const char*> axisSlices[2][3] = {
+        {{o.inlineNumbers, "--inline"}, {o.crosslineNumbers, "--crossline"}, {o.times, "--time"}},
+        {{o.x, "--x"}, {o.y, "--y"}, {o.z, "--z"}}};
+    for (std::size_t a = 0; a < 3; ++a) {
+        const auto axis = static_cast<scene::SliceAxis>(a);
+        const auto& [values, option] = axisSlices[kriged ? 1 : 0][a];
+        for (const double value : values) {
+            view.addSlice(axis, sliceIndex(view.frame(), axis, value, option));
         }
-    }
-    if (o.inlineNumber) {
-        view.addSlice(scene::SliceAxis::InLine, sliceIndex(view.frame(), scene::SliceAxis::InLine,
-                                                           *o.inlineNumber, "--inline"));
-    }
-    if (o.crosslineNumber) {
-        view.addSlice(scene::SliceAxis::CrossLine,
-                      sliceIndex(view.frame(), scene::SliceAxis::CrossLine, *o.crosslineNumber,
-                                 "--crossline"));
-    }
-    if (o.timeMs) {
-        view.addSlice(scene::SliceAxis::TimeSlice,
-                      sliceIndex(view.frame(), scene::SliceAxis::TimeSlice, *o.timeMs, "--time"));
     }
     for (const std::string& line : o.randomLines) {
         view.addRandomLine(randomLineOf(view, line));
@@ -272,6 +267,17 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         wellsDrawn = drawWells(view, o);
     }
     view.setTransferPreset(preset);
+    // The slices in the preset's colour map over its clip, as the window colours them.
+    for (scene::SliceId id : view.slices()) {
+        view.setSliceColorMap(id, view.volumeColorMap(preset));
+    }
+    view.setVolumeVisible(!o.noVolume);
+    view.setAxesVisible(o.axes);
+    view.setNorthArrowVisible(o.northArrow);
+    view.setColorBarVisible(o.colorBar);
+    if (o.northArrow && !view.northArrowVisible()) {
+        err << "seis render: --north-arrow: the survey has no map coordinates; no north arrow\n";
+    }
     view.setSampleDistance(o.sampleDistance);
     if (!reference) {
         view.setRendererKind(*scene::rendererFromName(o.renderer));
@@ -291,7 +297,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     std::vector<double> samples;
     double warmupMs = 0.0;
     render::Image image;
-    if (reference) {
+    if (reference && !o.noVolume) {
         // The slices drawn by VTK, then the reference renderer's volume over them, its rays
         // ending at the slices' depth.
         view.setVolumeVisible(false);
@@ -343,6 +349,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
             }
         }
     } else {
+        // (With --no-volume and the reference renderer, only VTK's slices are drawn.)
         auto* improved = scene::ImprovedVolumeMapper::SafeDownCast(view.volumeProp()->GetMapper());
         for (int f = -1; f < o.frames; ++f) {
             const auto start = Clock::now();
@@ -356,7 +363,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
                 warmupMs = ms;
             } else {
                 frameMs.push_back(ms);
-                if (improved != nullptr) {
+                if (improved != nullptr && !o.noVolume) {
                     samples.push_back(static_cast<double>(improved->GetLastReport().samples));
                 }
             }
@@ -405,14 +412,22 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         j["array"] = view.shownArray();
         j["sample_distance"] =
             reference ? nlohmann::ordered_json() : nlohmann::ordered_json(view.sampleDistance());
-        // Axis slices by axis name, as before; random lines, which have no one position, apart.
+        // Axis slices by axis name: `slices` the first of each axis, as before there could be
+        // more, `slice_positions` all of them in order; random lines, which have no one
+        // position, apart.
         nlohmann::ordered_json slices = nlohmann::ordered_json::object();
+        nlohmann::ordered_json positions = nlohmann::ordered_json::object();
         nlohmann::ordered_json randomLines = nlohmann::ordered_json::array();
         for (scene::SliceId id : view.slices()) {
             switch (view.sliceKind(id)) {
-                case scene::SliceKind::Axis:
-                    slices[view.frame().axisName(view.sliceAxis(id))] = view.slicePosition(id);
+                case scene::SliceKind::Axis: {
+                    const char* name = view.frame().axisName(view.sliceAxis(id));
+                    if (!slices.contains(name)) {
+                        slices[name] = view.slicePosition(id);
+                    }
+                    positions[name].push_back(view.slicePosition(id));
                     break;
+                }
                 case scene::SliceKind::RandomLine: {
                     nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
                     for (const scene::MapNode& node : view.randomLineNodes(id)) {
@@ -426,7 +441,12 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
             }
         }
         j["slices"] = slices;
+        j["slice_positions"] = positions;
         j["random_lines"] = randomLines;
+        j["volume"] = view.volumeVisible();
+        j["axes"] = view.axesVisible();
+        j["north_arrow"] = view.northArrowVisible();
+        j["color_bar"] = view.colorBarVisible();
         if (error) {
             j["reference"] = {
                 {"path", o.reference},
@@ -454,9 +474,12 @@ void addRenderCommand(CLI::App& app, Action& action) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* command = app.add_subcommand(
         "render",
-        "render a work area offscreen to a PNG (the volume, and slices if asked). A kriged work "
-        "area is placed in its grid's coordinates, z up: its slices are given with --x, --y and "
-        "--z, its array with --array; --inline, --crossline and --time are refused for it");
+        "render a work area offscreen to a PNG (the volume, and slices if asked, in the colour "
+        "map and clip of --transfer, as the window colours them). A kriged work area is placed "
+        "in its grid's coordinates, z up: its slices are given with --x, --y and --z, its array "
+        "with --array; --inline, --crossline and --time are refused for it. The window's "
+        "annotations are off unless asked (--axes, --north-arrow, --color-bar), so that the "
+        "same command line gives the same image");
     command->add_option("workarea", o->workArea, "the work area folder")->required();
     command->add_option("-o,--output", o->output, "the PNG file to write")->required();
     command->add_option("--size", o->size, "image size WIDTHxHEIGHT (800x600)");
@@ -476,22 +499,58 @@ void addRenderCommand(CLI::App& app, Action& action) {
     command->add_option("--transfer", o->transfer,
                         "a preset (seismic-strong, seismic-soft, grey-strong, opaque, "
                         "transparent) or a preset JSON file");
-    command->add_option("--inline", o->inlineNumber, "an inline section at this inline number");
-    command->add_option("--crossline", o->crosslineNumber,
-                        "a crossline section at this crossline number");
-    command->add_option("--time", o->timeMs, "a time slice at this time (ms)");
+    // One value (or a comma list) per occurrence, so that a slice option never swallows the
+    // work area; repeated, it adds more slices.
+    command
+        ->add_option("--inline", o->inlineNumbers,
+                     "inline sections at these inline numbers (comma-separated; may be given "
+                     "again: --inline 1010 --inline 1050)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    command
+        ->add_option("--crossline", o->crosslineNumbers,
+                     "crossline sections at these crossline numbers (as --inline)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    command
+        ->add_option("--time", o->times,
+                     "time slices at these times (ms; depth for a depth survey; as --inline)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
     command
         ->add_option("--random-line", o->randomLines,
                      "a random line through the nodes IL,XL:IL,XL[:IL,XL...] (line numbers; "
                      "kriged work areas: X,Y grid coordinates); may be given again")
         ->allow_extra_args(false);
-    command->add_option("--x", o->x,
-                        "kriged work areas: a section of constant x at this x (grid coordinates)");
-    command->add_option("--y", o->y,
-                        "kriged work areas: a section of constant y at this y (grid coordinates)");
-    command->add_option("--z", o->z,
-                        "kriged work areas: a horizontal slice at this z (grid coordinates, "
-                        "elevation: up is positive)");
+    command
+        ->add_option("--x", o->x,
+                     "kriged work areas: sections of constant x at these x (grid coordinates; as "
+                     "--inline)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    command
+        ->add_option("--y", o->y,
+                     "kriged work areas: sections of constant y at these y (grid coordinates; as "
+                     "--inline)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    command
+        ->add_option("--z", o->z,
+                     "kriged work areas: horizontal slices at these z (grid coordinates, "
+                     "elevation: up is positive; as --inline)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    command->add_flag("--no-volume", o->noVolume, "the slices only, without the volume rendering");
+    // Off by default, unlike the window's north arrow and colour bar, so that a script's
+    // images stay as they were.
+    command->add_flag("--axes", o->axes,
+                      "annotated axes along the survey's edges (inline, crossline, time; x, y, z)");
+    command->add_flag("--north-arrow", o->northArrow,
+                      "a north arrow in the lower left corner (surveys with map coordinates and "
+                      "kriged work areas)");
+    command->add_flag("--color-bar", o->colorBar,
+                      "a colour bar of the slices' colour map (the volume's without slices), "
+                      "with its range and the array's name");
     command->add_option("--array", o->array,
                         "kriged work areas: the array shown (estimate or formation, variance, "
                         "probability, rounded_code; default: the estimate)");

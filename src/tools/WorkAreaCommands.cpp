@@ -76,6 +76,28 @@ std::string extractionText(const workarea::Manifest& m) {
     return text.str();
 }
 
+// The work area's format and where its .vti header places the volume, which ParaView shows.
+std::string formatText(const workarea::Manifest& m) {
+    using workarea::PlacementFrame;
+    const workarea::VolumePlacement p = workarea::headerPlacement(m);
+    const std::string version = std::to_string(m.formatVersion) + ", ";
+    const std::string mapUnit = p.units[0].empty() ? "" : " in " + p.units[0];
+    const std::string down = (p.units[2] == "ms" ? "time" : "depth") + std::string(" down");
+    switch (p.frame) {
+        case PlacementFrame::Map:
+            return version + "its .vti header on the map (CDP X/Y" + mapUnit + ", " + down + ")";
+        case PlacementFrame::LineNumbers:
+            return version + "its .vti header in line numbers (the traces carry no coordinates: " +
+                   "x the inline, y the crossline, " + down + ")";
+        case PlacementFrame::Grid:
+            return version + "its .vti header in grid coordinates";
+        case PlacementFrame::Survey:
+            break;
+    }
+    return version + "its .vti header in ms and line numbers (x the time, y the crossline, z the " +
+           "inline), not on the map: convert it again to place it there";
+}
+
 void printKrigedInfo(std::ostream& out, const std::string& path, const workarea::Manifest& m,
                      const workarea::SourceStatus& source) {
     const auto dims = m.dims();
@@ -102,7 +124,8 @@ void printKrigedInfo(std::ostream& out, const std::string& path, const workarea:
     }
     out << "  volume        " << m.volume.path << " at byte " << m.volume.offset << ", "
         << m.volume.dtype << ", axes " << m.volume.axes[0] << ", " << m.volume.axes[1] << ", "
-        << m.volume.axes[2] << " (fastest first)\n";
+        << m.volume.axes[2] << " (fastest first)\n"
+        << "  format        " << formatText(m) << "\n";
     if (source.changed) {
         out << "  warning: " << source.description << "\n";
     }
@@ -126,6 +149,10 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
                 report["source"]["changed"] = source.changed;
                 report["source"]["change"] = source.description;
                 report["bytes"] = workarea::workAreaBytes(info->path);
+                if (m.formatVersion < 2) {  // its header's placement, which it does not record
+                    report["header_placement"] = nlohmann::ordered_json::parse(
+                        workarea::placementJson(workarea::headerPlacement(m)));
+                }
                 out << report.dump() << "\n";
                 return kSuccess;
             }
@@ -142,8 +169,9 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
             }
             out << "  inlines       " << axisText(m.inlines) << "\n"
                 << "  crosslines    " << axisText(m.crosslines) << "\n"
-                << "  samples       " << m.samples.count << " at " << m.samples.intervalUs
-                << " us from " << m.samples.firstMs << " ms\n"
+                << "  samples       " << m.samples.count << " at " << m.samples.intervalUs / 1000.0
+                << " " << m.samples.unit << " from " << m.samples.firstMs << " " << m.samples.unit
+                << "\n"
                 << "  missing       " << m.missingTraces << " traces\n"
                 << "  amplitudes    min " << s.min << ", max " << s.max << ", mean " << s.mean
                 << ", rms " << s.rms << "\n";
@@ -157,7 +185,8 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
             }
             out << "  volume        " << m.volume.path << " at byte " << m.volume.offset << ", "
                 << m.volume.dtype << ", axes " << m.volume.axes[0] << ", " << m.volume.axes[1]
-                << ", " << m.volume.axes[2] << " (fastest first)\n";
+                << ", " << m.volume.axes[2] << " (fastest first)\n"
+                << "  format        " << formatText(m) << "\n";
             if (source.changed) {
                 out << "  warning: " << source.description << "\n";
             }

@@ -4,6 +4,7 @@ add_library(seisview_volume
   Extract.cpp
   Section.cpp
   Volume.cpp
+  WorkAreaHistogram.cpp
   WorkAreaVolume.cpp)
 add_library(seisview::volume ALIAS seisview_volume)
 target_include_directories(seisview_volume PUBLIC ${PROJECT_SOURCE_DIR}/include)

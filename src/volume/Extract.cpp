@@ -471,29 +471,35 @@ std::int64_t deadTracesIn(const OpenWorkArea& source, const ExtractBox& box) {
     return dead;
 }
 
-// Where the box's first node lies and how far apart its nodes are, as the work area's .vti
-// places its volume: seismic in ms and line numbers, kriged in grid coordinates.
-std::pair<std::array<double, 3>, std::array<double, 3>> placement(const Manifest& m,
-                                                                  const ExtractBox& box) {
-    if (isKriged(m)) {
-        std::array<double, 3> origin{};
-        std::array<double, 3> spacing{};
-        for (std::size_t a = 0; a < 3; ++a) {
-            origin[a] = m.grid[a].first + static_cast<double>(box.axes[a].first) * m.grid[a].step;
-            spacing[a] = m.grid[a].step;
-        }
-        return {origin, spacing};
-    }
-    return {{firstTimeUs(m.samples, box.axes[0].first) / 1000.0,
-             static_cast<double>(m.crosslines.first + box.axes[1].first * m.crosslines.step),
-             static_cast<double>(m.inlines.first + box.axes[2].first * m.inlines.step)},
-            {m.samples.intervalUs / 1000.0, static_cast<double>(m.crosslines.step),
-             static_cast<double>(m.inlines.step)}};
-}
-
 workarea::LineAxis partOf(const workarea::LineAxis& axis, const IndexRange& r) {
     return {axis.first + r.first * axis.step, axis.first + r.last * axis.step, axis.step,
             r.count()};
+}
+
+// The box's manifest as far as its geometry goes, in this seisview's format: its axes (kriged:
+// its grid), its corners on the source's fit, and so its placement, whose origin is the box's
+// first trace; what its samples give (mask, statistics) is the caller's.
+Manifest partGeometry(const Manifest& from, const ExtractBox& box) {
+    Manifest m = from;
+    m.formatVersion = workarea::kManifestFormatVersion;
+    if (isKriged(from)) {
+        for (std::size_t a = 0; a < 3; ++a) {
+            m.grid[a].first =
+                from.grid[a].first + static_cast<double>(box.axes[a].first) * from.grid[a].step;
+            m.grid[a].count = box.axes[a].count();
+        }
+    } else {
+        m.inlines = partOf(from.inlines, box.axes[2]);
+        m.crosslines = partOf(from.crosslines, box.axes[1]);
+        m.samples.count = box.axes[0].count();
+        m.samples.firstMs = firstTimeUs(from.samples, box.axes[0].first) / 1000.0;
+        if (const auto map = workarea::SurveyMap::of(from)) {
+            m.coordinates = map->part(from.inlines, from.crosslines, box.axes[2].first,
+                                      box.axes[2].last, box.axes[1].first, box.axes[1].last);
+        }
+    }
+    m.placement = workarea::volumePlacement(m);
+    return m;
 }
 
 // What `extracted_from` records: the source work area and the box, in indices and in the
@@ -721,9 +727,9 @@ ExtractResult extractToVti(const OpenWorkArea& source, const ExtractBox& box,
     const Manifest& m = source.manifest;
     const std::string path = absolute(target);
     const Dims dims = box.dims();
-    const auto [origin, spacing] = placement(m, box);
-    const workarea::VtiLayout layout = workarea::vtiLayout(
-        {dims.samples, dims.crosslines, dims.inlines}, origin, spacing, m.volume.array);
+    const workarea::VtiLayout layout =
+        workarea::vtiLayout({dims.samples, dims.crosslines, dims.inlines},
+                            *partGeometry(m, box).placement, m.volume.array);
     ExtractResult result;
     result.path = path;
     result.samples = dims.samples;
@@ -751,16 +757,16 @@ ExtractResult extractToWorkArea(const OpenWorkArea& source, const ExtractBox& bo
     const Manifest& from = source.manifest;
     const bool kriged = isKriged(from);
     const Dims dims = box.dims();
-    const auto [origin, spacing] = placement(from, box);
+    Manifest m = partGeometry(from, box);
     const std::array<std::int64_t, 3> shape = {dims.samples, dims.crosslines, dims.inlines};
 
     // The volume, and a kriged work area's further arrays, each in a file of the same name.
     std::vector<std::pair<std::string, workarea::VtiLayout>> files;
     files.emplace_back(workarea::kVolumeName,
-                       workarea::vtiLayout(shape, origin, spacing, from.volume.array));
+                       workarea::vtiLayout(shape, *m.placement, from.volume.array));
     for (const workarea::ExtraArray& a : from.arrays) {
         files.emplace_back(fs::path(a.path).filename().string(),
-                           workarea::vtiLayout(shape, origin, spacing, a.name));
+                           workarea::vtiLayout(shape, *m.placement, a.name));
     }
     const std::uint64_t traces =
         static_cast<std::uint64_t>(dims.crosslines) * static_cast<std::uint64_t>(dims.inlines);
@@ -804,7 +810,6 @@ ExtractResult extractToWorkArea(const OpenWorkArea& source, const ExtractBox& bo
     }
     gate.report(1.0, true);
 
-    Manifest m = from;
     m.created = workarea::utcNow();
     m.volume.path = workarea::kVolumeName;
     m.volume.offset = files[0].second.dataOffset;
@@ -812,26 +817,14 @@ ExtractResult extractToWorkArea(const OpenWorkArea& source, const ExtractBox& bo
         m.arrays[a].path = files[a + 1].first;
         m.arrays[a].offset = files[a + 1].second.dataOffset;
     }
-    if (kriged) {
-        for (std::size_t a = 0; a < 3; ++a) {
-            m.grid[a].first = origin[a];
-            m.grid[a].count = box.axes[a].count();
-        }
-    } else {
-        m.inlines = partOf(from.inlines, box.axes[2]);
-        m.crosslines = partOf(from.crosslines, box.axes[1]);
-        m.samples.count = dims.samples;
-        m.samples.firstMs = origin[0];
-        if (const auto map = workarea::SurveyMap::of(from)) {
-            m.coordinates = map->part(from.inlines, from.crosslines, box.axes[2].first,
-                                      box.axes[2].last, box.axes[1].first, box.axes[1].last);
-        }
+    if (!kriged) {
         m.missingTraces = static_cast<std::uint64_t>(std::count(mask.begin(), mask.end(), 0));
         m.duplicateTraces = 0;  // the source's were left out when it was converted
         m.traceMaskPath = workarea::kTraceMaskName;
     }
     m.statistics = tally.statistics();
     m.statistics.overflowed = overflowed;
+    workarea::addAmplitudeHistogram(writer, tally.histogram(), m.statistics);
     m.extractionJson = extractionJson(source, box);
     if (!kriged) {
         writer.addFile(workarea::kTraceMaskName,

@@ -18,20 +18,10 @@ std::uint32_t bitsOf(float v) {
     return bits;
 }
 
-float floatOf(std::uint32_t bits) {
-    float v;
-    std::memcpy(&v, &bits, 4);
-    return v;
-}
-
 // A key whose unsigned order is the floats' order: negatives flipped, positives above them.
 std::uint32_t orderKey(float v) {
     const std::uint32_t bits = bitsOf(v);
     return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
-}
-
-float fromOrderKey(std::uint32_t key) {
-    return floatOf((key & 0x80000000u) ? (key & 0x7fffffffu) : ~key);
 }
 
 bool isFiniteBits(std::uint32_t bits) {
@@ -115,23 +105,20 @@ void AmplitudeTally::merge(const AmplitudeTally& other) {
 }
 
 double AmplitudeTally::percentile(double percent) const {
-    if (finite_ == 0) {
-        return 0.0;
-    }
-    const double rank = std::clamp(percent, 0.0, 100.0) / 100.0 * static_cast<double>(finite_);
-    double below = 0.0;
+    return histogram().percentile(percent);
+}
+
+AmplitudeHistogram AmplitudeTally::histogram() const {
+    std::vector<AmplitudeHistogram::Bin> bins;
     for (std::size_t b = 0; b < kBins; ++b) {
-        const auto count = static_cast<double>(histogram_[b]);
-        if (count > 0 && below + count >= rank) {
-            // Interpolate between the smallest and largest float of the bin, inside [min, max].
-            const auto first = static_cast<std::uint32_t>(b << kKeyShift);
-            const double lo = std::max<double>(fromOrderKey(first), min_);
-            const double hi = std::min<double>(fromOrderKey(first | 0xffffu), max_);
-            return lo + (hi - lo) * std::clamp((rank - below) / count, 0.0, 1.0);
+        if (histogram_[b] != 0) {
+            bins.push_back({static_cast<std::uint32_t>(b), histogram_[b]});
         }
-        below += count;
     }
-    return max_;
+    if (bins.empty()) {
+        return {};
+    }
+    return {std::move(bins), min_, max_};
 }
 
 Statistics AmplitudeTally::statistics() const {
@@ -145,8 +132,9 @@ Statistics AmplitudeTally::statistics() const {
     s.max = max_;
     s.mean = sum_ / static_cast<double>(finite_);
     s.rms = std::sqrt(sumOfSquares_ / static_cast<double>(finite_));
+    const AmplitudeHistogram h = histogram();
     for (double p : kPercentiles) {
-        s.percentiles.emplace_back(p, percentile(p));
+        s.percentiles.emplace_back(p, h.percentile(p));
     }
     return s;
 }

@@ -1,11 +1,13 @@
 # workarea: the work area folder, its manifest, the atomic writer and the SEG-Y converter. No VTK,
 # no Qt.
 add_library(seisview_workarea
+  AmplitudeHistogram.cpp
   AmplitudeTally.cpp
   AtomicFile.cpp
   Converter.cpp
   Manifest.cpp
   SurveyMap.cpp
+  VolumePlacement.cpp
   Vti.cpp
   WorkArea.cpp
   Workers.cpp

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "seisview/segy/Error.h"
+#include "seisview/segy/HeaderFields.h"
 #include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Vti.h"
 #include "seisview/workarea/WorkAreaWriter.h"
@@ -229,15 +230,19 @@ void refuseUnsuitable(const segy::Geometry& geometry, const std::string& source,
     }
 }
 
-// Samples fastest, then crosslines, then inlines, placed in ms and line numbers.
-VtiLayout volumeLayout(const segy::SegyFile& file, const segy::Geometry& geometry) {
-    return vtiLayout(
-        {file.samplesPerTrace(), geometry.crosslines->count, geometry.inlines->count},
-        {file.sampling().firstMs, static_cast<double>(geometry.crosslines->first),
-         static_cast<double>(geometry.inlines->first)},
-        {file.sampling().intervalUs / 1000.0, static_cast<double>(geometry.crosslines->step),
-         static_cast<double>(geometry.inlines->step)},
-        "amplitude");
+// Samples fastest, then crosslines, then inlines. Where the traces lie is known only once they
+// are read: the header is written placed at the origin, and replaced (it keeps its size) then.
+VtiLayout volumeLayout(const segy::SegyFile& file, const segy::Geometry& geometry,
+                       const VolumePlacement& placement = {}) {
+    return vtiLayout({file.samplesPerTrace(), geometry.crosslines->count, geometry.inlines->count},
+                     placement, "amplitude");
+}
+
+// CDP X/Y's unit from the binary header's measurement system (byte 3255).
+std::string mapUnit(const segy::SegyFile& file) {
+    const std::int64_t system =
+        file.binaryField({"measurement_system", 3255, segy::FieldType::Int16, ""}).i;
+    return system == 1 ? "m" : system == 2 ? "ft" : "";
 }
 
 // What the pass over the traces found besides the samples.
@@ -362,8 +367,11 @@ Manifest makeManifest(const std::string& source, const segy::SegyFile& file,
     manifest.inlines = toAxis(*geometry.inlines);
     manifest.crosslines = toAxis(*geometry.crosslines);
     manifest.samples = {file.samplesPerTrace(), file.sampling().intervalUs, file.sampling().firstMs,
-                        "ms"};
+                        options.verticalUnit};
     manifest.coordinates = decoded.coordinates;
+    if (manifest.coordinates) {
+        manifest.coordinates->unit = mapUnit(file);
+    }
     manifest.missingTraces = geometry.missing.size();
     manifest.duplicateTraces = geometry.duplicates.size();
     manifest.statistics = decoded.total.amplitudes.statistics();
@@ -395,6 +403,11 @@ std::vector<std::string> conversionWarnings(const segy::Geometry& geometry,
 static ConvertResult convert(const std::string& source, const std::string& target,
                              const ConvertOptions& options, const ConvertCallback& progress) {
     const auto start = Clock::now();
+    if (options.verticalUnit != "ms" && options.verticalUnit != "m" &&
+        options.verticalUnit != "ft") {
+        throw WorkAreaError(
+            source, "the vertical unit must be ms, m or ft, not \"" + options.verticalUnit + "\"");
+    }
     const segy::SegyFile file(source, options.open);
     if (file.traceCount() == 0) {
         throw segy::SegyError(file.path(), "holds no traces after its headers",
@@ -420,9 +433,12 @@ static ConvertResult convert(const std::string& source, const std::string& targe
         }
     };
     cancelIfAsked();
-    const Manifest manifest = makeManifest(source, file, geometry, options, layout, decoded);
+    Manifest manifest = makeManifest(source, file, geometry, options, layout, decoded);
+    manifest.placement = volumePlacement(manifest);
+    volume.replaceHeader(volumeLayout(file, geometry, *manifest.placement));
     cancelIfAsked();
     volume.flush();
+    addAmplitudeHistogram(writer, decoded.total.amplitudes.histogram(), manifest.statistics);
     writer.addFile(kTraceMaskName, std::string(reinterpret_cast<const char*>(decoded.mask.data()),
                                                decoded.mask.size()));
     writer.addFile(kManifestName, toJson(manifest));

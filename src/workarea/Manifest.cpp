@@ -58,14 +58,18 @@ ordered_json statisticsJson(const Statistics& s) {
     for (const auto& [p, v] : s.percentiles) {
         percentiles[percentileKey(p)] = v;
     }
-    return {{"min", s.min},
-            {"max", s.max},
-            {"mean", s.mean},
-            {"rms", s.rms},
-            {"percentiles", percentiles},
-            {"samples", s.samples},
-            {"non_finite", s.nonFinite},
-            {"overflowed", s.overflowed}};
+    ordered_json j = {{"min", s.min},
+                      {"max", s.max},
+                      {"mean", s.mean},
+                      {"rms", s.rms},
+                      {"percentiles", percentiles},
+                      {"samples", s.samples},
+                      {"non_finite", s.nonFinite},
+                      {"overflowed", s.overflowed}};
+    if (!s.histogramPath.empty()) {  // work areas made before histograms were kept have none
+        j["histogram"] = {{"path", s.histogramPath}};
+    }
+    return j;
 }
 
 // An extracted work area's "extracted_from": what it was taken from, kept as written.
@@ -187,6 +191,7 @@ void readSeismicJson(const ordered_json& j, Manifest& m) {
         coordinates.inlineSpacing = c.at("inline_spacing").get<double>();
         coordinates.crosslineSpacing = c.at("crossline_spacing").get<double>();
         coordinates.fitResidual = c.value("fit_residual", 0.0);
+        coordinates.unit = c.value("unit", "");
         m.coordinates = coordinates;
     }
     m.missingTraces = j.at("missing_traces").get<std::uint64_t>();
@@ -194,7 +199,66 @@ void readSeismicJson(const ordered_json& j, Manifest& m) {
     m.traceMaskPath = j.at("trace_mask").at("path").get<std::string>();
 }
 
+// Three (or nine) finite numbers.
+template <std::size_t N>
+std::array<double, N> numbersFrom(const ordered_json& j, const char* key,
+                                  const std::string& origin) {
+    const auto values = j.at(key).get<std::vector<double>>();
+    std::array<double, N> out{};
+    if (values.size() != N) {
+        throw WorkAreaError(origin, std::string("the manifest's placement ") + key + " has " +
+                                        std::to_string(values.size()) + " numbers, not " +
+                                        std::to_string(N));
+    }
+    for (std::size_t i = 0; i < N; ++i) {
+        if (!std::isfinite(values[i])) {
+            throw WorkAreaError(origin,
+                                std::string("the manifest's placement ") + key + " is not finite");
+        }
+        out[i] = values[i];
+    }
+    return out;
+}
+
+VolumePlacement placementFrom(const ordered_json& j, const std::string& origin) {
+    VolumePlacement p;
+    const std::string frame = j.at("frame").get<std::string>();
+    const auto named = placementFrameNamed(frame);
+    if (!named) {
+        throw WorkAreaError(origin, "the manifest's placement frame \"" + frame +
+                                        "\" is not one this seisview reads");
+    }
+    p.frame = *named;
+    p.origin = numbersFrom<3>(j, "origin", origin);
+    p.spacing = numbersFrom<3>(j, "spacing", origin);
+    p.direction = numbersFrom<9>(j, "direction", origin);
+    p.units = j.at("units").get<std::array<std::string, 3>>();
+    const auto& d = p.direction;
+    const double determinant = d[0] * (d[4] * d[8] - d[5] * d[7]) -
+                               d[1] * (d[3] * d[8] - d[5] * d[6]) +
+                               d[2] * (d[3] * d[7] - d[4] * d[6]);
+    if (!(p.spacing[0] > 0.0 && p.spacing[1] > 0.0 && p.spacing[2] > 0.0) ||
+        !(std::abs(determinant) > 1e-6)) {
+        throw WorkAreaError(origin,
+                            "the manifest's placement (spacing or direction) does not place the "
+                            "volume's samples");
+    }
+    return p;
+}
+
+ordered_json placementObject(const VolumePlacement& p) {
+    return {{"frame", placementFrameName(p.frame)},
+            {"origin", p.origin},
+            {"spacing", p.spacing},
+            {"direction", p.direction},
+            {"units", p.units}};
+}
+
 }  // namespace
+
+std::string placementJson(const VolumePlacement& placement) {
+    return placementObject(placement).dump();
+}
 
 std::string toJson(const Manifest& m) {
     ordered_json j;
@@ -202,6 +266,9 @@ std::string toJson(const Manifest& m) {
     j["kind"] = kindName(m.kind);
     j["created"] = m.created;
     j["volume"] = volumeJson(m);
+    if (m.formatVersion >= 2) {
+        j["placement"] = placementObject(m.placement ? *m.placement : volumePlacement(m));
+    }
     if (m.kind == WorkAreaKind::Kriged) {
         writeKrigedJson(m, j);
         j["statistics"] = statisticsJson(m.statistics);
@@ -230,7 +297,8 @@ std::string toJson(const Manifest& m) {
                             {"rotation_deg", c.rotationDeg},
                             {"inline_spacing", c.inlineSpacing},
                             {"crossline_spacing", c.crosslineSpacing},
-                            {"fit_residual", c.fitResidual}};
+                            {"fit_residual", c.fitResidual},
+                            {"unit", c.unit}};
     } else {
         j["coordinates"] = nullptr;
     }
@@ -261,11 +329,17 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
         const ordered_json j = ordered_json::parse(text);
         Manifest m;
         m.formatVersion = j.at("format_version").get<int>();
-        if (m.formatVersion != kManifestFormatVersion) {
+        if (m.formatVersion > kManifestFormatVersion) {
             throw WorkAreaError(origin, "work area format version " +
                                             std::to_string(m.formatVersion) +
-                                            " is not the one this seisview reads (" +
-                                            std::to_string(kManifestFormatVersion) + ")");
+                                            " was made by a newer seisview; this one reads "
+                                            "versions up to " +
+                                            std::to_string(kManifestFormatVersion));
+        }
+        if (m.formatVersion < kOldestManifestFormatVersion) {
+            throw WorkAreaError(origin, "work area format version " +
+                                            std::to_string(m.formatVersion) +
+                                            " is not one seisview has written");
         }
         // Work areas written before kriging have no kind: they are seismic.
         const std::string kind = j.value("kind", "seismic");
@@ -299,6 +373,9 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
         m.statistics.samples = st.value("samples", std::uint64_t{0});
         m.statistics.nonFinite = st.value("non_finite", std::uint64_t{0});
         m.statistics.overflowed = st.value("overflowed", std::uint64_t{0});
+        if (st.contains("histogram")) {
+            m.statistics.histogramPath = st.at("histogram").at("path").get<std::string>();
+        }
         const auto& src = j.at("source");
         m.source.path = src.at("path").get<std::string>();
         m.source.size = src.at("size").get<std::uint64_t>();
@@ -320,6 +397,9 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
                 throw WorkAreaError(origin, "the manifest's extracted_from is not a JSON object");
             }
             m.extractionJson = j["extracted_from"].dump();
+        }
+        if (m.formatVersion >= 2) {  // version 1's header placement follows from its axes
+            m.placement = placementFrom(j.at("placement"), origin);
         }
         const auto dims = m.dims();
         std::uint64_t plane = 0;

@@ -47,6 +47,46 @@ std::optional<std::array<double, 2>> SurveyMap::indexAt(const MapPoint& point) c
                                  (inlineStep_.x * dy - inlineStep_.y * dx) / determinant};
 }
 
+std::optional<BinGrid> SurveyMap::binGrid() const {
+    const double inlineLength = std::hypot(inlineStep_.x, inlineStep_.y);
+    const double crosslineLength = std::hypot(crosslineStep_.x, crosslineStep_.y);
+    const auto usable = [](double length) { return std::isfinite(length) && length > 1e-9; };
+    BinGrid g;
+    g.origin = origin_;
+    if (usable(crosslineLength)) {
+        g.crosslineDirection = {crosslineStep_.x / crosslineLength,
+                                crosslineStep_.y / crosslineLength};
+        // Clockwise from the crosslines, as in a survey whose inlines are numbered to the right.
+        g.inlineDirection = {g.crosslineDirection.y, -g.crosslineDirection.x};
+        g.crosslineSpacing = crosslineLength;
+        if (usable(inlineLength)) {
+            const double along =
+                inlineStep_.x * g.inlineDirection.x + inlineStep_.y * g.inlineDirection.y;
+            if (!usable(std::fabs(along))) {  // the inline step along the crosslines: no grid
+                return std::nullopt;
+            }
+            if (along < 0.0) {
+                g.inlineDirection = {-g.inlineDirection.x, -g.inlineDirection.y};
+            }
+            g.inlineSpacing = std::fabs(along);
+        } else {
+            g.inlineSpacing =
+                usable(coordinates_.inlineSpacing) ? coordinates_.inlineSpacing : crosslineLength;
+        }
+        return g;
+    }
+    if (!usable(inlineLength)) {
+        return std::nullopt;
+    }
+    // One crossline: the inlines give the direction.
+    g.inlineDirection = {inlineStep_.x / inlineLength, inlineStep_.y / inlineLength};
+    g.crosslineDirection = {-g.inlineDirection.y, g.inlineDirection.x};
+    g.inlineSpacing = inlineLength;
+    g.crosslineSpacing =
+        usable(coordinates_.crosslineSpacing) ? coordinates_.crosslineSpacing : inlineLength;
+    return g;
+}
+
 Coordinates SurveyMap::part(const LineAxis& inlines, const LineAxis& crosslines,
                             std::int64_t firstInline, std::int64_t lastInline,
                             std::int64_t firstCrossline, std::int64_t lastCrossline) const {

@@ -151,6 +151,15 @@ void WorkAreaWriter::VolumeFile::write(std::uint64_t first, const float* samples
                       SYNC_FILE_RANGE_WRITE);
 }
 
+void WorkAreaWriter::VolumeFile::replaceHeader(const VtiLayout& layout) {
+    if (layout.dataOffset != layout_.dataOffset || layout.dataBytes != layout_.dataBytes ||
+        layout.trailer != layout_.trailer || layout.header.size() != layout.dataOffset) {
+        throw WorkAreaError(path_, "a new header must keep the samples where they are");
+    }
+    writeAll(fd_, layout.header.data(), layout.header.size(), 0, path_);
+    layout_ = layout;
+}
+
 void WorkAreaWriter::VolumeFile::flush() {
     if (::fsync(fd_) != 0) {
         throw WorkAreaError(path_, "cannot flush to disk: " + errnoText());

@@ -25,20 +25,30 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPointer>
 #include <QProgressBar>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSaveFile>
 #include <QScopeGuard>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStandardItem>
 #include <QStandardItemModel>
+#include <QStandardPaths>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -48,7 +58,9 @@
 #include <QToolButton>
 #include <QTreeView>
 #include <QTreeWidget>
+#include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -66,6 +78,7 @@
 #include "seisview/app/MainWindow.h"
 #include "seisview/app/SceneView3D.h"
 #include "seisview/app/SectionTools.h"
+#include "seisview/app/Session.h"
 #include "seisview/app/SliceView2D.h"
 #include "seisview/app/SlicesPanel.h"
 #include "seisview/app/TransferFunctionEditor.h"
@@ -83,6 +96,7 @@
 #include "seisview/wells/WellStore.h"
 #include "seisview/workarea/AmplitudeTally.h"
 #include "seisview/workarea/Converter.h"
+#include "seisview/workarea/SurveyMap.h"
 #include "seisview/workarea/Vti.h"
 #include "seisview/workarea/WorkArea.h"
 #include "seisview/workarea/WorkAreaWriter.h"
@@ -189,6 +203,7 @@ class AppTest : public QObject {
     void sliceSpinBoxMovesSliceInScene();
     void transferEditorChangesMapperTables();
     void editingColourStopsRecoloursVolumeAndSlices();
+    void clipSpinBoxSetsTheSlicesRangeAtAnyPercentile();
     void volumeBoxSpansTheChosenSlices();
     void conversionFromDialogCompletes();
     void cancelledConversionLeavesNothing();
@@ -211,6 +226,11 @@ class AppTest : public QObject {
     void sectionsFromTheMenus();
     void clipFromTheMenus();
     void exportFromTheWindow();
+    void sessionComesBackAfterReopening();
+    void sessionThatDoesNotFitStillOpens();
+    void verticalExaggerationKeepsTheSession();
+    void undoAndRedoSliceMovesTransferAndClip();
+    void windowSizeFollowsTheScreen();
 
   private:
     /// A window with the tiny work area open.
@@ -232,6 +252,10 @@ class AppTest : public QObject {
 void AppTest::initTestCase() {
     QVERIFY(dir_.isValid());
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.filePath("settings"));
+    // Sessions go under QStandardPaths::AppDataLocation: here, never the user's own.
+    qputenv("XDG_DATA_HOME", dir_.filePath("data").toUtf8());
+    QVERIFY(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)
+                .startsWith(dir_.filePath("data")));
     survey_ = dir_.filePath("tiny.sgy");
     segy::writeSyntheticSurvey(survey_.toStdString(), tinySpec());
     workAreas_ = dir_.filePath("areas");
@@ -244,6 +268,9 @@ void AppTest::init() {
     QSettings settings;
     settings.clear();
     settings.setValue("workAreas/folder", workAreas_);
+    // Each test opens the work areas as if for the first time.
+    QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/sessions")
+        .removeRecursively();
 }
 
 void AppTest::cleanup() {
@@ -557,6 +584,53 @@ void AppTest::editingColourStopsRecoloursVolumeAndSlices() {
     QVERIFY(near(sliceColorAt(scene, *inlineSlice, amplitudeAt(fraction)), seismicAtQuarter, 0.02));
 }
 
+void AppTest::clipSpinBoxSetsTheSlicesRangeAtAnyPercentile() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::TransferFunctionEditor* editor = window->transferEditor();
+    const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(inlineSlice && window->slicesPanel()->followsVolumeColorMap(*inlineSlice));
+    // The magnitudes of the work area's samples, sorted: the clips they give.
+    const volume::OpenWorkArea area = volume::openWorkArea(workArea_.toStdString());
+    std::vector<double> magnitudes;
+    const auto samples = static_cast<std::size_t>(area.volume.dims().samples);
+    for (std::size_t t = 0; t < area.traceMask.size(); ++t) {
+        for (std::size_t s = 0; area.traceMask[t] != 0 && s < samples; ++s) {
+            magnitudes.push_back(std::fabs(area.volume.data()[t * samples + s]));
+        }
+    }
+    std::sort(magnitudes.begin(), magnitudes.end());
+    const auto clipAt = [&](double percent) {
+        const double rank = percent / 100.0 * static_cast<double>(magnitudes.size());
+        return magnitudes[static_cast<std::size_t>(std::max(std::ceil(rank), 1.0)) - 1];
+    };
+    const auto expectRange = [&](const scene::AmplitudeRange& range, double percent) {
+        const double exact = clipAt(percent);
+        QVERIFY2(
+            std::abs(range.high - exact) <= exact / 128.0,
+            qPrintable(QString("%1 against %2 at %3").arg(range.high).arg(exact).arg(percent)));
+        QCOMPARE(range.low, -range.high);
+    };
+    // Opened: the slices and the 2-D view at the default clip.
+    QCOMPARE(editor->preset().clipPercentile, scene::kDefaultClipPercentile);
+    expectRange(scene->sliceColorMap(*inlineSlice).range, scene::kDefaultClipPercentile);
+    // Any clip typed in the spin box: the slices following the volume's map, the volume and the
+    // 2-D view's section and colour bar all take it.
+    QDoubleSpinBox* spin = editor->clipSpin();
+    for (const double percent : {97.3, 99.95, 62.5}) {
+        spin->setValue(percent);
+        emit spin->editingFinished();
+        QCOMPARE(editor->preset().clipPercentile, percent);
+        const scene::AmplitudeRange range = scene->sliceColorMap(*inlineSlice).range;
+        expectRange(range, percent);
+        QCOMPARE(editor->range().high, range.high);
+        QCOMPARE(scene->transferFunction().color.points().back().x, range.high);
+        QCOMPARE(window->view2d()->colorMap().range.high, range.high);
+        QCOMPARE(window->view2d()->colorBarLabels().front(), QString::number(range.high, 'g', 4));
+    }
+}
+
 void AppTest::volumeBoxSpansTheChosenSlices() {
     const auto window = openWindow();
     QVERIFY(window != nullptr);
@@ -867,7 +941,10 @@ void AppTest::screenshotShowsSlicesAndVolume() {
     QVERIFY(near(shot.pixelColor(1, 1), background, 2));
 
     // 2. The volume alone, everything opaque, obliquely: inside the outline of the volume's box
-    // something is drawn, well outside it nothing.
+    // something is drawn, well outside it nothing (the north arrow and the colour bar, which the
+    // window shows in the corners, taken off).
+    scene->setNorthArrowVisible(false);
+    scene->setColorBarVisible(false);
     scene->setSliceVisible(*time, false);
     scene->setVolumeVisible(true);
     scene->setTransferPreset(*scene::builtInPreset("opaque"));
@@ -1040,11 +1117,22 @@ void AppTest::view2dZoomsAndTellsWhatIsUnderTheCursor() {
     const std::int64_t inlineIndex = view->index();
     // Pixel (crossline 7, sample 30) of the inline section.
     const QPointF at = view->widgetPosition({7.5, 30.5});
-    QCOMPARE(view->describe(at), QString("inline %1, crossline %2, %3 ms: %4")
-                                     .arg(frame.inlineNumber(inlineIndex))
-                                     .arg(frame.crosslineNumber(7))
-                                     .arg(frame.timeMs(30))
-                                     .arg(volume.at(30, 7, inlineIndex), 0, 'g', 5));
+    // The lines, the time, the trace's map X/Y (its CDP X/Y, as the manifest's fit of them puts
+    // it) and the value.
+    const QString readout = view->describe(at);
+    const QRegularExpressionMatch parts =
+        QRegularExpression(
+            "^inline (\\S+), crossline (\\S+), (\\S+) ms, X (\\S+) Y (\\S+): (\\S+)$")
+            .match(readout);
+    QVERIFY2(parts.hasMatch(), qPrintable(readout));
+    QCOMPARE(parts.captured(1), QString::number(frame.inlineNumber(inlineIndex)));
+    QCOMPARE(parts.captured(2), QString::number(frame.crosslineNumber(7)));
+    QCOMPARE(parts.captured(3), QString::number(frame.timeMs(30)));
+    const workarea::MapPoint trace = workarea::SurveyMap::of(window->workArea()->manifest)
+                                         ->at(static_cast<double>(inlineIndex), 7.0);
+    QVERIFY2(std::abs(parts.captured(4).toDouble() - trace.x) < 0.1, qPrintable(readout));
+    QVERIFY2(std::abs(parts.captured(5).toDouble() - trace.y) < 0.1, qPrintable(readout));
+    QCOMPARE(parts.captured(6), QString::number(volume.at(30, 7, inlineIndex), 'g', 5));
     // A rectangle dragged with the left button is what the view shows next.
     const QPoint from = view->widgetPosition({4.0, 10.0}).toPoint();
     const QPoint to = view->widgetPosition({12.0, 40.0}).toPoint();
@@ -1070,6 +1158,10 @@ void AppTest::view2dZoomsAndTellsWhatIsUnderTheCursor() {
 void AppTest::exportWritesPngsOfChosenSize() {
     const auto window = openWindow();
     QVERIFY(window != nullptr);
+    // The north arrow and the colour bar keep their pixel sizes in a bigger export; the picture
+    // compared here is the scene's.
+    window->scene()->setNorthArrowVisible(false);
+    window->scene()->setColorBarVisible(false);
     const QString png3d = dir_.filePath("view.png");
     const QString png2d = dir_.filePath("slice.png");
     window->export3d(png3d, {320, 200});
@@ -1650,16 +1742,15 @@ void AppTest::wellTubesAndLegendMatchGolden() {
     const QString panelGolden = compareWithGolden(alone.grab().toImage(), "wells-panel", 8);
     QVERIFY2(panelGolden.isEmpty(), qPrintable(panelGolden));
 
-    // A seismic work area: the Show checks are off limits, and say why.
+    // A seismic work area on the map takes them too, at their map X/Y, where they lie over it:
+    // these lie far from the synthetic survey (the status bar says so). Only a survey without
+    // coordinates refuses them (the scene test WellScene.SurveysWithoutCoordinatesRefuseWells).
     opened.clear();
     window.openPath(workArea_);
     QVERIFY(opened.wait(kWait));
-    QVERIFY(!panel->showEnabled());
-    QStandardItem* show = panel->wellModel()->item(0, app::WellsPanel::ShowColumn);
-    QVERIFY(!show->isEnabled());
-    QVERIFY2(show->toolTip().contains("kriged (georeferenced) work area"),
-             qPrintable(show->toolTip()));
-    QVERIFY(!panel->findChild<QToolButton*>("showAllButton")->isEnabled());
+    QVERIFY(panel->showEnabled());
+    QVERIFY(panel->wellModel()->item(0, app::WellsPanel::ShowColumn)->isEnabled());
+    QVERIFY(window.scene()->wells().empty());
     QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
     // Back in a kriged one, the wells checked are drawn again.
     opened.clear();
@@ -2041,14 +2132,16 @@ void AppTest::sectionsFromTheMenus() {
     QVERIFY(view->showsAxisSlice());
     QCOMPARE(view->axis(), scene::SliceAxis::TimeSlice);
     QVERIFY(view->nodePicking());
-    // The map's columns are the inlines, its rows the crosslines from the last one down.
+    // The map's columns are the inlines, its rows the crosslines as they lie on the ground: seis
+    // synth's crosslines run clockwise from its inlines, so from the first one down.
+    QVERIFY(scene->frame().mirrored());
     QTest::mouseClick(view, Qt::LeftButton, {}, view->widgetPosition({2.5, 3.5}).toPoint());
     QTest::mouseClick(view, Qt::LeftButton, {}, view->widgetPosition({20.5, 15.5}).toPoint());
     QTest::keyClick(view, Qt::Key_Return);
     QVERIFY(!view->nodePicking());
     const auto drawn = lastOfKind(scene::SliceKind::RandomLine);
     QVERIFY(drawn.has_value() && *drawn != line);
-    const std::vector<scene::MapNode> expected = {{104.0, 316.0}, {140.0, 304.0}};
+    const std::vector<scene::MapNode> expected = {{104.0, 303.0}, {140.0, 315.0}};
     QCOMPARE(scene->randomLineNodes(*drawn), expected);
     QCOMPARE(window->sliceIn2d(), drawn);
     window->view3d()->renderNow();
@@ -2164,6 +2257,558 @@ void AppTest::exportFromTheWindow() {
     const segy::SegyFile lineFile(line.toStdString());
     QCOMPARE(lineFile.traceCount(), std::int64_t{24});  // one per inline along the diagonal
     QCOMPARE(lineFile.samplesPerTrace(), std::int64_t{tinySpec().samples});
+}
+
+namespace {
+
+std::optional<scene::SliceId> lastSliceOfKind(const scene::Scene* scene, scene::SliceKind kind) {
+    std::optional<scene::SliceId> found;
+    for (const scene::SliceId id : scene->slices()) {
+        if (scene->sliceKind(id) == kind) {
+            found = id;
+        }
+    }
+    return found;
+}
+
+QString numbers(const double* v, int n) {
+    QStringList parts;
+    for (int i = 0; i < n; ++i) {
+        parts << QString::number(std::abs(v[i]) < 1e-9 ? 0.0 : v[i], 'g', 6);
+    }
+    return parts.join(",");
+}
+
+// Each slice as the window shows it: kind and place, shown, opacity, colour map (the panel's
+// choice), whether the 2-D view shows it.
+QStringList slicesOf(const app::MainWindow& window) {
+    const scene::Scene* scene = window.scene();
+    const app::SlicesPanel* panel = window.slicesPanel();
+    QStringList out;
+    for (const scene::SliceId id : scene->slices()) {
+        QString place;
+        switch (scene->sliceKind(id)) {
+            case scene::SliceKind::Axis:
+                place = QString("%1 %2 (spin %3)")
+                            .arg(scene::sliceAxisName(scene->sliceAxis(id)))
+                            .arg(scene->slicePosition(id))
+                            .arg(panel->positionSpin(id)->value());
+                break;
+            case scene::SliceKind::Plane: {
+                const scene::SlicePlane plane = scene->slicePlane(id);
+                place = "plane " + numbers(plane.point.data(), 3) + " " +
+                        numbers(plane.normal.data(), 3);
+                break;
+            }
+            case scene::SliceKind::RandomLine:
+                place = "line";
+                for (const scene::MapNode& node : scene->randomLineNodes(id)) {
+                    place += " " + numbers(node.data(), 2);
+                }
+                break;
+        }
+        out << QString("%1 shown %2 opacity %3 map %4%5")
+                   .arg(place)
+                   .arg(scene->sliceVisible(id))
+                   .arg(scene->sliceOpacity(id))
+                   .arg(panel->followsVolumeColorMap(id) ? QString("volume")
+                                                         : panel->colorMapCombo(id)->currentText())
+                   .arg(window.sliceIn2d() == id ? " in 2-D" : "");
+    }
+    return out;
+}
+
+QString cameraOf(const scene::Scene* scene) {
+    vtkCamera* camera = scene->renderer()->GetActiveCamera();
+    return QString("from %1 at %2 up %3 angle %4 parallel %5")
+        .arg(numbers(camera->GetPosition(), 3), numbers(camera->GetFocalPoint(), 3),
+             numbers(camera->GetViewUp(), 3))
+        .arg(camera->GetViewAngle())
+        .arg(camera->GetParallelProjection());
+}
+
+QString clipOf(const app::MainWindow& window) {
+    const app::ClipState c = app::clipStateOf(window);
+    QString box = "none";
+    if (c.box) {
+        box = QString("%1-%2 %3-%4 %5-%6")
+                  .arg(c.box->samples[0])
+                  .arg(c.box->samples[1])
+                  .arg(c.box->crosslines[0])
+                  .arg(c.box->crosslines[1])
+                  .arg(c.box->inlines[0])
+                  .arg(c.box->inlines[1]);
+    }
+    QString planes;
+    for (const scene::ClipPlane& p : c.planes) {
+        planes += " " + numbers(p.point.data(), 3) + " " + numbers(p.normal.data(), 3);
+    }
+    return QString("box %1 (%2) inverted %3 plane %4%5 slices %6 between %7 handles %8 %9")
+        .arg(c.clipBox)
+        .arg(box)
+        .arg(c.inverted)
+        .arg(c.clipPlane)
+        .arg(planes)
+        .arg(c.slicesClipped)
+        .arg(c.betweenSlices)
+        .arg(window.view3d()->clipBoxHandle())
+        .arg(window.view3d()->clipPlaneHandle());
+}
+
+// What a work area holds but its cache (which the renderers fill as they need).
+QStringList filesIn(const QString& folder) {
+    QStringList files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(folder.toStdString())) {
+        const QString path = QString::fromStdString(entry.path().string());
+        if (!path.contains("/cache")) {
+            files << path;
+        }
+    }
+    files.sort();
+    return files;
+}
+
+}  // namespace
+
+void AppTest::sessionComesBackAfterReopening() {
+    const QStringList workAreaFiles = filesIn(workArea_);
+    QString slices;
+    QString camera;
+    QString clip;
+    std::string transfer;
+    {
+        auto window = openWindow();
+        QVERIFY(window != nullptr);
+        // The vertical exaggeration first: it builds the scene again.
+        window->setVerticalExaggeration(2.5);
+        scene::Scene* scene = window->scene();
+        QCOMPARE(scene->frame().verticalScale, 2.5);
+        app::SlicesPanel* panel = window->slicesPanel();
+        app::SectionTools* tools = window->sectionTools();
+        panel->volumeCheck()->setChecked(false);
+        window->setRenderer(scene::RendererKind::VtkFixed);
+        // Slices of every kind, moved, hidden, translucent, in their own colours.
+        panel->positionSpin(*scene->primarySlice(scene::SliceAxis::InLine))->setValue(106);
+        scene->setSliceVisible(*scene->primarySlice(scene::SliceAxis::TimeSlice), false);
+        const scene::SliceId crossline = panel->addSlice(scene::SliceAxis::CrossLine);
+        panel->positionSpin(crossline)->setValue(310);
+        scene->setSliceOpacity(crossline, 0.5);
+        panel->setSliceColorMap(crossline, scene::ColorMapName::Grey);
+        tools->addPlane();
+        const scene::SliceId plane = *lastSliceOfKind(scene, scene::SliceKind::Plane);
+        scene::SlicePlane turned = scene->slicePlane(plane);
+        turned.point[0] += 3.0;
+        turned.normal = {0.8, -0.5, 0.33};
+        scene->setSlicePlane(plane, turned);
+        tools->addRandomLine("100,300:130,310:146,319");
+        window->showSliceIn2d(crossline);
+        // The transfer function, edited away from its preset.
+        window->transferEditor()->presetCombo()->setCurrentIndex(1);
+        emit window->transferEditor()->presetCombo()->activated(1);
+        window->transferEditor()->colorBar()->setStopColor(1, {0.0, 1.0, 0.0});
+        // The clip: a box kept outside, a plane flipped, the slices clipped.
+        tools->clipBoxAction()->trigger();
+        scene->setVolumeBox(scene::IndexBox{{10, 40}, {4, 15}, {5, 18}});
+        tools->invertBoxAction()->trigger();
+        tools->clipPlaneAction()->trigger();
+        tools->flipClipPlaneAction()->trigger();
+        tools->clipSlicesAction()->trigger();
+        // The camera somewhere of the user's own.
+        scene->setViewAngles(130.0, 50.0);
+        scene->renderer()->GetActiveCamera()->Dolly(1.4);
+        window->view3d()->renderNow();
+
+        slices = slicesOf(*window).join("\n");
+        camera = cameraOf(scene);
+        clip = clipOf(*window);
+        transfer = scene::toJson(window->transferEditor()->preset());
+        window->close();
+    }
+    // Kept outside the work area, in the session folder (this test's own).
+    const QString file = app::sessionFilePath(workArea_);
+    QVERIFY(file.startsWith(dir_.filePath("data")));
+    QVERIFY(QFileInfo::exists(file));
+    QCOMPARE(filesIn(workArea_), workAreaFiles);
+
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    const scene::Scene* scene = window->scene();
+    QCOMPARE(window->verticalExaggeration(), 2.5);
+    QCOMPARE(scene->frame().verticalScale, 2.5);
+    QCOMPARE(scene->rendererKind(), scene::RendererKind::VtkFixed);
+    QVERIFY(window->findChild<QAction*>("actionRendererFixedPoint")->isChecked());
+    QVERIFY(!window->slicesPanel()->volumeCheck()->isChecked());
+    QVERIFY(!scene->volumeVisible());
+    QCOMPARE(slicesOf(*window).join("\n"), slices);
+    QVERIFY(scene->primarySlice(scene::SliceAxis::InLine).has_value());
+    QCOMPARE(scene::toJson(window->transferEditor()->preset()), transfer);
+    QCOMPARE(clipOf(*window), clip);
+    QVERIFY(window->sectionTools()->invertBoxAction()->isChecked());
+    QVERIFY(window->sectionTools()->clipSlicesAction()->isChecked());
+    QVERIFY(window->sectionTools()->flipClipPlaneAction()->isEnabled());
+    QCOMPARE(cameraOf(scene), camera);
+    // The 2-D view shows the slice it showed.
+    QCOMPARE(window->view2d()->axis(), scene::SliceAxis::CrossLine);
+    QCOMPARE(window->view2d()->index(), std::int64_t{10});
+    QVERIFY(window->undoStack()->count() == 0);  // restoring is not an edit
+
+    // A kriged work area: its array shown and its x, y, z positions come back too.
+    const QString folder = dir_.filePath("kriged-sessions");
+    QVERIFY(QDir().mkpath(folder));
+    const QString kriged = QDir(folder).filePath("wells");
+    writeKrigedWorkArea(kriged.toStdString());
+    const auto openKriged = [&kriged] {
+        auto w = std::make_unique<app::MainWindow>();
+        w->show();
+        QSignalSpy opened(w.get(), &app::MainWindow::workAreaOpened);
+        w->openPath(kriged);
+        return opened.wait(kWait) ? std::move(w) : nullptr;
+    };
+    {
+        auto first = openKriged();
+        QVERIFY(first != nullptr);
+        first->showArray("variance");
+        const auto x = first->scene()->primarySlice(scene::SliceAxis::InLine);
+        first->slicesPanel()->positionSpin(*x)->setValue(550.0);
+        first->close();
+    }
+    const auto second = openKriged();
+    QVERIFY(second != nullptr);
+    QCOMPARE(second->scene()->shownArray(), std::string("variance"));
+    QCOMPARE(second->slicesPanel()->arrayCombo()->currentText(), QString("variance"));
+    const auto x = second->scene()->primarySlice(scene::SliceAxis::InLine);
+    QCOMPARE(second->scene()->slicePosition(*x), 550.0);
+}
+
+void AppTest::sessionThatDoesNotFitStillOpens() {
+    // A session saved by this window, then changed as a work area re-made over other lines
+    // would leave it: slices beyond the survey, an unknown renderer, a broken transfer function,
+    // a clip box elsewhere.
+    {
+        auto window = openWindow();
+        QVERIFY(window != nullptr);
+        window->close();
+    }
+    const QString file = app::sessionFilePath(workArea_);
+    QFile saved(file);
+    QVERIFY(saved.open(QIODevice::ReadOnly));
+    QJsonObject root = QJsonDocument::fromJson(saved.readAll()).object();
+    saved.close();
+    QCOMPARE(root.value("version").toInt(), app::Session::kVersion);
+    QJsonArray slices;
+    const auto axisSlice = [](const char* axis, double position) {
+        return QJsonObject{{"kind", "axis"}, {"axis", axis}, {"position", position}};
+    };
+    slices.append(axisSlice("inline", 9999.0));
+    slices.append(axisSlice("crossline", 310.0));
+    slices.append(axisSlice("time", -50.0));
+    slices.append(axisSlice("depth", 10.0));
+    slices.append(QJsonObject{{"kind", "plane"},
+                              {"plane", QJsonObject{{"point", QJsonArray{500.0, 300.0, 100.0}},
+                                                    {"normal", QJsonArray{1.0, 0.0, 0.0}}}}});
+    slices.append(
+        QJsonObject{{"kind", "random_line"},
+                    {"nodes", QJsonArray{QJsonArray{100.0, 300.0}, QJsonArray{400.0, 310.0}}}});
+    slices.append(QJsonObject{{"kind", "spiral"}});
+    root["slices"] = slices;
+    root["renderer"] = "warp-drive";
+    root["transfer"] = QJsonObject{{"name", 5}};
+    root["clip"] = QJsonObject{
+        {"clip_box", true},
+        {"box",
+         QJsonArray{QJsonArray{1000.0, 2000.0}, QJsonArray{300.0, 310.0}, QJsonArray{0.0, 50.0}}}};
+    const auto write = [&file](const QByteArray& bytes) {
+        QSaveFile out(file);
+        return out.open(QIODevice::WriteOnly) && out.write(bytes) == bytes.size() && out.commit();
+    };
+    QVERIFY(write(QJsonDocument(root).toJson()));
+
+    {
+        const auto window = openWindow();
+        QVERIFY(window != nullptr);
+        const scene::Scene* scene = window->scene();
+        QVERIFY(scene != nullptr);
+        // What fits comes back: the crossline; the rest is left out and said so.
+        QCOMPARE(scene->slices().size(), std::size_t{1});
+        const scene::SliceId crossline = scene->slices().front();
+        QCOMPARE(scene->sliceAxis(crossline), scene::SliceAxis::CrossLine);
+        QCOMPARE(scene->slicePosition(crossline), 310.0);
+        QCOMPARE(window->slicesPanel()->positionSpin(crossline)->value(), 310.0);
+        QCOMPARE(scene->rendererKind(), scene::RendererKind::Improved);
+        QCOMPARE(window->transferEditor()->preset().name, scene::builtInPresets().front().name);
+        QVERIFY(!scene->volumeBox().has_value());  // the box missed the survey: the whole volume
+        const QString message = window->statusBar()->currentMessage();
+        QVERIFY2(message.contains("Session:") && message.contains("left out"), qPrintable(message));
+        QCOMPARE(window->sliceIn2d(), std::optional<scene::SliceId>(crossline));
+    }
+
+    // Not a session at all, or one of a later version: the work area opens as if new.
+    for (const QByteArray& bytes :
+         {QByteArray("{ not json"),
+          QJsonDocument(QJsonObject{{"format", "seisview-session"}, {"version", 99}}).toJson()}) {
+        QVERIFY(write(bytes));
+        const auto window = openWindow();
+        QVERIFY(window != nullptr);
+        QCOMPARE(window->scene()->slices().size(), std::size_t{3});
+        QVERIFY(window->statusBar()->currentMessage().contains("Session:"));
+    }
+}
+
+void AppTest::verticalExaggerationKeepsTheSession() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    QAction* action = window->findChild<QAction*>("actionVerticalExaggeration");
+    QVERIFY(action != nullptr && action->isEnabled());
+    scene::Scene* scene = window->scene();
+    const workarea::Manifest& manifest = window->workArea()->manifest;
+    QCOMPARE(window->verticalExaggeration(), 0.0);
+    QCOMPARE(scene->frame().verticalScale,
+             0.6 * scene::SurveyFrame::automaticVerticalScale(manifest));
+    const scene::SliceId inlineSlice = *scene->primarySlice(scene::SliceAxis::InLine);
+    window->slicesPanel()->positionSpin(inlineSlice)->setValue(106);
+    const scene::SliceId plane = window->sectionTools()->addPlane();
+    scene->setSlicePlane(plane, {scene->slicePlane(plane).point, {0.6, -0.6, 0.5}});
+    // Three sample positions on the plane: on it, whatever the scale.
+    const scene::SlicePlane before = scene->slicePlane(plane);
+    std::vector<std::array<double, 3>> onPlane;
+    for (const auto& offset :
+         {std::array<double, 3>{0.0, 0.0, 0.0}, {0.6, 0.6, 0.0}, {0.3, -0.3, -0.72}}) {
+        const double length = 40.0;
+        onPlane.push_back(scene->frame().indexOf({before.point[0] + length * offset[0],
+                                                  before.point[1] + length * offset[1],
+                                                  before.point[2] + length * offset[2]}));
+    }
+    window->sectionTools()->clipPlaneAction()->trigger();
+    scene->viewAlong(scene::SliceAxis::CrossLine);
+    vtkCamera* camera = scene->renderer()->GetActiveCamera();
+    const auto direction = [](vtkCamera* c) {
+        double p[3];
+        double f[3];
+        c->GetPosition(p);
+        c->GetFocalPoint(f);
+        const double length = std::hypot(p[0] - f[0], p[1] - f[1], p[2] - f[2]);
+        return std::array<double, 3>{(p[0] - f[0]) / length, (p[1] - f[1]) / length,
+                                     (p[2] - f[2]) / length};
+    };
+    const std::array<double, 3> looking = direction(camera);
+    window->slicesPanel()->positionSpin(inlineSlice)->setValue(108);
+    QVERIFY(window->undoStack()->count() > 0);
+
+    window->setVerticalExaggeration(4.0);
+    scene = window->scene();
+    QCOMPARE(window->verticalExaggeration(), 4.0);
+    QCOMPARE(scene->frame().verticalScale, 4.0);
+    QCOMPARE(scene->slices().size(), std::size_t{4});
+    QCOMPARE(scene->slicePosition(*scene->primarySlice(scene::SliceAxis::InLine)), 108.0);
+    const auto rebuiltPlane = lastSliceOfKind(scene, scene::SliceKind::Plane);
+    QVERIFY(rebuiltPlane.has_value());
+    const scene::SlicePlane after = scene->slicePlane(*rebuiltPlane);
+    for (const auto& index : onPlane) {
+        const auto w = scene->frame().worldOf(index[0], index[1], index[2]);
+        const double distance = (w[0] - after.point[0]) * after.normal[0] +
+                                (w[1] - after.point[1]) * after.normal[1] +
+                                (w[2] - after.point[2]) * after.normal[2];
+        QVERIFY2(std::abs(distance) < 1e-6, qPrintable(QString::number(distance)));
+    }
+    QVERIFY(window->view3d()->clipPlaneHandle());
+    QCOMPARE(scene->clipPlanes().size(), std::size_t{1});
+    // The camera looks the same way, fitted to the taller volume.
+    const std::array<double, 3> now = direction(scene->renderer()->GetActiveCamera());
+    QVERIFY(std::abs(now[0] - looking[0]) + std::abs(now[1] - looking[1]) +
+                std::abs(now[2] - looking[2]) <
+            1e-6);
+    QCOMPARE(window->undoStack()->count(), 0);  // the old scene's commands went with it
+
+    window->setVerticalExaggeration(0.0);  // automatic again
+    QCOMPARE(window->scene()->frame().verticalScale,
+             0.6 * scene::SurveyFrame::automaticVerticalScale(manifest));
+}
+
+void AppTest::undoAndRedoSliceMovesTransferAndClip() {
+    const auto window = openWindow();
+    QVERIFY(window != nullptr);
+    scene::Scene* scene = window->scene();
+    app::SlicesPanel* panel = window->slicesPanel();
+    QUndoStack* stack = window->undoStack();
+    QAction* undo = window->findChild<QAction*>("actionUndo");
+    QAction* redo = window->findChild<QAction*>("actionRedo");
+    QVERIFY(undo != nullptr && redo != nullptr);
+    QVERIFY(window->findChild<QMenu*>("menuEdit")->actions().contains(undo));
+    QVERIFY(undo->shortcuts().contains(QKeySequence("Ctrl+Z")));
+    QVERIFY(redo->shortcuts().contains(QKeySequence("Ctrl+Shift+Z")));
+    QCOMPARE(stack->count(), 0);
+    QVERIFY(!undo->isEnabled());
+
+    // Slice moves from the spin box: one command each, the panels follow undo and redo.
+    const scene::SliceId id = *scene->primarySlice(scene::SliceAxis::InLine);
+    QCOMPARE(scene->slicePosition(id), 124.0);
+    QDoubleSpinBox* spin = panel->positionSpin(id);
+    spin->setValue(106);
+    QCOMPARE(stack->count(), 1);
+    QCOMPARE(stack->undoText(), QString("Move inline 124 to 106"));
+    QCOMPARE(undo->text(), QString("&Undo Move inline 124 to 106"));
+    spin->setValue(110);
+    QCOMPARE(stack->count(), 2);
+    undo->trigger();
+    QCOMPARE(scene->slicePosition(id), 106.0);
+    QCOMPARE(spin->value(), 106.0);
+    QCOMPARE(panel->positionSlider(id)->value(), 3);
+    QCOMPARE(window->view2d()->index(), std::int64_t{3});
+    undo->trigger();
+    QCOMPARE(scene->sliceIndex(id), std::int64_t{12});
+    QCOMPARE(spin->value(), 124.0);
+    redo->trigger();
+    QCOMPARE(spin->value(), 106.0);
+    QCOMPARE(stack->count(), 2);
+    const auto time = *scene->primarySlice(scene::SliceAxis::TimeSlice);
+    panel->positionSpin(time)->setValue(40.0);
+    QCOMPARE(stack->undoText(), QString("Move time slice 120 ms to 40 ms"));
+    undo->trigger();
+
+    // A drag in 3-D: one command however many steps it takes.
+    app::SceneView3D* view = window->view3d();
+    for (const scene::SliceId other : scene->slices()) {
+        scene->setSliceVisible(other, other == id);
+    }
+    window->showVolume(false);
+    const scene::SurveyFrame& frame = scene->frame();
+    const double sample = frame.samples.count / 2.0;
+    const double crossline = frame.crosslines.count / 2.0;
+    vtkRenderer* renderer = scene->renderer();
+    const QPoint grabbed = inWidget(renderer, frame.worldOf(sample, crossline, 3), view);
+    QTest::mousePress(view, Qt::LeftButton, {}, grabbed);
+    for (const std::int64_t to : {5, 7, 9}) {
+        QMouseEvent move(QEvent::MouseMove,
+                         inWidget(renderer, frame.worldOf(sample, crossline, to), view),
+                         Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &move);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, {},
+                        inWidget(renderer, frame.worldOf(sample, crossline, 9), view));
+    QCoreApplication::processEvents();  // the gesture ends once its release is handled
+    // Where it ends depends on the projection; that it moved, and once, does not.
+    const double dragged = scene->slicePosition(id);
+    QVERIFY(dragged > 106.0);
+    QCOMPARE(stack->count(), 2);  // the undone time slice move gave way to it
+    QCOMPARE(stack->undoText(), QString("Move inline 106 to %1").arg(dragged));
+    undo->trigger();
+    QCOMPARE(scene->sliceIndex(id), std::int64_t{3});
+    QCOMPARE(spin->value(), 106.0);
+    redo->trigger();
+    QCOMPARE(spin->value(), dragged);
+    spin->setValue(118);
+
+    // A transfer-function edit: the editor, the volume and the slices go back.
+    app::TransferFunctionEditor* editor = window->transferEditor();
+    // An opacity point dragged: one command for the drag and its release.
+    app::OpacityCurveWidget* curve = editor->curve();
+    const auto pointsBefore = editor->preset().opacity;
+    const int countBefore = stack->count();
+    const auto [fraction, opacity] = pointsBefore.back();
+    QTest::mousePress(curve, Qt::LeftButton, {}, curve->toWidget(fraction, opacity).toPoint());
+    for (const double lower : {0.1, 0.2, 0.3}) {
+        QMouseEvent move(QEvent::MouseMove,
+                         curve->toWidget(fraction, std::max(0.0, opacity - lower)), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(curve, &move);
+    }
+    QTest::mouseRelease(curve, Qt::LeftButton, {},
+                        curve->toWidget(fraction, std::max(0.0, opacity - 0.3)).toPoint());
+    QCoreApplication::processEvents();
+    QVERIFY(editor->preset().opacity != pointsBefore);
+    QCOMPARE(stack->count(), countBefore + 1);
+    QCOMPARE(stack->undoText(), QString("Edit the opacity curve"));
+    undo->trigger();
+    QVERIFY(editor->preset().opacity == pointsBefore);
+    QVERIFY(curve->points() == pointsBefore);
+    const std::string presetBefore = scene::toJson(editor->preset());
+    const scene::ColorStops sliceBefore = scene->sliceColorMap(id).stops;
+    editor->colorBar()->setStopColor(1, {0.0, 1.0, 0.0});
+    QCOMPARE(stack->undoText(), QString("Edit the colour map"));
+    QVERIFY(scene::toJson(editor->preset()) != presetBefore);
+    QVERIFY(!(scene->sliceColorMap(id).stops == sliceBefore));
+    const std::string presetEdited = scene::toJson(editor->preset());
+    undo->trigger();
+    QCOMPARE(scene::toJson(editor->preset()), presetBefore);
+    QVERIFY(scene->sliceColorMap(id).stops == sliceBefore);
+    QCOMPARE(editor->colorBar()->stops(), editor->preset().colorMap);
+    redo->trigger();
+    QCOMPARE(scene::toJson(editor->preset()), presetEdited);
+    editor->presetCombo()->setCurrentIndex(2);
+    emit editor->presetCombo()->activated(2);
+    QCOMPARE(stack->undoText(),
+             QString("Choose the preset %1")
+                 .arg(QString::fromStdString(scene::builtInPresets().at(2).name)));
+    undo->trigger();
+    QCOMPARE(scene::toJson(editor->preset()), presetEdited);
+
+    // Clip changes from the menu: the scene, the menu's checks and the handles go back. One
+    // menu action is one command, however many handlers it goes through; the event loop turns
+    // between the user's actions.
+    app::SectionTools* tools = window->sectionTools();
+    tools->clipBoxAction()->trigger();
+    QCOMPARE(stack->undoText(), QString("Clip box on"));
+    QCoreApplication::processEvents();
+    tools->clipPlaneAction()->trigger();
+    QCOMPARE(stack->undoText(), QString("Clip plane on"));
+    QCoreApplication::processEvents();
+    const scene::ClipPlane plane = scene->clipPlanes().front();
+    tools->flipClipPlaneAction()->trigger();
+    QCOMPARE(stack->undoText(), QString("Flip the clip plane"));
+    undo->trigger();
+    QCOMPARE(scene->clipPlanes().front().normal, plane.normal);
+    QVERIFY(view->clipPlaneHandle());
+    undo->trigger();
+    QVERIFY(scene->clipPlanes().empty());
+    QVERIFY(!tools->clipPlaneAction()->isChecked());
+    QVERIFY(!view->clipPlaneHandle());
+    QVERIFY(!tools->flipClipPlaneAction()->isEnabled());
+    undo->trigger();
+    QVERIFY(!tools->clipBoxAction()->isChecked());
+    QVERIFY(!view->clipBoxHandle());
+    QVERIFY(!scene->volumeBox().has_value());
+    redo->trigger();
+    QVERIFY(tools->clipBoxAction()->isChecked());
+    QVERIFY(view->clipBoxHandle());
+    QCoreApplication::processEvents();
+    // The box between the bounding slices is a clip change too; a slice moving it is not.
+    panel->boxCheck()->setChecked(true);
+    QCOMPARE(stack->undoText(), QString("Volume between the bounding slices"));
+    QVERIFY(!tools->clipBoxAction()->isChecked());
+    const int count = stack->count();
+    spin->setValue(120);
+    QCOMPARE(stack->count(), count + 1);
+    QCOMPARE(stack->undoText(), QString("Move inline 118 to 120"));
+    undo->trigger();
+    undo->trigger();
+    QVERIFY(!panel->boxCheck()->isChecked());
+    QVERIFY(tools->clipBoxAction()->isChecked());
+    view->renderNow();
+}
+
+void AppTest::windowSizeFollowsTheScreen() {
+    const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+    QRect shown;
+    {
+        app::MainWindow window;
+        const QRect g = window.geometry();
+        QVERIFY2(std::abs(g.width() - 0.8 * available.width()) <= 2 &&
+                     std::abs(g.height() - 0.8 * available.height()) <= 2,
+                 qPrintable(QString("%1x%2 on %3x%4")
+                                .arg(g.width())
+                                .arg(g.height())
+                                .arg(available.width())
+                                .arg(available.height())));
+        QVERIFY((g.center() - available.center()).manhattanLength() <= 2);
+        window.show();
+        window.setGeometry(available.x() + 20, available.y() + 30, 900, 600);
+        QTest::qWait(50);
+        shown = window.geometry();
+        window.close();
+    }
+    // Remembered, then.
+    app::MainWindow again;
+    QCOMPARE(again.size(), shown.size());
 }
 
 int main(int argc, char** argv) {

@@ -19,6 +19,7 @@ set(app_test_functions
   sliceSpinBoxMovesSliceInScene
   transferEditorChangesMapperTables
   editingColourStopsRecoloursVolumeAndSlices
+  clipSpinBoxSetsTheSlicesRangeAtAnyPercentile
   volumeBoxSpansTheChosenSlices
   conversionFromDialogCompletes
   cancelledConversionLeavesNothing
@@ -40,7 +41,12 @@ set(app_test_functions
   variogramPlotShowsFit
   sectionsFromTheMenus
   clipFromTheMenus
-  exportFromTheWindow)
+  exportFromTheWindow
+  sessionComesBackAfterReopening
+  sessionThatDoesNotFitStillOpens
+  verticalExaggerationKeepsTheSession
+  undoAndRedoSliceMovesTransferAndClip
+  windowSizeFollowsTheScreen)
 # Under the sanitizers, LeakSanitizer finds 1.1 KB that libdbus (Qt's platform theme) and Mesa's
 # DRI driver never free; the driver is unloaded before LeakSanitizer reports, so no suppression
 # can name it. ASan and UBSan stay on; leak checking is off for these tests alone (seisview's own

@@ -116,6 +116,8 @@ class SliceView2DTest : public QObject {
     void nodesArePickedOnTheTimeSlice();
     void doubleClickFinishesAndEscapeDrops();
     void krigedNodesAreGridCoordinates();
+    void colorBarShowsTheMapItsRangeAndTheArray();
+    void colorBarOfKrigedArraysAndFormations();
 };
 
 void SliceView2DTest::axisSliceIsItsSection() {
@@ -398,6 +400,73 @@ void SliceView2DTest::krigedNodesAreGridCoordinates() {
     QTest::mouseClick(&view, Qt::LeftButton, {}, pixelAt(view, 2, kKy - 1 - 1));
     QTest::mouseClick(&view, Qt::LeftButton, {}, pixelAt(view, 7, kKy - 1 - 5));
     QCOMPARE(view.pickedNodes(), (app::MapNodes{{550, 1020}, {675, 1100}}));
+}
+
+// Whether a colour is near (r, g, b), each within 40 of 255.
+bool near(QRgb c, int r, int g, int b) {
+    return std::abs(qRed(c) - r) < 40 && std::abs(qGreen(c) - g) < 40 &&
+           std::abs(qBlue(c) - b) < 40;
+}
+
+void SliceView2DTest::colorBarShowsTheMapItsRangeAndTheArray() {
+    View v = seismicView();
+    app::SliceView2D& view = v.view;
+    view.setColorMap(scene::ColorMap(scene::ColorMapName::Seismic, {-5.0, 5.0}));
+    view.setSlice(scene::SliceAxis::InLine, 2);
+    QCOMPARE(view.colorBarTitle(), QString("amplitude"));
+    QStringList labels = view.colorBarLabels();
+    QVERIFY2(labels.size() >= 3, qPrintable(labels.join(" ")));
+    QCOMPARE(labels.front(), QString("5"));
+    QCOMPARE(labels.back(), QString("-5"));
+    QVERIFY2(labels.contains("0"), qPrintable(labels.join(" ")));
+    // Beside the section, not over it, inside the view.
+    const QRect area(QPoint(0, 0), view.size());
+    const QRectF bar = view.colorBarRect(area);
+    QVERIFY(!bar.isEmpty());
+    QVERIFY(view.widgetPosition(QPointF(view.sliceImage().width(), 0)).x() < bar.left());
+    QVERIFY(bar.right() < area.right());
+    // Drawn in the map's colours: blue at the high end (top), white at zero, red at the low end.
+    const QImage image = view.render(view.size());
+    const int x = static_cast<int>(bar.center().x());
+    QVERIFY(near(image.pixel(x, static_cast<int>(bar.top()) + 3), 0, 0, 255));
+    QVERIFY(near(image.pixel(x, static_cast<int>(bar.center().y())), 255, 255, 255));
+    QVERIFY(near(image.pixel(x, static_cast<int>(bar.bottom()) - 3), 255, 0, 0));
+    // It follows the colour map and its range.
+    view.setColorMap(scene::ColorMap(scene::ColorMapName::Grey, {-1234.4, 1234.4}));
+    labels = view.colorBarLabels();
+    QCOMPARE(labels.front(), QString("1234"));  // four digits: the clip as it is, not rounded
+    QCOMPARE(labels.back(), QString("-1234"));
+    const QImage grey = view.render(view.size());
+    const QRectF greyBar = view.colorBarRect(area);
+    QVERIFY(near(
+        grey.pixel(static_cast<int>(greyBar.center().x()), static_cast<int>(greyBar.top()) + 3),
+        255, 255, 255));
+    QVERIFY(near(
+        grey.pixel(static_cast<int>(greyBar.center().x()), static_cast<int>(greyBar.bottom()) - 3),
+        0, 0, 0));
+    // No section, no bar.
+    view.setWorkArea(nullptr);
+    QVERIFY(view.colorBarRect(area).isEmpty());
+}
+
+void SliceView2DTest::colorBarOfKrigedArraysAndFormations() {
+    auto area = krigedWorkArea();
+    area->manifest.volume.array = "estimate";
+    std::vector<float> variance(area->volume.dims().count(), 0.5f);
+    area->arrays.emplace_back("variance",
+                              volume::Volume::fromSamples(area->volume.dims(), variance));
+    View v(area, 1.0, 2.0);
+    app::SliceView2D& view = v.view;
+    view.setSlice(scene::SliceAxis::InLine, 2);
+    QCOMPARE(view.colorBarTitle(), QString("estimate"));
+    QCOMPARE(view.colorBarLabels().front(), QString("2"));
+    view.setShownVolume(area->arrays.front().second);
+    QCOMPARE(view.colorBarTitle(), QString("variance"));
+    // Formation codes are named, not numbered.
+    area->manifest.formations = {{1, "topo", ""}, {2, "etchegoin", ""}, {3, "macoma", ""}};
+    view.setShownVolume(area->volume, true);
+    view.setColorMap(scene::categoricalColorMap({1, 2, 3}));
+    QCOMPARE(view.colorBarLabels(), (QStringList{"macoma", "etchegoin", "topo"}));
 }
 
 int main(int argc, char** argv) {

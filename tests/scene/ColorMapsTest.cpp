@@ -4,12 +4,16 @@
 #include <vtkLookupTable.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "TestSupport.h"
 #include "seisview/scene/ColorMaps.h"
 #include "seisview/scene/TransferPresets.h"
+#include "seisview/workarea/AmplitudeTally.h"
 
 namespace seisview::scene {
 namespace {
@@ -71,21 +75,53 @@ TEST(ColorMaps, Names) {
     EXPECT_FALSE(colorMapFromName("jet"));
 }
 
-TEST(AmplitudeRange, SymmetricAtThe99Percentile) {
-    workarea::Statistics s;
-    s.min = -100.0;
-    s.max = 80.0;
-    s.percentiles = {{0.5, -9.0}, {1.0, -7.0}, {2.0, -5.0}, {98.0, 4.0}, {99.0, 6.0}, {99.5, 8.0}};
-    const AmplitudeRange r = defaultAmplitudeRange(s);
-    EXPECT_DOUBLE_EQ(r.low, -7.0);  // |1%| is larger than |99%|
-    EXPECT_DOUBLE_EQ(r.high, 7.0);
-    const AmplitudeRange tight = defaultAmplitudeRange(s, 98.0);
-    EXPECT_DOUBLE_EQ(tight.high, 5.0);
-    // Not recorded: the largest magnitude.
-    const AmplitudeRange wide = defaultAmplitudeRange(s, 99.9);
-    EXPECT_DOUBLE_EQ(wide.high, 100.0);
-    workarea::Statistics zeros;
-    EXPECT_DOUBLE_EQ(defaultAmplitudeRange(zeros).high, 1.0);
+workarea::AmplitudeHistogram histogramOf(const std::vector<float>& values) {
+    workarea::AmplitudeTally tally;
+    tally.add(values.data(), values.size());
+    return tally.histogram();
+}
+
+// The magnitude below which `percent` of the values' magnitudes lie, from the sorted values.
+double exactClip(const std::vector<float>& values, double percent) {
+    std::vector<double> magnitudes;
+    for (float v : values) {
+        magnitudes.push_back(std::fabs(v));
+    }
+    std::sort(magnitudes.begin(), magnitudes.end());
+    const double rank = percent / 100.0 * static_cast<double>(magnitudes.size());
+    return magnitudes[static_cast<std::size_t>(std::max(std::ceil(rank), 1.0)) - 1];
+}
+
+TEST(AmplitudeRange, SymmetricAtAnyPercentileOfTheMagnitudes) {
+    // -1000 .. 999 and one spike: the clip follows the percentile, not the spike.
+    std::vector<float> values;
+    for (int i = -1000; i < 1000; ++i) {
+        values.push_back(static_cast<float>(i) + 0.25f);
+    }
+    values.push_back(-1e6f);
+    const workarea::AmplitudeHistogram h = histogramOf(values);
+    for (double p : {50.0, 90.0, 97.3, 98.0, 99.0, 99.9}) {
+        const AmplitudeRange r = defaultAmplitudeRange(h, p);
+        const double exact = exactClip(values, p);
+        EXPECT_NEAR(r.high, exact, exact * workarea::AmplitudeHistogram::kResolution) << p;
+        EXPECT_EQ(r.low, -r.high) << p;
+    }
+    EXPECT_EQ(defaultAmplitudeRange(h).high, defaultAmplitudeRange(h, kDefaultClipPercentile).high);
+    EXPECT_EQ(defaultAmplitudeRange(h, 100.0).high, 1e6);
+    // All negative: still symmetric about zero.
+    const AmplitudeRange negative = defaultAmplitudeRange(histogramOf({-5.0f, -4.0f, -3.0f}), 50);
+    EXPECT_NEAR(negative.high, 4.0, 4.0 * workarea::AmplitudeHistogram::kResolution);
+    EXPECT_EQ(negative.low, -negative.high);
+}
+
+TEST(AmplitudeRange, ZerosAndDeadTraces) {
+    EXPECT_EQ(defaultAmplitudeRange(workarea::AmplitudeHistogram()).high, 1.0);
+    EXPECT_EQ(defaultAmplitudeRange(histogramOf(std::vector<float>(100, 0.0f))).high, 1.0);
+    // Mostly dead: the few live samples set the range rather than a clip at zero.
+    std::vector<float> mostlyDead(1000, 0.0f);
+    mostlyDead[3] = 40.0f;
+    mostlyDead[7] = -60.0f;
+    EXPECT_EQ(defaultAmplitudeRange(histogramOf(mostlyDead)).high, 60.0);
 }
 
 TEST(TransferPresets, BuiltInsMapOntoTheRange) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkXMLImageDataReader.h>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "TestSupport.h"
+#include "Version1WorkArea.h"
 #include "seisview/scene/Scene.h"
 #include "seisview/segy/Writer.h"
 #include "seisview/volume/Extract.h"
@@ -148,7 +150,8 @@ struct ReadVti {
     std::array<int, 3> dims{};
     std::array<double, 3> origin{};
     std::array<double, 3> spacing{};
-    std::string scalars;  // the point data's active scalars
+    std::array<double, 9> direction{};  // row-major
+    std::string scalars;                // the point data's active scalars
     std::vector<float> values;
 };
 
@@ -163,6 +166,9 @@ ReadVti readWithVtk(const std::string& file, const std::string& array) {
     image->GetDimensions(r.dims.data());
     image->GetOrigin(r.origin.data());
     image->GetSpacing(r.spacing.data());
+    for (int i = 0; i < 9; ++i) {
+        r.direction[static_cast<std::size_t>(i)] = image->GetDirectionMatrix()->GetData()[i];
+    }
     if (image->GetPointData()->GetScalars() != nullptr &&
         image->GetPointData()->GetScalars()->GetName() != nullptr) {
         r.scalars = image->GetPointData()->GetScalars()->GetName();
@@ -197,7 +203,7 @@ void expectSamplesOfTheBox(const ReadVti& read, const OpenWorkArea& source, cons
     EXPECT_EQ(wrong, 0u);
 }
 
-TEST(ExportedVti, ASeismicSubVolumeReadsBackThroughVtkInMsAndLineNumbers) {
+TEST(ExportedVti, ASeismicSubVolumeReadsBackThroughVtkInLineNumbersWithTimeDown) {
     test::TempDir dir;
     writeSeismicSource(dir / "s.sgy", dir / "wa");
     const OpenWorkArea source = volume::openWorkArea((dir / "wa").string());
@@ -226,15 +232,17 @@ TEST(ExportedVti, ASeismicSubVolumeReadsBackThroughVtkInMsAndLineNumbers) {
 
     const ReadVti read = readWithVtk(file, source.manifest.volume.array);
     EXPECT_EQ(read.dims, (std::array<int, 3>{21, 6, 4}));
-    // Extract.h: placed as the work area places its volume, in ms and line numbers: the box's
-    // first time, crossline and inline, the survey's interval and line steps (negative for
-    // decreasing inlines).
-    EXPECT_DOUBLE_EQ(read.origin[0], 110.0);
+    // Extract.h: placed as the work area places its volume; its traces carry no CDP X/Y, so in
+    // line numbers (x the inline, y the crossline) with time down: the box's first inline,
+    // crossline and time, the line steps' sizes (the decreasing inlines' sign in the direction)
+    // and the interval. GeoreferenceTest has surveys on the map.
+    EXPECT_DOUBLE_EQ(read.origin[0], 396.0);
     EXPECT_DOUBLE_EQ(read.origin[1], 1006.0);
-    EXPECT_DOUBLE_EQ(read.origin[2], 396.0);
+    EXPECT_DOUBLE_EQ(read.origin[2], -110.0);
     EXPECT_DOUBLE_EQ(read.spacing[0], 2.0);
     EXPECT_DOUBLE_EQ(read.spacing[1], 3.0);
-    EXPECT_DOUBLE_EQ(read.spacing[2], -2.0);
+    EXPECT_DOUBLE_EQ(read.spacing[2], 2.0);
+    EXPECT_EQ(read.direction, (std::array<double, 9>{0, 0, -1, 0, 1, 0, -1, 0, 0}));
     EXPECT_EQ(read.scalars, source.manifest.volume.array);
     ASSERT_NO_FATAL_FAILURE(expectSamplesOfTheBox(read, source, box));
 
@@ -252,9 +260,9 @@ TEST(ExportedVti, ASeismicSubVolumeReadsBackThroughVtkInMsAndLineNumbers) {
     volume::extractToVti(source, all, whole);
     const ReadVti readWhole = readWithVtk(whole, source.manifest.volume.array);
     EXPECT_EQ(readWhole.dims, (std::array<int, 3>{kSamples, kCrosslines, kInlines}));
-    EXPECT_DOUBLE_EQ(readWhole.origin[0], kFirstMs);
+    EXPECT_DOUBLE_EQ(readWhole.origin[0], kFirstInline);
     EXPECT_DOUBLE_EQ(readWhole.origin[1], kFirstCrossline);
-    EXPECT_DOUBLE_EQ(readWhole.origin[2], kFirstInline);
+    EXPECT_DOUBLE_EQ(readWhole.origin[2], -kFirstMs);
     ASSERT_NO_FATAL_FAILURE(expectSamplesOfTheBox(readWhole, source, all));
 }
 
@@ -287,6 +295,7 @@ TEST(ExportedVti, AKrigedSubVolumeReadsBackThroughVtkInGridCoordinates) {
     EXPECT_DOUBLE_EQ(read.spacing[0], 100.0);
     EXPECT_DOUBLE_EQ(read.spacing[1], 50.0);
     EXPECT_DOUBLE_EQ(read.spacing[2], 30.0);
+    EXPECT_EQ(read.direction, (std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
     EXPECT_EQ(read.scalars, "estimate");
     ASSERT_NO_FATAL_FAILURE(expectSamplesOfTheBox(read, source, box));
     EXPECT_TRUE(std::isnan(read.values[0])) << "x 1100 has no estimate";
@@ -457,6 +466,27 @@ TEST(ExtractedWorkArea, AKrigedPartShowsTheSourcesEstimateAndArraysAtTheSameCoor
     Scene whole(std::move(source), sceneOptions());
     ASSERT_NO_FATAL_FAILURE(
         expectSameRandomLine(shown, whole, {{1150.0, 5125.0}, {1480.0, 5240.0}}));
+}
+
+// A work area of format 1, its .vti header in ms and line numbers, shows as it is: the scene
+// places the samples from the manifest's axes, not from the header.
+TEST(OldWorkArea, AVersion1WorkAreaShowsTheSameSlicesAsItsSource) {
+    test::TempDir dir;
+    writeSeismicSource(dir / "s.sgy", dir / "wa");
+    fs::copy(dir / "wa", dir / "old", fs::copy_options::recursive);
+    test::downgradeToVersion1(dir / "old");
+    const OpenWorkArea source = volume::openWorkArea((dir / "wa").string());
+    OpenWorkArea old = volume::openWorkArea((dir / "old").string());
+    ASSERT_EQ(old.manifest.formatVersion, 1);
+    Scene shown(std::move(old), sceneOptions());
+    std::vector<SliceId> slices = shown.slices();
+    ASSERT_EQ(slices.size(), 3u);
+    slices.push_back(shown.addSliceAt(SliceAxis::InLine, 394));  // through the missing trace
+    slices.push_back(shown.addSliceAt(SliceAxis::CrossLine, 1021));
+    slices.push_back(shown.addSliceAt(SliceAxis::TimeSlice, 130));
+    EXPECT_DOUBLE_EQ(shown.slicePosition(slices[3]), 394.0);
+    EXPECT_DOUBLE_EQ(shown.slicePosition(slices[5]), 130.0);
+    ASSERT_NO_FATAL_FAILURE(expectAxisSlicesSampleTheSource(shown, source, slices));
 }
 
 }  // namespace

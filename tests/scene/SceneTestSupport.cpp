@@ -53,6 +53,33 @@ volume::OpenWorkArea syntheticWorkArea() {
     });
 }
 
+volume::OpenWorkArea rotatedWorkArea() {
+    volume::OpenWorkArea w = syntheticWorkArea();
+    const double a = kRotatedAzimuthDeg * 3.14159265358979323846 / 180.0;
+    const auto at = [&](std::int64_t i, std::int64_t j) {
+        return std::array<double, 2>{
+            600000.0 + i * kRotatedInlineBin * std::sin(a) + j * kRotatedCrosslineBin * std::cos(a),
+            6000000.0 + i * kRotatedInlineBin * std::cos(a) -
+                j * kRotatedCrosslineBin * std::sin(a)};
+    };
+    workarea::Coordinates c;
+    const workarea::Manifest& m = w.manifest;
+    const std::array<std::array<std::int64_t, 2>, 4> corners = {
+        {{0, 0}, {0, kCrosslines - 1}, {kInlines - 1, kCrosslines - 1}, {kInlines - 1, 0}}};
+    for (std::size_t k = 0; k < 4; ++k) {
+        const auto [i, j] = corners[k];
+        const auto p = at(i, j);
+        c.corners[k] = {m.inlines.first + i * m.inlines.step,
+                        m.crosslines.first + j * m.crosslines.step, p[0], p[1]};
+    }
+    c.rotationDeg = 90.0 + kRotatedAzimuthDeg;
+    c.inlineSpacing = kRotatedInlineBin;
+    c.crosslineSpacing = kRotatedCrosslineBin;
+    w.manifest.coordinates = c;
+    w.path = "rotated synthetic work area";
+    return w;
+}
+
 std::filesystem::path testOutputFolder() {
     const std::filesystem::path folder = std::filesystem::path(SEISVIEW_SCENE_TEST_OUTPUT);
     std::error_code ignored;

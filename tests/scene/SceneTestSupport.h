@@ -23,6 +23,15 @@ namespace seisview::test {
 /// AmplitudeTally, as the converter records them.
 volume::OpenWorkArea syntheticWorkArea();
 
+/// The synthetic work area placed on the map as a real survey lies: the first trace at
+/// (600000, 6000000), inlines 25 m apart along azimuth 30 degrees, crosslines 12.5 m apart at
+/// right angles to them, clockwise (as seis synth writes its surveys: a mirror image of the
+/// line numbers' plan).
+volume::OpenWorkArea rotatedWorkArea();
+constexpr double kRotatedInlineBin = 25.0;
+constexpr double kRotatedCrosslineBin = 12.5;
+constexpr double kRotatedAzimuthDeg = 30.0;
+
 /// The same survey geometry with samples from `value(sample, crossline, inline)`.
 volume::OpenWorkArea workAreaOf(
     const std::function<float(std::int64_t, std::int64_t, std::int64_t)>& value);

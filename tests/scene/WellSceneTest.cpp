@@ -235,13 +235,13 @@ bool sameImage(const render::Image& a, const render::Image& b) {
 
 // --- Without rendering ----------------------------------------------------------------------
 
-TEST(WellScene, SeismicWorkAreasRefuseWells) {
+TEST(WellScene, SurveysWithoutCoordinatesRefuseWells) {
     Scene scene(test::syntheticWorkArea());
     try {
         scene.setWells({wellThrough("A-1", 1500.0, 5300.0)});
         FAIL() << "no exception";
     } catch (const std::logic_error& e) {
-        EXPECT_NE(std::string(e.what()).find("kriged work areas"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("no coordinates"), std::string::npos) << e.what();
     }
     EXPECT_TRUE(scene.wells().empty());
 }

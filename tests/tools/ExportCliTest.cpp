@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -295,9 +296,21 @@ TEST_F(ExportCli, VtiHoldsTheSubVolumeInTheWorkAreasFormat) {
                          ": VTK image data of 10 inlines x 5 crosslines x 6 samples (50 traces)\n");
     const auto bytes = readFile(out);
     const std::string text(bytes.begin(), bytes.end());
-    EXPECT_NE(text.find("WholeExtent=\"0 5 0 4 0 9\" Origin=\"0 2002 1000\" Spacing=\"4 1 1\""),
-              std::string::npos)
-        << text.substr(0, 400);
+    // Placed as the work area's volume, from the part's first trace (crossline 2002): on the
+    // map, time down (GeoreferenceTest reads such files through VTK).
+    const std::string extent = "WholeExtent=\"0 5 0 4 0 9\" Origin=\"";
+    const auto origin = text.find(extent);
+    ASSERT_NE(origin, std::string::npos) << text.substr(0, 600);
+    ASSERT_TRUE(source.manifest.placement);
+    std::istringstream numbers(text.substr(origin + extent.size(), 200));
+    const auto first = source.manifest.placement->at({0.0, 2.0, 0.0});
+    for (std::size_t a = 0; a < 3; ++a) {
+        double value = 0.0;
+        numbers >> value;
+        EXPECT_NEAR(value, first[a], 1e-6) << a;
+    }
+    EXPECT_EQ(first[2], 0.0);
+    EXPECT_NE(text.find(" Direction=\""), std::string::npos) << text.substr(0, 600);
     EXPECT_NE(text.find("header_type=\"UInt64\""), std::string::npos);
     const auto underscore = text.find("<AppendedData encoding=\"raw\">");
     ASSERT_NE(underscore, std::string::npos);

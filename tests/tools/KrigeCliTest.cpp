@@ -256,6 +256,33 @@ TEST(Krige, AnExistingWorkAreaIsReplacedOnlyWithForce) {
     EXPECT_TRUE(exitedWith(run(krige(csv, dir / "area", with(options, {"--force"}))), 0));
 }
 
+// The grid where it lies: the manifest's placement and every .vti header's, in the samples' own
+// coordinates with z up, so that ParaView shows the grid where the wells are.
+TEST(Krige, TheWorkAreaIsPlacedInTheSamplesCoordinates) {
+    TempDir dir;
+    const fs::path csv = dir / "samples.csv";
+    std::ofstream(csv) << "x,y,z,value\n0,0,-5,1\n30,0,-5,2\n0,20,-10,3\n30,20,0,4\n";
+    const auto r = run(krige(
+        csv, dir / "area", {"--grid", "4,3,2", "--bounds", "0,30,0,20,-10,0", "--method", "idw"}));
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    const auto info = run({"info", (dir / "area").string(), "--json"});
+    json manifest;
+    ASSERT_TRUE(exitedWith(info, 0) && parseJson(info.out, manifest)) << info;
+    EXPECT_EQ(manifest["format_version"], 2);
+    EXPECT_EQ(manifest["placement"]["frame"], "grid");
+    EXPECT_EQ(manifest["placement"]["origin"], json({0.0, 0.0, -10.0}));
+    EXPECT_EQ(manifest["placement"]["spacing"], json({10.0, 10.0, 10.0}));
+    EXPECT_EQ(manifest["placement"]["direction"], json({1, 0, 0, 0, 1, 0, 0, 0, 1}));
+    std::ifstream in(dir / "area" / manifest["volume"]["path"].get<std::string>());
+    std::string header(manifest["volume"]["offset"].get<std::size_t>(), '\0');
+    in.read(header.data(), static_cast<std::streamsize>(header.size()));
+    EXPECT_NE(header.find("WholeExtent=\"0 3 0 2 0 1\" Origin=\"0 0 -10\" Spacing=\"10 10 10\" "
+                          "Direction=\"1 0 0 0 1 0 0 0 1\""),
+              std::string::npos)
+        << header;
+    EXPECT_EQ(header.size() % 64, 0u);
+}
+
 TEST(Krige, AnInterruptCancelsAndLeavesNothing) {
     TempDir dir;
     const fs::path csv = dir / "samples.csv";

@@ -3,6 +3,7 @@
 // by seis krige, its slices by --x, --y, --z and its arrays; random lines in both.
 
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -34,6 +35,48 @@ std::pair<int, int> pngSize(const fs::path& path) {
         return static_cast<int>((b[at] << 24) | (b[at + 1] << 16) | (b[at + 2] << 8) | b[at + 3]);
     };
     return {be32(16), be32(20)};
+}
+
+// A PNG's pixels, RGBA, rows from the top; empty when it cannot be read.
+struct Pixels {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;
+    const std::uint8_t* at(int x, int y) const {
+        return &rgba[(static_cast<std::size_t>(y) * width + x) * 4];
+    }
+    // Anything but the black background.
+    bool drawn(int x, int y) const {
+        const std::uint8_t* p = at(x, y);
+        return p[0] > 8 || p[1] > 8 || p[2] > 8;
+    }
+    std::size_t drawnCount() const {
+        std::size_t n = 0;
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                n += drawn(x, y) ? 1 : 0;
+            }
+        }
+        return n;
+    }
+};
+
+Pixels readPixels(const fs::path& path) {
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    Pixels p;
+    if (png_image_begin_read_from_file(&image, path.c_str()) == 0) {
+        return p;
+    }
+    image.format = PNG_FORMAT_RGBA;
+    p.rgba.resize(PNG_IMAGE_SIZE(image));
+    if (png_image_finish_read(&image, nullptr, p.rgba.data(), 0, nullptr) == 0) {
+        png_image_free(&image);
+        return {};
+    }
+    p.width = static_cast<int>(image.width);
+    p.height = static_cast<int>(image.height);
+    return p;
 }
 
 class RenderCommand : public ::testing::Test {
@@ -334,6 +377,13 @@ TEST_F(RenderKriged, SlicesAtGridCoordinatesAndOtherArrays) {
     EXPECT_DOUBLE_EQ(j["slices"]["x"].get<double>(), 500.0);
     EXPECT_DOUBLE_EQ(j["slices"]["y"].get<double>(), 300.0) << "the nearest node";
     EXPECT_DOUBLE_EQ(j["slices"]["z"].get<double>(), -200.0);
+    // Several per axis, negative values too.
+    r = render({"-o", out.string(), "--size", "64x48", "--json", "--z", "-300,-100", "--z", "-50",
+                "--x", "200", "--x", "800"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["slice_positions"],
+              json::parse(R"({"x": [200.0, 800.0], "z": [-300.0, -100.0, -50.0]})"));
     for (const char* array : {"variance", "rounded_code"}) {
         r = render({"-o", out.string(), "--size", "64x48", "--json", "--array", array, "--z",
                     "-200", "--transfer", "opaque"});
@@ -437,6 +487,163 @@ TEST_F(RenderKriged, DrawsTheWellsOfAStore) {
     EXPECT_TRUE(exitedWith(unknown, 1)) << unknown;
     EXPECT_TRUE(containsInsensitive(unknown.err, "no well 'W9'")) << unknown;
     EXPECT_FALSE(fs::exists(dir_ / "no.png"));
+}
+
+// --no-volume: the slices alone, the background wherever only the volume was.
+TEST_F(RenderCommand, NoVolumeDrawsTheSlicesOnly) {
+    const fs::path withVolume = dir_ / "with.png";
+    const fs::path slicesOnly = dir_ / "slices.png";
+    const fs::path nothing = dir_ / "nothing.png";
+    ASSERT_TRUE(exitedWith(render({"-o", withVolume.string(), "--size", "64x48", "--inline", "510",
+                                   "--transfer", "opaque"}),
+                           0));
+    RunResult r = render({"-o", slicesOnly.string(), "--size", "64x48", "--inline", "510",
+                          "--transfer", "opaque", "--no-volume", "--json"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["volume"], false);
+    EXPECT_TRUE(j["samples_per_second"].is_null()) << "no volume, no samples";
+    ASSERT_TRUE(exitedWith(render({"-o", nothing.string(), "--size", "64x48", "--no-volume"}), 0));
+    const Pixels a = readPixels(withVolume);
+    const Pixels b = readPixels(slicesOnly);
+    ASSERT_EQ(b.width, 64);
+    EXPECT_EQ(readPixels(nothing).drawnCount(), 0u) << "nothing asked for, something drawn";
+    std::size_t volumeOnly = 0;
+    for (int y = 0; y < b.height; ++y) {
+        for (int x = 0; x < b.width; ++x) {
+            if (b.drawn(x, y)) {
+                EXPECT_TRUE(a.drawn(x, y)) << "the slice at " << x << "," << y;
+            } else {
+                volumeOnly += a.drawn(x, y) ? 1 : 0;
+            }
+        }
+    }
+    EXPECT_GT(b.drawnCount(), 100u) << "the inline is drawn";
+    EXPECT_GT(volumeOnly, 300u) << "the opaque volume's box around the slice";
+    // The reference renderer draws VTK's slices only, the same picture.
+    r = render({"-o", (dir_ / "ref.png").string(), "--size", "64x48", "--inline", "510",
+                "--transfer", "opaque", "--no-volume", "--renderer", "reference", "--json",
+                "--reference", slicesOnly.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["reference"]["max_difference"], 0.0);
+}
+
+// Several slices per axis, repeated or in comma lists: each drawn, each listed.
+TEST_F(RenderCommand, SeveralSlicesPerAxis) {
+    const auto slices = [&](const fs::path& out, std::vector<std::string> args) {
+        args.insert(args.end(), {"-o", out.string(), "--size", "80x60", "--no-volume", "--json"});
+        const RunResult r = render(args);
+        json j;
+        EXPECT_TRUE(exitedWith(r, 0)) << r;
+        EXPECT_TRUE(parseJson(r.out, j)) << r;
+        return j;
+    };
+    const fs::path first = dir_ / "first.png";
+    const fs::path second = dir_ / "second.png";
+    const fs::path both = dir_ / "both.png";
+    const fs::path listed = dir_ / "listed.png";
+    slices(first, {"--inline", "502"});
+    slices(second, {"--inline", "526"});
+    json j = slices(both, {"--inline", "502", "--inline", "526", "--time", "40,100"});
+    EXPECT_EQ(j["slices"], json::parse(R"({"inline": 502.0, "time": 40.0})"))
+        << "the first of each axis, as before";
+    EXPECT_EQ(j["slice_positions"],
+              json::parse(R"({"inline": [502.0, 526.0], "time": [40.0, 100.0]})"));
+    j = slices(listed, {"--inline", "502,526"});
+    EXPECT_EQ(j["slice_positions"], json::parse(R"({"inline": [502.0, 526.0]})"));
+    EXPECT_EQ(j["slices"], json::parse(R"({"inline": 502.0})"));
+    // Two sections: whatever either draws alone, the pair draws (the nearer may hide part of the
+    // further one), and nothing else.
+    const Pixels a = readPixels(first);
+    const Pixels b = readPixels(second);
+    const Pixels ab = readPixels(listed);
+    ASSERT_EQ(ab.width, 80);
+    std::size_t mismatched = 0;
+    for (int y = 0; y < ab.height; ++y) {
+        for (int x = 0; x < ab.width; ++x) {
+            mismatched += ab.drawn(x, y) != (a.drawn(x, y) || b.drawn(x, y)) ? 1 : 0;
+        }
+    }
+    EXPECT_LE(mismatched, 4u);
+    EXPECT_GT(ab.drawnCount(), a.drawnCount() + 100);
+    EXPECT_GT(ab.drawnCount(), b.drawnCount() + 100);
+    // The time slices as well.
+    EXPECT_GT(readPixels(both).drawnCount(), ab.drawnCount());
+    // A value outside the survey in a list is refused by name.
+    expectUsage(render({"-o", (dir_ / "x.png").string(), "--inline", "502,400"}),
+                "--inline 400 is outside the survey (500 to 530)");
+}
+
+// --transfer colours the slices as the window does: the preset's map over its clip.
+TEST_F(RenderCommand, TheTransferPresetColoursTheSlices) {
+    const auto slice = [&](const fs::path& out, const std::string& transfer) {
+        const RunResult r = render({"-o", out.string(), "--size", "64x48", "--no-volume",
+                                    "--crossline", "2005", "--transfer", transfer});
+        EXPECT_TRUE(exitedWith(r, 0)) << r;
+        return readPixels(out);
+    };
+    const Pixels grey = slice(dir_ / "grey.png", "grey-strong");
+    const Pixels seismic = slice(dir_ / "seismic.png", "seismic-strong");
+    std::size_t drawn = 0;
+    std::size_t coloured = 0;
+    for (int y = 0; y < grey.height; ++y) {
+        for (int x = 0; x < grey.width; ++x) {
+            if (!grey.drawn(x, y)) {
+                continue;
+            }
+            ++drawn;
+            const std::uint8_t* p = grey.at(x, y);
+            EXPECT_LE(std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}), 2)
+                << "a grey preset, a coloured slice at " << x << "," << y;
+            const std::uint8_t* q = seismic.at(x, y);
+            coloured += std::abs(q[0] - q[2]) > 30 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(drawn, 100u);
+    EXPECT_GT(coloured, drawn / 4) << "the seismic preset's slice is red and blue";
+    // Its clip, too: a preset file that clips at another percentile colours the slice otherwise.
+    const fs::path clipped = dir_ / "clipped.json";
+    std::ofstream(clipped) << R"({"name": "clipped", "color_map": "grey", "clip_percentile": 75,
+                                 "opacity": [[-1, 0], [1, 1]]})";
+    const fs::path out = dir_ / "clipped.png";
+    ASSERT_TRUE(slice(out, clipped.string()).width == 64);
+    const RunResult r = render({"-o", (dir_ / "again.png").string(), "--size", "64x48",
+                                "--no-volume", "--crossline", "2005", "--transfer", "grey-strong",
+                                "--json", "--reference", out.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_GT(j["reference"]["rmse"].get<double>(), 5.0) << "the clip changed nothing";
+}
+
+// The annotations: off by default (the image as before), each drawn when asked.
+TEST_F(RenderCommand, DrawsTheAnnotationsWhenAsked) {
+    const fs::path plain = dir_ / "plain.png";
+    RunResult r = render({"-o", plain.string(), "--size", "200x150", "--inline", "510", "--json"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_EQ(j["axes"], false);
+    EXPECT_EQ(j["north_arrow"], false);
+    EXPECT_EQ(j["color_bar"], false);
+    const std::pair<std::string, std::string> flags[] = {
+        {"--axes", "axes"}, {"--north-arrow", "north_arrow"}, {"--color-bar", "color_bar"}};
+    for (const auto& [flag, key] : flags) {
+        r = render({"-o", (dir_ / "annotated.png").string(), "--size", "200x150", "--inline", "510",
+                    flag, "--json", "--reference", plain.string()});
+        ASSERT_TRUE(exitedWith(r, 0)) << r;
+        ASSERT_TRUE(parseJson(r.out, j)) << r;
+        if (key == "north_arrow" && j[key] == false) {
+            // A survey placed by line numbers has no north: said, and nothing drawn.
+            EXPECT_TRUE(containsInsensitive(r.err, "no north arrow")) << r;
+            EXPECT_EQ(j["reference"]["max_difference"], 0.0);
+            continue;
+        }
+        EXPECT_EQ(j[key], true) << flag;
+        EXPECT_GT(j["reference"]["max_difference"].get<double>(), 100.0) << flag << " drew nothing";
+    }
 }
 
 TEST_F(RenderCommand, KrigedOptionsAreRefusedForASurvey) {

@@ -30,6 +30,7 @@
 
 #include "SeisProcess.h"
 #include "TestSupport.h"
+#include "Version1WorkArea.h"
 #include "seisview/segy/HeaderFields.h"
 #include "seisview/segy/SegyFile.h"
 
@@ -382,7 +383,8 @@ TEST(Convert, MakesAWorkAreaThatHoldsTheSurvey) {
     EXPECT_NE(r.out.find(workArea.string()), std::string::npos) << r;
 
     EXPECT_EQ(namesIn(workArea),
-              (std::vector<std::string>{"trace-mask.u8", "volume.vti", "workarea.json"}));
+              (std::vector<std::string>{"amplitude-histogram.json", "trace-mask.u8", "volume.vti",
+                                        "workarea.json"}));
     EXPECT_EQ(namesIn(dir.path()), (std::vector<std::string>{"survey.sgy", "wa"}))
         << "a temporary folder was left beside the work area";
     expectSameState(sourceBefore, fileState(source), source);
@@ -433,6 +435,28 @@ TEST(Convert, DecreasingInlinesKeepTheirGridOrder) {
     ASSERT_NO_FATAL_FAILURE(infoJson(workArea, info));
     expectAxis(info["inline"], 1000, 990, -2, 6);
     ASSERT_NO_FATAL_FAILURE(expectVolumeHoldsSource(workArea, info, source, 0));
+}
+
+TEST(Convert, ADepthSurveySaysItsUnit) {
+    TempDir dir;
+    const fs::path source = dir / "depth.sgy";
+    ASSERT_NO_FATAL_FAILURE(synth(source, {"--inlines", "3", "--crosslines", "4", "--samples", "20",
+                                           "--interval-us", "5000"}));
+    const fs::path workArea = dir / "wa";
+    const RunResult r =
+        run({"convert", source.string(), workArea.string(), "--vertical-unit", "m"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json info;
+    ASSERT_NO_FATAL_FAILURE(infoJson(workArea, info));
+    EXPECT_EQ(info["samples"].at("unit"), "m");
+    const RunResult text = run({"info", workArea.string()});
+    ASSERT_TRUE(exitedWith(text, 0)) << text;
+    EXPECT_NE(text.out.find("20 at 5 m from 0 m"), std::string::npos) << text.out;
+    // Anything else is refused before a byte is written.
+    const RunResult bad =
+        run({"convert", source.string(), (dir / "wb").string(), "--vertical-unit", "s"});
+    EXPECT_TRUE(exitedWith(bad, 2)) << bad;
+    EXPECT_FALSE(fs::exists(dir / "wb"));
 }
 
 // The round trip of `seis synth` files in every format it writes, in both byte orders.
@@ -491,7 +515,8 @@ TEST(Convert, ForceReplacesTheWorkArea) {
     const RunResult r = convert(second, workArea, {"--force"});
     ASSERT_TRUE(exitedWith(r, 0)) << r;
     EXPECT_EQ(namesIn(workArea),
-              (std::vector<std::string>{"trace-mask.u8", "volume.vti", "workarea.json"}));
+              (std::vector<std::string>{"amplitude-histogram.json", "trace-mask.u8", "volume.vti",
+                                        "workarea.json"}));
     EXPECT_EQ(namesIn(dir.path()), (std::vector<std::string>{"first.sgy", "second.sgy", "wa"}))
         << "the old work area or a temporary folder was left behind";
     json info;
@@ -996,7 +1021,8 @@ TEST(List, ListsEveryWorkAreaInTheFolder) {
         EXPECT_EQ(entry->at("crosslines"), e.crosslines) << *entry;
         EXPECT_EQ(entry->at("samples"), e.samples) << *entry;
         std::uint64_t bytes = 0;
-        for (const char* name : {"workarea.json", "volume.vti", "trace-mask.u8"}) {
+        for (const char* name :
+             {"workarea.json", "volume.vti", "trace-mask.u8", "amplitude-histogram.json"}) {
             bytes += fs::file_size(e.path / name);
         }
         EXPECT_EQ(entry->at("bytes"), bytes) << *entry;
@@ -1252,6 +1278,76 @@ TEST(Info, DescribesAKrigedWorkArea) {
     ASSERT_TRUE(exitedWith(listed, 0)) << listed;
     EXPECT_NE(listed.out.find("porosity"), std::string::npos) << listed;
     EXPECT_NE(listed.out.find("kriged"), std::string::npos) << listed;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 12. Format versions: `seis info` says which a work area has and where its .vti header places
+// the volume; version 1 work areas (headers in ms and line numbers) are read as they are, a newer
+// version is refused naming the manifest.
+
+TEST(Info, SaysTheFormatAndReadsAVersion1WorkAreaAsItIs) {
+    TempDir dir;
+    synth(dir / "s.sgy", {"--inlines", "6", "--crosslines", "5", "--samples", "10"});
+    convertOk(dir / "s.sgy", dir / "wa");
+    RunResult r = run({"info", (dir / "wa").string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    EXPECT_NE(r.out.find("format        2, its .vti header on the map (CDP X/Y in m, time down)"),
+              std::string::npos)
+        << r.out;
+    json info;
+    ASSERT_NO_FATAL_FAILURE(infoJson(dir / "wa", info));
+    EXPECT_EQ(info["format_version"], 2);
+    EXPECT_EQ(info["placement"]["frame"], "map");
+    EXPECT_EQ(info["placement"]["units"], json({"m", "m", "ms"}));
+    EXPECT_EQ(info["placement"]["direction"].size(), 9u);
+    EXPECT_EQ(info.count("header_placement"), 0u);
+
+    seisview::test::downgradeToVersion1(dir / "wa");
+    r = run({"info", (dir / "wa").string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    EXPECT_NE(r.out.find("format        1, its .vti header in ms and line numbers"),
+              std::string::npos)
+        << r.out;
+    EXPECT_TRUE(containsInsensitive(r.out, "not on the map")) << r.out;
+    ASSERT_NO_FATAL_FAILURE(infoJson(dir / "wa", info));
+    EXPECT_EQ(info["format_version"], 1);
+    EXPECT_EQ(info.count("placement"), 0u);
+    EXPECT_EQ(info["header_placement"]["frame"], "survey");
+    EXPECT_EQ(info["header_placement"]["origin"], json({0.0, 2000.0, 1000.0}));
+    EXPECT_EQ(info["header_placement"]["spacing"], json({4.0, 1.0, 1.0}));
+    const RunResult listed = run({"list", dir.path().string(), "--json"});
+    ASSERT_TRUE(exitedWith(listed, 0)) << listed;
+    EXPECT_NE(listed.out.find((dir / "wa").string()), std::string::npos) << listed;
+    // Exported from, it gives format 2 placed on the map.
+    const RunResult exported =
+        run({"export", (dir / "wa").string(), "-o", (dir / "part").string(), "--inlines", "1002"});
+    ASSERT_TRUE(exitedWith(exported, 0)) << exported;
+    ASSERT_NO_FATAL_FAILURE(infoJson(dir / "part", info));
+    EXPECT_EQ(info["format_version"], 2);
+    EXPECT_EQ(info["placement"]["frame"], "map");
+}
+
+TEST(Info, AWorkAreaOfANewerFormatIsRefusedNamingItsManifest) {
+    TempDir dir;
+    synth(dir / "s.sgy", {"--inlines", "4", "--crosslines", "3", "--samples", "5"});
+    convertOk(dir / "s.sgy", dir / "wa");
+    const fs::path manifest = dir / "wa" / "workarea.json";
+    const std::vector<std::uint8_t> bytes = readFile(manifest);
+    json j = json::parse(bytes.begin(), bytes.end());
+    j["format_version"] = 3;
+    const std::string text = j.dump(2);
+    writeFile(manifest, std::vector<std::uint8_t>(text.begin(), text.end()));
+    for (const bool asJson : {false, true}) {
+        SCOPED_TRACE(asJson ? "--json" : "text");
+        std::vector<std::string> args = {"info", (dir / "wa").string()};
+        if (asJson) {
+            args.push_back("--json");
+        }
+        expectRefusal(run(args), manifest, {"version 3", "made by a newer seisview"});
+    }
+    expectRefusal(run({"export", (dir / "wa").string(), "-o", (dir / "p.sgy").string()}), manifest,
+                  {"newer seisview"});
+    EXPECT_FALSE(fs::exists(dir / "p.sgy"));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -390,21 +391,51 @@ TEST_F(Extract, WholeMillisecondStartsNeedNoTimeScalar) {
     EXPECT_EQ(file.sampling().firstMs, 12.0);
 }
 
+// The numbers of a .vti header's attribute (Origin, Spacing, Direction).
+std::vector<double> vtiAttribute(const std::string& header, const std::string& name) {
+    const auto at = header.find(" " + name + "=\"");
+    if (at == std::string::npos) {
+        return {};
+    }
+    const auto begin = at + name.size() + 3;
+    std::istringstream text(header.substr(begin, header.find('"', begin) - begin));
+    std::vector<double> values;
+    for (double v; text >> v;) {
+        values.push_back(v);
+    }
+    return values;
+}
+
 TEST_F(Extract, VtiHoldsTheSourcesSamplesPlacedAsTheWorkAreasVolume) {
     // Inlines 1098..1094, crosslines 2006..2012, from 11.5 ms.
     const ExtractBox box{{IndexRange{3, 30}, IndexRange{2, 4}, IndexRange{1, 3}}};
     const fs::path target = dir / "part.vti";
     const ExtractResult result = extractToVti(source, box, target.string());
     EXPECT_EQ(result.traces, 9);
+    // The header's size does not depend on the placement.
     const workarea::VtiLayout layout =
-        workarea::vtiLayout({28, 3, 3}, {11.5, 2006.0, 1098.0}, {0.5, 3.0, -2.0}, "amplitude");
+        workarea::vtiLayout({28, 3, 3}, workarea::VolumePlacement{}, "amplitude");
     const std::vector<std::uint8_t> bytes = test::readFile(target);
     ASSERT_EQ(bytes.size(), layout.fileSize());
-    EXPECT_EQ(std::string(bytes.begin(),
-                          bytes.begin() + static_cast<std::ptrdiff_t>(layout.header.size())),
-              layout.header);
-    EXPECT_NE(layout.header.find("Origin=\"11.5 2006 1098\" Spacing=\"0.5 3 -2\""),
-              std::string::npos);
+    const std::string header(bytes.begin(),
+                             bytes.begin() + static_cast<std::ptrdiff_t>(layout.header.size()));
+    // Placed as the work area's volume, from the box's first sample of its first trace (at its
+    // own CDP X/Y: the grid is sheared, so not where the whole's rigid grid would put it), on
+    // the map with time down. GeoreferenceTest reads the same through VTK.
+    ASSERT_TRUE(source.manifest.placement);
+    const workarea::VolumePlacement& whole = *source.manifest.placement;
+    const std::vector<double> origin = vtiAttribute(header, "Origin");
+    ASSERT_EQ(origin.size(), 3u) << header;
+    EXPECT_NEAR(origin[0], static_cast<double>(cdpX(1, 2)) / 100.0, 1e-6);
+    EXPECT_NEAR(origin[1], static_cast<double>(cdpY(1, 2)) / 100.0, 1e-6);
+    EXPECT_DOUBLE_EQ(origin[2], -11.5);
+    EXPECT_EQ(vtiAttribute(header, "Spacing"),
+              std::vector<double>(whole.spacing.begin(), whole.spacing.end()));
+    const std::vector<double> direction = vtiAttribute(header, "Direction");
+    ASSERT_EQ(direction.size(), 9u);
+    for (std::size_t i = 0; i < 9; ++i) {
+        EXPECT_NEAR(direction[i], whole.direction[i], 1e-12) << i;
+    }
     const float* samples = reinterpret_cast<const float*>(bytes.data() + layout.dataOffset);
     std::size_t n = 0;
     for (std::int64_t k = 1; k <= 3; ++k) {
@@ -564,9 +595,14 @@ TEST_F(Extract, RefusesTargetsInTheSourceExistingFilesAndKrigedSegy) {
     }
     extractToVti(kriged, part, (dir / "k.vti").string());
     const auto vti = test::readFile(dir / "k.vti");
-    const std::string head(vti.begin(), vti.begin() + 400);
-    EXPECT_NE(head.find("Origin=\"1100 5000 -870\" Spacing=\"100 50 30\""), std::string::npos)
+    const std::string head(vti.begin(), vti.begin() + 600);
+    EXPECT_NE(head.find("Origin=\"1100 5000 -870\" Spacing=\"100 50 30\" Direction=\"1 0 0 0 1 0 "
+                        "0 0 1\""),
+              std::string::npos)
         << head;
+    EXPECT_EQ(kpart.manifest.formatVersion, workarea::kManifestFormatVersion);
+    ASSERT_TRUE(kpart.manifest.placement);
+    EXPECT_EQ(kpart.manifest.placement->origin, (std::array<double, 3>{1100.0, 5000.0, -870.0}));
 }
 
 TEST_F(Extract, CancelledExportsLeaveNothing) {
@@ -631,6 +667,42 @@ TEST(SurveyMapTest, CornersStepsAndTheInverse) {
     EXPECT_EQ(part.corners[1].crosslineNumber, 23);
     EXPECT_DOUBLE_EQ(part.corners[2].x, 1000.0 + 12.0 - 24.0);
     EXPECT_FALSE(workarea::SurveyMap(c, 1, 5).indexAt(p).has_value());  // one inline
+}
+
+TEST(SurveyMapTest, TheBinGridIsRigidAndKeepsTheCrosslineDirection) {
+    workarea::Coordinates c;
+    c.corners = {workarea::Corner{100, 20, 1000.0, 2000.0},
+                 workarea::Corner{100, 24, 968.0, 2024.0}, workarea::Corner{110, 24, 998.0, 2064.0},
+                 workarea::Corner{110, 20, 1030.0, 2040.0}};
+    const workarea::BinGrid grid = *workarea::SurveyMap(c, 11, 5).binGrid();
+    EXPECT_DOUBLE_EQ(grid.inlineSpacing, 5.0);
+    EXPECT_DOUBLE_EQ(grid.crosslineSpacing, 10.0);
+    EXPECT_FALSE(grid.mirrored());
+    const workarea::MapPoint p = grid.at(2.5, 1.25);  // a regular survey: the affine map
+    EXPECT_NEAR(p.x, 1000.0 + 7.5 - 10.0, 1e-9);
+    EXPECT_NEAR(p.y, 2000.0 + 10.0 + 7.5, 1e-9);
+    EXPECT_NEAR(grid.indexAt(p)[0], 2.5, 1e-12);
+    EXPECT_NEAR(grid.indexAt(p)[1], 1.25, 1e-12);
+
+    // Sheared by 1 m over 10 inlines: the crossline direction stays, the inlines square up to it.
+    c.corners[3].x += 1.0;
+    c.corners[2].x += 1.0;
+    const workarea::BinGrid sheared = *workarea::SurveyMap(c, 11, 5).binGrid();
+    EXPECT_NEAR(sheared.crosslineDirection.x, -0.8, 1e-12);
+    EXPECT_NEAR(sheared.inlineDirection.x * sheared.crosslineDirection.x +
+                    sheared.inlineDirection.y * sheared.crosslineDirection.y,
+                0.0, 1e-12);
+    EXPECT_NEAR(sheared.inlineSpacing, 5.0 + 0.06, 1e-9);  // (3.1, 4) along (0.6, 0.8)
+
+    // Crosslines numbered the other way round: a mirror image of the plan.
+    std::swap(c.corners[0], c.corners[1]);
+    std::swap(c.corners[2], c.corners[3]);
+    EXPECT_TRUE(workarea::SurveyMap(c, 11, 5).binGrid()->mirrored());
+
+    // One crossline: the inlines give the direction; one trace: no grid.
+    const workarea::BinGrid line = *workarea::SurveyMap(c, 11, 1).binGrid();
+    EXPECT_NEAR(std::hypot(line.inlineDirection.x, line.inlineDirection.y), 1.0, 1e-12);
+    EXPECT_FALSE(workarea::SurveyMap(c, 1, 1).binGrid().has_value());
 }
 
 }  // namespace

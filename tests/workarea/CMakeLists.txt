@@ -1,7 +1,9 @@
 add_executable(workarea_tests
+  AmplitudeHistogramTest.cpp
   AmplitudeTallyTest.cpp
   ConverterTest.cpp
   ManifestTest.cpp
+  VolumePlacementTest.cpp
   WorkAreaWriterTest.cpp
   ../segy/SegyioReference.cpp
   ../segy/TestSurveys.cpp)
@@ -16,10 +18,13 @@ gtest_discover_tests(workarea_tests DISCOVERY_TIMEOUT 60)
 
 if(SEISVIEW_WITH_VTK)
   # The volume file as ParaView reads it: through VTK's own XML reader.
-  add_executable(workarea_vtk_tests VtkReaderTest.cpp ../segy/TestSurveys.cpp)
+  # GeoreferenceTest: where VTK places every trace of a rotated survey.
+  add_executable(workarea_vtk_tests GeoreferenceTest.cpp VtkReaderTest.cpp Version1WorkArea.cpp
+                                    ../segy/TestSurveys.cpp)
   target_include_directories(workarea_vtk_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/segy)
   target_link_libraries(workarea_vtk_tests PRIVATE seisview::workarea seisview::volume
                                                    seisview_test_support GTest::gtest_main
-                                                   VTK::IOXML VTK::CommonDataModel)
+                                                   VTK::IOXML VTK::CommonDataModel
+                                                   nlohmann_json::nlohmann_json)
   gtest_discover_tests(workarea_vtk_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "TestSupport.h"
+#include "seisview/workarea/AmplitudeHistogram.h"
 #include "seisview/workarea/Vti.h"
 #include "seisview/workarea/WorkAreaError.h"
 
@@ -31,7 +32,8 @@ Manifest sample() {
     c.crosslineSpacing = 12.5;
     m.coordinates = c;
     m.missingTraces = 7;
-    m.statistics = {-10.0, 12.0, 0.5, 3.25, {{0.5, -9.0}, {99.5, 11.0}}, 2, 1, 1000};
+    m.statistics = {-10.0, 12.0, 0.5, 3.25, {{0.5, -9.0}, {99.5, 11.0}}, 2, 1, 1000, ""};
+    m.statistics.histogramPath = kHistogramName;
     return m;
 }
 
@@ -54,6 +56,7 @@ TEST(Manifest, RoundTripsThroughJson) {
     EXPECT_DOUBLE_EQ(back.statistics.percentiles[1].first, 99.5);
     EXPECT_DOUBLE_EQ(back.statistics.percentiles[1].second, 11.0);
     EXPECT_EQ(back.statistics.nonFinite, 2u);
+    EXPECT_EQ(back.statistics.histogramPath, kHistogramName);
     EXPECT_EQ(back.sampleCount(), 75u * 18 * 23);
 }
 
@@ -80,7 +83,7 @@ TEST(Manifest, MalformedManifestsNameTheFile) {
         }
     }
     std::string future = toJson(sample());
-    future.replace(future.find("\"format_version\": 1"), 19, "\"format_version\": 99");
+    future.replace(future.find("\"format_version\": 2"), 19, "\"format_version\": 99");
     EXPECT_THROW(manifestFromJson(future, "x"), WorkAreaError);
 }
 
@@ -114,7 +117,7 @@ Manifest krigedSample() {
     m.formations = {{1, "Sand", "#c2b280"}, {2, "Shale", ""}};
     m.krigingJson =
         R"({"method":"ordinary","variogram":{"model":"spherical","range":250.5},"samples":42})";
-    m.statistics = {-1.0, 3.0, 0.5, 1.25, {{1.0, -0.9}, {99.0, 2.9}}, 0, 0, 6000};
+    m.statistics = {-1.0, 3.0, 0.5, 1.25, {{1.0, -0.9}, {99.0, 2.9}}, 0, 0, 6000, ""};
     return m;
 }
 
@@ -163,13 +166,14 @@ TEST(Manifest, KrigedWorkAreasRoundTripThroughJson) {
     EXPECT_EQ(back.source.modificationTimeNs, m.source.modificationTimeNs);
     EXPECT_DOUBLE_EQ(back.statistics.max, 3.0);
     EXPECT_EQ(back.statistics.percentiles.size(), 2u);
+    EXPECT_TRUE(back.statistics.histogramPath.empty());  // none named, none read
     EXPECT_EQ(toJson(back), text) << "a second round trip changes nothing";
 
     // As a reader meets it: the kind, the grid with its last nodes, the kriging as an object,
     // and none of the seismic keys.
     const auto j = nlohmann::json::parse(text);
     EXPECT_EQ(j.at("kind"), "kriged");
-    EXPECT_EQ(j.at("format_version"), 1);
+    EXPECT_EQ(j.at("format_version"), kManifestFormatVersion);
     EXPECT_EQ(j.at("volume").at("shape"), nlohmann::json({20, 30, 10}));
     EXPECT_EQ(j.at("volume").at("axes"), nlohmann::json({"x", "y", "z"}));
     EXPECT_DOUBLE_EQ(j.at("grid").at("x").at("last").get<double>(), 1950.0);

@@ -1,9 +1,10 @@
 // The work area's volume file as ParaView reads it, through vtkXMLImageDataReader: the same
-// dimensions, placement and samples as seisview's own map.
+// dimensions and samples as seisview's own map, placed as the manifest says.
 
 #include <gtest/gtest.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkXMLImageDataReader.h>
@@ -34,16 +35,24 @@ void expectVtkReadsWhatSeisviewMaps(const std::string& workArea) {
     EXPECT_EQ(dims[0], m.samples.count);
     EXPECT_EQ(dims[1], m.crosslines.count);
     EXPECT_EQ(dims[2], m.inlines.count);
+    // Placed as the manifest records (GeoreferenceTest: where the traces lie), exactly: the
+    // header's numbers read back as the same doubles.
+    ASSERT_TRUE(m.placement);
+    const VolumePlacement& p = *m.placement;
+    EXPECT_EQ(p.origin, volumePlacement(m).origin);
     double origin[3];
     double spacing[3];
     image->GetOrigin(origin);
     image->GetSpacing(spacing);
-    EXPECT_DOUBLE_EQ(origin[0], m.samples.firstMs);
-    EXPECT_DOUBLE_EQ(origin[1], static_cast<double>(m.crosslines.first));
-    EXPECT_DOUBLE_EQ(origin[2], static_cast<double>(m.inlines.first));
-    EXPECT_DOUBLE_EQ(spacing[0], m.samples.intervalUs / 1000.0);
-    EXPECT_DOUBLE_EQ(spacing[1], static_cast<double>(m.crosslines.step));
-    EXPECT_DOUBLE_EQ(spacing[2], static_cast<double>(m.inlines.step));
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_EQ(origin[a], p.origin[static_cast<std::size_t>(a)]) << a;
+        EXPECT_EQ(spacing[a], p.spacing[static_cast<std::size_t>(a)]) << a;
+        for (int b = 0; b < 3; ++b) {
+            EXPECT_EQ(image->GetDirectionMatrix()->GetElement(a, b),
+                      p.direction[static_cast<std::size_t>(3 * a + b)])
+                << a << ", " << b;
+        }
+    }
     auto* values =
         vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray(m.volume.array.c_str()));
     ASSERT_NE(values, nullptr);

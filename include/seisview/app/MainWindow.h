@@ -7,7 +7,9 @@
 // column stands beside the 2-D view with the section moved through it, and the wells checked
 // Krige can be kriged into a new work area (KrigeDialog), which then opens. Window state, the last
 // work area, the work area folder, the recent work areas, the transfer function and the last well
-// store persist in QSettings.
+// store persist in QSettings; each work area's session (Session.h) is saved when it is left or the
+// window closes, and restored when it opens again. Slice moves, transfer-function edits and clip
+// changes can be undone (Edit menu, UndoCommands.h).
 
 #include <QColor>
 #include <QMainWindow>
@@ -18,6 +20,8 @@
 
 #include "seisview/scene/Scene.h"
 #include "seisview/volume/WorkAreaVolume.h"
+
+class QUndoStack;
 
 namespace seisview::app {
 
@@ -100,6 +104,19 @@ class MainWindow : public QMainWindow {
     SectionTools* sectionTools() const;
     TransferFunctionEditor* transferEditor() const;
 
+    /// The vertical exaggeration the user set (Scene::Options::verticalScale: world units per ms,
+    /// or per depth or z unit; 1 is true scale in metres), 0 for automatic (the volume about 0.6
+    /// times as deep as it is wide). Setting it rebuilds the scene at the new scale with the rest
+    /// of the session as it was (the camera looking the same way, fitted again); it is part of
+    /// the work area's session.
+    void setVerticalExaggeration(double scale);
+    double verticalExaggeration() const;
+    /// Edit > Undo and Redo: slice moves, transfer-function edits, clip changes.
+    QUndoStack* undoStack() const;
+    /// Whether work areas' sessions are saved and restored (on by default; `--screenshot` turns
+    /// them off so that it shows the defaults).
+    void setSessionsEnabled(bool enabled);
+
   signals:
     void workAreaOpened(const QString& folder);
     void openFailed(const QString& message);
@@ -126,6 +143,10 @@ class MainWindow : public QMainWindow {
     void askExport(bool threeD);
     void abandonVolumePreparation();
     void onVolumePrepared();
+    /// The Edit menu, the View menu's vertical exaggeration, undo.
+    void setupSession();
+    /// Saves the open work area's session; a failure is said in the status bar.
+    void saveSession();
 
     struct Private;
     std::unique_ptr<Private> d_;

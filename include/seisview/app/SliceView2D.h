@@ -6,12 +6,14 @@
 // its horizontal slices as a map (x to the right, y up). Any other section (an oblique plane, a
 // random line) with the distance along it across and a random line's nodes marked. Samples
 // without a value (NaN: no estimate, or outside the volume) are left as background. The
-// section's own colour map; a rectangle dragged with the left button zooms to it, the middle or
-// right button pans, the wheel zooms about the cursor, a double click shows the whole section.
+// section's own colour map, with a colour bar of it beside the section (range and what the
+// values are); a rectangle dragged with the left button zooms to it, the middle or right button
+// pans, the wheel zooms about the cursor, a double click shows the whole section.
 // What lies under the cursor is reported. On a map, random-line nodes can be picked by clicking.
 
 #include <QImage>
 #include <QMetaType>
+#include <QStringList>
 #include <QWidget>
 #include <array>
 #include <memory>
@@ -52,6 +54,7 @@ class SliceView2D : public QWidget {
     /// that up is up: section() then returns the section as shown.
     void setSection(const volume::Section& section);
     void setColorMap(const scene::ColorMap& map);
+    const scene::ColorMap& colorMap() const { return colorMap_; }
 
     /// Whether the section shown is an axis slice (setSlice) rather than a general section.
     bool showsAxisSlice() const { return axisSlice_; }
@@ -66,6 +69,16 @@ class SliceView2D : public QWidget {
     QRectF visibleRect() const { return visible_; }
     void setVisibleRect(const QRectF& rect);
     void showWholeSlice();
+
+    /// The colour bar right of the section in `area` (the widget's rect, or an image's from
+    /// render()): the colour map over its range, top the high end; empty without a section.
+    QRectF colorBarRect(const QRect& area) const;
+    /// What the bar is titled: the array shown ("amplitude": seismic amplitudes rarely have a
+    /// known unit; a kriged array's name, "estimate", "variance").
+    QString colorBarTitle() const;
+    /// The bar's labels from the top down: its ends' values and round values between them
+    /// (formation codes: the formations' names), as painted beside a bar of `barHeight` pixels.
+    QStringList colorBarLabels(double barHeight = 400.0) const;
 
     /// The section as shown, axes, node marks and picked nodes included, at `size` pixels.
     QImage render(const QSize& size) const;
@@ -113,6 +126,15 @@ class SliceView2D : public QWidget {
     void paintTo(QPainter& painter, const QRect& area) const;
     void paintNodeMarks(QPainter& painter, const QRectF& plot) const;
     void paintPickedNodes(QPainter& painter, const QRectF& plot) const;
+    void paintColorBar(QPainter& painter, const QRect& area) const;
+    struct BarLabel {
+        double fraction;  // of the range, 0 at the low end
+        QString text;
+    };
+    /// The labels that fit beside a bar of `barHeight` pixels (none closer than a line).
+    std::vector<BarLabel> colorBarTicks(double barHeight) const;
+    /// The room right of the plot: the bar, its labels and its title.
+    int rightMargin() const;
     QRectF plotArea(const QRect& area) const;
     /// Image pixel coordinates (fractional) of a widget position, and back within `plot`.
     QPointF toImage(const QPointF& position) const;

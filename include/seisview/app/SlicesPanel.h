@@ -50,6 +50,9 @@ class SlicesPanel : public QWidget {
     /// use it (all, until another map is chosen for one) take it now and whenever it changes.
     void setVolumeColorMap(const scene::ColorMap& map);
     bool followsVolumeColorMap(scene::SliceId id) const;
+    /// A named colour map for the slice, or (nullopt) the volume's, followed from now on: what
+    /// its colour map list does (a restored session sets it so).
+    void setSliceColorMap(scene::SliceId id, std::optional<scene::ColorMapName> map);
     QComboBox* colorMapCombo(scene::SliceId id) const;
 
   signals:

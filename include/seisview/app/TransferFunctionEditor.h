@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "seisview/scene/TransferPresets.h"
-#include "seisview/workarea/Manifest.h"
+#include "seisview/workarea/AmplitudeHistogram.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -71,10 +71,12 @@ class TransferFunctionEditor : public QWidget {
     explicit TransferFunctionEditor(QWidget* parent = nullptr);
 
     void setPreset(const scene::TransferPreset& preset);
+    /// Sets the preset and says so (presetChanged), as loading one does: undo and redo.
+    void applyPreset(const scene::TransferPreset& preset);
     const scene::TransferPreset& preset() const { return preset_; }
-    /// The work area's statistics (for the amplitudes under the clip) and its histogram, in
-    /// equal bins over [low, high].
-    void setAmplitudes(const workarea::Statistics& statistics, double low, double high,
+    /// The work area's amplitude histogram (scene::Scene::amplitudeHistogram: the clip at any
+    /// percentile) and the histogram drawn, in equal bins over [low, high].
+    void setAmplitudes(const workarea::AmplitudeHistogram& amplitudes, double low, double high,
                        const std::vector<std::uint64_t>& counts);
     /// Values that are not amplitudes about zero (a kriged work area's arrays): the preset spans
     /// this range, unclipped, and the clip is not offered; nullopt goes back to the clip.
@@ -92,6 +94,8 @@ class TransferFunctionEditor : public QWidget {
     OpacityCurveWidget* curve() const { return curve_; }
     QComboBox* presetCombo() const { return presetCombo_; }
     QComboBox* colorMapCombo() const { return colorMapCombo_; }
+    /// The clip percentile (any value in 50..100, two decimals), applied when editing finishes.
+    QDoubleSpinBox* clipSpin() const { return clipSpin_; }
     ColorBarWidget* colorBar() const { return colorBar_; }
 
   signals:
@@ -106,7 +110,7 @@ class TransferFunctionEditor : public QWidget {
     void changed(bool dragging);
 
     scene::TransferPreset preset_;
-    workarea::Statistics statistics_;
+    workarea::AmplitudeHistogram amplitudes_;
     double histogramLow_ = 0.0;
     double histogramHigh_ = 0.0;
     std::vector<std::uint64_t> counts_;

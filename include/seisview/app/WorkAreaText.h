@@ -10,6 +10,8 @@
 
 namespace seisview::app {
 
+/// A number with at most `decimals` decimals and no trailing zeros: "1050", "1050.5".
+QString compactNumber(double value, int decimals);
 /// The kriging method the manifest records ("ordinary", "indicator", ...), or empty.
 QString krigingMethod(const workarea::Manifest& manifest);
 /// "24 x 20 x 60" (inlines, crosslines, samples) or, kriged, "60 x 60 x 40" (x, y, z).
@@ -21,5 +23,12 @@ QString describeWorkArea(const workarea::Manifest& manifest);
 /// NaN says "no estimate". Positions along the slice axes InLine, CrossLine, TimeSlice.
 QString describeGridPoint(const scene::SurveyFrame& frame, const std::array<double, 3>& position,
                           float value, const workarea::Manifest& manifest, bool codes);
+
+/// A point of a seismic survey by index coordinates (fractions allowed): "inline 1050, crossline
+/// 2040, 1200 ms, X 601234.5 Y 6001234.5: `what`" (map X/Y where the survey has coordinates; the
+/// vertical unit the survey's), with " (missing trace)" where `missing`.
+QString describeSeismicPoint(const scene::SurveyFrame& frame, double sampleIndex,
+                             double crosslineIndex, double inlineIndex, const QString& what,
+                             bool missing);
 
 }  // namespace seisview::app

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "seisview/render/TransferFunction.h"
+#include "seisview/workarea/AmplitudeHistogram.h"
 #include "seisview/workarea/Manifest.h"
 
 class vtkLookupTable;
@@ -51,10 +52,15 @@ struct AmplitudeRange {
     double high = 1.0;
 };
 
-/// Symmetric about zero, clipped at the `percent` percentile of |amplitude| the manifest
-/// records (the larger of |p| and |100 - p|); the min/max when the percentile is not recorded;
-/// [-1, 1] for a volume of zeros.
-AmplitudeRange defaultAmplitudeRange(const workarea::Statistics& statistics, double percent = 99.0);
+/// The clip of a seismic section by default: the 2% of samples farthest from zero saturate.
+/// On real data (F3, Volve) that is 2.5 to 3.2 times the RMS amplitude (docs/architecture.md).
+inline constexpr double kDefaultClipPercentile = 98.0;
+
+/// Symmetric about zero at the `percent` percentile of |amplitude| (any percent in 0..100), as
+/// OpendTect's clip rate of 100 - percent: (100 - percent)% of the samples lie beyond it. Where
+/// that is 0 (mostly zeros), the largest magnitude; [-1, 1] for zeros alone or no samples.
+AmplitudeRange defaultAmplitudeRange(const workarea::AmplitudeHistogram& histogram,
+                                     double percent = kDefaultClipPercentile);
 
 struct ColorMap {
     ColorMap() = default;

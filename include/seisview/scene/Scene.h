@@ -26,6 +26,7 @@ class vtkImageData;
 class vtkProp;
 class vtkProp3D;
 class vtkRenderer;
+class vtkScalarBarActor;
 class vtkVolume;
 
 namespace seisview::scene {
@@ -85,8 +86,19 @@ struct SurveyPoint {
     // its indices fastest first (as volume::Volume::at takes them).
     std::array<double, 3> position{};
     std::array<std::int64_t, 3> index{};
-    float value = 0.0f;         // of the array shown, at the nearest sample; NaN: no estimate
+    float value = 0.0f;  // of the array shown, at the nearest sample; NaN: no estimate
+    /// The nearest sample's map X/Y; nothing where the survey has no coordinates.
+    std::optional<workarea::MapPoint> map;
     bool traceMissing = false;  // the survey had no trace there (the value is a fill)
+};
+
+/// An axis of the 3-D view's annotations (Scene::setAxesVisible): the survey edge it lies on.
+struct AxisAnnotation {
+    std::array<double, 3> point1{};  // world: where range[0] is
+    std::array<double, 3> point2{};  // where range[1] is
+    std::array<double, 2> range{};   // line numbers, ms (or depth), grid coordinates; increasing
+    std::string title;               // "Inline", "Time (ms)", "X (m)"
+    bool shown = false;              // drawn: wanted, and not seen end on
 };
 
 struct ScenePick {
@@ -117,10 +129,13 @@ class Scene {
     /// The samples as image data over the map (no copy): axes (sample, crossline, inline), origin
     /// 0, spacing frame().dataSpacing(). The props place it with frame().dataToWorld().
     vtkImageData* imageData() const;
-    /// The default colour range: for a seismic work area the amplitudes' 99% clip, symmetric,
-    /// from the manifest's statistics; for a kriged one the shown array's finite minimum to
-    /// maximum (formation codes: from the lowest code - 0.5 to the highest + 0.5).
+    /// The default colour range: for a seismic work area symmetric about zero at the
+    /// kDefaultClipPercentile of |amplitude| (defaultAmplitudeRange); for a kriged one the shown
+    /// array's finite minimum to maximum (formation codes: lowest code - 0.5 to highest + 0.5).
     AmplitudeRange amplitudeRange() const;
+    /// The volume's amplitude histogram, for clips at any percentile: the work area's own, or
+    /// for one made before histograms were kept, worked out from its volume once (and cached).
+    const workarea::AmplitudeHistogram& amplitudeHistogram() const;
 
     // --- Arrays -------------------------------------------------------------------------------
     /// The arrays that can be shown: the volume's (manifest.volume.array: "amplitude",
@@ -280,17 +295,40 @@ class Scene {
     /// the horizontal, degrees.
     void setViewAngles(double azimuthDeg, double elevationDeg);
 
-    // --- Axes -------------------------------------------------------------------------------
-    /// Axes around the volume labelled in survey units: inline and crossline numbers, time in ms
-    /// (increasing downwards); kriged x, y and z (increasing upwards). Off by default.
+    // --- Annotations ------------------------------------------------------------------------
+    // All off by default (the window turns the north arrow and the colour bar on). Each is placed
+    // again before every frame, from the camera then: they follow the camera as it turns.
+    /// Three axes along the survey's edges, labelled in survey units: inline and crossline
+    /// numbers, time in ms (increasing downwards; depth in m or ft); kriged x, y and z
+    /// (increasing upwards). They lie along the survey's own edges (SurveyFrame::worldOf of its
+    /// corners), so they label a rotated survey truly; the edges are the outline's as the camera
+    /// sees the survey (horizontal axes on the top face, the vertical one on the left), and an
+    /// axis seen end on is hidden.
     void setAxesVisible(bool visible);
     bool axesVisible() const;
+    /// Each axis (InLine, CrossLine, TimeSlice order) as placed for the last frame.
+    std::array<AxisAnnotation, 3> axisAnnotations() const;
+    /// A compass in the lower left corner: map north (+Y) and the map plane as the camera sees
+    /// them. Drawn only where the world is the map (SurveyFrame::georeferenced: kriged grids and
+    /// surveys with coordinates); northArrowVisible says whether it is drawn.
+    void setNorthArrowVisible(bool visible);
+    bool northArrowVisible() const;
+    /// A colour bar (a vtkScalarBarActor) of the slices' colour map: the first shown of the
+    /// primary InLine, CrossLine and TimeSlice, else the first shown slice, else the volume's;
+    /// titled with the array shown, at the right edge. None for formation codes (categorical()):
+    /// the formations' legend names them there.
+    void setColorBarVisible(bool visible);
+    bool colorBarVisible() const;  // drawn now
+    /// The bar with what it shows now (its lookup table's range is the map's); null until first
+    /// wanted.
+    vtkScalarBarActor* colorBar() const;
 
     // --- Wells -------------------------------------------------------------------------------
     /// Draws these boreholes, replacing those drawn before: tubes down each hole coloured by
-    /// formation (grey where no interval is known), the name at the collar, in the kriged work
-    /// area's coordinates with the scene's vertical scale. Wells outside the grid are drawn too.
-    /// Seismic work areas are in line numbers, not map coordinates: throws std::logic_error.
+    /// formation (grey where no interval is known), the name at the collar, at their map X/Y
+    /// (SurveyFrame::worldOfMap: in a time survey at kTimeDepthVelocity) with the scene's vertical
+    /// scale. Wells outside the volume are drawn too. A survey without coordinates cannot place
+    /// them: throws std::logic_error.
     void setWells(std::vector<WellDisplay> wells);
     const std::vector<WellDisplay>& wells() const;
     void setWellsVisible(bool visible);

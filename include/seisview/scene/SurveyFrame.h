@@ -1,19 +1,25 @@
 #pragma once
-// Where a work area's samples sit in the scene.
-// - Seismic: InLine numbers along world X, CrossLine numbers along world Y, time (ms, or depth)
-//   along world Z increasing downwards (Z = -verticalScale * t). Index space (sample, crossline,
-//   inline), samples fastest.
+// Where a work area's samples sit in the scene. The world is the map: metres (or the survey's
+// map units) east and north of a local origin, so that the survey shows at its true bin sizes and
+// rotation and world coordinates stay small enough for the renderers' floats.
+// - Seismic with coordinates: world X/Y = map X/Y of the trace - mapOrigin (the first trace), on
+//   the survey's rigid bin grid (workarea::BinGrid), Z = -verticalScale * t increasing downwards
+//   (t in ms, or depth). Index space (sample, crossline, inline), samples fastest.
+// - Seismic without coordinates: the line numbers are the map (X = inline number, Y = crossline
+//   number, one unit a line).
 // - Kriged: the grid's own coordinates, world X = x, Y = y, Z = verticalScale * z (z is elevation:
 //   up). Index space (x, y, z), x fastest.
-// The prop's user matrix maps index space into the world (a permutation with the steps as scales),
+// The prop's user matrix maps index space into the world (a rotation with the steps as scales),
 // so the samples are never copied.
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "seisview/volume/Section.h"
 #include "seisview/workarea/Manifest.h"
+#include "seisview/workarea/SurveyMap.h"
 
 namespace seisview::scene {
 
@@ -29,15 +35,23 @@ struct SurveyFrame {
     workarea::LineAxis inlines;
     workarea::LineAxis crosslines;
     workarea::SampleAxis samples;
-    /// World Z units per ms (seismic, a vertical exaggeration) or per unit of z (kriged).
+    /// World Z units per ms or depth unit (seismic, a vertical exaggeration: world metres per ms,
+    /// 1 the true scale at 2000 m/s two-way) or per unit of z (kriged).
     double verticalScale = 1.0;
+    /// Seismic: the survey's bin grid on the map; nothing where its traces carry no coordinates
+    /// (the world is then the line numbers).
+    std::optional<workarea::BinGrid> bins;
+    /// The map point at world X = Y = 0: the first trace of a survey with coordinates, else 0.
+    workarea::MapPoint mapOrigin;
+    /// The two-way velocity that places depths (boreholes) in a time survey's world, m/s.
+    static constexpr double kTimeDepthVelocity = 2000.0;
     /// A kriged work area: `grid` (x, y, z) places it, the line and sample axes are unused.
     bool kriged = false;
     std::array<workarea::GridAxis, 3> grid{};
 
     static SurveyFrame fromManifest(const workarea::Manifest& manifest, double verticalScale = 1.0);
     /// A vertical scale that makes the vertical axis (time, or z) as long in the world as the
-    /// longer horizontal one.
+    /// longer horizontal one (in map units where the survey has coordinates).
     static double automaticVerticalScale(const workarea::Manifest& manifest);
 
     // Seismic only.
@@ -109,6 +123,23 @@ struct SurveyFrame {
     /// A direction in the world as one in index metric space, and back.
     std::array<double, 3> metricDirectionOf(const std::array<double, 3>& worldDirection) const;
     std::array<double, 3> worldDirectionOf(const std::array<double, 3>& metricDirection) const;
+    // --- The map ------------------------------------------------------------------------------
+    /// Whether the world is the map (a kriged grid, or a survey with coordinates).
+    bool georeferenced() const { return kriged || bins.has_value(); }
+    /// The map X/Y of a world point; nothing where the world is line numbers.
+    std::optional<workarea::MapPoint> mapOf(const std::array<double, 3>& world) const;
+    /// The world point of a map position and an elevation (metres, up; a borehole's z): kriged
+    /// grids take it as it is; a depth survey as depth below elevation 0 (in its depth unit); a
+    /// time survey in two-way time at kTimeDepthVelocity. Throws std::logic_error where the world
+    /// is line numbers.
+    std::array<double, 3> worldOfMap(double x, double y, double elevation) const;
+    /// The horizontal world directions (unit) of increasing inline and crossline index (kriged:
+    /// x and y), and whether they make a mirror image of the plan (inline x crossline pointing
+    /// down).
+    std::array<double, 3> inlineDirection() const;
+    std::array<double, 3> crosslineDirection() const;
+    bool mirrored() const;
+
     /// The index point of a map position given along the InLine and CrossLine axes (line numbers,
     /// or a kriged grid's x and y); its vertical coordinate 0.
     volume::IndexPoint mapIndexOf(double inlineValue, double crosslineValue) const;

@@ -4,7 +4,7 @@
 // positive), and the colour comes from a colour map (its stops) over the clip. Saved and loaded
 // as JSON:
 //   {"name": "...", "color_map": "seismic", "color_stops": [[0, 1, 0, 0], [0.5, 1, 1, 1], ...],
-//    "clip_percentile": 99, "opacity": [[-1, 0.6], [-0.3, 0], [0.3, 0], [1, 0.6]],
+//    "clip_percentile": 98, "opacity": [[-1, 0.6], [-0.3, 0], [0.3, 0], [1, 0.6]],
 //    "unit_distance_voxels": 1}
 // "color_stops" ([fraction, r, g, b], all 0..1) win over "color_map", which names the preset the
 // stops are ("custom" once edited); files without stops take the named map's.
@@ -22,7 +22,8 @@ namespace seisview::scene {
 struct TransferPreset {
     std::string name;
     ColorStops colorMap = colorStops(ColorMapName::Seismic);
-    double clipPercentile = 99.0;  // the amplitude range: defaultAmplitudeRange(stats, this)
+    /// The amplitude range: defaultAmplitudeRange(histogram, this), the slices' default too.
+    double clipPercentile = kDefaultClipPercentile;
     std::vector<std::pair<double, double>> opacity;  // (fraction of the clip, opacity 0..1)
     double unitDistanceVoxels = 1.0;  // scalar opacity unit distance, in smallest voxel spacings
 };

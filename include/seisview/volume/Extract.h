@@ -117,15 +117,18 @@ ExtractResult extractToSegy(const OpenWorkArea& source, const ExtractBox& box,
                             const ExtractProgress& progress = {});
 
 /// The box's volume (a kriged work area: its estimate) as one VTK XML ImageData file, in the
-/// work area's own volume format, placed as the work area places it (seismic: ms and line
-/// numbers; kriged: grid coordinates). Missing traces hold 0, as in the work area.
+/// work area's own volume format, placed as a work area of this format places its volume
+/// (workarea::volumePlacement): seismic on the map (its first trace at its CDP X/Y, time down;
+/// in line numbers without coordinates), kriged in grid coordinates, whatever the source's
+/// format. Missing traces hold 0, as in the work area.
 ExtractResult extractToVti(const OpenWorkArea& source, const ExtractBox& box,
                            const std::string& target, const ExtractOptions& options = {},
                            const ExtractProgress& progress = {});
 
 /// The box as a new work area of the same kind (a kriged one with every array), through the work
-/// area writer: axes, coordinates corners, trace mask and statistics of the part, the source's
-/// provenance kept and `extracted_from` naming the source work area and the box.
+/// area writer, in this seisview's format: axes, coordinates corners, placement (its origin the
+/// part's first trace), trace mask and statistics of the part, the source's provenance kept and
+/// `extracted_from` naming the source work area and the box.
 ExtractResult extractToWorkArea(const OpenWorkArea& source, const ExtractBox& box,
                                 const std::string& target, const ExtractOptions& options = {},
                                 const ExtractProgress& progress = {});

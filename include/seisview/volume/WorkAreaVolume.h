@@ -2,12 +2,17 @@
 // A work area opened for viewing: its manifest, its volume mapped read-only, its trace mask.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "seisview/volume/Volume.h"
 #include "seisview/workarea/Manifest.h"
+
+namespace seisview::workarea {
+class AmplitudeHistogram;
+}
 
 namespace seisview::volume {
 
@@ -23,6 +28,9 @@ struct OpenWorkArea {
     /// A kriged work area's further arrays (variance, ...) by name, in the manifest's order, each
     /// with the volume's dims.
     std::vector<std::pair<std::string, Volume>> arrays;
+    /// The volume's amplitude histogram once amplitudeHistogram() (WorkAreaHistogram.h) has
+    /// read or worked it out: kept, and shared by the copies made after.
+    std::shared_ptr<const workarea::AmplitudeHistogram> histogram;
 };
 
 /// The folder of a work area that holds caches of derived representations (see DerivedCache).

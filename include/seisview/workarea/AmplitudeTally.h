@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "seisview/workarea/AmplitudeHistogram.h"
 #include "seisview/workarea/Manifest.h"
 
 namespace seisview::workarea {
@@ -26,6 +27,8 @@ class AmplitudeTally {
     Statistics statistics() const;
     /// The value below which `percent` of the finite samples lie (0 with no samples).
     double percentile(double percent) const;
+    /// The non-empty bins, kept with the work area (AmplitudeHistogram.h).
+    AmplitudeHistogram histogram() const;
 
   private:
     float min_;

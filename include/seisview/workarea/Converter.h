@@ -21,6 +21,9 @@ struct ConvertOptions {
     std::string formatOption = "auto";
     bool overwrite = false;  // replace an existing work area
     unsigned threads = 0;    // 0: one per core
+    /// The vertical axis: "ms" (time), or "m" or "ft" for a depth-domain survey, whose sample
+    /// interval SEG-Y gives in thousandths of the unit (and its first sample's delay in the unit).
+    std::string verticalUnit = "ms";
 };
 
 struct ConvertProgress {

@@ -8,9 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "seisview/workarea/VolumePlacement.h"
+
 namespace seisview::workarea {
 
-constexpr int kManifestFormatVersion = 1;
+/// What this seisview writes. Version 2 places the volume on the map (VolumePlacement); version
+/// 1's .vti headers were in ms and line numbers. Both are read; a newer one is refused.
+constexpr int kManifestFormatVersion = 2;
+constexpr int kOldestManifestFormatVersion = 1;
 constexpr const char* kManifestName = "workarea.json";
 constexpr const char* kVolumeName = "volume.vti";
 constexpr const char* kTraceMaskName = "trace-mask.u8";
@@ -70,6 +75,7 @@ struct Coordinates {
     double inlineSpacing = 0.0;     // distance between neighbouring inlines
     double crosslineSpacing = 0.0;  // distance between neighbouring crosslines
     double fitResidual = 0.0;       // RMS distance of the traces from the fitted grid
+    std::string unit;  // of CDP X/Y: "m" or "ft" as the SEG-Y's byte 3255 says, "" unknown
 };
 
 struct Statistics {
@@ -82,6 +88,9 @@ struct Statistics {
     std::uint64_t nonFinite = 0;   // NaN and infinities, left out of the statistics
     std::uint64_t overflowed = 0;  // values beyond float's range, stored as +-FLT_MAX
     std::uint64_t samples = 0;     // finite samples counted (missing traces excluded)
+    /// The amplitude histogram's file (AmplitudeHistogram.h), relative to the work area; empty
+    /// in work areas made before histograms were kept.
+    std::string histogramPath;
 };
 
 /// What a work area holds: a survey converted from SEG-Y, or a grid interpolated from boreholes.
@@ -136,6 +145,10 @@ struct Manifest {
     /// A work area taken out of another (`seis export`): what it was taken from (the work area,
     /// the ranges), a JSON object in text written as it is; empty for one made from its source.
     std::string extractionJson;
+    /// Where the volume file's header places the volume, as a format-2 manifest records it;
+    /// nothing for version 1 (headerPlacement gives its header's). Writers leave it empty or set
+    /// it to volumePlacement(): toJson writes volumePlacement() where it is empty.
+    std::optional<VolumePlacement> placement;
 
     /// The volume's node counts, fastest first: (samples, crosslines, inlines) for a seismic
     /// work area, (x, y, z) for a kriged one.
@@ -153,6 +166,8 @@ struct Manifest {
 };
 
 std::string toJson(const Manifest& manifest);
+/// A placement as the manifest's "placement" object (one line of JSON).
+std::string placementJson(const VolumePlacement& placement);
 /// Parses a manifest; throws WorkAreaError naming `origin` on malformed content.
 Manifest manifestFromJson(const std::string& text, const std::string& origin);
 

@@ -15,6 +15,38 @@ struct MapPoint {
     double y = 0.0;
 };
 
+/// The survey's bin grid as a rigid frame on the map, the placement VTK wants (an orthonormal
+/// direction matrix, true spacings): the first trace's position, the unit directions of increasing
+/// inline and crossline index, and the bin sizes. The crossline direction is the fit's; the inline
+/// direction is perpendicular to it, on the side the fit's inline step points to. It departs from
+/// the affine map only by the fit's shear (none for a regular survey).
+struct BinGrid {
+    MapPoint origin;              // the first trace (index 0, 0)
+    MapPoint inlineDirection;     // unit
+    MapPoint crosslineDirection;  // unit
+    double inlineSpacing = 1.0;   // map distance between neighbouring inlines
+    double crosslineSpacing = 1.0;
+    /// Whether (inline, crossline, up) is a left-handed frame: the map is then a mirror image of
+    /// the line numbers' plan (as when crosslines increase clockwise from the inlines).
+    bool mirrored() const {
+        return inlineDirection.x * crosslineDirection.y - inlineDirection.y * crosslineDirection.x <
+               0.0;
+    }
+    MapPoint at(double inlineIndex, double crosslineIndex) const {
+        return {origin.x + inlineIndex * inlineSpacing * inlineDirection.x +
+                    crosslineIndex * crosslineSpacing * crosslineDirection.x,
+                origin.y + inlineIndex * inlineSpacing * inlineDirection.y +
+                    crosslineIndex * crosslineSpacing * crosslineDirection.y};
+    }
+    /// (inline, crossline) indices of a map point.
+    std::array<double, 2> indexAt(const MapPoint& point) const {
+        const double dx = point.x - origin.x;
+        const double dy = point.y - origin.y;
+        return {(dx * inlineDirection.x + dy * inlineDirection.y) / inlineSpacing,
+                (dx * crosslineDirection.x + dy * crosslineDirection.y) / crosslineSpacing};
+    }
+};
+
 class SurveyMap {
   public:
     /// The map of a seismic manifest; nothing where its traces carry no coordinates, or for a
@@ -28,6 +60,9 @@ class SurveyMap {
     /// The map position of a trace position given by indices (0 = an axis's first line in file
     /// order; fractions lie between traces).
     MapPoint at(double inlineIndex, double crosslineIndex) const;
+    /// The rigid bin grid closest to this map; nothing for a single trace or degenerate corners.
+    std::optional<BinGrid> binGrid() const;
+
     /// How far the map moves from one inline index to the next, and from one crossline to the next.
     const MapPoint& inlineStep() const { return inlineStep_; }
     const MapPoint& crosslineStep() const { return crosslineStep_; }

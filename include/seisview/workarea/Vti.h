@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "seisview/workarea/VolumePlacement.h"
+
 namespace seisview::workarea {
 
 constexpr std::uint64_t kVolumeAlignment = 64;
@@ -19,8 +21,15 @@ struct VtiLayout {
     std::uint64_t fileSize() const { return dataOffset + dataBytes + trailer.size(); }
 };
 
-/// `dims` fastest first; `origin` and `spacing` place the points (survey units: ms and line
-/// numbers). `array` names the point data array.
+/// `dims` fastest first, `placement` places the points (Origin, Spacing and Direction, as VTK 9.1
+/// writes them), `array` names the point data array: the work area format 2 header. Its size,
+/// and so the data offset, depends on `dims` and `array` only, whatever the placement's numbers,
+/// so that a writer can put the placement in once it knows it (after reading every trace).
+VtiLayout vtiLayout(const std::array<std::int64_t, 3>& dims, const VolumePlacement& placement,
+                    const std::string& array);
+
+/// Format 1's header: `origin` and `spacing` alone (ms and line numbers for a seismic work area),
+/// no Direction (VTK takes the identity). For reading and making version 1 work areas in tests.
 VtiLayout vtiLayout(const std::array<std::int64_t, 3>& dims, const std::array<double, 3>& origin,
                     const std::array<double, 3>& spacing, const std::string& array);
 

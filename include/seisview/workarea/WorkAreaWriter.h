@@ -31,6 +31,9 @@ class WorkAreaWriter {
         /// Waits until every sample written is on disk. commit() does it too; calling it first
         /// lets a caller keep that wait (seconds for a large volume) where it can still cancel.
         void flush();
+        /// Replaces the header with `layout`'s, which must have the same data offset, samples
+        /// and trailer: the placement, known once the samples are read. Throws WorkAreaError.
+        void replaceHeader(const VtiLayout& layout);
         const VtiLayout& layout() const { return layout_; }
         const std::string& path() const { return path_; }
 
