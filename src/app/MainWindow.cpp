@@ -85,8 +85,12 @@ bool insideSurvey(const scene::SurveyFrame& frame, const scene::WellDisplay& wel
 // the user set the exaggeration (`verticalScale` > 0).
 scene::Scene::Options sceneOptions(const workarea::Manifest& m, double verticalScale) {
     scene::Scene::Options options;
-    options.verticalScale =
-        verticalScale > 0.0 ? verticalScale : 0.6 * scene::SurveyFrame::automaticVerticalScale(m);
+    const double automatic = scene::SurveyFrame::automaticVerticalScale(m);
+    // Kept within a thousand times either way of the automatic scale: far beyond, the volume is a
+    // sheet or a needle and rays would take millions of steps.
+    options.verticalScale = verticalScale > 0.0
+                                ? std::clamp(verticalScale, 1e-3 * automatic, 1e3 * automatic)
+                                : 0.6 * automatic;
     return options;
 }
 

@@ -12,6 +12,7 @@
 #include <vtkPolyData.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkTransform.h>
 #include <QMouseEvent>
 
 #include <algorithm>
@@ -42,18 +43,39 @@ struct SceneView3D::Handles {
     vtkNew<vtkImplicitPlaneWidget2> clipWidget;
     vtkNew<vtkImplicitPlaneRepresentation> clipRepresentation;
 
-    // The volume's world bounds (what a handle is placed over).
+    // The volume's world bounds (what a handle is placed over): all eight corners, as a rotated
+    // survey's box is not along the world's axes.
     static std::array<double, 6> boundsOf(const scene::Scene& scene,
                                           const std::optional<scene::IndexBox>& box) {
         const volume::Dims& d = scene.workArea().volume.dims();
         const scene::IndexBox whole{{0, d.samples - 1}, {0, d.crosslines - 1}, {0, d.inlines - 1}};
         const scene::IndexBox b = box.value_or(whole);
-        const auto p = scene.frame().worldOf(double(b.samples[0]), double(b.crosslines[0]),
-                                             double(b.inlines[0]));
-        const auto q = scene.frame().worldOf(double(b.samples[1]), double(b.crosslines[1]),
-                                             double(b.inlines[1]));
-        return {std::min(p[0], q[0]), std::max(p[0], q[0]), std::min(p[1], q[1]),
-                std::max(p[1], q[1]), std::min(p[2], q[2]), std::max(p[2], q[2])};
+        std::array<double, 6> bounds{};
+        for (int corner = 0; corner < 8; ++corner) {
+            const auto w = scene.frame().worldOf(double(b.samples[corner & 1]),
+                                                 double(b.crosslines[(corner >> 1) & 1]),
+                                                 double(b.inlines[(corner >> 2) & 1]));
+            for (std::size_t a = 0; a < 3; ++a) {
+                bounds[2 * a] = corner == 0 ? w[a] : std::min(bounds[2 * a], w[a]);
+                bounds[2 * a + 1] = corner == 0 ? w[a] : std::max(bounds[2 * a + 1], w[a]);
+            }
+        }
+        return bounds;
+    }
+    // The box handle is placed in the image data's frame (index x spacing) and turned into the
+    // world by the props' own matrix, so that it stays along the survey's lines however the
+    // survey lies on the map; its faces then move along single index axes.
+    static void placeBox(vtkBoxRepresentation* r, const scene::Scene& scene,
+                         const scene::IndexBox& b) {
+        const std::array<double, 3> h = scene.frame().dataSpacing();
+        double bounds[6] = {double(b.samples[0]) * h[0],    double(b.samples[1]) * h[0],
+                            double(b.crosslines[0]) * h[1], double(b.crosslines[1]) * h[1],
+                            double(b.inlines[0]) * h[2],    double(b.inlines[1]) * h[2]};
+        r->SetPlaceFactor(1.0);
+        r->PlaceWidget(bounds);
+        vtkNew<vtkTransform> toWorld;
+        toWorld->SetMatrix(scene.frame().dataToWorld().data());
+        r->SetTransform(toWorld);
     }
     static void placePlane(vtkImplicitPlaneRepresentation* r, std::array<double, 6> bounds,
                            const std::array<double, 3>& origin,
@@ -83,7 +105,7 @@ SceneView3D::SceneView3D(QWidget* parent)
     Handles& h = *handles_;
     h.planeWidget->SetRepresentation(h.planeRepresentation);
     h.boxWidget->SetRepresentation(h.boxRepresentation);
-    h.boxWidget->RotationEnabledOff();  // the box stays along the survey's axes
+    h.boxWidget->RotationEnabledOff();  // the box stays along the survey's lines (placeBox)
     h.clipWidget->SetRepresentation(h.clipRepresentation);
     h.clipRepresentation->DrawPlaneOff();  // the cut itself shows where it is
     for (vtkAbstractWidget* w : {static_cast<vtkAbstractWidget*>(h.planeWidget),
@@ -127,14 +149,18 @@ void SceneView3D::setClipBoxHandle(bool on) {
         renderNow();
         return;
     }
-    std::array<double, 6> bounds = Handles::boundsOf(*scene_, scene_->volumeBox());
-    h.boxRepresentation->SetPlaceFactor(1.0);
-    h.boxRepresentation->PlaceWidget(bounds.data());
+    const volume::Dims& d = scene_->workArea().volume.dims();
+    Handles::placeBox(h.boxRepresentation, *scene_,
+                      scene_->volumeBox().value_or(scene::IndexBox{
+                          {0, d.samples - 1}, {0, d.crosslines - 1}, {0, d.inlines - 1}}));
     h.boxWidget->On();
     renderNow();
 }
 bool SceneView3D::clipBoxHandle() const {
     return handles_->boxWidget->GetEnabled() != 0;
+}
+vtkBoxWidget2* SceneView3D::clipBoxWidget() const {
+    return handles_->boxWidget;
 }
 
 void SceneView3D::setClipPlaneHandle(bool on) {
@@ -152,9 +178,11 @@ void SceneView3D::setClipPlaneHandle(bool on) {
     const std::array<double, 3> centre{0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
                                        0.5 * (bounds[4] + bounds[5])};
     // Keeps the first inlines' half to begin with.
-    const scene::ClipPlane plane = scene_->clipPlanes().empty()
-                                       ? scene::ClipPlane{centre, {-1.0, 0.0, 0.0}}
-                                       : scene_->clipPlanes().front();
+    const std::array<double, 3> towardsFirst = scene_->frame().inlineDirection();
+    const scene::ClipPlane plane =
+        scene_->clipPlanes().empty()
+            ? scene::ClipPlane{centre, {-towardsFirst[0], -towardsFirst[1], -towardsFirst[2]}}
+            : scene_->clipPlanes().front();
     Handles::placePlane(h.clipRepresentation, bounds, plane.point, plane.normal);
     scene_->setClipPlanes({plane});
     h.clipWidget->On();
@@ -198,14 +226,22 @@ void SceneView3D::onHandleMoved(vtkObject* caller, unsigned long, void*) {
     } else if (caller == h.boxWidget.GetPointer()) {
         vtkNew<vtkPolyData> hexahedron;
         h.boxRepresentation->GetPolyData(hexahedron);
-        double b[6];
-        hexahedron->GetBounds(b);
-        // The world box to whole samples and lines, fastest index axis first.
-        const auto lo = scene_->frame().indexOf({b[0], b[2], b[4]});
-        const auto hi = scene_->frame().indexOf({b[1], b[3], b[5]});
+        // The box's corners (its first eight points) to whole samples and lines, fastest index
+        // axis first.
+        std::array<double, 3> lo{};
+        std::array<double, 3> hi{};
+        for (vtkIdType k = 0; k < 8; ++k) {
+            double w[3];
+            hexahedron->GetPoint(k, w);
+            const auto index = scene_->frame().indexOf({w[0], w[1], w[2]});
+            for (std::size_t a = 0; a < 3; ++a) {
+                lo[a] = k == 0 ? index[a] : std::min(lo[a], index[a]);
+                hi[a] = k == 0 ? index[a] : std::max(hi[a], index[a]);
+            }
+        }
         std::array<std::array<std::int64_t, 2>, 3> range{};
         for (std::size_t a = 0; a < 3; ++a) {
-            range[a] = {std::llround(std::min(lo[a], hi[a])), std::llround(std::max(lo[a], hi[a]))};
+            range[a] = {std::llround(lo[a]), std::llround(hi[a])};
         }
         scene_->setVolumeBox(scene::IndexBox{range[0], range[1], range[2]});
         emit clipChanged();

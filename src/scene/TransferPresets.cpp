@@ -122,9 +122,10 @@ TransferPreset transferPresetFromJson(const std::string& text, const std::string
         p.colorMap = colorStops(*map);
     }
     if (j.contains("clip_percentile")) {
-        if (!j["clip_percentile"].is_number() || !(j["clip_percentile"].get<double>() > 50.0) ||
+        // The editor's range: a percentile of |amplitude| from the median up.
+        if (!j["clip_percentile"].is_number() || !(j["clip_percentile"].get<double>() >= 50.0) ||
             !(j["clip_percentile"].get<double>() <= 100.0)) {
-            throw fail("clip_percentile", "must be a number in (50, 100]");
+            throw fail("clip_percentile", "must be a number in [50, 100]");
         }
         p.clipPercentile = j["clip_percentile"].get<double>();
     }

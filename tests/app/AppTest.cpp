@@ -5,14 +5,19 @@
 // from the window.
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkCommand.h>
 #include <vtkImageProperty.h>
 #include <vtkImageSlice.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPolyData.h>
 #include <vtkProp3D.h>
 #include <vtkRenderer.h>
 #include <vtkScalarsToColors.h>
+#include <vtkTransform.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <QAction>
@@ -2176,6 +2181,42 @@ void AppTest::clipFromTheMenus() {
     tools->clipBoxAction()->trigger();
     QVERIFY(view->clipBoxHandle());
     scene->setVolumeBox(scene::IndexBox{{10, 40}, {4, 15}, {5, 18}});
+    {
+        // On the rotated survey the handle lies along the survey's lines: its corners are the
+        // box's, and moved two inlines along their direction (as a drag of its face moves it) it
+        // changes the inlines alone.
+        view->setClipBoxHandle(true);
+        auto* representation =
+            vtkBoxRepresentation::SafeDownCast(view->clipBoxWidget()->GetRepresentation());
+        QVERIFY(representation != nullptr);
+        const scene::SurveyFrame& frame = scene->frame();
+        vtkNew<vtkPolyData> box;
+        representation->GetPolyData(box);
+        const auto onEither = [](double v, double a, double b) {
+            return std::abs(v - a) < 1e-6 || std::abs(v - b) < 1e-6;
+        };
+        for (vtkIdType k = 0; k < 8; ++k) {
+            double w[3];
+            box->GetPoint(k, w);
+            const auto index = frame.indexOf({w[0], w[1], w[2]});
+            QVERIFY(onEither(index[0], 10, 40) && onEither(index[1], 4, 15) &&
+                    onEither(index[2], 5, 18));
+        }
+        vtkNew<vtkTransform> moved;
+        representation->GetTransform(moved);
+        moved->PostMultiply();
+        const auto along = frame.inlineDirection();
+        const double bins = 2.0 * frame.dataSpacing()[2];
+        moved->Translate(bins * along[0], bins * along[1], bins * along[2]);
+        representation->SetTransform(moved);
+        view->clipBoxWidget()->InvokeEvent(vtkCommand::InteractionEvent);
+        QVERIFY(scene->volumeBox().has_value());
+        const scene::IndexBox shifted = *scene->volumeBox();
+        QCOMPARE(shifted.inlines, (std::array<std::int64_t, 2>{7, 20}));
+        QCOMPARE(shifted.crosslines, (std::array<std::int64_t, 2>{4, 15}));
+        QCOMPARE(shifted.samples, (std::array<std::int64_t, 2>{10, 40}));
+        scene->setVolumeBox(scene::IndexBox{{10, 40}, {4, 15}, {5, 18}});
+    }
     tools->invertBoxAction()->trigger();
     QVERIFY(scene->volumeBoxInverted());
     tools->clipPlaneAction()->trigger();

@@ -182,6 +182,10 @@ TEST(TransferPresets, MalformedJsonIsRefusedWithTheKey) {
     expectRefused(R"({"opacity": [[0, 0.5], [1]]})", "opacity[1]");
     expectRefused(R"({"opacity": [[0, 0.5]], "color_map": "jet"})", "color_map");
     expectRefused(R"({"opacity": [[0, 0.5]], "clip_percentile": 20})", "clip_percentile");
+    // 50, the editor's lowest clip, is kept: a session saved there comes back.
+    EXPECT_EQ(transferPresetFromJson(R"({"opacity": [[0, 0.5]], "clip_percentile": 50})", "test")
+                  .clipPercentile,
+              50.0);
     expectRefused(R"({"opacity": [[0, 0.5]], "color_stops": 3})", "color_stops");
     expectRefused(R"({"opacity": [[0, 0.5]], "color_stops": [[0, 1, 1, 1], [1, 0, 0]]})",
                   "color_stops[1]");

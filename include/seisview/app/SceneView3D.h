@@ -14,6 +14,7 @@
 #include "seisview/scene/Scene.h"
 
 class vtkObject;
+class vtkBoxWidget2;
 
 namespace seisview::app {
 
@@ -51,6 +52,8 @@ class SceneView3D : public QVTKOpenGLNativeWidget {
     /// sets the scene's volume box, in whole samples and lines.
     void setClipBoxHandle(bool on);
     bool clipBoxHandle() const;
+    /// The clip box's handle, for tests that move it as a drag would.
+    vtkBoxWidget2* clipBoxWidget() const;
     /// A plane handle that clips the volume (the scene's one clip plane); off removes the clip
     /// plane.
     void setClipPlaneHandle(bool on);
