@@ -57,7 +57,9 @@
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QSemaphore>
 #include <QTemporaryDir>
+#include <QThreadPool>
 #include <QTest>
 #include <QTimer>
 #include <QToolButton>
@@ -1244,24 +1246,17 @@ void AppTest::bigVolumeIsPreparedOffTheGuiThread() {
     auto* cancel = window.findChild<QToolButton*>("cancelVolumePreparation");
     QVERIFY(progress != nullptr && cancel != nullptr);
 
-    // Opened with the volume on: the window is back in its event loop (a timer fires) while
-    // the volume is being prepared, and the volume is drawn once it is ready.
+    // Opened with the volume on: the volume is prepared in the background and drawn once it is
+    // ready (whether the window answers meanwhile is checked below, where it cannot race).
     window.openPath(big);
     QVERIFY(opened.wait(kWait));
     scene::Scene* scene = window.scene();
     QVERIFY(scene != nullptr);
-    QVERIFY(window.preparingVolume());
-    QVERIFY(!scene->volumeVisible());
-    QVERIFY(progress->isVisible() && cancel->isVisible());
-    bool timerFired = false;
-    bool preparingWhenFired = false;
-    QTimer::singleShot(0, &window, [&] {
-        timerFired = true;
-        preparingWhenFired = window.preparingVolume() && !scene->volumeVisible();
-    });
-    QVERIFY(shown.wait(kWait));
-    QVERIFY(timerFired);
-    QVERIFY2(preparingWhenFired, "the event loop ran only after the preparation");
+    if (window.preparingVolume()) {  // it may have finished already on a fast machine
+        QVERIFY(!scene->volumeVisible());
+        QVERIFY(progress->isVisible() && cancel->isVisible());
+    }
+    QTRY_COMPARE_WITH_TIMEOUT(shown.size(), 1, kWait);
     QVERIFY(scene->volumeVisible());
     QVERIFY(!window.preparingVolume());
     QVERIFY(!progress->isVisible());
@@ -1301,9 +1296,35 @@ void AppTest::bigVolumeIsPreparedOffTheGuiThread() {
     window.slicesPanel()->positionSlider(*inlineSlice)->setValue(7);
     QCOMPARE(scene->sliceIndex(*inlineSlice), std::int64_t{7});
     QVERIFY(scene->volumePreparation());  // nothing was kept half made
-    // Switched on again, it is prepared again and shown.
+    // Switched on again while every worker thread is busy elsewhere, so that the preparation
+    // cannot finish before the test lets it: the window answers (a timer fires, a slice moves)
+    // while the volume waits, and the volume is drawn once the preparation has run.
+    QThreadPool* pool = QThreadPool::globalInstance();
+    QSemaphore started;
+    QSemaphore release;
+    const int workers = pool->maxThreadCount();
+    for (int i = 0; i < workers; ++i) {
+        pool->start([&started, &release] {
+            started.release();
+            release.acquire();
+        });
+    }
+    auto releaseWorkers = qScopeGuard([&release, workers] { release.release(workers); });
+    QVERIFY(started.tryAcquire(workers, kWait));
     window.slicesPanel()->volumeCheck()->setChecked(true);
     QVERIFY(window.preparingVolume());
+    QVERIFY(!scene->volumeVisible());
+    QVERIFY(progress->isVisible());
+    bool timerFired = false;
+    QTimer::singleShot(0, &window, [&timerFired] { timerFired = true; });
+    QTRY_VERIFY_WITH_TIMEOUT(timerFired, kWait);
+    window.slicesPanel()->positionSlider(*inlineSlice)->setValue(9);
+    QCOMPARE(scene->sliceIndex(*inlineSlice), std::int64_t{9});
+    QVERIFY(window.preparingVolume());
+    QVERIFY(!scene->volumeVisible());
+    QCOMPARE(shown.size(), 1);
+    releaseWorkers.dismiss();
+    release.release(workers);
     QVERIFY(shown.wait(kWait));
     QVERIFY(scene->volumeVisible());
     workarea::deleteWorkArea(big.toStdString());
