@@ -46,6 +46,7 @@
 #include <QSaveFile>
 #include <QScopeGuard>
 #include <QScreen>
+#include <QSemaphore>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -57,10 +58,9 @@
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTableWidget>
-#include <QSemaphore>
 #include <QTemporaryDir>
-#include <QThreadPool>
 #include <QTest>
+#include <QThreadPool>
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeView>
