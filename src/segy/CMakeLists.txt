@@ -1,6 +1,7 @@
 # segy: memory-mapped SEG-Y reading, geometry, writing. Standard library only.
 add_library(seisview_segy
   Error.cpp
+  EscapedText.cpp
   Geometry.cpp
   HeaderFields.cpp
   MappedFile.cpp

@@ -1,5 +1,7 @@
 #include "seisview/segy/Error.h"
 
+#include "seisview/segy/EscapedText.h"
+
 namespace seisview::segy {
 namespace {
 
@@ -12,7 +14,7 @@ std::string describe(const std::string& path, const std::string& message,
     if (byteOffset) {
         text += (trace ? ", byte " : ": byte ") + std::to_string(*byteOffset);
     }
-    return text + ": " + message;
+    return escapedText(text + ": " + message);  // a header's bytes may be quoted
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "seisview/workarea/WorkAreaCheck.h"
 #include "seisview/workarea/WorkAreaError.h"
 
 namespace seisview::volume {
@@ -33,20 +34,14 @@ Volume mapVti(const std::string& path, std::uint64_t offset, const Dims& dims) {
 }  // namespace
 
 OpenWorkArea openWorkArea(const std::string& folder) {
+    // A damaged work area is refused with every problem named, before anything is mapped.
+    workarea::WorkAreaHealth health = workarea::checkWorkArea(folder);
+    workarea::requireHealthy(folder, health);
     OpenWorkArea area;
     area.path = folder;
-    area.manifest = workarea::readManifest(folder);
+    area.manifest = std::move(*health.manifest);
     const workarea::Manifest& m = area.manifest;
     const bool kriged = m.kind == workarea::WorkAreaKind::Kriged;
-    const std::array<std::string, 3> axes =
-        kriged ? std::array<std::string, 3>{"x", "y", "z"}
-               : std::array<std::string, 3>{"sample", "crossline", "inline"};
-    if (m.volume.dtype != "float32" || m.volume.byteOrder != "little" || m.volume.axes != axes) {
-        throw workarea::WorkAreaError(
-            folder, "the volume's layout (" + m.volume.dtype + ", " + m.volume.byteOrder +
-                        ", axes " + m.volume.axes[0] + ", " + m.volume.axes[1] + ", " +
-                        m.volume.axes[2] + ") is not one this seisview reads");
-    }
     const std::filesystem::path base(folder);
     const std::string volumePath = (base / m.volume.path).string();
     const auto d = m.dims();

@@ -10,6 +10,7 @@ add_library(seisview_workarea
   VolumePlacement.cpp
   Vti.cpp
   WorkArea.cpp
+  WorkAreaCheck.cpp
   Workers.cpp
   WorkAreaWriter.cpp)
 add_library(seisview::workarea ALIAS seisview_workarea)

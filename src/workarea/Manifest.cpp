@@ -415,6 +415,15 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
                                             std::to_string(dims[1]) + " x " +
                                             std::to_string(dims[2]) + ") do not describe a volume");
         }
+        if (v.contains("shape") && v.at("shape").get<std::array<std::int64_t, 3>>() != dims) {
+            const auto shape = v.at("shape").get<std::array<std::int64_t, 3>>();
+            throw WorkAreaError(
+                origin, "the manifest's volume shape (" + std::to_string(shape[0]) + " x " +
+                            std::to_string(shape[1]) + " x " + std::to_string(shape[2]) +
+                            ") is not its " + (m.kind == WorkAreaKind::Kriged ? "grid" : "axes") +
+                            "' " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                            " x " + std::to_string(dims[2]));
+        }
         return m;
     } catch (const WorkAreaError&) {
         throw;

@@ -202,8 +202,9 @@ TEST(WorkAreaVolume, ATruncatedArrayIsRefusedNamingItsFile) {
         try {
             openWorkArea(folder);
             ADD_FAILURE() << "opened with a truncated variance";
-        } catch (const std::exception& e) {  // VolumeError or WorkAreaError, naming the file
-            EXPECT_NE(std::string(e.what()).find(variance.string()), std::string::npos) << e.what();
+        } catch (const workarea::WorkAreaError& e) {  // naming the work area and the file
+            EXPECT_EQ(std::string(e.what()).rfind(folder + ": damaged: variance.vti: is ", 0), 0)
+                << e.what();
         }
     }
     // Whole again, but its VTK byte count says fewer samples than the manifest.
@@ -215,7 +216,9 @@ TEST(WorkAreaVolume, ATruncatedArrayIsRefusedNamingItsFile) {
         openWorkArea(folder);
         ADD_FAILURE() << "opened with a variance whose byte count disagrees";
     } catch (const workarea::WorkAreaError& e) {
-        EXPECT_NE(std::string(e.what()).find(variance.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("variance.vti: its appended data says"),
+                  std::string::npos)
+            << e.what();
     }
     test::writeFile(variance, whole);
     EXPECT_NO_THROW(openWorkArea(folder));

@@ -246,7 +246,19 @@ TEST(Manifest, MalformedKrigedManifestsAreRefusedNamingTheFile) {
             EXPECT_NE(std::string(e.what()).find(origin), std::string::npos) << e.what();
         }
     }
-    EXPECT_EQ(manifestFromJson(krigedWith("\"count\": 20", "\"count\": 1"), origin).dims()[0], 1);
+    // One node along x, the volume's shape saying the same: read. The shape saying otherwise
+    // (a manifest edited by hand, half of it) is refused.
+    auto one = nlohmann::json::parse(krigedWith("\"count\": 20", "\"count\": 1"));
+    EXPECT_THROW(manifestFromJson(one.dump(), origin), WorkAreaError);
+    one["volume"]["shape"][0] = 1;
+    EXPECT_EQ(manifestFromJson(one.dump(), origin).dims()[0], 1);
+    one["volume"]["shape"][2] = 11;
+    try {
+        manifestFromJson(one.dump(), origin);
+        ADD_FAILURE() << "parsed with a shape of 1 x 30 x 11";
+    } catch (const WorkAreaError& e) {
+        EXPECT_NE(std::string(e.what()).find("shape (1 x 30 x 11)"), std::string::npos) << e.what();
+    }
 }
 
 TEST(Manifest, MissingWorkAreaIsAClearError) {
