@@ -166,6 +166,7 @@ struct MainWindow::Private {
     QFutureWatcher<PreparationOutcome> prepareWatcher;
     std::atomic<bool> prepareCancel{false};
     bool prepareAbandoned = false;  // its outcome no longer matters (another work area)
+    bool closingCutShort = false;   // a volume found cut short; closed once the frame ends
     QProgressBar* prepareBar = nullptr;
     QToolButton* prepareCancelButton = nullptr;
     // Wells: the store's panel in a dock, the selected well's column beside the 2-D view.
@@ -367,6 +368,7 @@ void MainWindow::setupViews() {
         d_->frameLabel->setText(tr("%1 frame %2 ms")
                                     .arg(coarse ? tr("interactive") : tr("still"))
                                     .arg(seconds * 1000.0, 0, 'f', 1));
+        closeIfCutShort();
     });
     d_->sections = new SectionTools(this, d_->view3d, d_->view2d);
     connect(d_->sections, &SectionTools::sceneChanged, this, render3d);
@@ -980,6 +982,27 @@ WorkAreaPanel* MainWindow::workAreaPanel() const {
 
 HeadersPanel* MainWindow::headersPanel() const {
     return d_->ui.headersPanel;
+}
+
+void MainWindow::closeIfCutShort() {
+    if (d_->area == nullptr || d_->closingCutShort) {
+        return;
+    }
+    try {
+        volume::throwIfDamaged(*d_->area);
+    } catch (const std::exception& e) {
+        // Pages of a file cut short read as zeros: the views would show made-up data. Closed
+        // once the frame that found it has ended (this runs inside VTK's render).
+        d_->closingCutShort = true;
+        const QString message = messageOf(e);
+        QTimer::singleShot(0, this, [this, message] {
+            d_->closingCutShort = false;
+            showWorkArea(nullptr);
+            setWindowTitle(tr("seisview"));
+            statusBar()->showMessage(tr("The work area was closed: %1").arg(message));
+            showError(this, tr("Work area cut short"), message);
+        });
+    }
 }
 
 void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) {

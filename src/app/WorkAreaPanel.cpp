@@ -1,5 +1,6 @@
 #include "seisview/app/WorkAreaPanel.h"
 
+#include <QColor>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -15,6 +16,7 @@
 #include "seisview/app/ErrorMessage.h"
 #include "seisview/app/WorkAreaText.h"
 #include "seisview/workarea/WorkArea.h"
+#include "seisview/workarea/WorkAreaCheck.h"
 
 namespace seisview::app {
 
@@ -103,20 +105,38 @@ void WorkAreaPanel::refresh() {
         return;
     }
     try {
-        for (const workarea::WorkAreaEntry& entry :
-             workarea::listWorkAreas(folder_.toStdString())) {
-            const workarea::Manifest& m = entry.manifest;
-            const QString path = QString::fromStdString(entry.path);
+        for (const std::string& folder : workarea::workAreaFolders(folder_.toStdString())) {
+            const workarea::WorkAreaHealth health = workarea::checkWorkArea(folder);
+            const QString path = QString::fromStdString(folder);
             auto* item = new QTreeWidgetItem(list_);
             item->setText(0, QFileInfo(path).fileName());
-            const bool kriged = m.kind == workarea::WorkAreaKind::Kriged;
-            item->setText(1, workAreaSize(m) + (kriged ? tr(" grid") : QString()));
-            item->setData(0, Qt::UserRole + 1, describeWorkArea(m));
-            item->setText(
-                2, QString::number(static_cast<double>(workarea::workAreaBytes(entry.path)) / 1e6,
-                                   'f', 1));
             item->setToolTip(0, path);
             item->setData(0, Qt::UserRole, path);
+            item->setText(
+                2, QString::number(static_cast<double>(workarea::workAreaBytes(folder)) / 1e6, 'f',
+                                   1));
+            QString description;
+            if (health.manifest) {
+                const workarea::Manifest& m = *health.manifest;
+                const bool kriged = m.kind == workarea::WorkAreaKind::Kriged;
+                item->setText(1, workAreaSize(m) + (kriged ? tr(" grid") : QString()));
+                description = describeWorkArea(m);
+            }
+            if (!health.healthy()) {
+                // Listed, marked and explained: opening it is refused with the same words.
+                item->setText(1, tr("damaged"));
+                for (int column = 0; column < 3; ++column) {
+                    item->setForeground(column, QColor(180, 30, 30));
+                }
+                QStringList problems;
+                for (const workarea::WorkAreaProblem& p : health.problems) {
+                    problems << QString::fromStdString(health.shownName(p) + ": " + p.what);
+                }
+                item->setToolTip(1, problems.join("\n"));
+                description = tr("Damaged, not opened:\n%1").arg(problems.join("\n")) +
+                              (description.isEmpty() ? QString() : "\n\n" + description);
+            }
+            item->setData(0, Qt::UserRole + 1, description);
         }
     } catch (const std::exception& e) {
         auto* item = new QTreeWidgetItem(list_);

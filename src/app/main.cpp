@@ -9,6 +9,7 @@
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <csignal>
 #include <cstdio>
 
 #include "seisview/app/ErrorMessage.h"
@@ -17,6 +18,9 @@
 #include "seisview/wells/WellStore.h"
 
 int main(int argc, char** argv) {
+    // Past the file size limit a write fails with EFBIG (a message, nothing left behind) instead
+    // of SIGXFSZ ending the workstation.
+    std::signal(SIGXFSZ, SIG_IGN);
     // VTK needs an OpenGL 3.2 core context; it must be the default before the application exists.
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication application(argc, argv);

@@ -217,12 +217,13 @@ QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadP
 }  // namespace seisview::render
 
 // The cache file: a header of fixed fields in this machine's (little-endian) byte order, the
-// key, then the codes with their zeroed padding, as the copy holds them.
+// key, then the codes with their zeroed padding, as the copy holds them, then the checksum of
+// all of that (detail::Checksum).
 namespace seisview::render {
 namespace {
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the cache format is little-endian");
-constexpr char kCacheMagic[8] = {'S', 'V', 'Q', 'C', 'O', 'D', 'E', '1'};
+constexpr char kCacheMagic[8] = {'S', 'V', 'Q', 'C', 'O', 'D', 'E', '2'};
 // Read and written in chunks, with progress and cancel between them.
 constexpr std::uint64_t kCacheChunkBytes = std::uint64_t{1} << 24;
 
@@ -284,9 +285,12 @@ std::unique_ptr<QuantizedVolume> QuantizedVolume::readCache(const std::string& f
         (n + detail::kCodePadding) * static_cast<std::uint64_t>(bits / 8);
     std::error_code error;
     const auto header = static_cast<std::uint64_t>(in.tellg());  // the codes start here
-    if (std::filesystem::file_size(file, error) != header + codeBytes || error) {
+    if (std::filesystem::file_size(file, error) != header + codeBytes + 8 || error) {
         return nullptr;  // truncated or extended
     }
+    // The header's bytes are the fields just read, written again: no second read of the file.
+    detail::Checksum sum;
+    sum.add(cacheHeader(dims, bits, mapping, nonFinite, key));
     auto copy = std::unique_ptr<QuantizedVolume>(new QuantizedVolume(dims, bits));
     copy->mapping_ = mapping;
     copy->nonFinite_ = nonFinite;
@@ -301,10 +305,15 @@ std::unique_ptr<QuantizedVolume> QuantizedVolume::readCache(const std::string& f
             if (!in.read(out + done, static_cast<std::streamsize>(chunk))) {
                 return false;
             }
+            sum.add(out + done, chunk);  // as it is read: the file is read once
             done += chunk;
             if (progress && !progress(static_cast<double>(done) / static_cast<double>(codeBytes))) {
                 throw QuantizationCancelled();
             }
+        }
+        std::uint64_t storedSum = 0;
+        if (!detail::readValue(in, storedSum) || storedSum != sum.value()) {
+            return false;  // damaged on disk after it was written whole
         }
         // The runs read past the last code: the padding is zero whatever the file says.
         std::fill(storage.get() + n, storage.get() + n + detail::kCodePadding, Code{0});
@@ -321,12 +330,16 @@ void QuantizedVolume::writeCache(const std::string& file, const std::string& key
     const std::uint64_t codeBytes =
         (dims_.count() + detail::kCodePadding) * static_cast<std::uint64_t>(bits_ / 8);
     detail::writeFileAtomically(file, "the quantised copy's cache", [&](std::ostream& out) {
+        detail::Checksum sum;
+        sum.add(header);
         out.write(header.data(), static_cast<std::streamsize>(header.size()));
         for (std::uint64_t done = 0; out && done < codeBytes;) {
             const std::uint64_t chunk = std::min(kCacheChunkBytes, codeBytes - done);
+            sum.add(codes + done, chunk);
             out.write(codes + done, static_cast<std::streamsize>(chunk));
             done += chunk;
         }
+        detail::writeValue(out, sum.value());
     });
 }
 

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -227,8 +229,9 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
 namespace {
 
 // The grid cache file: magic, then fixed fields in this machine's (little-endian) byte order,
-// the key, then the blocks' lowest codes, highest codes (float32) and non-finite flags.
-constexpr char kGridMagic[8] = {'S', 'V', 'G', 'R', 'I', 'D', '0', '1'};
+// the key, then the blocks' lowest codes, highest codes (float32) and non-finite flags, then the
+// checksum of all of that (detail::Checksum): a damaged range could hide visible blocks.
+constexpr char kGridMagic[8] = {'S', 'V', 'G', 'R', 'I', 'D', '0', '2'};
 
 }  // namespace
 
@@ -237,7 +240,22 @@ std::unique_ptr<RayCaster::Grid> RayCaster::readGrid(const std::string& file,
                                                      Quantization quantization, int blockSize,
                                                      const volume::Dims& dims,
                                                      const QuantizedVolume* codes) {
-    std::ifstream in(file, std::ios::binary);
+    // Small (9 bytes a block): read whole, its checksum verified before any field is believed.
+    std::string bytes;
+    {
+        std::ifstream whole(file, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(whole), std::istreambuf_iterator<char>());
+    }
+    std::uint64_t stored = 0;
+    if (bytes.size() < sizeof(kGridMagic) + sizeof(stored)) {
+        return nullptr;
+    }
+    std::memcpy(&stored, bytes.data() + bytes.size() - sizeof(stored), sizeof(stored));
+    bytes.resize(bytes.size() - sizeof(stored));
+    if (stored != detail::checksumOf(bytes.data(), bytes.size())) {
+        return nullptr;  // damaged, cut short or extended
+    }
+    std::istringstream in(bytes);
     char magic[sizeof(kGridMagic)] = {};
     std::int32_t storedQuantization = -1;
     std::int32_t storedBlock = 0;
@@ -285,24 +303,29 @@ std::unique_ptr<RayCaster::Grid> RayCaster::readGrid(const std::string& file,
 
 void RayCaster::writeGrid(const std::string& file, const std::string& key,
                           Quantization quantization, const Grid& g) {
-    detail::writeFileAtomically(file, "the min-max grid's cache", [&](std::ostream& out) {
-        out.write(kGridMagic, sizeof(kGridMagic));
-        detail::writeValue(out, static_cast<std::int32_t>(quantization));
-        detail::writeValue(out, static_cast<std::int32_t>(g.block));
-        for (const std::int64_t blocks : g.blocks) {
-            detail::writeValue(out, blocks);
-        }
-        detail::writeValue(out, g.mapping.offset);
-        detail::writeValue(out, g.mapping.scale);
-        detail::writeValue(out, g.mapping.maxCode);
-        detail::writeValue(out, static_cast<std::uint64_t>(key.size()));
-        out.write(key.data(), static_cast<std::streamsize>(key.size()));
-        out.write(reinterpret_cast<const char*>(g.low.data()),
-                  static_cast<std::streamsize>(g.low.size() * 4));
-        out.write(reinterpret_cast<const char*>(g.high.data()),
-                  static_cast<std::streamsize>(g.high.size() * 4));
-        out.write(reinterpret_cast<const char*>(g.nonFinite.data()),
-                  static_cast<std::streamsize>(g.nonFinite.size()));
+    // Made in memory (9 bytes an 8^3 block) to be checksummed before it is written.
+    std::ostringstream out;
+    out.write(kGridMagic, sizeof(kGridMagic));
+    detail::writeValue(out, static_cast<std::int32_t>(quantization));
+    detail::writeValue(out, static_cast<std::int32_t>(g.block));
+    for (const std::int64_t blocks : g.blocks) {
+        detail::writeValue(out, blocks);
+    }
+    detail::writeValue(out, g.mapping.offset);
+    detail::writeValue(out, g.mapping.scale);
+    detail::writeValue(out, g.mapping.maxCode);
+    detail::writeValue(out, static_cast<std::uint64_t>(key.size()));
+    out.write(key.data(), static_cast<std::streamsize>(key.size()));
+    out.write(reinterpret_cast<const char*>(g.low.data()),
+              static_cast<std::streamsize>(g.low.size() * 4));
+    out.write(reinterpret_cast<const char*>(g.high.data()),
+              static_cast<std::streamsize>(g.high.size() * 4));
+    out.write(reinterpret_cast<const char*>(g.nonFinite.data()),
+              static_cast<std::streamsize>(g.nonFinite.size()));
+    const std::string bytes = out.str();
+    detail::writeFileAtomically(file, "the min-max grid's cache", [&](std::ostream& stream) {
+        stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        detail::writeValue(stream, detail::checksumOf(bytes.data(), bytes.size()));
     });
 }
 

@@ -6,6 +6,7 @@
 #include "Commands.h"
 #include "Interrupt.h"
 #include "ScanReport.h"
+#include "seisview/segy/MappedFile.h"
 #include "seisview/tools/Seis.h"
 #include "seisview/workarea/Converter.h"
 
@@ -70,6 +71,7 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                 return !InterruptGuard::interrupted();
             };
             workarea::ConvertResult result;
+            const std::uint64_t truncations = segy::truncationCount();
             try {
                 result = workarea::convertToWorkArea(options->source, options->target, convert,
                                                      progress);
@@ -77,6 +79,9 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                 if (drew) {
                     err << "\n";
                 }
+                // A source cut short under the scan reads as zeros, whatever error they caused:
+                // the truncation is the news.
+                segy::throwIfTruncatedSince(truncations);
                 throw;
             }
             if (drew) {

@@ -1,7 +1,14 @@
 // seis export: part of a work area out as data: a sub-volume as SEG-Y, VTK image data or a new
 // work area, a random line as a 2-D SEG-Y line.
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -67,6 +74,84 @@ std::string shapeText(const workarea::Manifest& m, const volume::ExtractBox& box
     }
     return std::to_string(d.inlines) + " inlines x " + std::to_string(d.crosslines) +
            " crosslines x " + std::to_string(d.samples) + " samples";
+}
+
+namespace fs = std::filesystem;
+
+bool processGone(const std::string& digits) {
+    const long pid = std::strtol(digits.c_str(), nullptr, 10);
+    return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+// What exports of one file by processes killed meanwhile left beside it: the writers' temporary
+// files ("NAME.partial-PID...") and this command's hard link to the file it replaces
+// (".NAME.seisview-old-PID"). A live process's are left alone: it may still be at work.
+void removeDeadExportsLeftovers(const fs::path& target) {
+    const std::string name = target.filename().string();
+    const std::string partial = name + ".partial-";
+    const std::string old = "." + name + ".seisview-old-";
+    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::error_code error;
+    fs::directory_iterator it(folder, error);
+    std::vector<fs::path> stale;
+    for (; !error && it != fs::directory_iterator(); it.increment(error)) {
+        const std::string file = it->path().filename().string();
+        if ((file.rfind(partial, 0) == 0 && processGone(file.substr(partial.size()))) ||
+            (file.rfind(old, 0) == 0 && processGone(file.substr(old.size())))) {
+            stale.push_back(it->path());
+        }
+    }
+    for (const fs::path& path : stale) {
+        fs::remove(path, error);
+    }
+}
+
+// A SEG-Y output is put in place by its writer before this command can see whether the source
+// volume was cut short under it. The file it replaces is therefore kept (a hard link) until the
+// samples are known good, and comes back when they are not.
+class ReplacedFile {
+  public:
+    explicit ReplacedFile(const fs::path& target) : target_(target) {
+        const fs::path aside =
+            target.parent_path() /
+            ("." + target.filename().string() + ".seisview-old-" + std::to_string(::getpid()));
+        if (::link(target.c_str(), aside.c_str()) == 0) {
+            aside_ = aside;
+        }
+    }
+    ~ReplacedFile() {
+        if (!aside_.empty()) {
+            ::unlink(aside_.c_str());
+        }
+    }
+    ReplacedFile(const ReplacedFile&) = delete;
+    ReplacedFile& operator=(const ReplacedFile&) = delete;
+    /// The new output is bad: the old file back, or none.
+    void restore() {
+        if (aside_.empty() || ::rename(aside_.c_str(), target_.c_str()) != 0) {
+            ::unlink(target_.c_str());
+        }
+        aside_.clear();
+    }
+
+  private:
+    fs::path target_;
+    fs::path aside_;
+};
+
+// The SEG-Y writer says "File too large" when the file size limit stops it: said so plainly.
+[[noreturn]] void rethrowExplained() {
+    try {
+        throw;
+    } catch (const std::runtime_error& e) {
+        const std::string text = e.what();
+        const std::string tooLarge = std::strerror(EFBIG);
+        if (text.size() >= tooLarge.size() &&
+            text.compare(text.size() - tooLarge.size(), tooLarge.size(), tooLarge) == 0) {
+            throw std::runtime_error(text + " (the file size limit was reached)");
+        }
+        throw;
+    }
 }
 
 int runExport(const ExportCommand& c, std::ostream& out, std::ostream& err,
@@ -136,6 +221,15 @@ int runExport(const ExportCommand& c, std::ostream& out, std::ostream& err,
     volume::ExtractOptions options;
     options.overwrite = c.force;
     volume::ExtractResult result;
+    const fs::path target = fs::absolute(c.target).lexically_normal();
+    const bool segyOutput = c.randomLine || kind == volume::ExportKind::Segy;
+    if (kind != volume::ExportKind::WorkArea) {  // a work area's writer cleans up its own
+        removeDeadExportsLeftovers(target);
+    }
+    std::optional<ReplacedFile> replaced;
+    if (segyOutput && c.force) {
+        replaced.emplace(target);
+    }
     try {
         if (c.randomLine) {
             result =
@@ -147,11 +241,22 @@ int runExport(const ExportCommand& c, std::ostream& out, std::ostream& err,
         } else {
             result = volume::extractToWorkArea(source, box, c.target, options, progress);
         }
+        // Samples read from a volume file cut short meanwhile were zeros, not the survey's
+        // (the .vti and work-area writers refuse to put such an output in place themselves).
+        if (segyOutput && source.volume.damaged()) {
+            if (replaced) {
+                replaced->restore();
+            } else {
+                ::unlink(target.c_str());
+            }
+        }
+        source.volume.throwIfDamaged();
     } catch (...) {
         if (drew) {
             err << "\n";
         }
-        throw;
+        source.volume.throwIfDamaged();  // zeros read from a cut file may be what failed
+        rethrowExplained();
     }
     if (drew) {
         err << "\n";

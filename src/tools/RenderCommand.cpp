@@ -385,6 +385,8 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         }
         error = render::compareImages(rounded, expected);
     }
+    // A volume cut short while it was drawn read zeros where its pages were lost: no picture.
+    volume::throwIfDamaged(view.workArea());
     scene::writePng(image, o.output);
 
     const double msPerFrame = median(frameMs);

@@ -7,6 +7,7 @@
 #include "Commands.h"
 #include "seisview/tools/Seis.h"
 #include "seisview/workarea/WorkArea.h"
+#include "seisview/workarea/WorkAreaCheck.h"
 
 namespace seisview::tools {
 namespace {
@@ -131,6 +132,25 @@ void printKrigedInfo(std::ostream& out, const std::string& path, const workarea:
     }
 }
 
+nlohmann::ordered_json problemsJson(const workarea::WorkAreaHealth& health,
+                                    const std::vector<workarea::WorkAreaProblem>& problems) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const workarea::WorkAreaProblem& p : problems) {
+        list.push_back({{"file", health.shownName(p)}, {"problem", p.what}});
+    }
+    return list;
+}
+
+// What `seis info` adds under what the manifest says: each problem and note, one a line.
+void printHealth(std::ostream& out, const workarea::WorkAreaHealth& health) {
+    for (const workarea::WorkAreaProblem& p : health.problems) {
+        out << "  damaged       " << health.shownName(p) << ": " << p.what << "\n";
+    }
+    for (const workarea::WorkAreaProblem& p : health.notes) {
+        out << "  note          " << health.shownName(p) << ": " << p.what << "\n";
+    }
+}
+
 }  // namespace
 
 void addWorkAreaCommands(CLI::App& app, Action& action) {
@@ -141,8 +161,13 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
     infoCommand->add_flag("--json", info->json, "print one JSON object");
     infoCommand->callback([info, &action] {
         action = [info](std::ostream& out, std::ostream&) {
-            const workarea::Manifest m = workarea::readManifest(info->path);
+            const workarea::WorkAreaHealth health = workarea::checkWorkArea(info->path);
+            if (!health.manifest) {
+                workarea::requireHealthy(info->path, health);  // the manifest's own error
+            }
+            const workarea::Manifest& m = *health.manifest;
             const workarea::SourceStatus source = workarea::checkSource(m);
+            const int status = health.healthy() ? kSuccess : kDamaged;
             if (info->json) {
                 auto report = nlohmann::ordered_json::parse(workarea::toJson(m));
                 report["path"] = absolutePath(info->path);
@@ -153,12 +178,16 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
                     report["header_placement"] = nlohmann::ordered_json::parse(
                         workarea::placementJson(workarea::headerPlacement(m)));
                 }
+                report["healthy"] = health.healthy();
+                report["problems"] = problemsJson(health, health.problems);
+                report["notes"] = problemsJson(health, health.notes);
                 out << report.dump() << "\n";
-                return kSuccess;
+                return status;
             }
             if (isKriged(m)) {
                 printKrigedInfo(out, absolutePath(info->path), m, source);
-                return kSuccess;
+                printHealth(out, health);
+                return status;
             }
             const workarea::Statistics& s = m.statistics;
             out << absolutePath(info->path) << "\n"
@@ -190,7 +219,8 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
             if (source.changed) {
                 out << "  warning: " << source.description << "\n";
             }
-            return kSuccess;
+            printHealth(out, health);
+            return status;
         };
     });
 
@@ -200,9 +230,25 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
     listCommand->add_flag("--json", list->json, "print one JSON object");
     listCommand->callback([list, &action] {
         action = [list](std::ostream& out, std::ostream&) {
-            const auto entries = workarea::listWorkAreas(list->folder);
             nlohmann::ordered_json areas = nlohmann::ordered_json::array();
-            for (const workarea::WorkAreaEntry& entry : entries) {
+            for (const std::string& path : workarea::workAreaFolders(list->folder)) {
+                const workarea::WorkAreaHealth health = workarea::checkWorkArea(path);
+                const std::string damage = health.healthy() ? "" : "  (" + health.summary() + ")";
+                if (!health.manifest) {  // removed meanwhile, or its manifest broken
+                    if (!std::filesystem::exists(path)) {
+                        continue;
+                    }
+                    if (list->json) {
+                        areas.push_back({{"path", absolutePath(path)},
+                                         {"damaged", true},
+                                         {"problems", problemsJson(health, health.problems)}});
+                    } else {
+                        out << std::left << std::setw(40) << path << "  " << health.summary()
+                            << "\n";
+                    }
+                    continue;
+                }
+                const workarea::WorkAreaEntry entry{path, *health.manifest};
                 const workarea::Manifest& m = entry.manifest;
                 const std::uint64_t bytes = workarea::workAreaBytes(entry.path);
                 const bool changed = workarea::checkSource(m).changed;
@@ -213,7 +259,9 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
                                      {"shape", {dims[0], dims[1], dims[2]}},
                                      {"bytes", bytes},
                                      {"source", m.source.path},
-                                     {"source_changed", changed}});
+                                     {"source_changed", changed},
+                                     {"damaged", !health.healthy()},
+                                     {"problems", problemsJson(health, health.problems)}});
                 } else if (list->json) {
                     areas.push_back({{"path", absolutePath(entry.path)},
                                      {"kind", "seismic"},
@@ -222,7 +270,9 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
                                      {"samples", m.samples.count},
                                      {"bytes", bytes},
                                      {"source", m.source.path},
-                                     {"source_changed", changed}});
+                                     {"source_changed", changed},
+                                     {"damaged", !health.healthy()},
+                                     {"problems", problemsJson(health, health.problems)}});
                 } else if (isKriged(m)) {  // the grid as x x y x z, the estimate's method
                     const auto dims = m.dims();
                     const std::string method = krigingMethod(m);
@@ -230,13 +280,13 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
                         << dims[0] << " x " << std::setw(6) << dims[1] << " x " << std::setw(6)
                         << dims[2] << std::setw(10) << (bytes >> 20) << " MiB  kriged"
                         << (method.empty() ? "" : " (" + method + ")") << " from " << m.source.path
-                        << (changed ? "  (source changed)" : "") << "\n";
+                        << (changed ? "  (source changed)" : "") << damage << "\n";
                 } else {
                     out << std::left << std::setw(40) << entry.path << std::right << std::setw(7)
                         << m.inlines.count << " x " << std::setw(6) << m.crosslines.count << " x "
                         << std::setw(6) << m.samples.count << std::setw(10) << (bytes >> 20)
                         << " MiB  " << m.source.path << (changed ? "  (source changed)" : "")
-                        << "\n";
+                        << damage << "\n";
                 }
             }
             if (list->json) {

@@ -1,24 +1,20 @@
 #include "seisview/volume/Volume.h"
 
-#include <fcntl.h>
 #include <sys/mman.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
 
+#include "seisview/segy/Error.h"
+#include "seisview/segy/MappedFile.h"
+
 namespace seisview::volume {
 
+// The one mapping code of seisview (segy::MappedFile), guarded against truncation.
 struct Volume::Mapping {
-    void* address = nullptr;
-    std::size_t size = 0;
-    ~Mapping() {
-        if (address != nullptr) {
-            ::munmap(address, size);
-        }
-    }
+    segy::MappedFile file;
+    void* address() const { return const_cast<std::uint8_t*>(file.data()); }
 };
 
 bool Dims::valid() const {
@@ -60,37 +56,49 @@ Volume Volume::mapFile(const std::string& path, std::uint64_t offset, const Dims
                           std::to_string(dims.crosslines) + " x " + std::to_string(dims.inlines) +
                           " samples cannot be");
     }
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        throw VolumeError(path + ": cannot open: " + std::strerror(errno));
+    std::shared_ptr<Mapping> mapping;
+    try {
+        mapping = std::make_shared<Mapping>(Mapping{segy::MappedFile(path)});
+    } catch (const segy::SegyError& e) {
+        if (e.message() == "is empty (0 bytes)") {  // refused below, as any file too short
+            mapping.reset();
+        } else {
+            throw VolumeError(path + ": cannot open: " + e.message());
+        }
     }
-    struct stat info {};
-    ::fstat(fd, &info);
     const std::uint64_t bytes = dims.count() * sizeof(float);
-    const std::uint64_t size = static_cast<std::uint64_t>(info.st_size);
-    const std::uint64_t needed = offset + bytes;
+    const std::uint64_t size = mapping != nullptr ? mapping->file.size() : 0;
     if (offset > size || bytes > size - offset || offset % alignof(float) != 0) {
-        ::close(fd);
-        throw VolumeError(path + ": is " + std::to_string(info.st_size) + " bytes, too short for " +
+        throw VolumeError(path + ": is " + std::to_string(size) + " bytes, too short for " +
                           std::to_string(dims.count()) + " samples at byte " +
                           std::to_string(offset));
     }
-    void* address = ::mmap(nullptr, needed, PROT_READ, MAP_SHARED, fd, 0);
-    const int error = errno;
-    ::close(fd);
-    if (address == MAP_FAILED) {
-        throw VolumeError(path + ": cannot map: " + std::strerror(error));
-    }
     // Slices jump through the file: read what they touch, not the pages around it.
-    ::madvise(address, needed, MADV_RANDOM);
-    auto mapping = std::make_shared<Mapping>();
-    mapping->address = address;
-    mapping->size = needed;
+    ::madvise(mapping->address(), size, MADV_RANDOM);
     Volume v;
     v.dims_ = dims;
-    v.data_ = reinterpret_cast<const float*>(static_cast<const char*>(address) + offset);
+    v.data_ = reinterpret_cast<const float*>(mapping->file.data() + offset);
     v.mapping_ = std::move(mapping);
     return v;
+}
+
+bool Volume::damaged() const {
+    return mapping_ != nullptr && mapping_->file.damaged();
+}
+
+void Volume::throwIfDamaged() const {
+    if (damaged()) {
+        try {
+            mapping_->file.throwIfDamaged();
+        } catch (const segy::SegyError& e) {
+            throw VolumeError(e.what());
+        }
+    }
+}
+
+const std::string& Volume::mappedPath() const {
+    static const std::string none;
+    return mapping_ != nullptr ? mapping_->file.path() : none;
 }
 
 const float* Volume::inlineSlice(std::int64_t inlineIndex) const {
@@ -127,14 +135,14 @@ std::vector<float> Volume::crosslineSlice(std::int64_t crosslineIndex) const {
 Volume::SequentialPass::SequentialPass(const Volume& volume) : mapping_(volume.mapping_) {
     if (mapping_ != nullptr) {
         const auto* m = static_cast<const Mapping*>(mapping_.get());
-        ::madvise(m->address, m->size, MADV_SEQUENTIAL);
+        ::madvise(m->address(), m->file.size(), MADV_SEQUENTIAL);
     }
 }
 
 Volume::SequentialPass::~SequentialPass() {
     if (mapping_ != nullptr) {
         const auto* m = static_cast<const Mapping*>(mapping_.get());
-        ::madvise(m->address, m->size, MADV_RANDOM);
+        ::madvise(m->address(), m->file.size(), MADV_RANDOM);
     }
 }
 

@@ -1,5 +1,7 @@
 #include "seisview/volume/WorkAreaHistogram.h"
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -15,17 +17,36 @@ std::string cacheFile(const DerivedCache& cache) {
     return (std::filesystem::path(cache.folder) / kHistogramCacheName).string();
 }
 
-// The cached histogram, while it was made from this volume (its key) and counts what the
-// manifest says; nothing for anything else (missing, stale, damaged).
+// The cache's "checksum": FNV-1a (64-bit) of the rest of its object as nlohmann::json dumps it,
+// in 16 hex digits: the counts adding up to the manifest's leave a bin's key, the minimum and
+// the maximum unchecked. A few KB, so byte by byte (the render caches' hash is a layer above).
+std::string checksumOf(const nlohmann::json& j) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (const char c : j.dump()) {
+        h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+    return hex;
+}
+
+// The cached histogram, while it was made from this volume (its key), is whole (its checksum)
+// and counts what the manifest says; nothing for anything else (missing, stale, damaged).
 std::optional<workarea::AmplitudeHistogram> readCache(const DerivedCache& cache,
                                                       std::uint64_t samples) {
     std::ifstream in(cacheFile(cache), std::ios::binary);
     if (!in) {
         return std::nullopt;
     }
-    const auto j = nlohmann::json::parse(std::istreambuf_iterator<char>(in),
-                                         std::istreambuf_iterator<char>(), nullptr, false);
-    if (!j.is_object() || !j.contains("key") || j["key"] != cache.key || !j.contains("histogram")) {
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto j = nlohmann::json::parse(text, nullptr, false);
+    if (!j.is_object() || !j.contains("key") || j["key"] != cache.key || !j.contains("histogram") ||
+        !j.contains("checksum") || text != j.dump() + "\n") {
+        return std::nullopt;  // not (or no longer) exactly what writeCache wrote
+    }
+    const nlohmann::json stored = j["checksum"];
+    j.erase("checksum");
+    if (stored != checksumOf(j)) {
         return std::nullopt;
     }
     try {
@@ -44,6 +65,7 @@ void writeCache(const DerivedCache& cache, const workarea::AmplitudeHistogram& h
     nlohmann::json j;
     j["key"] = cache.key;
     j["histogram"] = nlohmann::json::parse(histogram.toJson());
+    j["checksum"] = checksumOf(j);
     const std::string text = j.dump() + "\n";
     workarea::writeFileAtomically(
         cacheFile(cache), "the amplitude histogram's cache",

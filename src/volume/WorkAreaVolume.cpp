@@ -83,4 +83,11 @@ OpenWorkArea openWorkArea(const std::string& folder) {
     return area;
 }
 
+void throwIfDamaged(const OpenWorkArea& area) {
+    area.volume.throwIfDamaged();
+    for (const auto& [name, array] : area.arrays) {
+        array.throwIfDamaged();
+    }
+}
+
 }  // namespace seisview::volume

@@ -1,14 +1,76 @@
 // One file written through a temporary file renamed into place (AtomicFile.h).
 #include "seisview/workarea/AtomicFile.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <ostream>
 #include <stdexcept>
+#include <streambuf>
+
+#include "seisview/segy/MappedFile.h"
 
 namespace seisview::workarea {
+namespace {
+
+// A stream buffer over a file descriptor that keeps the errno of the first failed write, which
+// std::ofstream loses: a user is told "file size limit" or "no space left", not "cannot write".
+class FileBuffer : public std::streambuf {
+  public:
+    explicit FileBuffer(int fd) : fd_(fd) { setp(buffer_, buffer_ + sizeof buffer_); }
+    int error() const { return error_; }
+
+  protected:
+    int_type overflow(int_type c) override {
+        if (!drain()) {
+            return traits_type::eof();
+        }
+        if (!traits_type::eq_int_type(c, traits_type::eof())) {
+            *pptr() = traits_type::to_char_type(c);
+            pbump(1);
+        }
+        return traits_type::not_eof(c);
+    }
+    int sync() override { return drain() ? 0 : -1; }
+
+  private:
+    bool drain() {
+        const char* p = pbase();
+        while (error_ == 0 && p < pptr()) {
+            const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+            if (n < 0 && errno == EINTR) {
+                continue;
+            }
+            if (n <= 0) {
+                error_ = n < 0 ? errno : ENOSPC;
+                break;
+            }
+            p += n;
+        }
+        setp(buffer_, buffer_ + sizeof buffer_);
+        return error_ == 0;
+    }
+
+    int fd_;
+    int error_ = 0;
+    char buffer_[1 << 16];
+};
+
+std::string reasonOf(int error) {
+    if (error == EFBIG) {
+        return "the file size limit was reached (" + std::string(std::strerror(error)) + ")";
+    }
+    if (error == ENOSPC || error == EDQUOT) {
+        return "no space left on device (" + std::string(std::strerror(error)) + ")";
+    }
+    return std::strerror(error);
+}
+
+}  // namespace
 
 void writeFileAtomically(const std::string& file, const std::string& what,
                          const std::function<void(std::ostream&)>& write, bool makeFolder) {
@@ -16,37 +78,56 @@ void writeFileAtomically(const std::string& file, const std::string& what,
     const fs::path target(file);
     std::error_code error;
     if (makeFolder && target.has_parent_path()) {
-        fs::create_directories(target.parent_path(), error);
+        // Only the folder itself: a cache of a work area deleted meanwhile must not bring the
+        // work area's folder back.
+        fs::create_directory(target.parent_path(), error);
         if (error) {
             throw std::runtime_error(target.parent_path().string() +
                                      ": cannot make the folder: " + error.message());
         }
     }
+    const std::uint64_t truncations = segy::truncationCount();
     // A name of this process's own, so that two writers never share a temporary file.
     static std::atomic<unsigned> writes{0};
     fs::path temporary = target;
     temporary += ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(writes++);
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        const int reason = errno;
+        throw std::runtime_error(
+            file + ": cannot write " + what + ": " +
+            (reason == ENOENT ? std::string("no such folder") : reasonOf(reason)));
+    }
+    int failure = 0;
     {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        FileBuffer buffer(fd);
+        std::ostream out(&buffer);
         try {
-            if (out) {
-                write(out);
-            }
+            write(out);
+            out.flush();
         } catch (...) {  // a failed or cancelled writer leaves no temporary file behind
-            out.close();
+            ::close(fd);
             fs::remove(temporary, error);
             throw;
         }
-        out.close();
-        if (!out) {
-            fs::remove(temporary, error);
-            throw std::runtime_error(
-                file + ": cannot write " + what +
-                (fs::is_directory(
-                     target.parent_path().empty() ? fs::path(".") : target.parent_path(), error)
-                     ? std::string(" (disk full, or no permission?)")
-                     : std::string(" (no such folder)")));
-        }
+        failure = buffer.error() != 0 ? buffer.error() : (out ? 0 : EIO);
+    }
+    // On disk before the name: a crash of the machine never leaves an empty file in place.
+    if (failure == 0 && ::fsync(fd) != 0) {
+        failure = errno;
+    }
+    if (::close(fd) != 0 && failure == 0 && errno != EINTR) {
+        failure = errno;
+    }
+    if (failure != 0) {
+        fs::remove(temporary, error);
+        throw std::runtime_error(file + ": cannot write " + what + ": " + reasonOf(failure));
+    }
+    try {  // samples read from a file cut short meanwhile are zeros: not put in place
+        segy::throwIfTruncatedSince(truncations);
+    } catch (...) {
+        fs::remove(temporary, error);
+        throw;
     }
     fs::rename(temporary, target, error);
     if (error) {

@@ -5,8 +5,10 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "seisview/workarea/WorkAreaError.h"
 
@@ -23,9 +25,35 @@ ordered_json axisJson(const LineAxis& a) {
             {"unit", "line"}};
 }
 
+// An integer field, checked: nlohmann's get<integer>() casts a floating-point number unchecked
+// (undefined behaviour beyond the type's range) and wraps integers that do not fit.
+template <typename T>
+T integer(const ordered_json& j, const char* key) {
+    const ordered_json& v = j.at(key);
+    bool fits = false;
+    if (v.is_number_unsigned()) {
+        fits = v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+    } else if (v.is_number_integer()) {
+        const std::int64_t i = v.get<std::int64_t>();
+        fits = i >= 0 ? static_cast<std::uint64_t>(i) <=
+                            static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                      : std::numeric_limits<T>::is_signed &&
+                            i >= static_cast<std::int64_t>(std::numeric_limits<T>::min());
+    }
+    if (!fits) {
+        throw std::out_of_range(std::string("\"") + key + "\" is " + v.dump() +
+                                ", not an integer in the range it takes");
+    }
+    return v.get<T>();
+}
+template <typename T>
+T integerOr(const ordered_json& j, const char* key, T fallback) {
+    return j.contains(key) ? integer<T>(j, key) : fallback;
+}
+
 LineAxis axisFrom(const ordered_json& j) {
-    return {j.at("first").get<std::int64_t>(), j.at("last").get<std::int64_t>(),
-            j.at("step").get<std::int64_t>(), j.at("count").get<std::int64_t>()};
+    return {integer<std::int64_t>(j, "first"), integer<std::int64_t>(j, "last"),
+            integer<std::int64_t>(j, "step"), integer<std::int64_t>(j, "count")};
 }
 
 std::string percentileKey(double p) {
@@ -137,7 +165,7 @@ void readKrigedJson(const ordered_json& j, Manifest& m, const std::string& origi
         axis.name = kGridAxes[i];
         axis.first = a.at("first").get<double>();
         axis.step = a.at("step").get<double>();
-        axis.count = a.at("count").get<std::int64_t>();
+        axis.count = integer<std::int64_t>(a, "count");
         axis.unit = a.value("unit", "");
         if (!std::isfinite(axis.first) || !std::isfinite(axis.step) || axis.step == 0.0 ||
             !std::isfinite(axis.first + static_cast<double>(axis.count - 1) * axis.step)) {
@@ -151,7 +179,7 @@ void readKrigedJson(const ordered_json& j, Manifest& m, const std::string& origi
         ExtraArray array;
         array.name = a.at("name").get<std::string>();
         array.path = a.at("path").get<std::string>();
-        array.offset = a.at("offset").get<std::uint64_t>();
+        array.offset = integer<std::uint64_t>(a, "offset");
         array.description = a.value("description", "");
         if (array.name.empty() || array.path.empty()) {
             throw WorkAreaError(origin, "an array of the manifest has no name or no path");
@@ -159,7 +187,7 @@ void readKrigedJson(const ordered_json& j, Manifest& m, const std::string& origi
         m.arrays.push_back(array);
     }
     for (const auto& f : j.value("formations", ordered_json::array())) {
-        m.formations.push_back({f.at("code").get<int>(), f.at("name").get<std::string>(),
+        m.formations.push_back({integer<int>(f, "code"), f.at("name").get<std::string>(),
                                 f.value("colour", std::string())});
     }
     const auto& kriging = j.at("kriging");
@@ -173,7 +201,7 @@ void readSeismicJson(const ordered_json& j, Manifest& m) {
     m.inlines = axisFrom(j.at("inline"));
     m.crosslines = axisFrom(j.at("crossline"));
     const auto& s = j.at("samples");
-    m.samples.count = s.at("count").get<std::int64_t>();
+    m.samples.count = integer<std::int64_t>(s, "count");
     m.samples.intervalUs = s.at("interval_us").get<double>();
     m.samples.firstMs = s.at("first_ms").get<double>();
     m.samples.unit = s.value("unit", "ms");
@@ -182,8 +210,8 @@ void readSeismicJson(const ordered_json& j, Manifest& m) {
         Coordinates coordinates;
         const auto& corners = c.at("corners");
         for (std::size_t i = 0; i < 4; ++i) {
-            coordinates.corners[i] = {corners.at(i).at("inline").get<std::int64_t>(),
-                                      corners.at(i).at("crossline").get<std::int64_t>(),
+            coordinates.corners[i] = {integer<std::int64_t>(corners.at(i), "inline"),
+                                      integer<std::int64_t>(corners.at(i), "crossline"),
                                       corners.at(i).at("x").get<double>(),
                                       corners.at(i).at("y").get<double>()};
         }
@@ -194,8 +222,8 @@ void readSeismicJson(const ordered_json& j, Manifest& m) {
         coordinates.unit = c.value("unit", "");
         m.coordinates = coordinates;
     }
-    m.missingTraces = j.at("missing_traces").get<std::uint64_t>();
-    m.duplicateTraces = j.value("duplicate_traces", std::uint64_t{0});
+    m.missingTraces = integer<std::uint64_t>(j, "missing_traces");
+    m.duplicateTraces = integerOr<std::uint64_t>(j, "duplicate_traces", 0);
     m.traceMaskPath = j.at("trace_mask").at("path").get<std::string>();
 }
 
@@ -328,7 +356,7 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
     try {
         const ordered_json j = ordered_json::parse(text);
         Manifest m;
-        m.formatVersion = j.at("format_version").get<int>();
+        m.formatVersion = integer<int>(j, "format_version");
         if (m.formatVersion > kManifestFormatVersion) {
             throw WorkAreaError(origin, "work area format version " +
                                             std::to_string(m.formatVersion) +
@@ -353,7 +381,7 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
         const auto& v = j.at("volume");
         m.volume.path = v.at("path").get<std::string>();
         m.volume.array = v.at("array").get<std::string>();
-        m.volume.offset = v.at("offset").get<std::uint64_t>();
+        m.volume.offset = integer<std::uint64_t>(v, "offset");
         m.volume.dtype = v.at("dtype").get<std::string>();
         m.volume.byteOrder = v.value("byte_order", "little");
         m.volume.axes = v.at("axes").get<std::array<std::string, 3>>();
@@ -370,25 +398,25 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
         for (const auto& [key, value] : st.at("percentiles").items()) {
             m.statistics.percentiles.emplace_back(std::stod(key), value.get<double>());
         }
-        m.statistics.samples = st.value("samples", std::uint64_t{0});
-        m.statistics.nonFinite = st.value("non_finite", std::uint64_t{0});
-        m.statistics.overflowed = st.value("overflowed", std::uint64_t{0});
+        m.statistics.samples = integerOr<std::uint64_t>(st, "samples", 0);
+        m.statistics.nonFinite = integerOr<std::uint64_t>(st, "non_finite", 0);
+        m.statistics.overflowed = integerOr<std::uint64_t>(st, "overflowed", 0);
         if (st.contains("histogram")) {
             m.statistics.histogramPath = st.at("histogram").at("path").get<std::string>();
         }
         const auto& src = j.at("source");
         m.source.path = src.at("path").get<std::string>();
-        m.source.size = src.at("size").get<std::uint64_t>();
-        m.source.modificationTimeNs = src.at("mtime_ns").get<std::int64_t>();
+        m.source.size = integer<std::uint64_t>(src, "size");
+        m.source.modificationTimeNs = integer<std::int64_t>(src, "mtime_ns");
         if (m.kind == WorkAreaKind::Seismic) {  // a kriged work area's samples are not SEG-Y
             m.source.endian = src.value("endian", "big");
         }
-        m.source.format = src.value("format", 1);
+        m.source.format = integerOr<int>(src, "format", 1);
         if (src.contains("scan_options")) {
             const auto& o = src.at("scan_options");
-            m.source.inlineByte = o.value("iline_byte", 189);
-            m.source.crosslineByte = o.value("xline_byte", 193);
-            m.source.offsetByte = o.value("offset_byte", 37);
+            m.source.inlineByte = integerOr<int>(o, "iline_byte", 189);
+            m.source.crosslineByte = integerOr<int>(o, "xline_byte", 193);
+            m.source.offsetByte = integerOr<int>(o, "offset_byte", 37);
             m.source.endianOption = o.value("endian", "auto");
             m.source.formatOption = o.value("format", "auto");
         }

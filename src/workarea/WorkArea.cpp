@@ -16,7 +16,7 @@ bool isWorkArea(const std::string& folder) {
            fs::is_regular_file(fs::path(folder) / kManifestName, error);
 }
 
-std::vector<WorkAreaEntry> listWorkAreas(const std::string& folder) {
+std::vector<std::string> workAreaFolders(const std::string& folder) {
     std::error_code error;
     if (!fs::is_directory(folder, error)) {
         throw WorkAreaError(folder, "no such folder");
@@ -29,20 +29,33 @@ std::vector<WorkAreaEntry> listWorkAreas(const std::string& folder) {
     if (error) {
         throw WorkAreaError(folder, "cannot list: " + error.message());
     }
-    for (const auto& entry : it) {
-        const std::string name = entry.path().filename().string();
-        // Hidden folders include conversions in progress or interrupted.
-        if (!name.empty() && name[0] != '.' && isWorkArea(entry.path().string())) {
-            candidates.push_back(entry.path().string());
+    // Writers add, rename and remove entries while this lists: an entry that went meanwhile is
+    // skipped, never an error (a range-for would throw on it).
+    for (; it != fs::directory_iterator(); it.increment(error)) {
+        if (error) {
+            throw WorkAreaError(folder, "cannot list: " + error.message());
+        }
+        const std::string name = it->path().filename().string();
+        // Hidden entries are conversions in progress or interrupted, their locks, old work areas
+        // being removed: never listed.
+        if (!name.empty() && name[0] != '.' && isWorkArea(it->path().string())) {
+            candidates.push_back(it->path().string());
         }
     }
+    if (error) {
+        throw WorkAreaError(folder, "cannot list: " + error.message());
+    }
     std::sort(candidates.begin(), candidates.end());
+    return candidates;
+}
+
+std::vector<WorkAreaEntry> listWorkAreas(const std::string& folder) {
     std::vector<WorkAreaEntry> found;
-    for (const std::string& path : candidates) {
+    for (const std::string& path : workAreaFolders(folder)) {
         try {
             found.push_back({path, readManifest(path)});
-        } catch (const WorkAreaError&) {
-            // A folder with a broken manifest is not listed as a work area.
+        } catch (const std::exception&) {
+            // A folder with a broken manifest, or one removed meanwhile, is not listed.
         }
     }
     return found;

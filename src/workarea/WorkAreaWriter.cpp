@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <memory>
 #include <utility>
 
+#include "seisview/segy/MappedFile.h"
 #include "seisview/workarea/WorkArea.h"
 #include "seisview/workarea/WorkAreaError.h"
 
@@ -22,9 +24,18 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kPartialMarker = ".seisview-partial-";
+constexpr const char* kOldMarker = ".seisview-old-";
+constexpr const char* kLockMarker = ".seisview-lock";
 
-std::string errnoText() {
-    return std::strerror(errno);
+// errno in words; the two ways a write runs out of room said so that a user knows which.
+std::string errnoText(int error = errno) {
+    if (error == EFBIG) {
+        return "the file size limit was reached (" + std::string(std::strerror(error)) + ")";
+    }
+    if (error == ENOSPC || error == EDQUOT) {
+        return "no space left on device (" + std::string(std::strerror(error)) + ")";
+    }
+    return std::strerror(error);
 }
 
 // A file descriptor closed at the end of its scope.
@@ -56,13 +67,32 @@ void fsyncPath(const fs::path& path) {
     }
 }
 
+void touchPages(const char* bytes, std::size_t size) {
+    const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    for (std::size_t i = 0; i < size; i += page) {
+        [[maybe_unused]] const char byte = static_cast<const volatile char*>(bytes)[i];
+    }
+    if (size > 0) {
+        [[maybe_unused]] const char last = static_cast<const volatile char*>(bytes)[size - 1];
+    }
+}
+
 void writeAll(int fd, const void* data, std::size_t size, std::uint64_t offset,
               const std::string& path) {
     const auto* bytes = static_cast<const char*>(data);
+    bool touched = false;
     while (size > 0) {
         const ssize_t written = ::pwrite(fd, bytes, size, static_cast<off_t>(offset));
         if (written < 0) {
             if (errno == EINTR) {
+                continue;
+            }
+            if (errno == EFAULT && !touched) {
+                // The samples come from a mapped file that another program cut short: the kernel
+                // says EFAULT where a read would raise SIGBUS. Reading them here lets the mapping's
+                // guard put zeros there and mark it damaged (commit then refuses, naming it).
+                touchPages(bytes, size);
+                touched = true;
                 continue;
             }
             throw WorkAreaError(path, "cannot write: " + errnoText());
@@ -84,19 +114,34 @@ void writeFileDurably(const fs::path& path, const std::string& content) {
     }
 }
 
-// Temporary folders of writers of the same target whose process is gone (killed, crashed).
+// Called with the target's lock held, so no live writer of the same target exists: a temporary
+// folder of it was left by a writer that died (killed, crashed). Its pid must name no process
+// too, so that a writer of a seisview without the lock is never disturbed. An old work area that
+// a plain-rename replace moved aside goes back when the target is missing, else it goes.
 void removeStaleTemporaries(const fs::path& parent, const std::string& name) {
-    const std::string prefix = "." + name + kPartialMarker;
+    const std::string partial = "." + name + kPartialMarker;
+    const std::string old = "." + name + kOldMarker;
     std::error_code error;
-    for (const auto& entry : fs::directory_iterator(parent, error)) {
-        const std::string file = entry.path().filename().string();
-        if (file.rfind(prefix, 0) != 0) {
-            continue;
+    fs::directory_iterator it(parent, error);
+    std::vector<fs::path> stale;
+    const auto dead = [](const std::string& file, std::size_t prefix) {
+        const long pid = std::strtol(file.c_str() + prefix, nullptr, 10);
+        return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    };
+    for (; !error && it != fs::directory_iterator(); it.increment(error)) {
+        const std::string file = it->path().filename().string();
+        if (file.rfind(partial, 0) == 0 && dead(file, partial.size())) {
+            stale.push_back(it->path());
+        } else if (file.rfind(old, 0) == 0 && dead(file, old.size())) {
+            if (!fs::exists(parent / name, error) &&
+                ::rename(it->path().c_str(), (parent / name).c_str()) == 0) {
+                continue;
+            }
+            stale.push_back(it->path());
         }
-        const long pid = std::strtol(file.c_str() + prefix.size(), nullptr, 10);
-        if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-            fs::remove_all(entry.path(), error);
-        }
+    }
+    for (const fs::path& path : stale) {
+        fs::remove_all(path, error);
     }
 }
 
@@ -110,6 +155,58 @@ void checkFileName(const fs::path& folder, const std::string& fileName) {
 
 }  // namespace
 
+// An flock'd file beside the target, held while the writer lives: one writer per target at a
+// time, and any temporary folder of the target found while it is held is a dead writer's. The
+// lock dies with its process, so kill -9 frees it; the file is removed when the writer ends.
+struct WorkAreaWriter::TargetLock {
+    std::string path;
+    int fd = -1;
+
+    TargetLock(std::string lockPath, const std::string& target, const std::string& parent)
+        : path(std::move(lockPath)) {
+        for (;;) {
+            FileHandle file(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+            if (file.get() < 0) {
+                throw WorkAreaError(parent, "cannot create the work area here: " + errnoText());
+            }
+            if (::flock(file.get(), LOCK_EX | LOCK_NB) != 0) {
+                if (errno != EWOULDBLOCK) {  // a file system without locks: writers go unguarded
+                    fd = file.release();
+                    return;
+                }
+                char text[32] = {};
+                const ssize_t n = ::pread(file.get(), text, sizeof text - 1, 0);
+                const long pid = n > 0 ? std::strtol(text, nullptr, 10) : 0;
+                throw WorkAreaError(
+                    target, "another seisview process" +
+                                (pid > 0 ? " (pid " + std::to_string(pid) + ")" : std::string()) +
+                                " is writing this work area now: wait until it has finished, or "
+                                "write another");
+            }
+            // The lock counts only on the file still at the path: a writer that just finished
+            // removed the one this was opened on.
+            struct stat held {};
+            struct stat named {};
+            if (::fstat(file.get(), &held) == 0 && ::stat(path.c_str(), &named) == 0 &&
+                held.st_dev == named.st_dev && held.st_ino == named.st_ino) {
+                const std::string pid = std::to_string(::getpid()) + "\n";
+                if (::ftruncate(file.get(), 0) == 0) {  // the pid only informs: no room is fine
+                    [[maybe_unused]] const ssize_t ignored =
+                        ::pwrite(file.get(), pid.data(), pid.size(), 0);
+                }
+                fd = file.release();
+                return;
+            }
+        }
+    }
+    ~TargetLock() {
+        ::unlink(path.c_str());  // before the unlock, so that no one locks a removed file
+        ::close(fd);
+    }
+    TargetLock(const TargetLock&) = delete;
+    TargetLock& operator=(const TargetLock&) = delete;
+};
+
 WorkAreaWriter::VolumeFile::VolumeFile(std::string path, VtiLayout layout)
     : path_(std::move(path)), layout_(std::move(layout)) {
     FileHandle fd(::open(path_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
@@ -119,8 +216,11 @@ WorkAreaWriter::VolumeFile::VolumeFile(std::string path, VtiLayout layout)
     // Reserved whole: a full disk fails now, not after hours of decoding.
     const int allocated = ::posix_fallocate(fd.get(), 0, static_cast<off_t>(layout_.fileSize()));
     if (allocated != 0) {
-        throw WorkAreaError(path_, "cannot reserve " + std::to_string(layout_.fileSize() >> 20) +
-                                       " MiB: " + std::strerror(allocated));
+        const std::uint64_t size = layout_.fileSize();
+        throw WorkAreaError(path_, "cannot reserve " +
+                                       (size >= (1u << 20) ? std::to_string(size >> 20) + " MiB"
+                                                           : std::to_string(size) + " bytes") +
+                                       ": " + errnoText(allocated));
     }
     writeAll(fd.get(), layout_.header.data(), layout_.header.size(), 0, path_);
     writeAll(fd.get(), layout_.trailer.data(), layout_.trailer.size(),
@@ -183,6 +283,10 @@ WorkAreaWriter::WorkAreaWriter(const std::string& target, bool overwrite,
     }
     target_ = targetPath.string();
     parent_ = parent.string();
+    truncationsAtStart_ = segy::truncationCount();
+    lock_ = std::make_unique<TargetLock>((parent / ("." + name_ + kLockMarker)).string(), target_,
+                                         parent_);
+    removeStaleTemporaries(parent, name_);  // first: a dead writer's old work area may come back
     replacing_ = fs::exists(targetPath, error);
     if (replacing_ && !isWorkArea(target_)) {
         throw WorkAreaError(target_, "exists and is not a work area: choose another name");
@@ -201,7 +305,6 @@ WorkAreaWriter::WorkAreaWriter(const std::string& target, bool overwrite,
         }
     }
 
-    removeStaleTemporaries(parent, name_);
     temporary_ = (parent / ("." + name_ + kPartialMarker + std::to_string(::getpid()))).string();
     if (::mkdir(temporary_.c_str(), 0755) != 0) {
         throw WorkAreaError(parent_, "cannot create the work area here: " + errnoText());
@@ -215,21 +318,38 @@ WorkAreaWriter::~WorkAreaWriter() {
         std::error_code ignored;
         fs::remove_all(removeOnExit_, ignored);
     }
+    lock_.reset();  // last: the temporary folder is gone before another writer may start
 }
 
 WorkAreaWriter::VolumeFile& WorkAreaWriter::addVolume(const std::string& fileName,
                                                       const VtiLayout& layout) {
     checkFileName(temporary_, fileName);
-    // The constructor is private to the writer, so no make_unique.
-    std::unique_ptr<VolumeFile> file(
-        new VolumeFile((fs::path(temporary_) / fileName).string(), layout));
-    volumes_.push_back(std::move(file));
+    try {
+        // The constructor is private to the writer, so no make_unique.
+        std::unique_ptr<VolumeFile> file(
+            new VolumeFile((fs::path(temporary_) / fileName).string(), layout));
+        volumes_.push_back(std::move(file));
+    } catch (const WorkAreaError& e) {
+        throw asTargets(e, fileName);
+    }
     return *volumes_.back();
 }
 
 void WorkAreaWriter::addFile(const std::string& fileName, const std::string& content) {
     checkFileName(temporary_, fileName);
-    writeFileDurably(fs::path(temporary_) / fileName, content);
+    try {
+        writeFileDurably(fs::path(temporary_) / fileName, content);
+    } catch (const WorkAreaError& e) {
+        throw asTargets(e, fileName);
+    }
+}
+
+// A user knows the work area by its name, not by the hidden folder it is written in.
+WorkAreaError WorkAreaWriter::asTargets(const WorkAreaError& e, const std::string& fileName) const {
+    const std::string text = e.what();
+    const std::string message =
+        text.rfind(e.path() + ": ", 0) == 0 ? text.substr(e.path().size() + 2) : text;
+    return WorkAreaError((fs::path(target_) / fileName).string(), message);
 }
 
 std::vector<std::string> WorkAreaWriter::commit() {
@@ -240,6 +360,8 @@ std::vector<std::string> WorkAreaWriter::commit() {
         volume->flush();
     }
     fsyncPath(temporary_);
+    // A source mapped file cut short meanwhile read as zeros: such a work area never goes in place.
+    segy::throwIfTruncatedSince(truncationsAtStart_);
 
     // Into place: a new name appears whole; an old work area is swapped out in one step.
     // File systems without renameat2's flags (some network ones) get plain renames: the old work
@@ -251,7 +373,7 @@ std::vector<std::string> WorkAreaWriter::commit() {
                 throw WorkAreaError(target_, "cannot replace: " + errnoText());
             }
             const std::string aside =
-                (fs::path(parent_) / ("." + name_ + ".seisview-old-" + std::to_string(::getpid())))
+                (fs::path(parent_) / ("." + name_ + kOldMarker + std::to_string(::getpid())))
                     .string();
             if (::rename(target_.c_str(), aside.c_str()) != 0) {
                 throw WorkAreaError(target_, "cannot replace: " + errnoText());
@@ -301,6 +423,7 @@ std::vector<std::string> WorkAreaWriter::commit() {
         fs::remove_all(removeOnExit_, ignored);
         removeOnExit_.clear();
     }
+    lock_.reset();  // done: nothing of this writer is left beside the work area
     return lateWarnings;
 }
 

@@ -238,6 +238,9 @@ class AppTest : public QObject {
     void verticalExaggerationKeepsTheSession();
     void undoAndRedoSliceMovesTransferAndClip();
     void windowSizeFollowsTheScreen();
+    void damagedWorkAreaIsMarkedAndRefused();
+    void workAreaDeletedWhileOpen();
+    void volumeCutShortWhileOpenClosesIt();
 
   private:
     /// A window with the tiny work area open.
@@ -2871,6 +2874,117 @@ void AppTest::windowSizeFollowsTheScreen() {
     // Remembered, then.
     app::MainWindow again;
     QCOMPARE(again.size(), shown.size());
+}
+
+namespace {
+
+// A copy of the tiny work area in a folder of its own (the other tests' listing stays as it is).
+QString copyOfWorkArea(const QString& from, const QString& folder, const QString& name) {
+    std::filesystem::create_directories(folder.toStdString());
+    const std::filesystem::path to =
+        std::filesystem::path(folder.toStdString()) / name.toStdString();
+    std::filesystem::remove_all(to);
+    std::filesystem::copy(from.toStdString(), to, std::filesystem::copy_options::recursive);
+    return QString::fromStdString(to.string());
+}
+
+}  // namespace
+
+void AppTest::damagedWorkAreaIsMarkedAndRefused() {
+    const QString folder = dir_.filePath("damaged-areas");
+    copyOfWorkArea(workArea_, folder, "good");
+    const QString cut = copyOfWorkArea(workArea_, folder, "cut");
+    std::filesystem::resize_file(std::filesystem::path(cut.toStdString()) / "volume.vti", 5000);
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    window.workAreaPanel()->setFolder(folder);
+    QTreeWidget* list = window.workAreaPanel()->list();
+    QCOMPARE(list->topLevelItemCount(), 2);
+    const QTreeWidgetItem* cutItem = list->topLevelItem(0);
+    const QTreeWidgetItem* goodItem = list->topLevelItem(1);
+    QCOMPARE(cutItem->text(0), QString("cut"));
+    QCOMPARE(cutItem->text(1), QString("damaged"));
+    QVERIFY2(cutItem->toolTip(1).contains("volume.vti: is 5000 bytes"),
+             qPrintable(cutItem->toolTip(1)));
+    QVERIFY(goodItem->text(1) != "damaged");
+    window.workAreaPanel()->select(cut);
+    QVERIFY2(window.workAreaPanel()->info()->text().startsWith("Damaged"),
+             qPrintable(window.workAreaPanel()->info()->text()));
+
+    // Opening it is refused with the same words; the window carries on with a good one.
+    QSignalSpy failed(&window, &app::MainWindow::openFailed);
+    window.openWorkArea(cut);
+    QVERIFY(failed.wait(kWait));
+    const QString message = failed.front().front().toString();
+    QVERIFY2(message.contains(cut + ": damaged: volume.vti: is 5000 bytes"), qPrintable(message));
+    QVERIFY(findBox(&window, app::kErrorBoxName) != nullptr);
+    QVERIFY(window.scene() == nullptr);
+    findBox(&window, app::kErrorBoxName)->close();
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.openWorkArea(QDir(folder).filePath("good"));
+    QVERIFY(opened.wait(kWait));
+    QVERIFY(window.scene() != nullptr);
+    QVERIFY(!std::filesystem::exists(std::filesystem::path(cut.toStdString()) / "cache"));
+}
+
+void AppTest::workAreaDeletedWhileOpen() {
+    // Deleted by another program (`seis delete`, a file manager) while the window shows it: the
+    // window keeps what it has mapped, draws on, and brings nothing of the folder back.
+    const QString folder = dir_.filePath("deleted-areas");
+    const QString doomed = copyOfWorkArea(workArea_, folder, "doomed");
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.openWorkArea(doomed);
+    QVERIFY(opened.wait(kWait));
+    scene::Scene* scene = window.scene();
+    QVERIFY(scene != nullptr);
+    const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(inlineSlice.has_value());
+    std::filesystem::remove_all(std::filesystem::path(doomed.toStdString()) / "cache");
+    workarea::deleteWorkArea(doomed.toStdString());
+    QVERIFY(!std::filesystem::exists(doomed.toStdString()));
+    window.slicesPanel()->positionSlider(*inlineSlice)->setValue(20);
+    QCOMPARE(scene->sliceIndex(*inlineSlice), std::int64_t{20});
+    window.slicesPanel()->volumeCheck()->setChecked(false);
+    window.slicesPanel()->volumeCheck()->setChecked(true);  // the first frame builds its copy
+    QTest::qWait(300);                                      // where its cache would be written
+    QVERIFY(scene->volumeVisible());
+    QVERIFY(window.scene() == scene);
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+    QVERIFY2(!std::filesystem::exists(doomed.toStdString()), "the work area's folder came back");
+    window.workAreaPanel()->refresh();
+    QVERIFY(!window.workAreaPanel()->listed().contains(doomed));
+}
+
+void AppTest::volumeCutShortWhileOpenClosesIt() {
+    // Cut short by another program while shown: the pages lost read as zeros (no SIGBUS), and
+    // the window closes the work area saying which file, instead of showing made-up data.
+    const QString folder = dir_.filePath("cut-areas");
+    const QString victim = copyOfWorkArea(workArea_, folder, "victim");
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.openWorkArea(victim);
+    QVERIFY(opened.wait(kWait));
+    scene::Scene* scene = window.scene();
+    QVERIFY(scene != nullptr);
+    const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
+    QVERIFY(inlineSlice.has_value());
+    const std::string volumePath =
+        (std::filesystem::path(victim.toStdString()) / "volume.vti").string();
+    std::filesystem::resize_file(volumePath, 8192);
+    window.slicesPanel()->positionSlider(*inlineSlice)->setValue(22);
+    QTRY_VERIFY_WITH_TIMEOUT(window.scene() == nullptr, kWait);
+    QMessageBox* box = findBox(&window, app::kErrorBoxName);
+    QVERIFY(box != nullptr);
+    QVERIFY2(box->text().contains(QString::fromStdString(volumePath)) &&
+                 box->text().contains("was truncated while seisview read it"),
+             qPrintable(box->text()));
+    box->close();
 }
 
 int main(int argc, char** argv) {

@@ -1,15 +1,20 @@
 // The quantised copy kept in a volume's derived cache (a work area's cache folder): read back
-// whole and the same, refused when stale or broken, and never in the way of a render.
+// whole and the same, refused when stale, broken or damaged (and then made and written again),
+// and never in the way of a render.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include "CacheFile.h"
 #include "TestSupport.h"
 #include "seisview/render/QuantizedVolume.h"
 #include "seisview/render/RayCaster.h"
@@ -202,12 +207,15 @@ TEST(QuantizedCache, TheMinMaxGridIsKeptThereToo) {
     std::vector<char> bytes((std::istreambuf_iterator<char>(gridIn)),
                             std::istreambuf_iterator<char>());
     gridIn.close();
-    const std::size_t blocks = 4 * 3 * 3;                  // ceil(29/8) x ceil(23/8) x ceil(19/8)
-    const std::size_t ranges = bytes.size() - 9 * blocks;  // lows and highs, then the flags
+    const std::size_t blocks = 4 * 3 * 3;  // ceil(29/8) x ceil(23/8) x ceil(19/8)
+    // Lows and highs, then the flags, then the checksum (made right again below).
+    const std::size_t ranges = bytes.size() - 8 - 9 * blocks;
     for (std::size_t b = 0; b < 2 * blocks; ++b) {
         const auto code = static_cast<float>(transparentCode);
         std::memcpy(bytes.data() + ranges + 4 * b, &code, 4);
     }
+    const std::uint64_t sum = detail::checksumOf(bytes.data(), bytes.size() - 8);
+    std::memcpy(bytes.data() + bytes.size() - 8, &sum, 8);
     std::ofstream(gridFile, std::ios::binary | std::ios::trunc)
         .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     {
@@ -234,6 +242,203 @@ TEST(QuantizedCache, ACacheThatCannotBeWrittenDoesNotStopRendering) {
         << caster.cacheProblem();
     RayCaster uncached(sampleVolume(dims), {});
     EXPECT_EQ(uncached.render(cameraFor(dims), visibleTransfer(), 40, 40).rgba, image.rgba);
+}
+
+// How a cache file is damaged on disk after it was written whole: in place (a bit flip, the
+// file keeping its size and inode), cut short or extended.
+enum class Damage { PayloadByte, HeaderByte, CutShort, Extended };
+constexpr Damage kDamages[] = {Damage::PayloadByte, Damage::HeaderByte, Damage::CutShort,
+                               Damage::Extended};
+
+const char* nameOf(Damage d) {
+    switch (d) {
+        case Damage::PayloadByte:
+            return "a byte in the middle of the payload";
+        case Damage::HeaderByte:
+            return "a byte of the header";
+        case Damage::CutShort:
+            return "cut short by a byte";
+        case Damage::Extended:
+            return "one byte longer";
+    }
+    return "";
+}
+
+std::string readBytes(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Rewritten where it is (truncated, then written: the same inode).
+void writeBytes(const std::filesystem::path& file, const std::string& bytes) {
+    std::ofstream(file, std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// `headerByte`: one that nothing but the checksum checks. The payload lies between
+// `headerSize` and the 8-byte checksum at the end.
+void damage(const std::filesystem::path& file, Damage d, std::size_t headerByte,
+            std::size_t headerSize) {
+    std::string bytes = readBytes(file);
+    ASSERT_GT(bytes.size(), headerSize + 8);
+    switch (d) {
+        case Damage::PayloadByte:
+            bytes[headerSize + (bytes.size() - 8 - headerSize) / 2] ^= 0x10;
+            break;
+        case Damage::HeaderByte:
+            bytes[headerByte] ^= 0x01;
+            break;
+        case Damage::CutShort:
+            bytes.pop_back();
+            break;
+        case Damage::Extended:
+            bytes.push_back('\0');
+            break;
+    }
+    writeBytes(file, bytes);
+}
+
+// A file rewritten through a temporary file renamed into place gets another inode (the
+// temporary is made while the old file still exists): how a test tells a cache was rewritten.
+ino_t inodeOf(const std::filesystem::path& file) {
+    struct stat st {};
+    EXPECT_EQ(stat(file.c_str(), &st), 0) << file;
+    return st.st_ino;
+}
+
+// Of the quantised copy's header (docs/formats.md): the fixed fields, then the key.
+constexpr std::size_t kCodesHeader = 72;
+constexpr std::size_t kNonFiniteCountByte = 52;
+// Of the grid's: the fixed fields, then the key; the mapping's offset at byte 40.
+constexpr std::size_t kGridHeader = 68;
+constexpr std::size_t kGridOffsetByte = 40;
+
+TEST(CacheChecksum, PiecesOfAnySizeSumAsTheWhole) {
+    std::string bytes(1000, '\0');
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+        bytes[i] = static_cast<char>(i * 37 + i / 7);
+    }
+    const std::uint64_t whole = detail::checksumOf(bytes.data(), bytes.size());
+    for (std::size_t piece : {1, 3, 8, 31, 32, 33, 100, 999}) {
+        detail::Checksum sum;
+        for (std::size_t done = 0; done < bytes.size(); done += piece) {
+            sum.add(bytes.data() + done, std::min(piece, bytes.size() - done));
+        }
+        EXPECT_EQ(sum.value(), whole) << piece;
+    }
+    // Every single bit flipped, and every length, gives another sum.
+    for (std::size_t bit = 0; bit < 8 * bytes.size(); bit += 7) {
+        std::string flipped = bytes;
+        flipped[bit / 8] = static_cast<char>(flipped[bit / 8] ^ (1 << (bit % 8)));
+        EXPECT_NE(detail::checksumOf(flipped.data(), flipped.size()), whole) << bit;
+    }
+    for (std::size_t size = 0; size < bytes.size(); ++size) {
+        EXPECT_NE(detail::checksumOf(bytes.data(), size), whole) << size;
+    }
+    const std::string zeros(64, '\0');
+    EXPECT_NE(detail::checksumOf(zeros.data(), 63), detail::checksumOf(zeros.data(), 64));
+}
+
+TEST(QuantizedCache, ADamagedCopyIsNotRead) {
+    TempDir dir;
+    const volume::Dims dims{12, 7, 5};
+    const QuantizedVolume made(sampleVolume(dims), 16);
+    const std::string file = (dir / "q.bin").string();
+    made.writeCache(file, "k");
+    const std::string good = readBytes(file);
+    for (const Damage d : kDamages) {
+        writeBytes(file, good);
+        ASSERT_NE(QuantizedVolume::readCache(file, "k", dims, 16), nullptr);
+        damage(file, d, kNonFiniteCountByte, kCodesHeader + 1);
+        EXPECT_EQ(QuantizedVolume::readCache(file, "k", dims, 16), nullptr) << nameOf(d);
+    }
+    // A cache of the format before checksums (SVQCODE1, no sum) is not read either.
+    std::string old = good.substr(0, good.size() - 8);
+    old[7] = '1';
+    writeBytes(file, old);
+    EXPECT_EQ(QuantizedVolume::readCache(file, "k", dims, 16), nullptr);
+}
+
+TEST(QuantizedCache, ADamagedCopyIsMadeAgainAndRewrittenWhole) {
+    const volume::Dims dims{30, 24, 20};
+    const volume::Volume plain = sampleVolume(dims);
+    for (const int bits : {8, 16}) {
+        const QuantizedVolume fresh(plain, bits);
+        for (const Damage d : kDamages) {
+            SCOPED_TRACE(std::to_string(bits) + " bits, " + nameOf(d));
+            TempDir dir;
+            const volume::Volume cached =
+                plain.withDerivedCache({(dir / "cache").string(), "survey"});
+            const auto file = dir / "cache" / ("quantized-" + std::to_string(bits) + ".bin");
+            {
+                RayCaster first(cached, {});
+                (void)first.quantized(bits);
+                first.finishCacheWrites();
+            }
+            const std::string good = readBytes(file);
+            damage(file, d, kNonFiniteCountByte, kCodesHeader + std::string("survey").size());
+            const ino_t damaged = inodeOf(file);
+
+            RayCaster second(cached, {});
+            const QuantizedVolume& copy = second.quantized(bits);
+            EXPECT_FALSE(copy.fromCache());
+            EXPECT_TRUE(sameCodes(copy, fresh));
+            EXPECT_EQ(copy.mapping().offset, fresh.mapping().offset);
+            EXPECT_EQ(copy.mapping().scale, fresh.mapping().scale);
+            EXPECT_EQ(copy.nonFiniteCount(), fresh.nonFiniteCount());
+            second.finishCacheWrites();
+            EXPECT_EQ(second.cacheProblem(), "");
+            EXPECT_NE(inodeOf(file), damaged);  // replaced, not patched
+            EXPECT_EQ(readBytes(file), good);
+
+            RayCaster third(cached, {});
+            EXPECT_TRUE(third.quantized(bits).fromCache());
+        }
+    }
+}
+
+TEST(QuantizedCache, ADamagedMinMaxGridIsMadeAgainAndRewrittenWhole) {
+    const volume::Dims dims{30, 24, 20};
+    const volume::Volume plain = sampleVolume(dims);
+    const Camera camera = cameraFor(dims);
+    const TransferFunction transfer = visibleTransfer();
+    for (const Quantization q : {Quantization::Bits16, Quantization::Float}) {
+        RenderOptions options;
+        options.blockSize = 8;
+        options.quantization = q;
+        const Image fresh = RayCaster(plain, {}).render(camera, transfer, 40, 40, options);
+        for (const Damage d : kDamages) {
+            SCOPED_TRACE(std::string(quantizationName(q)) + ", " + nameOf(d));
+            TempDir dir;
+            const volume::Volume cached =
+                plain.withDerivedCache({(dir / "cache").string(), "survey"});
+            const auto file =
+                dir / "cache" / ("grid-" + std::string(quantizationName(q)) + "-8.bin");
+            {
+                RayCaster first(cached, {});
+                first.prepare(q, 8);
+                first.finishCacheWrites();
+            }
+            const std::string good = readBytes(file);
+            damage(file, d, kGridOffsetByte, kGridHeader + std::string("survey").size());
+            const ino_t damaged = inodeOf(file);
+
+            // Not read: made again from the volume, the same image as without any cache.
+            RayCaster second(cached, {});
+            EXPECT_EQ(second.render(camera, transfer, 40, 40, options).rgba, fresh.rgba);
+            second.finishCacheWrites();
+            EXPECT_EQ(second.cacheProblem(), "");
+            EXPECT_NE(inodeOf(file), damaged);
+            EXPECT_EQ(readBytes(file), good);
+
+            // Read back as it is now: not written again.
+            const ino_t rewritten = inodeOf(file);
+            RayCaster third(cached, {});
+            EXPECT_EQ(third.render(camera, transfer, 40, 40, options).rgba, fresh.rgba);
+            third.finishCacheWrites();
+            EXPECT_EQ(inodeOf(file), rewritten);
+        }
+    }
 }
 
 }  // namespace

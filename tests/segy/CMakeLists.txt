@@ -1,5 +1,6 @@
 add_executable(segy_tests
   GeometryTest.cpp
+  MappedFileFaultTest.cpp
   SegyioReference.cpp
   TestSurveys.cpp
   SampleFormatTest.cpp

@@ -1163,8 +1163,11 @@ std::uint64_t writeVti(const fs::path& path, const std::string& array, std::size
         "      <PointData Scalars=\"" +
         array + "\">\n        <DataArray type=\"Float32\" Name=\"" + array +
         "\" NumberOfComponents=\"1\" format=\"appended\" offset=\"0\"/>\n"
-        "      </PointData>\n    </Piece>\n  </ImageData>\n"
-        "  <AppendedData encoding=\"raw\">\n   _";
+        "      </PointData>\n    </Piece>\n  </ImageData>\n";
+    const std::string appended = "  <AppendedData encoding=\"raw\">\n   _";
+    // Padded as seisview pads it, so that the samples start on a 64-byte boundary.
+    text.append((64 - (text.size() + appended.size() + 8) % 64) % 64, ' ');
+    text += appended;
     const std::uint64_t bytes = count * sizeof(float);
     for (int i = 0; i < 8; ++i) {
         text.push_back(static_cast<char>((bytes >> (8 * i)) & 0xff));

@@ -5,8 +5,10 @@
 #include "seisview/volume/WorkAreaHistogram.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -211,6 +213,57 @@ TEST_F(WorkAreaHistogram, AStaleOrDamagedCacheIsWorkedOutAgain) {
     EXPECT_EQ(nlohmann::json::parse(readText(cache))["key"], area.volume.derivedCache()->key);
     writeText(cache, "{\"key\": 1");
     expectSameBins(loadAmplitudeHistogram(area), right);
+}
+
+// Rewritten through a temporary file renamed into place: another inode.
+ino_t inodeOf(const fs::path& file) {
+    struct stat st {};
+    EXPECT_EQ(stat(file.c_str(), &st), 0) << file;
+    return st.st_ino;
+}
+
+// The character `digit` places after the first digit after `from`, a digit, moved by one.
+std::string nudged(std::string text, std::size_t from, std::size_t digit) {
+    const std::size_t at = text.find_first_of("0123456789", from) + digit;
+    EXPECT_TRUE(at < text.size() && std::isdigit(static_cast<unsigned char>(text[at])));
+    text[at] = text[at] == '9' ? '8' : static_cast<char>(text[at] + 1);
+    return text;
+}
+
+TEST_F(WorkAreaHistogram, ADamagedCacheIsWorkedOutAgainAndRewrittenWhole) {
+    makeOld();
+    const OpenWorkArea area = openWorkArea((dir / "wa").string());
+    const workarea::AmplitudeHistogram fresh =
+        computeAmplitudeHistogram(area.volume, area.traceMask);
+    const fs::path cache = dir / "wa" / kDerivedCacheFolder / kHistogramCacheName;
+    expectSameBins(loadAmplitudeHistogram(area), fresh);
+    const std::string good = readText(cache);
+    ASSERT_EQ(good.back(), '\n');
+    // Damage that keeps the counts adding up to the manifest's: the key of the middle run of
+    // bins (its last digit), the minimum (-84.797... to -84.798..., in the same bin), the
+    // checksum; and the file one byte shorter or longer.
+    const std::size_t middleRun = good.find("],[", good.size() / 2);
+    ASSERT_NE(middleRun, std::string::npos);
+    const std::vector<std::pair<std::string, std::string>> damaged = {
+        {"a bin's key", nudged(good, middleRun + 3, 4)},
+        {"the minimum", nudged(good, good.find("\"min\":"), 5)},
+        {"the checksum", nudged(good, good.find("\"checksum\":"), 0)},
+        {"cut short by a byte", good.substr(0, good.size() - 1)},
+        {"one byte longer", good + "\n"},
+    };
+    for (const auto& [what, text] : damaged) {
+        SCOPED_TRACE(what);
+        ASSERT_NE(text, good);
+        writeText(cache, text);
+        const ino_t before = inodeOf(cache);
+        expectSameBins(loadAmplitudeHistogram(area), fresh);
+        EXPECT_NE(inodeOf(cache), before);
+        EXPECT_EQ(readText(cache), good);
+        // Whole again: read back, not written again.
+        const ino_t rewritten = inodeOf(cache);
+        expectSameBins(loadAmplitudeHistogram(area), fresh);
+        EXPECT_EQ(inodeOf(cache), rewritten);
+    }
 }
 
 TEST_F(WorkAreaHistogram, ADamagedStoredHistogramIsWorkedOutFromTheVolume) {

@@ -5,6 +5,7 @@ add_executable(workarea_tests
   ManifestTest.cpp
   VolumePlacementTest.cpp
   WorkAreaWriterTest.cpp
+  WriterFaultsTest.cpp
   ../segy/SegyioReference.cpp
   ../segy/TestSurveys.cpp)
 target_include_directories(workarea_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/segy)

@@ -132,6 +132,8 @@ class MainWindow : public QMainWindow {
 
   private:
     void showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area);
+    /// After a frame: closes the work area, saying why, when a file of it was cut short.
+    void closeIfCutShort();
     void restoreSettings();
     void saveSettings() const;
     void updateRecentMenu();

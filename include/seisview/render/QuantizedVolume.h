@@ -68,7 +68,8 @@ class QuantizedVolume {
 
     /// Reads the copy that writeCache left in `file` for these dimensions, bits and key: null
     /// where the file is missing, stale (another key or shape) or not what writeCache writes
-    /// (truncated, foreign). Progress and cancel as for the constructor (one pass).
+    /// (truncated, extended, foreign, or damaged: its checksum, verified as it is read, differs).
+    /// Progress and cancel as for the constructor (one pass).
     static std::unique_ptr<QuantizedVolume> readCache(const std::string& file,
                                                       const std::string& key,
                                                       const volume::Dims& dims, int bits,

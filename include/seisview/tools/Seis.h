@@ -8,8 +8,9 @@
 
 namespace seisview::tools {
 
-/// Exit status: 0 success; 1 the input or the work could not be handled; 2 a wrong command line.
-enum ExitStatus { kSuccess = 0, kFailure = 1, kUsage = 2 };
+/// Exit status: 0 success; 1 the input or the work could not be handled; 2 a wrong command line;
+/// 3 `seis info` found the work area damaged (and said what is wrong).
+enum ExitStatus { kSuccess = 0, kFailure = 1, kUsage = 2, kDamaged = 3 };
 
 /// Runs `seis` with `args` (without the program name). Progress bars go to `err` only when
 /// `errIsTerminal`.

@@ -52,6 +52,17 @@ class Volume {
     const float* data() const { return data_; }
     bool isMapped() const { return mapping_ != nullptr; }
     bool empty() const { return data_ == nullptr; }
+    /// The mapped file; empty for a volume in memory.
+    const std::string& mappedPath() const;
+
+    /// True once a read of a mapped volume found its file truncated (by another program) under
+    /// it: the missing pages read as zeros instead of crashing with SIGBUS. An operation over the
+    /// samples calls throwIfDamaged() at its end (a window: after each frame it draws) and
+    /// reports the error instead of its result.
+    bool damaged() const;
+    /// Throws VolumeError naming the file: "was truncated while seisview read it (now N bytes,
+    /// was M)".
+    void throwIfDamaged() const;
 
     /// Where derived representations of these samples may be cached; none for a volume that
     /// nothing on disk stands behind.

@@ -42,4 +42,8 @@ constexpr const char* kDerivedCacheFolder = "cache";
 /// workarea::WorkAreaError or VolumeError naming the file.
 OpenWorkArea openWorkArea(const std::string& folder);
 
+/// Throws an error naming the file when one of the work area's mapped files was cut short while
+/// it was read (Volume::throwIfDamaged): what was read from it since is not to be shown.
+void throwIfDamaged(const OpenWorkArea& area);
+
 }  // namespace seisview::volume

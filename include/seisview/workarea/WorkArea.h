@@ -16,6 +16,11 @@ struct WorkAreaEntry {
     Manifest manifest;
 };
 
+/// The folders directly under `folder` (and `folder` itself) that hold a workarea.json, whether
+/// it reads or not, sorted; hidden ones (writers' temporary folders) left out. Throws
+/// WorkAreaError when `folder` is not a readable folder.
+std::vector<std::string> workAreaFolders(const std::string& folder);
+
 /// The work areas directly under `folder` (and `folder` itself if it is one), sorted by path.
 /// Folders whose manifest is unreadable are skipped. Throws WorkAreaError when `folder` is not a
 /// readable folder.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "seisview/workarea/Vti.h"
+#include "seisview/workarea/WorkAreaError.h"
 
 namespace seisview::workarea {
 
@@ -48,7 +49,10 @@ class WorkAreaWriter {
 
     /// Checks the target and prepares the temporary folder. `target` must not exist, or be a work
     /// area and `overwrite` set; its parent folder must exist and have `bytesNeeded` free.
-    /// Temporary folders that dead writers of the same target left behind are removed. Throws
+    /// Locks the target (an flock'd hidden file beside it, `.NAME.seisview-lock`) for the
+    /// writer's life: a second writer of the same target, in this process or another, fails at
+    /// once with "another seisview process ... is writing this work area now". With the lock
+    /// held, temporary folders of the target are dead writers' and are removed. Throws
     /// WorkAreaError naming the folder.
     WorkAreaWriter(const std::string& target, bool overwrite, std::uint64_t bytesNeeded);
     /// Without commit(), removes the temporary folder and everything in it.
@@ -70,11 +74,17 @@ class WorkAreaWriter {
     void addFile(const std::string& fileName, const std::string& content);
 
     /// Flushes every file and the folder, and renames the folder into place (an old work area is
-    /// swapped out in one step and removed). Returns warnings about what happened after the work
-    /// area was in place (its folder entry not yet flushed); throws WorkAreaError before that.
+    /// swapped out in one step and removed). Refuses (segy::SegyError naming the file) when a
+    /// mapped file, such as the source, was found truncated while the writer lived. Returns
+    /// warnings about what happened after the work area was in place (its folder entry not yet
+    /// flushed); throws WorkAreaError before that.
     std::vector<std::string> commit();
 
   private:
+    struct TargetLock;
+    WorkAreaError asTargets(const WorkAreaError& e, const std::string& fileName) const;
+    std::unique_ptr<TargetLock> lock_;
+    std::uint64_t truncationsAtStart_ = 0;
     std::string target_;
     std::string parent_;
     std::string name_;
