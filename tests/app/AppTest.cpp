@@ -243,8 +243,9 @@ class AppTest : public QObject {
     void volumeCutShortWhileOpenClosesIt();
 
   private:
-    /// A window with the tiny work area open.
+    /// A window with the tiny work area (or `path`) open; null when it did not open.
     std::unique_ptr<app::MainWindow> openWindow();
+    std::unique_ptr<app::MainWindow> openWindow(const QString& path);
     /// The Kimberlina tops imported into an SQLite store (made once per run).
     QString kimberlinaStore();
     /// A small kriged work area (indicator kriging of the formation tops of `wells`, sampled
@@ -292,11 +293,15 @@ void AppTest::cleanup() {
 }
 
 std::unique_ptr<app::MainWindow> AppTest::openWindow() {
+    return openWindow(workArea_);
+}
+
+std::unique_ptr<app::MainWindow> AppTest::openWindow(const QString& path) {
     auto window = std::make_unique<app::MainWindow>();
     window->resize(1000, 700);
     window->show();
     QSignalSpy opened(window.get(), &app::MainWindow::workAreaOpened);
-    window->openPath(workArea_);
+    window->openPath(path);
     if (!opened.wait(kWait)) {
         return nullptr;
     }
@@ -2933,12 +2938,9 @@ void AppTest::workAreaDeletedWhileOpen() {
     // window keeps what it has mapped, draws on, and brings nothing of the folder back.
     const QString folder = dir_.filePath("deleted-areas");
     const QString doomed = copyOfWorkArea(workArea_, folder, "doomed");
-    app::MainWindow window;
-    window.resize(1000, 700);
-    window.show();
-    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
-    window.openWorkArea(doomed);
-    QVERIFY(opened.wait(kWait));
+    const auto opened = openWindow(doomed);
+    QVERIFY(opened != nullptr);
+    app::MainWindow& window = *opened;
     scene::Scene* scene = window.scene();
     QVERIFY(scene != nullptr);
     const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
@@ -2964,12 +2966,9 @@ void AppTest::volumeCutShortWhileOpenClosesIt() {
     // the window closes the work area saying which file, instead of showing made-up data.
     const QString folder = dir_.filePath("cut-areas");
     const QString victim = copyOfWorkArea(workArea_, folder, "victim");
-    app::MainWindow window;
-    window.resize(1000, 700);
-    window.show();
-    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
-    window.openWorkArea(victim);
-    QVERIFY(opened.wait(kWait));
+    const auto opened = openWindow(victim);
+    QVERIFY(opened != nullptr);
+    app::MainWindow& window = *opened;
     scene::Scene* scene = window.scene();
     QVERIFY(scene != nullptr);
     const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
