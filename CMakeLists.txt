@@ -12,10 +12,21 @@ endif()
 option(SEISVIEW_WITH_VTK "Find VTK and Qt (the scene and app layers need them)" ON)
 option(SEISVIEW_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SEISVIEW_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(SEISVIEW_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 include(CTest)
 
 include(cmake/SeisviewWarnings.cmake)
 include(cmake/SeisviewDependencies.cmake)
+if(SEISVIEW_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEISVIEW_BUILD_FUZZERS needs clang (CC=clang CXX=clang++)")
+  endif()
+  # Every library the targets link is instrumented for coverage and checked by the sanitizers.
+  target_compile_options(seisview_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                    -fno-sanitize-recover=undefined
+                                                    -fno-omit-frame-pointer -g)
+  target_link_options(seisview_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src/segy)
 add_subdirectory(src/workarea)
@@ -31,6 +42,9 @@ if(SEISVIEW_WITH_VTK)
   add_subdirectory(src/app)
 endif()
 
+if(BUILD_TESTING OR SEISVIEW_BUILD_FUZZERS)
+  add_subdirectory(fuzz)  # the entries the regression test in tests/fuzz runs, and the fuzzers
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

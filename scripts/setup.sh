@@ -10,6 +10,7 @@ packages=(
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libosmesa6-dev libpng-dev xvfb xauth
   python3-segyio segyio-bin python3-numpy r-cran-gstat
   clang-format
+  clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizers' runtimes are in the latter
 )
 
 missing=()

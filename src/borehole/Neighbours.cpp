@@ -15,8 +15,8 @@ struct NeighbourSearch::Tree {
     struct Cloud {
         std::vector<std::array<double, 3>> points;
         std::size_t kdtree_get_point_count() const { return points.size(); }
-        double kdtree_get_pt(std::size_t index, std::size_t dim) const {
-            return points[index][dim];
+        double kdtree_get_pt(std::size_t point, std::size_t dim) const {
+            return points[point][dim];
         }
         template <class Box>
         bool kdtree_get_bbox(Box&) const {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <unordered_map>
 #include <utility>
 
@@ -42,6 +43,8 @@ Header headerOf(const std::string& path) {
     return header;
 }
 
+// Thicker than any borehole is deep (in m or ft alike).
+constexpr double kThickestInterval = 1e5;
 constexpr std::initializer_list<const char*> kStriplogFormation = {"formation", "comp lith", "lith",
                                                                    "lithology", "name"};
 
@@ -383,6 +386,14 @@ SampleSet sampleTops(const TopsTable& table, const ReadOptions& options) {
         const double from = in.top + half;
         if (from > *in.base) {
             continue;
+        }
+        // No formation is that thick: a mistyped top or base would ask for millions of samples.
+        if (*in.base - in.top > kThickestInterval) {
+            std::ostringstream why;
+            why.precision(10);
+            why << "the interval from " << in.top << " to " << *in.base
+                << " is thicker than 100 km: a mistyped top or base?";
+            throw BoreholeError(path, in.line, why.str());
         }
         if ((*in.base - from) / options.spacing > 1e8) {
             throw BoreholeError(path, in.line, "the sample spacing is too small for this interval");

@@ -94,7 +94,7 @@ TransferPreset transferPresetFromJson(const std::string& text, const std::string
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // out_of_range too: a number like 1e400
         throw std::runtime_error(origin + ": not JSON: " + e.what());
     }
     if (!j.is_object()) {
