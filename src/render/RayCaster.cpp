@@ -354,6 +354,8 @@ const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& pr
         }
         cacheWriter_ = std::thread([this, copy = slot.get(), file, key = cache->key] {
             try {
+                // A copy made from a volume cut short meanwhile holds zeros: never kept.
+                volume_.throwIfDamaged();
                 copy->writeCache(file, key);
             } catch (const std::exception& e) {
                 // The cache only saves time: a work area that cannot take it still renders.
@@ -409,6 +411,7 @@ const RayCaster::Grid& RayCaster::grid(Quantization quantization, int blockSize)
     const auto keep = [&](std::unique_ptr<Grid> made) -> const Grid& {
         if (cacheable) {
             try {
+                volume_.throwIfDamaged();  // a grid of a volume cut short is not kept
                 writeGrid(file, cache->key, quantization, *made);
             } catch (const std::exception& e) {
                 const std::lock_guard<std::mutex> problem(problemMutex_);

@@ -143,6 +143,7 @@ void unregisterMapping(int slot) noexcept {
         slotPath[slot].clear();
     } catch (...) {  // out of memory: the report is lost, never the program
     }
+    slots[slot].damagedAt.store(0);  // before the slot is free: never blamed on the next mapping
     slots[slot].used.store(false);
 }
 

@@ -1,10 +1,13 @@
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "Commands.h"
+#include "seisview/segy/EscapedText.h"
 #include "seisview/tools/Seis.h"
 #include "seisview/workarea/WorkArea.h"
 #include "seisview/workarea/WorkAreaCheck.h"
@@ -141,6 +144,24 @@ nlohmann::ordered_json problemsJson(const workarea::WorkAreaHealth& health,
     return list;
 }
 
+// Runs `print` and passes what it wrote to `terminal` with each line escaped: the manifest's
+// strings (paths, types, names) are quoted as they are, and a hand-edited one can hold control
+// bytes.
+int writeEscaped(std::ostream& terminal, const std::function<int(std::ostream&)>& print) {
+    std::ostringstream text;
+    const int status = print(text);
+    const std::string written = text.str();
+    for (std::size_t at = 0; at < written.size();) {
+        const std::size_t end = std::min(written.find('\n', at), written.size());
+        terminal << segy::escapedText(std::string_view(written).substr(at, end - at));
+        if (end < written.size()) {
+            terminal << '\n';
+        }
+        at = end + 1;
+    }
+    return status;
+}
+
 // What `seis info` adds under what the manifest says: each problem and note, one a line.
 void printHealth(std::ostream& out, const workarea::WorkAreaHealth& health) {
     for (const workarea::WorkAreaProblem& p : health.problems) {
@@ -160,67 +181,70 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
     infoCommand->add_option("workarea", info->path, "the work area folder")->required();
     infoCommand->add_flag("--json", info->json, "print one JSON object");
     infoCommand->callback([info, &action] {
-        action = [info](std::ostream& out, std::ostream&) {
-            const workarea::WorkAreaHealth health = workarea::checkWorkArea(info->path);
-            if (!health.manifest) {
-                workarea::requireHealthy(info->path, health);  // the manifest's own error
-            }
-            const workarea::Manifest& m = *health.manifest;
-            const workarea::SourceStatus source = workarea::checkSource(m);
-            const int status = health.healthy() ? kSuccess : kDamaged;
-            if (info->json) {
-                auto report = nlohmann::ordered_json::parse(workarea::toJson(m));
-                report["path"] = absolutePath(info->path);
-                report["source"]["changed"] = source.changed;
-                report["source"]["change"] = source.description;
-                report["bytes"] = workarea::workAreaBytes(info->path);
-                if (m.formatVersion < 2) {  // its header's placement, which it does not record
-                    report["header_placement"] = nlohmann::ordered_json::parse(
-                        workarea::placementJson(workarea::headerPlacement(m)));
+        action = [info](std::ostream& terminal, std::ostream&) {
+            return writeEscaped(terminal, [&](std::ostream& out) {
+                const workarea::WorkAreaHealth health = workarea::checkWorkArea(info->path);
+                if (!health.manifest) {
+                    workarea::requireHealthy(info->path, health);  // the manifest's own error
                 }
-                report["healthy"] = health.healthy();
-                report["problems"] = problemsJson(health, health.problems);
-                report["notes"] = problemsJson(health, health.notes);
-                out << report.dump() << "\n";
-                return status;
-            }
-            if (isKriged(m)) {
-                printKrigedInfo(out, absolutePath(info->path), m, source);
+                const workarea::Manifest& m = *health.manifest;
+                const workarea::SourceStatus source = workarea::checkSource(m);
+                const int status = health.healthy() ? kSuccess : kDamaged;
+                if (info->json) {
+                    auto report = nlohmann::ordered_json::parse(workarea::toJson(m));
+                    report["path"] = absolutePath(info->path);
+                    report["source"]["changed"] = source.changed;
+                    report["source"]["change"] = source.description;
+                    report["bytes"] = workarea::workAreaBytes(info->path);
+                    if (m.formatVersion < 2) {  // its header's placement, which it does not record
+                        report["header_placement"] = nlohmann::ordered_json::parse(
+                            workarea::placementJson(workarea::headerPlacement(m)));
+                    }
+                    report["healthy"] = health.healthy();
+                    report["problems"] = problemsJson(health, health.problems);
+                    report["notes"] = problemsJson(health, health.notes);
+                    out << report.dump() << "\n";
+                    return status;
+                }
+                if (isKriged(m)) {
+                    printKrigedInfo(out, absolutePath(info->path), m, source);
+                    printHealth(out, health);
+                    return status;
+                }
+                const workarea::Statistics& s = m.statistics;
+                out << absolutePath(info->path) << "\n"
+                    << "  source        " << m.source.path << " (" << m.source.size
+                    << " bytes, format " << m.source.format << ", " << m.source.endian
+                    << "-endian)\n";
+                if (const std::string extracted = extractionText(m); !extracted.empty()) {
+                    out << "  extracted     " << extracted << "\n";
+                }
+                out << "  inlines       " << axisText(m.inlines) << "\n"
+                    << "  crosslines    " << axisText(m.crosslines) << "\n"
+                    << "  samples       " << m.samples.count << " at "
+                    << m.samples.intervalUs / 1000.0 << " " << m.samples.unit << " from "
+                    << m.samples.firstMs << " " << m.samples.unit << "\n"
+                    << "  missing       " << m.missingTraces << " traces\n"
+                    << "  amplitudes    min " << s.min << ", max " << s.max << ", mean " << s.mean
+                    << ", rms " << s.rms << "\n";
+                for (const auto& [p, v] : s.percentiles) {
+                    out << "                p" << p << " " << v << "\n";
+                }
+                if (m.coordinates) {
+                    out << "  rotation      " << m.coordinates->rotationDeg << " deg, bins "
+                        << m.coordinates->inlineSpacing << " x " << m.coordinates->crosslineSpacing
+                        << "\n";
+                }
+                out << "  volume        " << m.volume.path << " at byte " << m.volume.offset << ", "
+                    << m.volume.dtype << ", axes " << m.volume.axes[0] << ", " << m.volume.axes[1]
+                    << ", " << m.volume.axes[2] << " (fastest first)\n"
+                    << "  format        " << formatText(m) << "\n";
+                if (source.changed) {
+                    out << "  warning: " << source.description << "\n";
+                }
                 printHealth(out, health);
                 return status;
-            }
-            const workarea::Statistics& s = m.statistics;
-            out << absolutePath(info->path) << "\n"
-                << "  source        " << m.source.path << " (" << m.source.size << " bytes, format "
-                << m.source.format << ", " << m.source.endian << "-endian)\n";
-            if (const std::string extracted = extractionText(m); !extracted.empty()) {
-                out << "  extracted     " << extracted << "\n";
-            }
-            out << "  inlines       " << axisText(m.inlines) << "\n"
-                << "  crosslines    " << axisText(m.crosslines) << "\n"
-                << "  samples       " << m.samples.count << " at " << m.samples.intervalUs / 1000.0
-                << " " << m.samples.unit << " from " << m.samples.firstMs << " " << m.samples.unit
-                << "\n"
-                << "  missing       " << m.missingTraces << " traces\n"
-                << "  amplitudes    min " << s.min << ", max " << s.max << ", mean " << s.mean
-                << ", rms " << s.rms << "\n";
-            for (const auto& [p, v] : s.percentiles) {
-                out << "                p" << p << " " << v << "\n";
-            }
-            if (m.coordinates) {
-                out << "  rotation      " << m.coordinates->rotationDeg << " deg, bins "
-                    << m.coordinates->inlineSpacing << " x " << m.coordinates->crosslineSpacing
-                    << "\n";
-            }
-            out << "  volume        " << m.volume.path << " at byte " << m.volume.offset << ", "
-                << m.volume.dtype << ", axes " << m.volume.axes[0] << ", " << m.volume.axes[1]
-                << ", " << m.volume.axes[2] << " (fastest first)\n"
-                << "  format        " << formatText(m) << "\n";
-            if (source.changed) {
-                out << "  warning: " << source.description << "\n";
-            }
-            printHealth(out, health);
-            return status;
+            });
         };
     });
 
@@ -229,73 +253,77 @@ void addWorkAreaCommands(CLI::App& app, Action& action) {
     listCommand->add_option("folder", list->folder, "the folder")->required();
     listCommand->add_flag("--json", list->json, "print one JSON object");
     listCommand->callback([list, &action] {
-        action = [list](std::ostream& out, std::ostream&) {
-            nlohmann::ordered_json areas = nlohmann::ordered_json::array();
-            for (const std::string& path : workarea::workAreaFolders(list->folder)) {
-                const workarea::WorkAreaHealth health = workarea::checkWorkArea(path);
-                const std::string damage = health.healthy() ? "" : "  (" + health.summary() + ")";
-                if (!health.manifest) {  // removed meanwhile, or its manifest broken
-                    if (!std::filesystem::exists(path)) {
+        action = [list](std::ostream& terminal, std::ostream&) {
+            return writeEscaped(terminal, [&](std::ostream& out) {
+                nlohmann::ordered_json areas = nlohmann::ordered_json::array();
+                for (const std::string& path : workarea::workAreaFolders(list->folder)) {
+                    const workarea::WorkAreaHealth health = workarea::checkWorkArea(path);
+                    const std::string damage =
+                        health.healthy() ? "" : "  (" + health.summary() + ")";
+                    if (!health.manifest) {  // removed meanwhile, or its manifest broken
+                        if (!std::filesystem::exists(path)) {
+                            continue;
+                        }
+                        if (list->json) {
+                            areas.push_back({{"path", absolutePath(path)},
+                                             {"damaged", true},
+                                             {"problems", problemsJson(health, health.problems)}});
+                        } else {
+                            out << std::left << std::setw(40) << path << "  " << health.summary()
+                                << "\n";
+                        }
                         continue;
                     }
-                    if (list->json) {
-                        areas.push_back({{"path", absolutePath(path)},
-                                         {"damaged", true},
+                    const workarea::WorkAreaEntry entry{path, *health.manifest};
+                    const workarea::Manifest& m = entry.manifest;
+                    const std::uint64_t bytes = workarea::workAreaBytes(entry.path);
+                    const bool changed = workarea::checkSource(m).changed;
+                    if (list->json && isKriged(m)) {
+                        const auto dims = m.dims();
+                        areas.push_back({{"path", absolutePath(entry.path)},
+                                         {"kind", "kriged"},
+                                         {"shape", {dims[0], dims[1], dims[2]}},
+                                         {"bytes", bytes},
+                                         {"source", m.source.path},
+                                         {"source_changed", changed},
+                                         {"damaged", !health.healthy()},
                                          {"problems", problemsJson(health, health.problems)}});
+                    } else if (list->json) {
+                        areas.push_back({{"path", absolutePath(entry.path)},
+                                         {"kind", "seismic"},
+                                         {"inlines", m.inlines.count},
+                                         {"crosslines", m.crosslines.count},
+                                         {"samples", m.samples.count},
+                                         {"bytes", bytes},
+                                         {"source", m.source.path},
+                                         {"source_changed", changed},
+                                         {"damaged", !health.healthy()},
+                                         {"problems", problemsJson(health, health.problems)}});
+                    } else if (isKriged(m)) {  // the grid as x x y x z, the estimate's method
+                        const auto dims = m.dims();
+                        const std::string method = krigingMethod(m);
+                        out << std::left << std::setw(40) << entry.path << std::right
+                            << std::setw(7) << dims[0] << " x " << std::setw(6) << dims[1] << " x "
+                            << std::setw(6) << dims[2] << std::setw(10) << (bytes >> 20)
+                            << " MiB  kriged" << (method.empty() ? "" : " (" + method + ")")
+                            << " from " << m.source.path << (changed ? "  (source changed)" : "")
+                            << damage << "\n";
                     } else {
-                        out << std::left << std::setw(40) << path << "  " << health.summary()
-                            << "\n";
+                        out << std::left << std::setw(40) << entry.path << std::right
+                            << std::setw(7) << m.inlines.count << " x " << std::setw(6)
+                            << m.crosslines.count << " x " << std::setw(6) << m.samples.count
+                            << std::setw(10) << (bytes >> 20) << " MiB  " << m.source.path
+                            << (changed ? "  (source changed)" : "") << damage << "\n";
                     }
-                    continue;
                 }
-                const workarea::WorkAreaEntry entry{path, *health.manifest};
-                const workarea::Manifest& m = entry.manifest;
-                const std::uint64_t bytes = workarea::workAreaBytes(entry.path);
-                const bool changed = workarea::checkSource(m).changed;
-                if (list->json && isKriged(m)) {
-                    const auto dims = m.dims();
-                    areas.push_back({{"path", absolutePath(entry.path)},
-                                     {"kind", "kriged"},
-                                     {"shape", {dims[0], dims[1], dims[2]}},
-                                     {"bytes", bytes},
-                                     {"source", m.source.path},
-                                     {"source_changed", changed},
-                                     {"damaged", !health.healthy()},
-                                     {"problems", problemsJson(health, health.problems)}});
-                } else if (list->json) {
-                    areas.push_back({{"path", absolutePath(entry.path)},
-                                     {"kind", "seismic"},
-                                     {"inlines", m.inlines.count},
-                                     {"crosslines", m.crosslines.count},
-                                     {"samples", m.samples.count},
-                                     {"bytes", bytes},
-                                     {"source", m.source.path},
-                                     {"source_changed", changed},
-                                     {"damaged", !health.healthy()},
-                                     {"problems", problemsJson(health, health.problems)}});
-                } else if (isKriged(m)) {  // the grid as x x y x z, the estimate's method
-                    const auto dims = m.dims();
-                    const std::string method = krigingMethod(m);
-                    out << std::left << std::setw(40) << entry.path << std::right << std::setw(7)
-                        << dims[0] << " x " << std::setw(6) << dims[1] << " x " << std::setw(6)
-                        << dims[2] << std::setw(10) << (bytes >> 20) << " MiB  kriged"
-                        << (method.empty() ? "" : " (" + method + ")") << " from " << m.source.path
-                        << (changed ? "  (source changed)" : "") << damage << "\n";
-                } else {
-                    out << std::left << std::setw(40) << entry.path << std::right << std::setw(7)
-                        << m.inlines.count << " x " << std::setw(6) << m.crosslines.count << " x "
-                        << std::setw(6) << m.samples.count << std::setw(10) << (bytes >> 20)
-                        << " MiB  " << m.source.path << (changed ? "  (source changed)" : "")
-                        << damage << "\n";
+                if (list->json) {
+                    out << nlohmann::ordered_json{{"folder", absolutePath(list->folder)},
+                                                  {"work_areas", areas}}
+                               .dump()
+                        << "\n";
                 }
-            }
-            if (list->json) {
-                out << nlohmann::ordered_json{{"folder", absolutePath(list->folder)},
-                                              {"work_areas", areas}}
-                           .dump()
-                    << "\n";
-            }
-            return kSuccess;
+                return kSuccess;
+            });
         };
     });
 

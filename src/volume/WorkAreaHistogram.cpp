@@ -114,7 +114,7 @@ workarea::AmplitudeHistogram loadAmplitudeHistogram(const OpenWorkArea& area) {
         }
     }
     workarea::AmplitudeHistogram made = computeAmplitudeHistogram(area.volume, area.traceMask);
-    if (cache) {
+    if (cache && !area.volume.damaged()) {  // counted from zeros where a file was cut short
         try {
             writeCache(*cache, made);
         } catch (const std::exception&) {

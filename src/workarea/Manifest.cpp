@@ -28,8 +28,7 @@ ordered_json axisJson(const LineAxis& a) {
 // An integer field, checked: nlohmann's get<integer>() casts a floating-point number unchecked
 // (undefined behaviour beyond the type's range) and wraps integers that do not fit.
 template <typename T>
-T integer(const ordered_json& j, const char* key) {
-    const ordered_json& v = j.at(key);
+T integerValue(const ordered_json& v, const std::string& key) {
     bool fits = false;
     if (v.is_number_unsigned()) {
         fits = v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
@@ -41,10 +40,14 @@ T integer(const ordered_json& j, const char* key) {
                             i >= static_cast<std::int64_t>(std::numeric_limits<T>::min());
     }
     if (!fits) {
-        throw std::out_of_range(std::string("\"") + key + "\" is " + v.dump() +
+        throw std::out_of_range("\"" + key + "\" is " + v.dump() +
                                 ", not an integer in the range it takes");
     }
     return v.get<T>();
+}
+template <typename T>
+T integer(const ordered_json& j, const char* key) {
+    return integerValue<T>(j.at(key), key);
 }
 template <typename T>
 T integerOr(const ordered_json& j, const char* key, T fallback) {
@@ -167,6 +170,10 @@ void readKrigedJson(const ordered_json& j, Manifest& m, const std::string& origi
         axis.step = a.at("step").get<double>();
         axis.count = integer<std::int64_t>(a, "count");
         axis.unit = a.value("unit", "");
+        if (axis.count <= 0) {  // before count - 1 below, which would overflow at the lowest
+            throw WorkAreaError(origin, std::string("the manifest's grid axis ") + kGridAxes[i] +
+                                            " has " + std::to_string(axis.count) + " nodes");
+        }
         if (!std::isfinite(axis.first) || !std::isfinite(axis.step) || axis.step == 0.0 ||
             !std::isfinite(axis.first + static_cast<double>(axis.count - 1) * axis.step)) {
             throw WorkAreaError(origin, std::string("the manifest's grid axis ") + kGridAxes[i] +
@@ -443,8 +450,17 @@ Manifest manifestFromJson(const std::string& text, const std::string& origin) {
                                             std::to_string(dims[1]) + " x " +
                                             std::to_string(dims[2]) + ") do not describe a volume");
         }
-        if (v.contains("shape") && v.at("shape").get<std::array<std::int64_t, 3>>() != dims) {
-            const auto shape = v.at("shape").get<std::array<std::int64_t, 3>>();
+        std::array<std::int64_t, 3> shape = dims;
+        if (v.contains("shape")) {
+            const ordered_json& given = v.at("shape");
+            if (!given.is_array() || given.size() != 3) {
+                throw WorkAreaError(origin, "the manifest's volume shape is not three counts");
+            }
+            for (std::size_t i = 0; i < 3; ++i) {
+                shape[i] = integerValue<std::int64_t>(given[i], "shape");
+            }
+        }
+        if (shape != dims) {
             throw WorkAreaError(
                 origin, "the manifest's volume shape (" + std::to_string(shape[0]) + " x " +
                             std::to_string(shape[1]) + " x " + std::to_string(shape[2]) +

@@ -25,11 +25,12 @@ class Checker {
   public:
     explicit Checker(const std::string& folder) : folder_(folder) { health_.folder = folder; }
 
-    void problem(const fs::path& file, std::string what) {
-        health_.problems.push_back({file.string(), std::move(what)});
+    // What a problem says may quote the manifest's strings: escaped once, here.
+    void problem(const fs::path& file, const std::string& what) {
+        health_.problems.push_back({file.string(), segy::escapedText(what)});
     }
-    void note(const fs::path& file, std::string what) {
-        health_.notes.push_back({file.string(), std::move(what)});
+    void note(const fs::path& file, const std::string& what) {
+        health_.notes.push_back({file.string(), segy::escapedText(what)});
     }
 
     // A path the manifest names: relative, without "..", and not leading out through a link.
@@ -46,7 +47,8 @@ class Checker {
         const fs::path base = fs::weakly_canonical(folder_, error);
         const fs::path target = fs::weakly_canonical(folder_ / p, error);
         if (!error) {
-            const auto [end, unused] = std::mismatch(base.begin(), base.end(), target.begin());
+            const auto [end, unused] =
+                std::mismatch(base.begin(), base.end(), target.begin(), target.end());
             if (end != base.end()) {
                 problem(folder_ / p,
                         "is a link that leads outside the work area, to " + target.string());
@@ -302,8 +304,9 @@ class Checker {
 
 std::string WorkAreaHealth::shownName(const WorkAreaProblem& problem) const {
     const fs::path relative = fs::path(problem.file).lexically_relative(folder);
-    return relative.empty() || relative == "." || *relative.begin() == ".." ? problem.file
-                                                                            : relative.string();
+    return segy::escapedText(relative.empty() || relative == "." || *relative.begin() == ".."
+                                 ? problem.file
+                                 : relative.string());
 }
 
 std::string WorkAreaHealth::summary() const {

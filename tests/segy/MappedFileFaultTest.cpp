@@ -2,6 +2,7 @@
 // mapping damaged, instead of SIGBUS killing the process.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -119,7 +120,12 @@ TEST(MappedFileFault, ManyThreadsReadingATruncatedFileAllGoOn) {
 TEST(MappedFileFaultDeathTest, ASigbusOutsideAnyMappingStillEndsTheProcess) {
     TempDir dir;
     const MappedFile file(writeBytes(dir, "guarded.sgy").string());  // the handler is installed
-    EXPECT_EXIT(::raise(SIGBUS), ::testing::KilledBySignal(SIGBUS), "");
+    // Killed by SIGBUS; under AddressSanitizer (whose handler comes before ours) it reports the
+    // signal and, with abort_on_error, ends by SIGABRT.
+    const auto killed = [](int status) {
+        return WIFSIGNALED(status) && (WTERMSIG(status) == SIGBUS || WTERMSIG(status) == SIGABRT);
+    };
+    EXPECT_EXIT(::raise(SIGBUS), killed, "");
 }
 
 }  // namespace

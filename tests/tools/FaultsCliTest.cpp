@@ -2,9 +2,12 @@
 // and export; two conversions into one target; listing while converting; kill -9 at any moment.
 // Each leaves the old state or the new one, never a half one, and the source untouched.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/mount.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -184,23 +187,39 @@ TEST(Faults, AFullFileSystemFailsCleanly) {
 // ---------------------------------------------------------------------------------------------
 // Two processes at once
 
-// Waits until `path` exists (a writer's lock file says it has begun), at most 20 s.
-bool waitFor(const fs::path& path) {
+// Stops `child` once it holds the flock on `lock` (it makes the file just before it locks it),
+// so that it can neither finish nor let go while the test tries a second writer.
+bool stopHoldingLock(const Child& child, const fs::path& lock) {
     const auto deadline = Clock::now() + std::chrono::seconds(20);
-    while (!fs::exists(path)) {
-        if (Clock::now() > deadline) {
-            return false;
+    while (Clock::now() < deadline) {
+        if (fs::exists(lock)) {
+            siginfo_t info{};
+            if (::kill(child.pid, SIGSTOP) != 0 ||
+                ::waitid(P_PID, static_cast<id_t>(child.pid), &info, WSTOPPED | WNOWAIT) != 0) {
+                return false;
+            }
+            bool held = false;
+            const int fd = ::open(lock.c_str(), O_RDONLY | O_CLOEXEC);
+            if (fd >= 0) {
+                held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+                ::close(fd);  // and with it a lock the probe took
+            }
+            if (held) {
+                return true;
+            }
+            ::kill(child.pid, SIGCONT);
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    return true;
+    return false;
 }
 
 TEST(Faults, ASecondConversionIntoOneTargetFailsAtOnceAndTheFirstFinishes) {
     TempDir dir;
     const fs::path target = dir / "wa";
     Child first = spawn({"convert", survey(200).string(), target.string()});
-    ASSERT_TRUE(waitFor(dir / ".wa.seisview-lock"));
+    // Held still while the others try, so that it cannot finish first however fast it runs.
+    ASSERT_TRUE(stopHoldingLock(first, dir / ".wa.seisview-lock"));
     for (const bool force : {false, true}) {
         std::vector<std::string> args = {"convert", survey(40).string(), target.string()};
         if (force) {
@@ -209,9 +228,7 @@ TEST(Faults, ASecondConversionIntoOneTargetFailsAtOnceAndTheFirstFinishes) {
         const auto start = Clock::now();
         const RunResult second = run(args);
         const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-        if (fs::exists(target)) {
-            break;  // the first one finished meanwhile: nothing left to race with
-        }
+        EXPECT_FALSE(fs::exists(target));
         EXPECT_TRUE(exitedWith(second, 1)) << second;
         // The pid is there once the first has written it into the lock file (at once, but after
         // the file appears): the in-process test checks it exactly.
@@ -220,6 +237,7 @@ TEST(Faults, ASecondConversionIntoOneTargetFailsAtOnceAndTheFirstFinishes) {
         EXPECT_TRUE(has(second.err, target.string())) << second.err;
         EXPECT_LT(seconds, 5.0) << "the second conversion waited";
     }
+    ASSERT_EQ(::kill(first.pid, SIGCONT), 0);
     const RunResult done = finish(first);
     ASSERT_TRUE(exitedWith(done, 0)) << done;
     const volume::OpenWorkArea area = volume::openWorkArea(target.string());
