@@ -8,6 +8,12 @@ add_executable(ray_run_bench ray_run_bench.cpp)
 target_include_directories(ray_run_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 target_link_libraries(ray_run_bench PRIVATE seisview::render seisview_options benchmark::benchmark)
 
+# The derived caches' checksum against memcpy (it reaches src/render's internal header).
+add_executable(cache_checksum_bench cache_checksum_bench.cpp)
+target_include_directories(cache_checksum_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+target_link_libraries(cache_checksum_bench PRIVATE seisview::render seisview_options
+                                                   benchmark::benchmark)
+
 # A plain program: each of its steps (open, first slices) is a one-time, cold event.
 add_executable(workarea_bench workarea_bench.cpp)
 target_link_libraries(workarea_bench PRIVATE seisview::volume seisview_options)
