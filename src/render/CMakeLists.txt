@@ -1,14 +1,19 @@
 # render: the ray casters (reference and improved) and image metrics. No VTK, no Qt.
 add_library(seisview_render
   Camera.cpp
+  Classification.cpp
+  IntervalIterator.cpp
+  MinMaxGrid.cpp
   QuantizedVolume.cpp
   RayCaster.cpp
   EmptySpace.cpp
+  Levels.cpp
   RayRun.cpp
   ThreadPool.cpp
   Image.cpp
   Reference.cpp
-  TransferFunction.cpp)
+  TransferFunction.cpp
+  Upsample.cpp)
 add_library(seisview::render ALIAS seisview_render)
 target_include_directories(seisview_render PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seisview_render PUBLIC seisview::volume seisview_options

@@ -18,6 +18,10 @@
 
 namespace seisview::render {
 
+namespace detail {
+struct MinMaxGrid;  // src/render/MinMaxGrid.h
+}
+
 struct RenderOptions {
     double sampleDistance = 0.0;       // world units along the ray; 0: half the smallest spacing
     double imageSampleDistance = 1.0;  // >= 1: one ray per this many pixels, filled in between
@@ -90,19 +94,15 @@ class RayCaster {
     /// Makes now what the first render with these settings would: the quantised copy (with
     /// progress and cancel) and the min-max grid. Safe on another thread than render's.
     void prepare(Quantization quantization, int blockSize, const QuantizeProgress& progress = {});
+    /// Where the volume's derived cache keeps the quantised copy of these bits and the min-max
+    /// grid of these settings (blockSize 0: the fine grid prepare makes); empty without one.
+    std::string quantizedCacheFile(int bits) const;
+    std::string gridCacheFile(Quantization quantization, int blockSize) const;
 
   private:
-    struct Grid;
-    const Grid& grid(Quantization quantization, int blockSize);
-    template <typename Code>
-    static void reduceBlocks(const Code* codes, const std::int64_t n[3], std::int64_t bz, Grid& g);
-    /// The grid that writeGrid left in `file` for this key, quantisation, block size and shape
-    /// (and, with codes, their mapping); null where it is missing, stale or not whole.
-    static std::unique_ptr<Grid> readGrid(const std::string& file, const std::string& key,
-                                          Quantization quantization, int blockSize,
-                                          const volume::Dims& dims, const QuantizedVolume* codes);
-    static void writeGrid(const std::string& file, const std::string& key,
-                          Quantization quantization, const Grid& g);
+    /// The min-max grid of this block size for the quantisation's codes, made on first use and
+    /// kept (read from and written to the derived cache where the volume has one).
+    const detail::MinMaxGrid& grid(Quantization quantization, int blockSize);
 
     volume::Volume volume_;
     Placement placement_;
@@ -113,7 +113,7 @@ class RayCaster {
     mutable std::mutex problemMutex_;
     std::string cacheProblem_;
     std::map<int, std::unique_ptr<QuantizedVolume>> quantized_;
-    std::map<std::pair<int, int>, std::unique_ptr<Grid>> grids_;
+    std::map<std::pair<int, int>, std::unique_ptr<detail::MinMaxGrid>> grids_;
 };
 
 }  // namespace seisview::render
