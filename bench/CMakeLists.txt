@@ -26,7 +26,7 @@ if(SEISVIEW_WITH_VTK AND SEISVIEW_HAVE_OFFSCREEN)
   set_target_properties(render_bench PROPERTIES ENABLE_EXPORTS ON)
   target_link_libraries(render_bench PRIVATE
     seisview::offscreen
-    seisview::render seisview::segy seisview_options
+    seisview::scene seisview::render seisview::segy seisview_options
     VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
     VTK::ChartsCore VTK::RenderingContext2D VTK::RenderingContextOpenGL2)
@@ -49,3 +49,9 @@ if(SEISVIEW_WITH_VTK)
     seisview::volume seisview_options benchmark::benchmark
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ImagingCore)
 endif()
+
+# What a cold and a warm slice read and take, from the mapped volume and from the slice copy, on a
+# work area made on the fly (2 GiB by default) and deleted after. A plain program.
+add_executable(slice_bench slice_bench.cpp)
+target_link_libraries(slice_bench PRIVATE seisview::volume seisview::render seisview::workarea
+                                          seisview::segy seisview_options)

@@ -5,6 +5,7 @@ add_library(seisview_tools
   HeadersCommand.cpp
   Interrupt.cpp
   KrigeCommand.cpp
+  PrepareCommand.cpp
   ScanArguments.cpp
   ScanCommand.cpp
   ScanReport.cpp
@@ -16,7 +17,7 @@ target_include_directories(seisview_tools PUBLIC ${PROJECT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seisview_tools PUBLIC seisview::segy seisview::workarea seisview::volume
                                             seisview::borehole seisview::wells
-                                     PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+                                     PRIVATE seisview::render CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # seis render: the scene layer offscreen. seisview_offscreen goes first on seis's link line
 # (libOSMesa before libGL) and seis exports its GLX stand-ins to GLEW (DESIGN.md, "Offscreen

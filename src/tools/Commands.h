@@ -36,6 +36,8 @@ struct Console {
 void addSynthCommand(CLI::App& app, Action& action);
 void addConvertCommand(CLI::App& app, Action& action, const Console& console);
 void addWorkAreaCommands(CLI::App& app, Action& action);
+/// `seis prepare` (PrepareCommand.cpp): a work area's whole derived cache built now.
+void addPrepareCommand(CLI::App& app, Action& action, const Console& console);
 /// `seis krige` (KrigeCommand.cpp): borehole samples onto a grid, into a kriged work area.
 void addKrigeCommand(CLI::App& app, Action& action, const Console& console);
 /// `seis export` (ExportCommand.cpp): a sub-volume or a random line out as SEG-Y, .vti or a work

@@ -1,10 +1,12 @@
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "Commands.h"
 #include "Interrupt.h"
+#include "Prepare.h"
 #include "ScanReport.h"
 #include "seisview/segy/MappedFile.h"
 #include "seisview/tools/Seis.h"
@@ -21,6 +23,7 @@ struct ConvertCommand {
     unsigned threads = 0;
     std::string verticalUnit = "ms";
     bool json = false;
+    bool prepare = false;
 };
 
 std::string convertProgressLine(const workarea::ConvertProgress& p) {
@@ -50,6 +53,8 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                      "thousandths of the unit)")
         ->capture_default_str()
         ->check(CLI::IsMember({"ms", "m", "ft"}));
+    command->add_flag("--prepare", options->prepare,
+                      "then build the work area's derived cache, as seis prepare does");
     command->add_flag("--json", options->json, "print one JSON object");
     command->callback([options, &action, console] {
         action = [options, console](std::ostream& out, std::ostream& err) {
@@ -87,6 +92,10 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
             if (drew) {
                 err << "\n";
             }
+            std::optional<Prepared> prepared;
+            if (options->prepare) {  // the work area is whole and in place: its cache next
+                prepared = prepareWorkArea(result.path, console, err);
+            }
             const workarea::Manifest& m = result.manifest;
             const double megabytes = static_cast<double>(m.source.size) / 1e6;
             if (options->json) {
@@ -107,6 +116,9 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                                      {"first_ms", m.samples.firstMs}};
                 report["missing_traces"] = m.missingTraces;
                 report["warnings"] = result.warnings;
+                if (prepared) {
+                    report["prepared"] = preparedJson(*prepared);
+                }
                 out << report.dump() << "\n";
             } else {
                 out << result.path << ": " << m.inlines.count << " inlines x " << m.crosslines.count
@@ -119,6 +131,11 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                     << " MB/s\n";
                 for (const std::string& warning : result.warnings) {
                     out << "  warning: " << warning << "\n";
+                }
+                if (prepared) {
+                    out << "derived cache prepared, " << std::setprecision(2) << prepared->seconds
+                        << " s\n";
+                    writePrepared(*prepared, out);
                 }
             }
             return kSuccess;

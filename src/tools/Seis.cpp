@@ -18,6 +18,7 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     const Console console{errIsTerminal};
     addConvertCommand(app, action, console);
     addWorkAreaCommands(app, action);
+    addPrepareCommand(app, action, console);
     addKrigeCommand(app, action, console);
     addExportCommand(app, action, console);
     addWellsCommand(app, action);
@@ -44,8 +45,8 @@ int runSeis(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         }
         if (parsed.empty()) {
             err << "usage: seis "
-                   "<synth|scan|headers|convert|krige|export|wells|info|list|delete|render> "
-                   "...; see seis --help\n";
+                   "<synth|scan|headers|convert|prepare|krige|export|wells|info|list|delete|"
+                   "render> ...; see seis --help\n";
         }
         for (const CLI::App* command : parsed) {
             err << "usage: see seis " << command->get_name() << " --help\n";

@@ -3,6 +3,7 @@
 add_library(seisview_volume
   Extract.cpp
   Section.cpp
+  SliceCopy.cpp
   Volume.cpp
   WorkAreaHistogram.cpp
   WorkAreaVolume.cpp)

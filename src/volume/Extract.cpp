@@ -446,7 +446,27 @@ void forEachRun(const OpenWorkArea& source, const ExtractBox& box, ProgressGate&
                 Visit visit) {
     const Volume& volume = source.volume;
     const Dims& dims = volume.dims();
-    const Volume::SequentialPass pass(volume);
+    // One time slice or one crossline is taken whole from the volume's slice copy, if it has
+    // one: its own bytes, not a page of every trace (the same floats).
+    std::vector<float> slice;
+    const bool oneTime = volume.hasSliceCopy() && box.axes[0].count() == 1;
+    const bool oneCrossline = volume.hasSliceCopy() && !oneTime && box.axes[1].count() == 1;
+    if (oneTime) {
+        slice = volume.timeSlice(box.axes[0].first);
+    } else if (oneCrossline) {
+        slice = volume.crosslineSlice(box.axes[1].first);
+    }
+    const auto runAt = [&](std::int64_t k, std::int64_t j) -> const float* {
+        if (oneTime) {
+            return slice.data() + k * dims.crosslines + j;
+        }
+        if (oneCrossline) {
+            return slice.data() + k * dims.samples + box.axes[0].first;
+        }
+        return volume.data() + volume.index(box.axes[0].first, j, k);
+    };
+    const std::optional<Volume::SequentialPass> pass =
+        slice.empty() ? std::optional<Volume::SequentialPass>(std::in_place, volume) : std::nullopt;
     const std::int64_t runs = box.axes[1].count() * box.axes[2].count();
     std::int64_t done = 0;
     gate.report(0.0, true);
@@ -454,7 +474,7 @@ void forEachRun(const OpenWorkArea& source, const ExtractBox& box, ProgressGate&
         for (std::int64_t j = box.axes[1].first; j <= box.axes[1].last; ++j) {
             const bool present =
                 source.traceMask[static_cast<std::size_t>(k * dims.crosslines + j)] != 0;
-            visit(k, j, volume.data() + volume.index(box.axes[0].first, j, k), present);
+            visit(k, j, runAt(k, j), present);
             gate.report(static_cast<double>(++done) / static_cast<double>(runs));
         }
     }

@@ -346,7 +346,7 @@ inline float blend(const Grid& g, std::int64_t base, const double weight[3]) {
     const double f01[4] = {f0[0] * f1[0], f0[1] * f1[0], f0[0] * f1[1], f0[1] * f1[1]};
     // An axis of one voxel has weight 0 above: its upper corners are read at the lower one (never
     // past the volume) and count for nothing.
-    const std::int64_t s0 = g.n[0] > 1 ? 1 : 0;
+    const std::int64_t s0 = g.n[0] > 1 ? g.stride[0] : 0;
     const std::int64_t s1 = g.n[1] > 1 ? g.stride[1] : 0;
     const std::int64_t s2 = g.n[2] > 1 ? g.stride[2] : 0;
     const float* at = g.data + base;
@@ -392,6 +392,42 @@ inline float trilinear(const Grid& g, const IndexPoint& point) {
     return blend(g, base, weight);
 }
 
+// A section that lies in one crossline or time slice (every point's index on that axis the same
+// integer: the window's axis slices), sampled from that slice alone where the volume has a slice
+// copy: it reads the slice's own bytes, not a page per trace. The slice's axis gets stride 0, so
+// the sampler reads every voxel on it from the slice, and since each point's weight along it is
+// 0 (or 1 at the last index, whose lower voxel then weighs 0) the values are the same bits.
+Grid sliceGridOf(const Volume& volume, const Section& section, std::vector<float>& plane) {
+    Grid g = gridOf(volume);
+    if (!volume.hasSliceCopy()) {
+        return g;
+    }
+    for (std::size_t a = 0; a < 2; ++a) {  // the time and the crossline axes
+        if (section.down[a] != 0.0) {
+            continue;
+        }
+        const double at = snapped(section.columns.front()[a]);
+        const bool onOne = at >= 0.0 && at <= g.last[a] && at == std::floor(at) &&
+                           std::all_of(section.columns.begin(), section.columns.end(),
+                                       [&](const IndexPoint& p) { return snapped(p[a]) == at; });
+        if (!onOne) {
+            continue;
+        }
+        const auto index = static_cast<std::int64_t>(at);
+        plane = a == 0 ? volume.timeSlice(index) : volume.crosslineSlice(index);
+        g.data = plane.data();
+        g.stride[a] = 0;
+        if (a == 0) {  // a time slice: inlines x crosslines, crosslines fastest
+            g.stride[1] = 1;
+            g.stride[2] = g.n[1];
+        } else {  // a crossline: inlines x samples, samples fastest
+            g.stride[2] = g.n[0];
+        }
+        return g;
+    }
+    return g;
+}
+
 }  // namespace
 
 float sampleAt(const Volume& volume, const IndexPoint& point) {
@@ -422,7 +458,8 @@ std::vector<float> sampleSection(const Volume& volume, const Section& section) {
             movingAxis = movingAxis == -1 ? a : 3;
         }
     }
-    const Grid g = gridOf(volume);
+    std::vector<float> plane;  // the slice a section in one slice is sampled from
+    const Grid g = sliceGridOf(volume, section, plane);
     const auto& n = g.n;
     const float* data = g.data;
     const IndexPoint& down = section.down;
@@ -447,7 +484,8 @@ std::vector<float> sampleSection(const Volume& volume, const Section& section) {
             onVoxels = end >= 0 && end < n[axis];
         }
         if (onVoxels) {
-            const std::int64_t first = at[0] + at[1] * g.stride[1] + at[2] * g.stride[2];
+            const std::int64_t first =
+                at[0] * g.stride[0] + at[1] * g.stride[1] + at[2] * g.stride[2];
             const std::int64_t stride =
                 static_cast<std::int64_t>(down[static_cast<std::size_t>(stepAxis)]) *
                 g.stride[stepAxis];

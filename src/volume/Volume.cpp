@@ -8,6 +8,7 @@
 
 #include "seisview/segy/Error.h"
 #include "seisview/segy/MappedFile.h"
+#include "seisview/volume/SliceCopy.h"
 
 namespace seisview::volume {
 
@@ -48,6 +49,21 @@ Volume Volume::withDerivedCache(DerivedCache cache) const {
     Volume volume = *this;
     volume.derivedCache_ = std::move(cache);
     return volume;
+}
+
+Volume Volume::withSliceCopy(std::shared_ptr<const SliceCopy> copy) const {
+    const Dims& d = copy->dims();
+    if (d.samples != dims_.samples || d.crosslines != dims_.crosslines ||
+        d.inlines != dims_.inlines) {
+        throw VolumeError(copy->path() + ": a slice copy of another shape than the volume");
+    }
+    Volume volume = *this;
+    volume.sliceCopy_ = std::move(copy);
+    return volume;
+}
+
+bool Volume::hasSliceCopy() const {
+    return sliceCopy_ != nullptr && !sliceCopy_->damaged();
 }
 
 Volume Volume::mapFile(const std::string& path, std::uint64_t offset, const Dims& dims) {
@@ -125,6 +141,16 @@ std::vector<float> Volume::crosslineSlice(std::int64_t crosslineIndex) const {
     }
     const auto ns = static_cast<std::size_t>(dims_.samples);
     std::vector<float> slice(static_cast<std::size_t>(dims_.inlines) * ns);
+    if (hasSliceCopy() && mapping_ != nullptr) {
+        // Pages touched, expected: a run of L bytes at a random offset spans 1 + L / page.
+        const double page = static_cast<double>(::sysconf(_SC_PAGESIZE));
+        const double here = static_cast<double>(dims_.inlines) * (1.0 + 4.0 * ns / page);
+        const double there = static_cast<double>(dims_.samples) *
+                             (1.0 + static_cast<double>(sliceCopy_->runBytes()) / page);
+        if (there < here && sliceCopy_->crosslineSlice(crosslineIndex, slice.data())) {
+            return slice;
+        }
+    }
     for (std::int64_t il = 0; il < dims_.inlines; ++il) {
         std::memcpy(slice.data() + static_cast<std::size_t>(il) * ns,
                     data_ + index(0, crosslineIndex, il), ns * sizeof(float));
@@ -153,6 +179,9 @@ std::vector<float> Volume::timeSlice(std::int64_t sampleIndex) const {
     }
     const auto traces = static_cast<std::size_t>(dims_.inlines * dims_.crosslines);
     std::vector<float> slice(traces);
+    if (hasSliceCopy() && sliceCopy_->timeSlice(sampleIndex, slice.data())) {
+        return slice;  // else damaged: from the samples
+    }
     // One value per trace touches every page when a trace is shorter than a page.
     const SequentialPass sweep(*this);
     const auto ns = static_cast<std::size_t>(dims_.samples);

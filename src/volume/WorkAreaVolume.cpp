@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "seisview/volume/SliceCopy.h"
 #include "seisview/workarea/WorkAreaCheck.h"
 #include "seisview/workarea/WorkAreaError.h"
 
@@ -60,6 +61,8 @@ OpenWorkArea openWorkArea(const std::string& folder) {
                  std::to_string(modified.time_since_epoch().count()) + ", samples at " +
                  std::to_string(m.volume.offset) + ", " + std::to_string(dims.samples) + " x " +
                  std::to_string(dims.crosslines) + " x " + std::to_string(dims.inlines)});
+        // A current slice copy serves crossline and time slices (its header is all it reads).
+        area.volume = withCurrentSliceCopy(area.volume);
     }
     for (const workarea::ExtraArray& array : m.arrays) {
         area.arrays.emplace_back(array.name,

@@ -1,5 +1,6 @@
 add_executable(tools_tests SeisCliTest.cpp WorkAreaCliTest.cpp KrigeCliTest.cpp WellsCliTest.cpp
                            ExportCliTest.cpp FaultsCliTest.cpp DamagedWorkAreaCliTest.cpp
+                           PrepareCliTest.cpp
                            SeisProcess.cpp ../segy/TestSurveys.cpp
                            ../workarea/Version1WorkArea.cpp)
 target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/segy

@@ -12,6 +12,8 @@
 
 namespace seisview::volume {
 
+class SliceCopy;
+
 class VolumeError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
@@ -70,6 +72,15 @@ class Volume {
     /// The same samples, with their derived representations cached at `cache`.
     Volume withDerivedCache(DerivedCache cache) const;
 
+    /// The same samples, their crossline and time slices served from `copy` (SliceCopy.h) while
+    /// it is whole, from the samples themselves otherwise. `copy` must be of these dims.
+    Volume withSliceCopy(std::shared_ptr<const SliceCopy> copy) const;
+    /// The slice copy attached, if any (it may have been found damaged since: see
+    /// SliceCopy::damaged).
+    const std::shared_ptr<const SliceCopy>& sliceCopy() const { return sliceCopy_; }
+    /// Whether crossline and time slices are read from a slice copy now.
+    bool hasSliceCopy() const;
+
     std::uint64_t index(std::int64_t sample, std::int64_t crossline,
                         std::int64_t inlineIndex) const {
         return (static_cast<std::uint64_t>(inlineIndex) *
@@ -98,9 +109,12 @@ class Volume {
 
     /// An inline (by index) is contiguous: crosslines x samples, samples fastest. No copy.
     const float* inlineSlice(std::int64_t inlineIndex) const;
-    /// A crossline (by index): inlines x samples, samples fastest. Copies only that slice.
+    /// A crossline (by index): inlines x samples, samples fastest. Copies only that slice: from
+    /// the slice copy where it has one and that reads fewer pages (one run per sample, against
+    /// one per inline here).
     std::vector<float> crosslineSlice(std::int64_t crosslineIndex) const;
-    /// A time slice (by sample index): inlines x crosslines, crosslines fastest.
+    /// A time slice (by sample index): inlines x crosslines, crosslines fastest. From the slice
+    /// copy where there is one (one plane); from the samples otherwise (every page of them).
     std::vector<float> timeSlice(std::int64_t sampleIndex) const;
 
   private:
@@ -111,6 +125,7 @@ class Volume {
     std::shared_ptr<const std::vector<float>> memory_;
     std::shared_ptr<const Mapping> mapping_;
     std::optional<DerivedCache> derivedCache_;
+    std::shared_ptr<const SliceCopy> sliceCopy_;
 };
 
 }  // namespace seisview::volume
