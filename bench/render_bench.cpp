@@ -29,10 +29,8 @@
 #include <vtkContextScene.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkFloatArray.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkOpenGLGPUVolumeRayCastMapper.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlot.h>
@@ -41,7 +39,6 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
@@ -67,7 +64,9 @@
 #include "seisview/render/RayCaster.h"
 #include "seisview/render/Reference.h"
 #include "seisview/render/TransferFunction.h"
+#include "seisview/scene/OffscreenWindow.h"
 #include "seisview/scene/OsmesaContext.h"
+#include "seisview/scene/VtkMappers.h"
 #include "seisview/segy/Synthetic.h"
 #include "seisview/volume/Volume.h"
 
@@ -76,6 +75,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using seisview::scene::OsmesaContext;
 namespace render = seisview::render;
+namespace scene = seisview::scene;
 namespace volume = seisview::volume;
 
 double secondsSince(Clock::time_point start) {
@@ -157,18 +157,6 @@ RgbImage fromSeisview(const render::Image& image, bool quantize) {
         for (int c = 0; c < 3; ++c) {
             const float v = image.rgba[p * 4 + c];
             out.rgb[p * 3 + c] = quantize ? to8(v) : v;
-        }
-    }
-    return out;
-}
-
-// 8-bit RGBA rows from the bottom (OpenGL's order), on a black background.
-RgbImage fromRgba8(const std::uint8_t* rgba, int width, int height) {
-    RgbImage out{width, height, {}};
-    out.rgb.resize(static_cast<std::size_t>(width) * height * 3);
-    for (std::size_t p = 0; p < static_cast<std::size_t>(width) * height; ++p) {
-        for (int c = 0; c < 3; ++c) {
-            out.rgb[p * 3 + c] = static_cast<float>(rgba[p * 4 + c]) / 255.0f;
         }
     }
     return out;
@@ -271,34 +259,22 @@ void writePng(const RgbImage& image, const std::string& path) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// VTK offscreen: an OSMesa context handed to a vtkGenericOpenGLRenderWindow.
+// VTK offscreen: the scene's own offscreen window (an OSMesa context under a
+// vtkGenericOpenGLRenderWindow), with one renderer on a black background.
 
 class VtkOffscreen {
   public:
-    VtkOffscreen(int width, int height) : gl_(width, height) {
-        window_->SetSize(width, height);
-        window_->SetMultiSamples(0);
-        window_->SetIsDirect(1);
-        window_->SetSupportsOpenGL(1);
-        window_->SetMapped(1);
-        window_->SetReadyForRendering(true);
-        window_->SetIsCurrent(true);
-        window_->AddRenderer(renderer_);
+    VtkOffscreen(int width, int height) : window_(width, height) {
         renderer_->SetBackground(0.0, 0.0, 0.0);
         renderer_->SetBackgroundAlpha(0.0);
-        if (!window_->InitializeFromCurrentContext()) {
-            throw std::runtime_error(
-                "vtkGenericOpenGLRenderWindow::InitializeFromCurrentContext failed");
-        }
+        window_.addRenderer(renderer_);
     }
     ~VtkOffscreen() {
         renderer_->RemoveAllViewProps();
-        window_->Finalize();  // releases VTK's GL resources while the context is still current
+        window_.removeRenderer(renderer_);
     }
 
     vtkRenderer* renderer() { return renderer_; }
-    vtkGenericOpenGLRenderWindow* window() { return window_; }
-    OsmesaContext& gl() { return gl_; }
 
     void setCamera(const render::Camera& c) {
         vtkCamera* camera = renderer_->GetActiveCamera();
@@ -312,32 +288,18 @@ class VtkOffscreen {
         renderer_->ResetCameraClippingRange();
     }
 
-    // One frame: Render, then glFinish. Seconds.
+    // One frame, until it is in the buffer. Seconds.
     double renderFrame() {
         const auto start = Clock::now();
-        window_->Render();
-        OsmesaContext::finish();
+        window_.render();
         return secondsSince(start);
     }
 
-    // What the window shows, through VTK's read-back (rows from the bottom).
-    RgbImage readBack(int front) {
-        vtkNew<vtkUnsignedCharArray> pixels;
-        const int w = gl_.width();
-        const int h = gl_.height();
-        window_->GetRGBACharPixelData(0, 0, w - 1, h - 1, front, pixels);
-        if (pixels->GetNumberOfTuples() != static_cast<vtkIdType>(w) * h) {
-            throw std::runtime_error("GetRGBACharPixelData returned " +
-                                     std::to_string(pixels->GetNumberOfTuples()) + " pixels");
-        }
-        return fromRgba8(pixels->GetPointer(0), w, h);
-    }
-    // The OSMesa buffer itself (the default framebuffer).
-    RgbImage buffer() { return fromRgba8(gl_.buffer(), gl_.width(), gl_.height()); }
+    // What the window shows (rows from the bottom, over black).
+    RgbImage image() const { return fromSeisview(window_.image(), false); }
 
   private:
-    OsmesaContext gl_;
-    vtkNew<vtkGenericOpenGLRenderWindow> window_;
+    scene::OffscreenWindow window_;
     vtkNew<vtkRenderer> renderer_;
 };
 
@@ -360,32 +322,13 @@ vtkSmartPointer<vtkImageData> vtkImageOf(const volume::Volume& v, const render::
 
 enum class VtkKind { Fixed, Gpu };
 
+// As the scene sets them up for the window and `seis render`, on `threads` threads like the
+// ray caster.
 vtkSmartPointer<vtkVolumeMapper> makeMapper(VtkKind kind, vtkImageData* image,
-                                            double sampleDistance) {
-    if (kind == VtkKind::Fixed) {
-        auto m = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-        m->SetInputData(image);
-        m->SetBlendModeToComposite();
-        m->SetAutoAdjustSampleDistances(0);
-        m->SetLockSampleDistanceToInputSpacing(0);
-        m->SetSampleDistance(static_cast<float>(sampleDistance));
-        m->SetInteractiveSampleDistance(static_cast<float>(sampleDistance));
-        m->SetImageSampleDistance(1.0f);
-        m->SetMinimumImageSampleDistance(1.0f);
-        m->SetMaximumImageSampleDistance(1.0f);
-        return m;
-    }
-    auto m = vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
-    m->SetInputData(image);
-    m->SetBlendModeToComposite();
-    m->SetAutoAdjustSampleDistances(0);
-    m->SetLockSampleDistanceToInputSpacing(0);
-    m->SetUseJittering(0);
-    m->SetSampleDistance(static_cast<float>(sampleDistance));
-    m->SetImageSampleDistance(1.0f);
-    m->SetMinimumImageSampleDistance(1.0f);
-    m->SetMaximumImageSampleDistance(1.0f);
-    return m;
+                                            double sampleDistance, unsigned threads) {
+    return scene::makeVtkVolumeMapper(
+        kind == VtkKind::Fixed ? scene::RendererKind::VtkFixed : scene::RendererKind::VtkGpu, image,
+        sampleDistance, threads);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -412,8 +355,8 @@ struct VtkResult {
 
 VtkResult renderVtk(VtkOffscreen& vtk, VtkKind kind, vtkImageData* image,
                     const TransferDefinition& transfer, const render::Camera& camera,
-                    double sampleDistance, int frames) {
-    auto mapper = makeMapper(kind, image, sampleDistance);
+                    double sampleDistance, unsigned threads, int frames) {
+    auto mapper = makeMapper(kind, image, sampleDistance, threads);
     vtkNew<vtkVolume> actor;
     actor->SetMapper(mapper);
     actor->SetProperty(transfer.vtk());
@@ -425,7 +368,7 @@ VtkResult renderVtk(VtkOffscreen& vtk, VtkKind kind, vtkImageData* image,
     for (int f = 0; f < frames; ++f) {
         result.timing.frames.push_back(vtk.renderFrame());
     }
-    result.image = vtk.readBack(0);
+    result.image = vtk.image();
     vtk.renderer()->RemoveAllViewProps();
     return result;
 }
@@ -519,20 +462,15 @@ bool checkOrientation(const Options& options) {
     report("seisview RayCaster", improved);
     std::vector<std::pair<const char*, VtkKind>> kinds;
     if (options.fixed) {
-        kinds.push_back({"vtkFixedPoint (back buffer)", VtkKind::Fixed});
+        kinds.push_back({"vtkFixedPoint", VtkKind::Fixed});
     }
     if (options.gpu) {
-        kinds.push_back({"vtkOpenGLGPU (back buffer)", VtkKind::Gpu});
+        kinds.push_back({"vtkOpenGLGPU", VtkKind::Gpu});
     }
     for (const auto& [name, kind] : kinds) {
-        VtkResult r = renderVtk(vtk, kind, image, transfer, camera, options.sampleDistance, 0);
+        VtkResult r = renderVtk(vtk, kind, image, transfer, camera, options.sampleDistance,
+                                options.threads, 0);
         report(name, r.image);
-        // The same frame read other ways: the front buffer and the OSMesa buffer itself.
-        const RgbImage front = vtk.readBack(1);
-        const RgbImage osmesa = vtk.buffer();
-        std::printf(
-            "    front buffer vs back: RMSE %.3f; OSMesa buffer vs back: RMSE %.3f (mean %.4f)\n",
-            compareRgb(front, r.image).rmse, compareRgb(osmesa, r.image).rmse, meanValue(osmesa));
         if (!options.out.empty()) {
             writePng(r.image, options.out + "/orientation-" +
                                   (kind == VtkKind::Fixed ? "fixed" : "gpu") + ".png");
@@ -700,7 +638,7 @@ void plotSweep(const std::vector<PlotPoint>& points, const std::string& title,
     window.renderFrame();
     chart->RecalculateBounds();
     window.renderFrame();
-    writePng(window.readBack(0), path);
+    writePng(window.image(), path);
     window.renderer()->RemoveAllViewProps();
 }
 
@@ -1012,7 +950,7 @@ int run(const Options& options) {
             std::vector<vtkSmartPointer<vtkVolume>> actors;
             const auto addVtk = [&](const std::string& name, VtkKind kind) {
                 auto actor = vtkSmartPointer<vtkVolume>::New();
-                actor->SetMapper(makeMapper(kind, image, options.sampleDistance));
+                actor->SetMapper(makeMapper(kind, image, options.sampleDistance, options.threads));
                 actor->SetProperty(transfer.vtk());
                 actor->VisibilityOff();
                 vtk->renderer()->AddVolume(actor);
@@ -1033,7 +971,7 @@ int run(const Options& options) {
                     window->renderer()->ResetCameraClippingRange();
                     window->renderFrame();
                 };
-                c->image = [window] { return window->readBack(0); };
+                c->image = [window] { return window->image(); };
                 contenders.push_back(std::move(c));
             };
             if (vtk) {

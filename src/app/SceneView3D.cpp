@@ -97,6 +97,7 @@ SceneView3D::SceneView3D(QWidget* parent)
     setRenderWindow(window);
     vtkNew<vtkInteractorStyleTrackballCamera> style;
     interactor()->SetInteractorStyle(style);
+    interactor()->SetDesiredUpdateRate(scene::kInteractiveFrameRate);
     style->AddObserver(vtkCommand::StartInteractionEvent, this, &SceneView3D::onStartInteraction);
     style->AddObserver(vtkCommand::EndInteractionEvent, this, &SceneView3D::onEndInteraction);
     window->AddObserver(vtkCommand::EndEvent, this, &SceneView3D::onRendered);

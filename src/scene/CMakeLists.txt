@@ -10,6 +10,7 @@ add_library(seisview_scene
   SurveyFrame.cpp
   TransferPresets.cpp
   VtkBridge.cpp
+  VtkMappers.cpp
   WellActors.cpp
   WellDisplays.cpp
   WindowCapture.cpp)

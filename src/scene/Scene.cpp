@@ -34,6 +34,7 @@
 #include "WellActors.h"
 #include "seisview/scene/ImprovedVolumeMapper.h"
 #include "seisview/scene/VtkBridge.h"
+#include "seisview/scene/VtkMappers.h"
 #include "seisview/volume/WorkAreaHistogram.h"
 
 namespace seisview::scene {
@@ -397,31 +398,11 @@ struct Scene::Impl {
             improved->SetInputData(image);
             improved->SetNumberOfThreads(static_cast<int>(options.threads));
         } else if (k == RendererKind::VtkFixed && fixed == nullptr) {
-            fixed = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-            fixed->SetInputData(vtkInput());
-            fixed->SetBlendModeToComposite();
-            fixed->SetAutoAdjustSampleDistances(0);
-            fixed->SetLockSampleDistanceToInputSpacing(0);
-            fixed->SetImageSampleDistance(1.0f);
-            fixed->SetMinimumImageSampleDistance(1.0f);
-            fixed->SetMaximumImageSampleDistance(1.0f);
-            fixed->SetIntermixIntersectingGeometry(1);
-            fixed->SetNumberOfThreads(1);
+            fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(
+                makeVtkVolumeMapper(k, vtkInput(), d, options.threads));
         } else if (k == RendererKind::VtkGpu && gpu == nullptr) {
-            gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
-            if (gpu == nullptr) {
-                throw std::runtime_error(
-                    "vtkGPUVolumeRayCastMapper is not available (RenderingVolumeOpenGL2 not "
-                    "initialised)");
-            }
-            gpu->SetInputData(vtkInput());
-            gpu->SetBlendModeToComposite();
-            gpu->SetAutoAdjustSampleDistances(0);
-            gpu->SetLockSampleDistanceToInputSpacing(0);
-            gpu->SetUseJittering(0);
-            gpu->SetImageSampleDistance(1.0f);
-            gpu->SetMinimumImageSampleDistance(1.0f);
-            gpu->SetMaximumImageSampleDistance(1.0f);
+            gpu = vtkGPUVolumeRayCastMapper::SafeDownCast(
+                makeVtkVolumeMapper(k, vtkInput(), d, options.threads));
         }
         if (improved != nullptr) {
             improved->SetSampleDistance(sampleDistance > 0.0 ? sampleDistance : 0.0);
@@ -429,13 +410,8 @@ struct Scene::Impl {
             improved->SetInteractiveSampleDistanceFactor(interactiveSampleDistanceFactor);
             improved->SetInteractiveAdaptive(interactiveAdaptive ? 1 : 0);
         }
-        if (fixed != nullptr) {
-            fixed->SetSampleDistance(d);
-            fixed->SetInteractiveSampleDistance(d);
-        }
-        if (gpu != nullptr) {
-            gpu->SetSampleDistance(d);
-        }
+        setVtkSampleDistance(fixed, d);
+        setVtkSampleDistance(gpu, d);
         applyBox();
     }
 
@@ -1132,8 +1108,8 @@ void Scene::setInteractiveOptions(double imageSampleDistance, double sampleDista
 void Scene::setInteractive(bool interactive) {
     vtkRenderWindow* window = impl_->renderer->GetRenderWindow();
     if (window != nullptr) {
-        // What vtkRenderWindowInteractor sets while dragging (15) and when still (0.0001).
-        window->SetDesiredUpdateRate(interactive ? 15.0 : 0.0001);
+        // As the window's interactor sets it while dragging, and its still rate.
+        window->SetDesiredUpdateRate(interactive ? kInteractiveFrameRate : 0.0001);
     }
 }
 

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -25,6 +26,7 @@
 #include "seisview/scene/OffscreenWindow.h"
 #include "seisview/scene/Scene.h"
 #include "seisview/scene/VtkBridge.h"
+#include "seisview/scene/VtkMappers.h"
 #include "seisview/scene/Wells.h"
 #include "seisview/tools/Seis.h"
 #include "seisview/volume/Extract.h"
@@ -58,6 +60,9 @@ struct RenderOptions {
     std::vector<std::string> randomLines;
     std::string array;  // kriged: the array shown; empty: the estimate
     int frames = 1;
+    bool interactive = false;  // the window's settings while the camera moves
+    bool orbit = false;        // the frames turn a full circle about the vertical
+    unsigned threads = 0;      // of every renderer; 0: one per core
     bool json = false;
     std::string reference;
     double verticalScale = 0.0;
@@ -211,12 +216,17 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         throw UsageError("--size: " + o.size + " is not within 1x1 .. 8192x8192");
     }
     const bool reference = o.renderer == "reference";
+    if (reference && (o.interactive || o.orbit)) {
+        throw UsageError(std::string(o.interactive ? "--interactive" : "--orbit") +
+                         ": not with the reference renderer (it renders one still view)");
+    }
     const scene::TransferPreset preset = transferPreset(o.transfer);
 
     volume::OpenWorkArea workArea = volume::openWorkArea(o.workArea);
     scene::Scene::Options sceneOptions;
     sceneOptions.threeSlices = false;
     sceneOptions.verticalScale = o.verticalScale;  // 0: automatic
+    sceneOptions.threads = o.threads;
     scene::Scene view(std::move(workArea), sceneOptions);
     // A kriged grid has no lines or times, a survey no x, y, z: the other kind's options are
     // refused rather than guessed at.
@@ -296,6 +306,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     std::vector<double> frameMs;
     std::vector<double> samples;
     double warmupMs = 0.0;
+    std::optional<double> stillMs;
     render::Image image;
     if (reference && !o.noVolume) {
         // The slices drawn by VTK, then the reference renderer's volume over them, its rays
@@ -319,6 +330,8 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         const scene::PlacedView placed =
             scene::placedView(view.volumeProp()->GetMatrix(), origin, spacing,
                               scene::cameraOf(view.renderer()->GetActiveCamera()));
+        render::ReferenceOptions referenceOptions;
+        referenceOptions.threads = o.threads;
         for (int f = -1; f < o.frames; ++f) {
             render::RenderReport report;
             const auto start = Clock::now();
@@ -328,7 +341,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
             }
             render::Image volume = render::renderReference(
                 view.shownVolume(), placed.placement, placed.camera, view.transferFunction(), width,
-                height, {}, anySlice ? &frameDepth : nullptr, &report);
+                height, referenceOptions, anySlice ? &frameDepth : nullptr, &report);
             if (placed.mirrored) {
                 scene::flipColumns(volume);
             }
@@ -351,7 +364,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     } else {
         // (With --no-volume and the reference renderer, only VTK's slices are drawn.)
         auto* improved = scene::ImprovedVolumeMapper::SafeDownCast(view.volumeProp()->GetMapper());
-        for (int f = -1; f < o.frames; ++f) {
+        const auto frame = [&] {
             const auto start = Clock::now();
             window.render();
             const double ms = millisecondsSince(start);
@@ -359,16 +372,29 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
                 throw std::runtime_error("the improved renderer drew nothing: " +
                                          improved->GetLastError());
             }
-            if (f < 0) {
-                warmupMs = ms;
-            } else {
-                frameMs.push_back(ms);
-                if (improved != nullptr && !o.noVolume) {
-                    samples.push_back(static_cast<double>(improved->GetLastReport().samples));
-                }
+            return ms;
+        };
+        warmupMs = frame();  // prepares the renderer (quantised copy, min-max grid)
+        if (o.interactive) {
+            // Interactive frames are fitted to the last still frame's time: one without the
+            // preparation.
+            stillMs = frame();
+            view.setInteractive(true);
+        }
+        for (int f = 0; f < o.frames; ++f) {
+            if (o.orbit) {
+                view.setViewAngles(o.azimuth + 360.0 * f / o.frames, o.elevation);
+                view.renderer()->ResetCameraClippingRange();
+            }
+            frameMs.push_back(frame());
+            if (improved != nullptr && !o.noVolume) {
+                samples.push_back(static_cast<double>(improved->GetLastReport().samples));
+            }
+            if (f == 0) {
+                image = window.image();
             }
         }
-        image = window.image();
+        view.setInteractive(false);
     }
 
     std::optional<render::ImageError> error;
@@ -389,7 +415,10 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     volume::throwIfDamaged(view.workArea());
     scene::writePng(image, o.output);
 
-    const double msPerFrame = median(frameMs);
+    // An orbit's frames differ by design: their mean is what turning costs.
+    const double msPerFrame =
+        o.orbit ? std::accumulate(frameMs.begin(), frameMs.end(), 0.0) / frameMs.size()
+                : median(frameMs);
     const double samplesPerFrame = median(samples);
     if (o.json) {
         nlohmann::ordered_json j;
@@ -398,7 +427,12 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         j["height"] = height;
         j["frames"] = o.frames;
         j["ms_per_frame"] = msPerFrame;
+        j["frame_ms"] = frameMs;
         j["warmup_ms"] = warmupMs;
+        j["interactive"] = o.interactive;
+        j["still_ms"] = stillMs ? nlohmann::ordered_json(*stillMs) : nlohmann::ordered_json();
+        j["orbit"] = o.orbit;
+        j["threads"] = scene::rendererThreads(o.threads);
         // VTK's mappers do not say how many samples they take.
         j["samples_per_second"] = samples.empty() || msPerFrame <= 0.0
                                       ? nlohmann::ordered_json()
@@ -556,6 +590,18 @@ void addRenderCommand(CLI::App& app, Action& action) {
     command->add_option("--array", o->array,
                         "kriged work areas: the array shown (estimate or formation, variance, "
                         "probability, rounded_code; default: the estimate)");
+    command->add_flag("--interactive", o->interactive,
+                      "render as the window does while the camera moves (its level of detail "
+                      "for the frame budget of 25 frames a second, fitted to a still frame "
+                      "rendered first)");
+    command->add_flag("--orbit", o->orbit,
+                      "turn the camera a full circle about the vertical over the --frames "
+                      "frames, from --azimuth; ms_per_frame is their mean and the PNG the first");
+    command
+        ->add_option("--threads", o->threads,
+                     "threads of every renderer, VTK's fixed-point mapper too (0: one per "
+                     "core)")
+        ->check(CLI::Range(0u, 1024u));
     command->add_option("--frames", o->frames, "frames timed after one warm-up (1)")
         ->check(CLI::Range(1, 10000));
     command->add_option("--wells", o->wells,

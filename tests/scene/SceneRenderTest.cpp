@@ -3,6 +3,7 @@
 // golden images and how strict their comparison is.
 
 #include <vtkCamera.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
@@ -21,6 +22,7 @@
 #include "seisview/scene/OffscreenWindow.h"
 #include "seisview/scene/Scene.h"
 #include "seisview/scene/VtkBridge.h"
+#include "seisview/scene/VtkMappers.h"
 #include "seisview/scene/WindowCapture.h"
 
 namespace seisview::scene {
@@ -560,6 +562,24 @@ TEST(SceneRender, PickingFindsTheSliceAndItsSample) {
     const auto below = s.scene.pick(at[0] + 0.5, at[1] + 0.5);
     EXPECT_TRUE(!below || below->slice != t);
     EXPECT_FALSE(s.scene.pick(0.5, 0.5)) << "a corner of the window shows no slice";
+}
+
+// A comparison through the scene is fair only if VTK's fixed-point mapper gets the threads
+// seisview's ray caster gets.
+TEST(SceneRender, FixedPointMapperRunsOnTheRayCastersThreads) {
+    for (unsigned threads : {1u, 3u, 0u}) {
+        Scene::Options o = sceneOptions();
+        o.threads = threads;
+        Shown s(test::syntheticWorkArea(), o);
+        s.scene.setRendererKind(RendererKind::VtkFixed);
+        auto* fixed =
+            vtkFixedPointVolumeRayCastMapper::SafeDownCast(s.scene.volumeProp()->GetMapper());
+        ASSERT_NE(fixed, nullptr);
+        const unsigned expected = threads > 0 ? threads : std::thread::hardware_concurrency();
+        EXPECT_EQ(fixed->GetNumberOfThreads(), static_cast<int>(expected)) << threads;
+        EXPECT_EQ(rendererThreads(threads), expected);
+        EXPECT_GT(test::meanRgb(s.frame()), 0.0);
+    }
 }
 
 }  // namespace

@@ -182,6 +182,61 @@ TEST_F(RenderCommand, VtkRenderersRenderTheSameScene) {
     }
 }
 
+TEST_F(RenderCommand, OrbitTurnsAFullCircleFromTheAzimuth) {
+    const fs::path orbit = dir_ / "orbit.png";
+    RunResult r = render({"-o", orbit.string(), "--size", "48x40", "--orbit", "--frames", "4",
+                          "--azimuth", "30", "--json"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_TRUE(j["orbit"].get<bool>());
+    ASSERT_EQ(j["frame_ms"].size(), 4u);
+    double sum = 0.0;
+    for (const auto& ms : j["frame_ms"]) {
+        sum += ms.get<double>();
+    }
+    EXPECT_NEAR(j["ms_per_frame"].get<double>(), sum / 4.0, 1e-9) << "the mean, not the median";
+    // The PNG is the first frame, at --azimuth: the same picture as a still render there; the
+    // half-turned view is another.
+    const fs::path still = dir_ / "still.png";
+    ASSERT_TRUE(
+        exitedWith(render({"-o", still.string(), "--size", "48x40", "--azimuth", "30"}), 0));
+    EXPECT_EQ(readPixels(orbit).rgba, readPixels(still).rgba);
+    const fs::path half = dir_ / "half.png";
+    ASSERT_TRUE(
+        exitedWith(render({"-o", half.string(), "--size", "48x40", "--azimuth", "210"}), 0));
+    EXPECT_NE(readPixels(orbit).rgba, readPixels(half).rgba);
+}
+
+TEST_F(RenderCommand, InteractiveFramesAreTheWindowsCoarserOnes) {
+    const fs::path still = dir_ / "still.png";
+    ASSERT_TRUE(exitedWith(render({"-o", still.string(), "--size", "96x80"}), 0));
+    const RunResult r = render({"-o", (dir_ / "moving.png").string(), "--size", "96x80",
+                                "--interactive", "--json", "--reference", still.string()});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json j;
+    ASSERT_TRUE(parseJson(r.out, j)) << r;
+    EXPECT_TRUE(j["interactive"].get<bool>());
+    EXPECT_GT(j["still_ms"].get<double>(), 0.0);
+    // A frame this small fits the budget at full quality; what matters is that it is the still
+    // picture or close to it, never another.
+    EXPECT_LT(j["reference"]["rmse"].get<double>(), 8.0);
+    expectUsage(
+        render({"-o", (dir_ / "x.png").string(), "--renderer", "reference", "--interactive"}),
+        "--interactive");
+}
+
+TEST_F(RenderCommand, VtkFixedPointRunsOnTheThreadsAsked) {
+    for (const char* threads : {"1", "2"}) {
+        const RunResult r = render({"-o", (dir_ / "f.png").string(), "--size", "48x40",
+                                    "--renderer", "vtk-fixed", "--threads", threads, "--json"});
+        ASSERT_TRUE(exitedWith(r, 0)) << r;
+        json j;
+        ASSERT_TRUE(parseJson(r.out, j)) << r;
+        EXPECT_EQ(j["threads"], std::stoi(threads));
+    }
+}
+
 TEST_F(RenderCommand, BadCommandLinesExit2) {
     const std::string out = (dir_ / "x.png").string();
     expectUsage(run({"render", workArea()}), "--output");

@@ -39,6 +39,10 @@ enum class RendererKind {
 const char* rendererName(RendererKind kind);  // "improved", "vtk-fixed", "vtk-gpu"
 std::optional<RendererKind> rendererFromName(const std::string& name);
 
+/// Frames a second asked of the renderers while the camera moves (the render window's desired
+/// update rate then; vtkRenderWindowInteractor's default is 15).
+constexpr double kInteractiveFrameRate = 25.0;
+
 /// A slice, valid until removed. Ids are never reused within a scene.
 using SliceId = int;
 
