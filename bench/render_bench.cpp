@@ -11,9 +11,9 @@
 //                [--orientation-only] [--sweep [--plot FILE.png]]
 //
 // --sweep renders, in place of the variants, every setting of a one-at-a-time sweep from the
-// defaults (sample distance, image sample distance, quantisation, termination opacity) and
-// prints it with its time relative to VTK's mappers; --plot draws error against time for each
-// swept setting with VTK's charts.
+// defaults (sample distance, image sample distance, quantisation, termination opacity, level of
+// detail) and prints it with its time relative to VTK's mappers; --plot draws error against time
+// for each swept setting with VTK's charts.
 //
 // Errors are on RGB composited over black, in 1/255 units, of each renderer's image as 8-bit
 // values (what a screen shows; VTK's images are 8-bit anyway) against the reference in floating
@@ -912,6 +912,12 @@ int run(const Options& options) {
                     render::RenderOptions o = base;
                     o.terminationOpacity = t;
                     variants.push_back({"  termination " + formatNumber(t), o});
+                }
+                // The levels of detail (the sample distance scaled with each level's spacing).
+                for (int level = 1; level <= std::min(3, caster.levelCount()); ++level) {
+                    render::RenderOptions o = base;
+                    o.level = level;
+                    variants.push_back({"  level " + std::to_string(level), o});
                 }
             } else if (options.variants) {
                 render::RenderOptions o = base;

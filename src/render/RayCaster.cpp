@@ -11,6 +11,7 @@
 #include "Classification.h"
 #include "ClipIntervals.h"
 #include "IntervalIterator.h"
+#include "Levels.h"
 #include "MinMaxGrid.h"
 #include "RayRun.h"
 #include "Upsample.h"
@@ -35,6 +36,13 @@ constexpr int kFineBlock = 8;
 constexpr int kCoarseBlock = 16;
 constexpr double kCoarseBelow = 0.1;
 
+// The levels of detail end at the first whose largest axis is at most this many samples.
+constexpr std::int64_t kCoarsestLevelSize = 32;
+
+double smallestSpacing(const Placement& placement) {
+    return std::min({placement.spacing.x, placement.spacing.y, placement.spacing.z});
+}
+
 }  // namespace
 
 AxisPosition fixedPosition(double p, std::int64_t n) {
@@ -53,7 +61,7 @@ AxisPosition fixedPosition(double p, std::int64_t n) {
 }
 
 RayCaster::RayCaster(volume::Volume volume, Placement placement, unsigned threads)
-    : volume_(std::move(volume)), placement_(placement), pool_(threads) {
+    : volume_(std::move(volume)), placement_(placement), threads_(threads), pool_(threads) {
     if (volume_.empty()) {
         throw std::invalid_argument("nothing to render: the volume is empty");
     }
@@ -85,15 +93,98 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
     const double stillRays = std::max(1.0, still.imageSampleDistance);
     const double fewerRays = std::min(2.0, std::sqrt(speedup));
     speedup /= fewerRays * fewerRays;
+    // Then longer steps (up to twice: opacity correction keeps the colours, thin features may
+    // flicker), which change the picture less than a coarser level.
     const double longerSteps = std::clamp(speedup, 1.0, 2.0);
     speedup /= longerSteps;
+    // Then coarser levels: each halves the samples a ray takes (and the data it reads is an
+    // eighth), blurring the volume as the fewer rays blur the image.
+    int level = still.level;
+    const int levels = levelCount();
+    while (speedup > 1.0 + 1e-9 && level < levels) {  // not for rounding's sake
+        ++level;
+        speedup /= 2.0;
+    }
+    fast.level = level;
+    // Then fewer rays again (up to 4).
     const double fewerStill = std::clamp(std::sqrt(speedup), 1.0, 2.0);
     fast.imageSampleDistance = stillRays * fewerRays * fewerStill;
-    const double smallest =
-        std::min({placement_.spacing.x, placement_.spacing.y, placement_.spacing.z});
-    const double stillStep = still.sampleDistance > 0.0 ? still.sampleDistance : 0.5 * smallest;
+    const double stillStep =
+        still.sampleDistance > 0.0 ? still.sampleDistance : 0.5 * smallestSpacing(placement_);
     fast.sampleDistance = stillStep * longerSteps;
     return fast;
+}
+
+int RayCaster::levelCount() const {
+    volume::Dims d = volume_.dims();
+    int count = 0;
+    while (std::max({d.samples, d.crosslines, d.inlines}) > kCoarsestLevelSize) {
+        d = detail::coarserDims(d);
+        ++count;
+    }
+    return count;
+}
+
+int RayCaster::levelForScreen(const Camera& camera, int width, int height,
+                              double pixelsPerVoxel) const {
+    (void)width;
+    const volume::Dims& d = volume_.dims();
+    // World units a pixel spans at the volume's nearest point (the view angle is vertical).
+    const Vec3 lo = placement_.origin;
+    const Vec3 hi{lo.x + placement_.spacing.x * static_cast<double>(d.samples - 1),
+                  lo.y + placement_.spacing.y * static_cast<double>(d.crosslines - 1),
+                  lo.z + placement_.spacing.z * static_cast<double>(d.inlines - 1)};
+    double worldPerPixel = 0.0;
+    if (camera.parallel) {
+        worldPerPixel = 2.0 * camera.parallelScale / height;
+    } else {
+        const Vec3 nearest{std::clamp(camera.position.x, lo.x, hi.x),
+                           std::clamp(camera.position.y, lo.y, hi.y),
+                           std::clamp(camera.position.z, lo.z, hi.z)};
+        const Vec3 forward = normalized(camera.focalPoint - camera.position);
+        const double depth = dot(nearest - camera.position, forward);
+        if (!(depth > 0.0)) {
+            return 0;  // the camera is inside the volume: its voxels are as large as they come
+        }
+        const double pi = std::acos(-1.0);
+        worldPerPixel = 2.0 * depth * std::tan(camera.viewAngleDeg * pi / 360.0) / height;
+    }
+    if (!(worldPerPixel > 0.0) || !std::isfinite(worldPerPixel)) {
+        return 0;
+    }
+    // A level's voxel is its largest spacing; level L's about 2^L times the volume's.
+    const double largest =
+        std::max({placement_.spacing.x, placement_.spacing.y, placement_.spacing.z});
+    int level = 0;
+    double voxel = largest * 2.0;
+    const int levels = levelCount();
+    while (level < levels && voxel / worldPerPixel <= pixelsPerVoxel) {
+        ++level;
+        voxel *= 2.0;
+    }
+    return level;
+}
+
+RayCaster& RayCaster::levelCaster(int level, const QuantizeProgress& progress) {
+    std::lock_guard<std::mutex> lock(levelsMutex_);
+    while (static_cast<int>(levels_.size()) < level) {
+        const RayCaster& finer = levels_.empty() ? *this : *levels_.back();
+        // A pool of its own: a frame may be running on pool_ from another thread meanwhile.
+        ThreadPool pool(threads_);
+        detail::Level coarser =
+            detail::coarserLevel(finer.volume_, finer.placement_, pool, progress);
+        levels_.push_back(
+            std::make_unique<RayCaster>(std::move(coarser.volume), coarser.placement, threads_));
+    }
+    return *levels_[static_cast<std::size_t>(level) - 1];
+}
+
+void RayCaster::prepareLevels(int level, Quantization quantization, int blockSize,
+                              const QuantizeProgress& progress) {
+    const int last = std::min(level, levelCount());
+    for (int l = 1; l <= last; ++l) {
+        levelCaster(l, progress).prepare(quantization, blockSize, progress);
+    }
 }
 
 const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& progress) {
@@ -230,6 +321,25 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     }
     if (options.blockSize != 0 && options.blockSize < 2) {
         throw std::invalid_argument("min-max blocks need at least 2 voxels");
+    }
+    if (const int level = std::min(options.level, levelCount()); level > 0) {
+        RayCaster& coarse = levelCaster(level);
+        RenderOptions o = options;
+        o.level = 0;
+        // The same world: a given sample distance keeps its share of a voxel, the crop its
+        // place (index times spacing).
+        o.sampleDistance = options.sampleDistance > 0.0
+                               ? options.sampleDistance * smallestSpacing(coarse.placement_) /
+                                     smallestSpacing(placement_)
+                               : 0.0;
+        if (o.crop) {
+            for (int a = 0; a < 3; ++a) {
+                const double scale = placement_.spacing[a] / coarse.placement_.spacing[a];
+                o.crop->lo[a] *= scale;
+                o.crop->hi[a] *= scale;
+            }
+        }
+        return coarse.render(camera, transfer, width, height, o, depth, report);
     }
     const volume::Dims& dims = volume_.dims();
     const double smallest =

@@ -195,6 +195,8 @@ std::function<void(const render::QuantizeProgress&)> ImprovedVolumeMapper::GetPr
         // What the frames ask for: RenderOptions' quantisation and block size.
         const render::RenderOptions frame;
         caster->prepare(frame.quantization, frame.blockSize, progress);
+        // And the levels of detail the interactive frames of a large volume take.
+        caster->prepareLevels(caster->levelCount(), frame.quantization, frame.blockSize, progress);
         *prepared = true;
     };
 }
@@ -304,10 +306,13 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         options.crop = crop;
         options.cropInverted = cropInverted && crop.has_value();
         options.clipPlanes = std::move(clipPlanes);
+        // Still frames take a coarser level only where its voxels are far below a pixel.
+        options.level = in.caster->levelForScreen(view.camera, width, height);
         const double allocated = prop->GetAllocatedRenderTime();
         lastInteractive_ = allocated < InteractiveTimeThreshold;
         if (lastInteractive_ && InteractiveAdaptive) {
-            options = in.caster->interactiveOptions(options, lastStillSeconds_, allocated);
+            options = in.caster->interactiveOptions(
+                options, lastStillSeconds_ * interactiveCorrection_, allocated);
         } else if (lastInteractive_) {
             const double still =
                 SampleDistance > 0.0
@@ -331,6 +336,13 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         }
         lastSeconds_ =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (lastInteractive_ && InteractiveAdaptive && lastStillSeconds_ > allocated &&
+            allocated > 0.0) {
+            // Halfway (geometrically) towards the correction this frame shows, so that the
+            // settings settle instead of swinging.
+            interactiveCorrection_ = std::clamp(
+                interactiveCorrection_ * std::sqrt(lastSeconds_ / allocated), 0.25, 16.0);
+        }
         if (!lastInteractive_) {
             lastStillSeconds_ = lastSeconds_;
         }

@@ -374,6 +374,13 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
             }
             return ms;
         };
+        if (o.interactive) {
+            // What the window prepares in the background once a work area opens: the levels of
+            // detail of the interactive frames, too.
+            if (const auto prepare = view.volumePreparation()) {
+                prepare([](double) { return true; });
+            }
+        }
         warmupMs = frame();  // prepares the renderer (quantised copy, min-max grid)
         if (o.interactive) {
             // Interactive frames are fitted to the last still frame's time: one without the

@@ -435,52 +435,58 @@ TEST(Faults, ASourceOrVolumeCutShortWhileReadEndsWithAMessageNotACrash) {
     const fs::path pristine = dir / "pristine";
     const fs::path area = dir / "wa";
     fs::create_directory(dir / "out");
-    const double convertSeconds = secondsOf({"convert", survey(120).string(), pristine.string()});
-    const double exportSeconds =
-        secondsOf({"export", pristine.string(), "-o", (dir / "out" / "all.sgy").string()});
-    fs::remove(dir / "out" / "all.sgy");
     constexpr int kMoments = 4;
     int caught = 0;
-    for (int k = 0; k < kMoments; ++k) {
-        fs::copy_file(survey(120), source, fs::copy_options::overwrite_existing);
-        const RunResult convert =
-            truncateDuring({"convert", source.string(), (dir / "new").string()}, source,
-                           3600 + 10 * 2240, moment(convertSeconds, k, kMoments));
-        ASSERT_TRUE(convert.exited) << convert;
-        if (convert.status != 0) {
-            EXPECT_EQ(convert.status, 1) << convert;
-            EXPECT_TRUE(has(convert.err, source.string())) << convert.err;
-            EXPECT_FALSE(fs::exists(dir / "new"));
-            caught += has(convert.err, "was truncated while seisview read it") ? 1 : 0;
-        }
-        std::error_code ignored;
-        fs::remove_all(dir / "new", ignored);
-
-        const fs::path volume = area / "volume.vti";
-        for (const char* name : {"part.sgy", "part.vti"}) {
-            fs::remove_all(area);  // a fresh copy of the work area, whole
-            fs::copy(pristine, area, fs::copy_options::recursive);
-            const RunResult r = truncateDuring(
-                {"export", area.string(), "-o", (dir / "out" / name).string()}, volume,
-                fs::file_size(volume) / 8, moment(exportSeconds, k, kMoments));
-            ASSERT_TRUE(r.exited) << r;
-            if (r.status != 0) {
-                EXPECT_EQ(r.status, 1) << r;
-                // Cut before seis opened it, the volume is refused as short; cut while mapped,
-                // its reads end with the truncation named.
-                const bool whileRead = has(r.err, volume.string() +
-                                                      ": was truncated while "
-                                                      "seisview read it");
-                EXPECT_TRUE(whileRead || has(r.err, "cut short") || has(r.err, "too short"))
-                    << r.err;
-                EXPECT_TRUE(has(r.err, area.string())) << r.err;
-                EXPECT_FALSE(fs::exists(dir / "out" / name)) << name;
-                caught += whileRead ? 1 : 0;
+    // The moments come from timings taken beforehand: on a loaded machine they can all miss the
+    // reads, so a round that caught nothing is timed and tried again.
+    for (int round = 0; round < 3 && caught == 0; ++round) {
+        fs::remove_all(pristine);
+        const double convertSeconds =
+            secondsOf({"convert", survey(120).string(), pristine.string()});
+        const double exportSeconds =
+            secondsOf({"export", pristine.string(), "-o", (dir / "out" / "all.sgy").string()});
+        fs::remove(dir / "out" / "all.sgy");
+        for (int k = 0; k < kMoments; ++k) {
+            fs::copy_file(survey(120), source, fs::copy_options::overwrite_existing);
+            const RunResult convert =
+                truncateDuring({"convert", source.string(), (dir / "new").string()}, source,
+                               3600 + 10 * 2240, moment(convertSeconds, k, kMoments));
+            ASSERT_TRUE(convert.exited) << convert;
+            if (convert.status != 0) {
+                EXPECT_EQ(convert.status, 1) << convert;
+                EXPECT_TRUE(has(convert.err, source.string())) << convert.err;
+                EXPECT_FALSE(fs::exists(dir / "new"));
+                caught += has(convert.err, "was truncated while seisview read it") ? 1 : 0;
             }
-        }
-        EXPECT_EQ(hiddenIn(dir / "out"), std::vector<std::string>{});
-        for (const std::string& name : namesIn(dir / "out")) {
-            fs::remove(dir / "out" / name);
+            std::error_code ignored;
+            fs::remove_all(dir / "new", ignored);
+
+            const fs::path volume = area / "volume.vti";
+            for (const char* name : {"part.sgy", "part.vti"}) {
+                fs::remove_all(area);  // a fresh copy of the work area, whole
+                fs::copy(pristine, area, fs::copy_options::recursive);
+                const RunResult r = truncateDuring(
+                    {"export", area.string(), "-o", (dir / "out" / name).string()}, volume,
+                    fs::file_size(volume) / 8, moment(exportSeconds, k, kMoments));
+                ASSERT_TRUE(r.exited) << r;
+                if (r.status != 0) {
+                    EXPECT_EQ(r.status, 1) << r;
+                    // Cut before seis opened it, the volume is refused as short; cut while mapped,
+                    // its reads end with the truncation named.
+                    const bool whileRead = has(r.err, volume.string() +
+                                                          ": was truncated while "
+                                                          "seisview read it");
+                    EXPECT_TRUE(whileRead || has(r.err, "cut short") || has(r.err, "too short"))
+                        << r.err;
+                    EXPECT_TRUE(has(r.err, area.string())) << r.err;
+                    EXPECT_FALSE(fs::exists(dir / "out" / name)) << name;
+                    caught += whileRead ? 1 : 0;
+                }
+            }
+            EXPECT_EQ(hiddenIn(dir / "out"), std::vector<std::string>{});
+            for (const std::string& name : namesIn(dir / "out")) {
+                fs::remove(dir / "out" / name);
+            }
         }
     }
     EXPECT_GT(caught, 0) << "no truncation came while a file was read";

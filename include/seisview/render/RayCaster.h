@@ -43,6 +43,11 @@ struct RenderOptions {
     /// their clipping planes. Like the crop, each ray's entry and exit move: the empty-space
     /// skipping and early termination work inside the clip as without it.
     std::vector<ClipPlane> clipPlanes;
+    /// Of detail: 0 samples the volume itself, L > 0 the level 2^L times coarser along each axis
+    /// (RayCaster::levelCount; beyond the last, the last), made on first use. The sample
+    /// distance, the crop and the clip planes keep their meaning: a given sample distance is
+    /// scaled with the level's spacing, a crop is converted to its indices, planes are world.
+    int level = 0;
 };
 
 /// Fixed-point trilinear weights: 16 fraction bits, w0 + w1 = 2^16 exactly.
@@ -81,6 +86,15 @@ class RayCaster {
     RenderOptions interactiveOptions(const RenderOptions& still, double stillSeconds,
                                      double budgetSeconds) const;
 
+    /// How many coarser levels of detail the volume has (each about half the last along every
+    /// axis, down to about 32 samples; none for a volume that small already).
+    int levelCount() const;
+    /// The coarsest level whose voxels, seen at the part of the volume nearest the camera,
+    /// span at most `pixelsPerVoxel` pixels of a width x height image: what still frames can
+    /// take without visible loss. 0 where even the volume's own voxels are larger.
+    int levelForScreen(const Camera& camera, int width, int height,
+                       double pixelsPerVoxel = 0.5) const;
+
     /// The quantised copy, made on first use and kept (`progress`: see QuantizeProgress; a
     /// cancelled copy is not kept). Where the volume has a derived cache (a work area's), the
     /// copy is read from it when it is current, else made and written there on a thread of its
@@ -94,6 +108,10 @@ class RayCaster {
     /// Makes now what the first render with these settings would: the quantised copy (with
     /// progress and cancel) and the min-max grid. Safe on another thread than render's.
     void prepare(Quantization quantization, int blockSize, const QuantizeProgress& progress = {});
+    /// Makes the levels of detail up to `level` (at most levelCount()) and their quantised
+    /// copies and grids, as interactive frames would on first use.
+    void prepareLevels(int level, Quantization quantization, int blockSize,
+                       const QuantizeProgress& progress = {});
     /// Where the volume's derived cache keeps the quantised copy of these bits and the min-max
     /// grid of these settings (blockSize 0: the fine grid prepare makes); empty without one.
     std::string quantizedCacheFile(int bits) const;
@@ -104,9 +122,16 @@ class RayCaster {
     /// kept (read from and written to the derived cache where the volume has one).
     const detail::MinMaxGrid& grid(Quantization quantization, int blockSize);
 
+    /// The ray caster of level `level` (1 .. levelCount()), made from the one before on first
+    /// use; `progress` as for the quantised copy.
+    RayCaster& levelCaster(int level, const QuantizeProgress& progress = {});
+
     volume::Volume volume_;
     Placement placement_;
+    unsigned threads_;
     ThreadPool pool_;
+    std::mutex levelsMutex_;
+    std::vector<std::unique_ptr<RayCaster>> levels_;  // levels 1, 2, ...
     std::mutex cacheMutex_;
     std::mutex writerMutex_;
     std::thread cacheWriter_;
