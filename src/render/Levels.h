@@ -69,9 +69,11 @@ std::int64_t coarserSize(std::int64_t n);
 volume::Dims coarserDims(const volume::Dims& dims);
 
 /// Thrown when the progress callback returns false.
-class LevelsCancelled : public std::runtime_error {
+/// A QuantizationCancelled: whoever cancels a volume's preparation catches one kind.
+class LevelsCancelled : public QuantizationCancelled {
   public:
-    LevelsCancelled() : std::runtime_error("the levels of detail of the volume were cancelled") {}
+    LevelsCancelled()
+        : QuantizationCancelled("the levels of detail of the volume were cancelled") {}
 };
 
 /// The level one coarser than `volume` (placed by `placement`): dimensions coarserDims, the same

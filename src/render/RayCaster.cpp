@@ -38,6 +38,9 @@ constexpr double kCoarseBelow = 0.1;
 
 // The levels of detail end at the first whose largest axis is at most this many samples.
 constexpr std::int64_t kCoarsestLevelSize = 32;
+// Up to this many samples a frame makes the level it asks for (a fraction of a second); beyond,
+// it waits for prepareLevels rather than freeze the window.
+constexpr std::uint64_t kLevelsMadeInFrame = std::uint64_t{1} << 24;
 
 double smallestSpacing(const Placement& placement) {
     return std::min({placement.spacing.x, placement.spacing.y, placement.spacing.z});
@@ -84,8 +87,11 @@ void RayCaster::finishCacheWrites() {
 }
 
 RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double stillSeconds,
-                                            double budgetSeconds) const {
+                                            double budgetSeconds, double* plannedSeconds) const {
     RenderOptions fast = still;
+    if (plannedSeconds != nullptr) {
+        *plannedSeconds = stillSeconds;
+    }
     if (!(stillSeconds > budgetSeconds) || !(budgetSeconds > 0.0)) {
         return fast;
     }
@@ -112,6 +118,11 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
     const double stillStep =
         still.sampleDistance > 0.0 ? still.sampleDistance : 0.5 * smallestSpacing(placement_);
     fast.sampleDistance = stillStep * longerSteps;
+    if (plannedSeconds != nullptr) {
+        const double saved = fewerRays * fewerRays * longerSteps *
+                             std::pow(2.0, level - still.level) * fewerStill * fewerStill;
+        *plannedSeconds = stillSeconds / saved;
+    }
     return fast;
 }
 
@@ -182,8 +193,35 @@ RayCaster& RayCaster::levelCaster(int level, const QuantizeProgress& progress) {
 void RayCaster::prepareLevels(int level, Quantization quantization, int blockSize,
                               const QuantizeProgress& progress) {
     const int last = std::min(level, levelCount());
+    // One progress over all of it: each step weighs the samples it reads (a level's making
+    // reads the finer level, its quantising and grid its own samples).
+    std::vector<double> weights;
+    volume::Dims d = volume_.dims();
     for (int l = 1; l <= last; ++l) {
-        levelCaster(l, progress).prepare(quantization, blockSize, progress);
+        const double finer = static_cast<double>(d.count());
+        d = detail::coarserDims(d);
+        weights.push_back(finer);
+        weights.push_back(static_cast<double>(d.count()));
+    }
+    double total = 0.0;
+    for (const double w : weights) {
+        total += w;
+    }
+    double done = 0.0;
+    std::size_t step = 0;
+    const auto stage = [&]() -> QuantizeProgress {
+        if (!progress) {
+            return {};
+        }
+        const double start = done / total;
+        const double share = weights[step] / total;
+        return [&progress, start, share](double f) { return progress(start + share * f); };
+    };
+    for (int l = 1; l <= last; ++l) {
+        RayCaster& caster = levelCaster(l, stage());
+        done += weights[step++];
+        caster.prepare(quantization, blockSize, stage());
+        done += weights[step++];
     }
 }
 
@@ -322,7 +360,12 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     if (options.blockSize != 0 && options.blockSize < 2) {
         throw std::invalid_argument("min-max blocks need at least 2 voxels");
     }
-    if (const int level = std::min(options.level, levelCount()); level > 0) {
+    int level = std::min(options.level, levelCount());
+    if (level > 0 && volume_.dims().count() > kLevelsMadeInFrame) {
+        const std::lock_guard<std::mutex> lock(levelsMutex_);
+        level = std::min(level, static_cast<int>(levels_.size()));
+    }
+    if (level > 0) {
         RayCaster& coarse = levelCaster(level);
         RenderOptions o = options;
         o.level = 0;
@@ -339,7 +382,11 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 o.crop->hi[a] *= scale;
             }
         }
-        return coarse.render(camera, transfer, width, height, o, depth, report);
+        Image image = coarse.render(camera, transfer, width, height, o, depth, report);
+        if (report != nullptr) {
+            report->level = level;
+        }
+        return image;
     }
     const volume::Dims& dims = volume_.dims();
     const double smallest =
@@ -612,6 +659,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     if (report != nullptr) {
         *report = {};
         report->blockSize = g.block;
+        report->level = 0;
         for (const auto& [r] : reports) {
             report->rays += r.rays;
             report->raysHit += r.raysHit;

@@ -24,6 +24,7 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::run(std::int64_t count, const std::function<void(std::int64_t, unsigned)>& task) {
+    const std::lock_guard<std::mutex> running(runMutex_);
     {
         std::lock_guard<std::mutex> lock(mutex_);
         task_ = &task;

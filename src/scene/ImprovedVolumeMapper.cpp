@@ -169,6 +169,7 @@ void ImprovedVolumeMapper::SyncCaster(const render::Placement& placement) {
         in.placement = placement;
         in.casterThreads = NumberOfThreads;
         in.casterPrepared = std::make_shared<std::atomic<bool>>(false);
+        interactiveCorrection_ = 1.0;  // learnt of another caster
     }
 }
 
@@ -309,10 +310,11 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         // Still frames take a coarser level only where its voxels are far below a pixel.
         options.level = in.caster->levelForScreen(view.camera, width, height);
         const double allocated = prop->GetAllocatedRenderTime();
+        double plannedSeconds = 0.0;
         lastInteractive_ = allocated < InteractiveTimeThreshold;
         if (lastInteractive_ && InteractiveAdaptive) {
             options = in.caster->interactiveOptions(
-                options, lastStillSeconds_ * interactiveCorrection_, allocated);
+                options, lastStillSeconds_ * interactiveCorrection_, allocated, &plannedSeconds);
         } else if (lastInteractive_) {
             const double still =
                 SampleDistance > 0.0
@@ -336,12 +338,12 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         }
         lastSeconds_ =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (lastInteractive_ && InteractiveAdaptive && lastStillSeconds_ > allocated &&
-            allocated > 0.0) {
-            // Halfway (geometrically) towards the correction this frame shows, so that the
-            // settings settle instead of swinging.
+        if (lastInteractive_ && InteractiveAdaptive && plannedSeconds > 0.0) {
+            // Halfway (geometrically) towards what this frame took against what its settings
+            // were expected to take: against the plan, not the budget, so that settings the
+            // budget does not fill exactly (levels come in halves) do not move it.
             interactiveCorrection_ = std::clamp(
-                interactiveCorrection_ * std::sqrt(lastSeconds_ / allocated), 0.25, 16.0);
+                interactiveCorrection_ * std::sqrt(lastSeconds_ / plannedSeconds), 0.25, 16.0);
         }
         if (!lastInteractive_) {
             lastStillSeconds_ = lastSeconds_;

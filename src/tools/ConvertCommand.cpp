@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "Commands.h"
 #include "Interrupt.h"
@@ -93,12 +94,22 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                 err << "\n";
             }
             std::optional<Prepared> prepared;
-            if (options->prepare) {  // the work area is whole and in place: its cache next
-                prepared = prepareWorkArea(result.path, console, err);
-            }
+            // The work area is whole and in place: its cache next. A failure there leaves the
+            // conversion done, and says so.
+            const auto prepare = [&] {
+                try {
+                    prepared = prepareWorkArea(result.path, console, err);
+                } catch (const std::exception& e) {
+                    throw std::runtime_error(result.path +
+                                             ": converted, but not prepared: " + e.what());
+                }
+            };
             const workarea::Manifest& m = result.manifest;
             const double megabytes = static_cast<double>(m.source.size) / 1e6;
             if (options->json) {
+                if (options->prepare) {
+                    prepare();
+                }
                 nlohmann::ordered_json report;
                 report["path"] = result.path;
                 report["seconds"] = result.seconds;
@@ -131,6 +142,10 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                     << " MB/s\n";
                 for (const std::string& warning : result.warnings) {
                     out << "  warning: " << warning << "\n";
+                }
+                if (options->prepare) {  // the conversion reported first, whatever comes next
+                    out << std::flush;
+                    prepare();
                 }
                 if (prepared) {
                     out << "derived cache prepared, " << std::setprecision(2) << prepared->seconds

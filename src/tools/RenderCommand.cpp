@@ -307,6 +307,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     std::vector<double> samples;
     double warmupMs = 0.0;
     std::optional<double> stillMs;
+    std::optional<int> level;  // of detail of the improved renderer's last frame
     render::Image image;
     if (reference && !o.noVolume) {
         // The slices drawn by VTK, then the reference renderer's volume over them, its rays
@@ -396,6 +397,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
             frameMs.push_back(frame());
             if (improved != nullptr && !o.noVolume) {
                 samples.push_back(static_cast<double>(improved->GetLastReport().samples));
+                level = improved->GetLastReport().level;
             }
             if (f == 0) {
                 image = window.image();
@@ -440,6 +442,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         j["still_ms"] = stillMs ? nlohmann::ordered_json(*stillMs) : nlohmann::ordered_json();
         j["orbit"] = o.orbit;
         j["threads"] = scene::rendererThreads(o.threads);
+        j["level"] = level ? nlohmann::ordered_json(*level) : nlohmann::ordered_json();
         // VTK's mappers do not say how many samples they take.
         j["samples_per_second"] = samples.empty() || msPerFrame <= 0.0
                                       ? nlohmann::ordered_json()

@@ -1,16 +1,21 @@
 #include "seisview/volume/SliceCopy.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
+#include "seisview/segy/MappedFile.h"
 #include "seisview/workarea/AtomicFile.h"
 #include "seisview/workarea/CacheChecksum.h"
 
@@ -27,8 +32,6 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the cache format is li
 constexpr char kMagic[8] = {'S', 'V', 'S', 'L', 'I', 'C', 'E', '1'};
 constexpr std::uint64_t kFixedHeader = 8 + 3 * 8 + 3 * 8;  // magic, dims, three sizes
 constexpr std::uint64_t kAlign = 4096;
-// The output held in memory per pass over the volume.
-constexpr std::uint64_t kPassBytes = std::uint64_t{256} << 20;
 // Inlines gathered at once: each run gets 64 contiguous bytes per trace block.
 constexpr std::int64_t kInlineBlock = 16;
 
@@ -131,7 +134,7 @@ std::shared_ptr<const SliceCopy> SliceCopy::open(const std::string& file, const 
 }
 
 void SliceCopy::build(const Volume& volume, const std::string& file, const std::string& key,
-                      const SliceCopyProgress& progress) {
+                      const SliceCopyProgress& progress, std::uint64_t blockBytes) {
     const Dims dims = volume.dims();
     if (volume.empty() || !dims.valid()) {
         throw VolumeError(file + ": no samples to make a slice copy of");
@@ -140,58 +143,108 @@ void SliceCopy::build(const Volume& volume, const std::string& file, const std::
     const std::int64_t nx = dims.crosslines;
     const std::int64_t ni = dims.inlines;
     const std::uint64_t runBytes = 4 * static_cast<std::uint64_t>(ni) + 8;
-    const std::uint64_t planeBytes = static_cast<std::uint64_t>(nx) * runBytes;
-    const std::int64_t perPass = static_cast<std::int64_t>(
-        std::clamp<std::uint64_t>(kPassBytes / planeBytes, 1, static_cast<std::uint64_t>(ns)));
-    const std::int64_t passes = (ns + perPass - 1) / perPass;
-    const std::int64_t blocks = (ni + kInlineBlock - 1) / kInlineBlock;
+    // A block: crosslines [x0, x0 + perBlock) of samples [t0, t0 + samplesPerBlock), every inline.
+    // Its runs are whole (all the inlines), so each is checksummed in memory; it reads a
+    // contiguous range of each inline, and writes a contiguous range of runs per sample. Only a
+    // crossline larger than blockBytes is cut along the samples too.
+    const std::uint64_t crosslineBytes = static_cast<std::uint64_t>(ns) * runBytes;
+    const std::int64_t perBlock = static_cast<std::int64_t>(
+        std::clamp<std::uint64_t>(blockBytes / crosslineBytes, 1, static_cast<std::uint64_t>(nx)));
+    const std::int64_t samplesPerBlock =
+        perBlock > 1 ? ns
+                     : static_cast<std::int64_t>(std::clamp<std::uint64_t>(
+                           blockBytes / runBytes, 1, static_cast<std::uint64_t>(ns)));
+    const std::int64_t crosslineBlocks = (nx + perBlock - 1) / perBlock;
+    const std::int64_t sampleBlocks = (ns + samplesPerBlock - 1) / samplesPerBlock;
+    const double blocks = static_cast<double>(crosslineBlocks * sampleBlocks);
     const std::string header = headerOf(dims, key);
+    const std::uint64_t size =
+        header.size() + static_cast<std::uint64_t>(ns) * static_cast<std::uint64_t>(nx) * runBytes;
     const float* data = volume.data();
-    workarea::writeFileAtomically(
-        file, "the slice copy",
-        [&](std::ostream& out) {
-            out.write(header.data(), static_cast<std::streamsize>(header.size()));
-            std::vector<unsigned char> slab(static_cast<std::size_t>(perPass) * planeBytes);
-            const Volume::SequentialPass pass(volume);
-            for (std::int64_t p = 0; p < passes && out; ++p) {
-                const std::int64_t t0 = p * perPass;
-                const std::int64_t count = std::min(perPass, ns - t0);
-                for (std::int64_t b = 0; b < blocks; ++b) {
-                    const std::int64_t i0 = b * kInlineBlock;
-                    const std::int64_t in = std::min(kInlineBlock, ni - i0);
-                    for (std::int64_t xl = 0; xl < nx; ++xl) {
-                        const float* trace[kInlineBlock];
-                        for (std::int64_t k = 0; k < in; ++k) {
-                            trace[k] = data + volume.index(t0, xl, i0 + k);
-                        }
-                        for (std::int64_t s = 0; s < count; ++s) {
-                            unsigned char* to = slab.data() +
-                                                static_cast<std::uint64_t>(s * nx + xl) * runBytes +
-                                                static_cast<std::uint64_t>(i0) * 4;
-                            for (std::int64_t k = 0; k < in; ++k) {
-                                std::memcpy(to + 4 * k, trace[k] + s, 4);  // bits as they are
-                            }
-                        }
-                    }
-                    if (progress && !progress(static_cast<double>(p * blocks + b + 1) /
-                                              static_cast<double>(passes * blocks))) {
-                        throw SliceCopyCancelled();
+    const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    // The map reads only the pages touched (MADV_RANDOM): each inline's part of a block is read
+    // ahead as it comes, exactly its pages, none beyond (a pass reading ahead would read the next
+    // block's crosslines too, to be dropped before their turn); once copied its pages are let go
+    // of (unmapped here: the page cache may drop them first), as a pass drops them behind it.
+    const auto advise = [&](std::int64_t t0, std::int64_t x0, std::int64_t il, std::uint64_t floats,
+                            int advice) {
+        if (!volume.isMapped()) {
+            return;
+        }
+        const float* first = data + volume.index(t0, x0, il);
+        const auto start = reinterpret_cast<std::uintptr_t>(first) & ~(page - 1);
+        const auto end = reinterpret_cast<std::uintptr_t>(first + floats);
+        ::madvise(reinterpret_cast<void*>(start), end - start, advice);
+    };
+    volume.throwIfDamaged();
+    workarea::SizedAtomicFile out(file, "the slice copy", size, /*makeFolder=*/true);
+    out.write(header.data(), header.size(), 0);
+    std::vector<unsigned char> block(static_cast<std::size_t>(perBlock * samplesPerBlock) *
+                                     runBytes);
+    std::int64_t done = 0;
+    for (std::int64_t x0 = 0; x0 < nx; x0 += perBlock) {
+        const std::int64_t xn = std::min(perBlock, nx - x0);
+        for (std::int64_t t0 = 0; t0 < ns; t0 += samplesPerBlock) {
+            const std::int64_t tn = std::min(samplesPerBlock, ns - t0);
+            // Contiguous in the volume: whole traces, or one trace's samples.
+            const auto span = static_cast<std::uint64_t>((xn - 1) * ns + tn);
+            // Run (t, x) of the block at (t - t0) * xn + (x - x0): as they lie in the file.
+            for (std::int64_t i0 = 0; i0 < ni; i0 += kInlineBlock) {
+                const std::int64_t in = std::min(kInlineBlock, ni - i0);
+                if (i0 == 0) {
+                    for (std::int64_t k = 0; k < in; ++k) {
+                        advise(t0, x0, k, span, MADV_WILLNEED);
                     }
                 }
-                const std::uint64_t firstRun = static_cast<std::uint64_t>(t0 * nx);
-                for (std::uint64_t r = 0; r < static_cast<std::uint64_t>(count * nx); ++r) {
-                    unsigned char* run = slab.data() + r * runBytes;
-                    const std::uint64_t sum = runChecksum(firstRun + r, run, runBytes - 8);
+                for (std::int64_t k = i0 + in; k < std::min(ni, i0 + in + kInlineBlock); ++k) {
+                    advise(t0, x0, k, span,
+                           MADV_WILLNEED);  // the next inlines' while these are copied
+                }
+                for (std::int64_t x = 0; x < xn; ++x) {
+                    const float* trace[kInlineBlock];
+                    for (std::int64_t k = 0; k < in; ++k) {
+                        trace[k] = data + volume.index(t0, x0 + x, i0 + k);
+                    }
+                    for (std::int64_t s = 0; s < tn; ++s) {
+                        unsigned char* to = block.data() +
+                                            static_cast<std::uint64_t>(s * xn + x) * runBytes +
+                                            static_cast<std::uint64_t>(i0) * 4;
+                        for (std::int64_t k = 0; k < in; ++k) {
+                            std::memcpy(to + 4 * k, trace[k] + s, 4);  // bits as they are
+                        }
+                    }
+                }
+                if (i0 + in < ni && progress &&
+                    !progress((static_cast<double>(done) +
+                               static_cast<double>(i0 + in) / static_cast<double>(ni)) /
+                              blocks)) {
+                    throw SliceCopyCancelled();
+                }
+            }
+            for (std::int64_t il = 0; il < ni; ++il) {
+                advise(t0, x0, il, span, MADV_DONTNEED);
+            }
+            for (std::int64_t s = 0; s < tn; ++s) {
+                const std::uint64_t firstRun = static_cast<std::uint64_t>((t0 + s) * nx + x0);
+                unsigned char* runs = block.data() + static_cast<std::uint64_t>(s * xn) * runBytes;
+                for (std::int64_t x = 0; x < xn; ++x) {
+                    unsigned char* run = runs + static_cast<std::uint64_t>(x) * runBytes;
+                    const std::uint64_t sum =
+                        runChecksum(firstRun + static_cast<std::uint64_t>(x), run, runBytes - 8);
                     std::memcpy(run + runBytes - 8, &sum, 8);
                 }
-                out.write(
-                    reinterpret_cast<const char*>(slab.data()),
-                    static_cast<std::streamsize>(static_cast<std::uint64_t>(count) * planeBytes));
+                out.write(runs, static_cast<std::uint64_t>(xn) * runBytes,
+                          header.size() + firstRun * runBytes);
             }
-            // A copy of a volume cut short meanwhile holds its zeros: never put in place.
-            volume.throwIfDamaged();
-        },
-        /*makeFolder=*/true);
+            ++done;
+            if (progress && !progress(static_cast<double>(done) / blocks)) {
+                throw SliceCopyCancelled();
+            }
+        }
+    }
+    // A copy of a volume cut short meanwhile holds its zeros: never put in place.
+    volume.throwIfDamaged();
+    out.commit();
 }
 
 bool SliceCopy::readRuns(std::uint64_t firstRun, std::uint64_t runs, unsigned char* buffer) const {
@@ -284,13 +337,22 @@ SliceCopyStatus prepareSliceCopy(const Volume& volume, const SliceCopyProgress& 
     std::error_code error;
     const bool exists = std::filesystem::exists(status.path, error);
     const auto copy = exists ? SliceCopy::open(status.path, cache->key, volume.dims()) : nullptr;
-    if (copy != nullptr && copy->verify(progress)) {
+    // One progress from 0 to 1: the check's, then the build's over what the check left.
+    double checked = 0.0;
+    const SliceCopyProgress checking = [&](double f) {
+        checked = f;
+        return !progress || progress(f);
+    };
+    if (copy != nullptr && copy->verify(checking)) {
         return status;
     }
     status.built = true;
     status.reason = copy != nullptr ? "damaged" : exists ? "stale" : "missing";
     volume.throwIfDamaged();
-    SliceCopy::build(volume, status.path, cache->key, progress);
+    const SliceCopyProgress building = [&](double f) {
+        return !progress || progress(checked + (1.0 - checked) * f);
+    };
+    SliceCopy::build(volume, status.path, cache->key, building);
     return status;
 }
 

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <streambuf>
+#include <utility>
 
 #include "seisview/segy/MappedFile.h"
 
@@ -60,6 +62,12 @@ class FileBuffer : public std::streambuf {
     char buffer_[1 << 16];
 };
 
+// A name of this process's own, so that two writers never share a temporary file.
+std::string temporarySuffix() {
+    static std::atomic<unsigned> writes{0};
+    return ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(writes++);
+}
+
 std::string reasonOf(int error) {
     if (error == EFBIG) {
         return "the file size limit was reached (" + std::string(std::strerror(error)) + ")";
@@ -87,10 +95,8 @@ void writeFileAtomically(const std::string& file, const std::string& what,
         }
     }
     const std::uint64_t truncations = segy::truncationCount();
-    // A name of this process's own, so that two writers never share a temporary file.
-    static std::atomic<unsigned> writes{0};
     fs::path temporary = target;
-    temporary += ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(writes++);
+    temporary += temporarySuffix();
     const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) {
         const int reason = errno;
@@ -134,6 +140,103 @@ void writeFileAtomically(const std::string& file, const std::string& what,
         const std::string reason = error.message();
         fs::remove(temporary, error);
         throw std::runtime_error(file + ": cannot put " + what + " in place: " + reason);
+    }
+}
+
+SizedAtomicFile::SizedAtomicFile(std::string file, std::string what, std::uint64_t size,
+                                 bool makeFolder)
+    : file_(std::move(file)), what_(std::move(what)), truncations_(segy::truncationCount()) {
+    namespace fs = std::filesystem;
+    const fs::path target(file_);
+    if (makeFolder && target.has_parent_path()) {
+        // Only the folder itself: a cache of a work area deleted meanwhile must not bring the
+        // work area's folder back.
+        std::error_code error;
+        fs::create_directory(target.parent_path(), error);
+        if (error) {
+            throw std::runtime_error(target.parent_path().string() +
+                                     ": cannot make the folder: " + error.message());
+        }
+    }
+    temporary_ = file_ + temporarySuffix();
+    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+        const int reason = errno;
+        fail(reason == ENOENT ? std::string("no such folder") : reasonOf(reason));
+    }
+    ours_ = true;
+    int reserved = ::posix_fallocate(fd_, 0, static_cast<off_t>(size));
+    if (reserved == EOPNOTSUPP || reserved == EINVAL) {  // a filesystem that cannot
+        reserved = ::ftruncate(fd_, static_cast<off_t>(size)) == 0 ? 0 : errno;
+    }
+    if (reserved != 0) {
+        fail(reasonOf(reserved));
+    }
+}
+
+SizedAtomicFile::~SizedAtomicFile() {
+    discard();
+}
+
+void SizedAtomicFile::write(const void* data, std::uint64_t bytes, std::uint64_t offset) {
+    const auto* p = static_cast<const char*>(data);
+    while (bytes > 0) {
+        const ssize_t n =
+            ::pwrite(fd_, p, std::min<std::uint64_t>(bytes, 1u << 30), static_cast<off_t>(offset));
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n <= 0) {
+            fail(reasonOf(n < 0 ? errno : ENOSPC));
+        }
+        p += n;
+        offset += static_cast<std::uint64_t>(n);
+        bytes -= static_cast<std::uint64_t>(n);
+    }
+}
+
+void SizedAtomicFile::commit() {
+    // On disk before the name: a crash of the machine never leaves an empty file in place.
+    if (::fsync(fd_) != 0) {
+        fail(reasonOf(errno));
+    }
+    const int closed = ::close(fd_);
+    const int reason = errno;
+    fd_ = -1;
+    if (closed != 0 && reason != EINTR) {
+        fail(reasonOf(reason));
+    }
+    try {  // samples read from a file cut short meanwhile are zeros: not put in place
+        segy::throwIfTruncatedSince(truncations_);
+    } catch (...) {
+        discard();
+        throw;
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary_, file_, error);
+    if (error) {
+        const std::string message = error.message();
+        discard();
+        throw std::runtime_error(file_ + ": cannot put " + what_ + " in place: " + message);
+    }
+    ours_ = false;
+}
+
+// Also from the constructor, whose throw runs no destructor.
+void SizedAtomicFile::fail(const std::string& reason) {
+    discard();
+    throw std::runtime_error(file_ + ": cannot write " + what_ + ": " + reason);
+}
+
+void SizedAtomicFile::discard() {
+    if (fd_ >= 0) {
+        ::close(fd_);
+        fd_ = -1;
+    }
+    if (ours_) {
+        std::error_code error;
+        std::filesystem::remove(temporary_, error);
+        ours_ = false;
     }
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -147,6 +148,29 @@ TEST(LevelOfDetail, StillFramesTakeALevelOnlyWhereItsVoxelsAreFarBelowAPixel) {
     inside.position = inside.focalPoint;
     inside.position.x += 0.1;
     EXPECT_EQ(caster.levelForScreen(inside, 64, 48), 0);
+}
+
+TEST(LevelOfDetail, PreparingTheLevelsReportsOneProgressAndCancelsAsAQuantisation) {
+    RayCaster caster(layeredVolume(kDims), kPlacement, 2);
+    std::vector<double> seen;
+    caster.prepareLevels(caster.levelCount(), Quantization::Bits16, 0, [&](double f) {
+        seen.push_back(f);
+        return true;
+    });
+    ASSERT_FALSE(seen.empty());
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << "one bar, never back to the start";
+    EXPECT_NEAR(seen.back(), 1.0, 1e-9);
+    RayCaster fresh(layeredVolume(kDims), kPlacement, 2);
+    // The window catches one kind of cancel for the whole preparation.
+    EXPECT_THROW(fresh.prepareLevels(2, Quantization::Bits16, 0, [](double) { return false; }),
+                 QuantizationCancelled);
+    // A frame after a cancel makes what it needs (a small volume).
+    RenderOptions options;
+    options.level = 1;
+    RenderReport report;
+    (void)fresh.render(cameraAt(kPlacement, kDims, 150.0), transfer(), 32, 24, options, nullptr,
+                       &report);
+    EXPECT_EQ(report.level, 1);
 }
 
 }  // namespace

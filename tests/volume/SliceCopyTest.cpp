@@ -351,5 +351,60 @@ TEST_F(ColdSlices, BlockInputIsAtMost16TimesTheSlice) {
     }
 }
 
+// The build reads the volume once, whatever its block size: the volume's pages are dropped from
+// the page cache after each block, and those brought in again are counted. A pass over all of
+// it per block (or reading ahead past each inline's part of a block) reads it several times.
+TEST_F(ColdSlices, TheBuildReadsTheVolumeOnceInBlocks) {
+    const Volume plain = mappedVolume(dir_.path(), dims_, {});
+    std::vector<char> whole(fs::file_size(copyFile_));
+    std::ifstream(copyFile_, std::ios::binary)
+        .read(whole.data(), static_cast<std::streamsize>(whole.size()));
+    const std::uint64_t runBytes = 4 * static_cast<std::uint64_t>(dims_.inlines) + 8;
+    const std::uint64_t blockBytes = std::uint64_t{4} << 20;  // 31 crosslines: 9 blocks
+    const std::uint64_t perBlock =
+        blockBytes / (static_cast<std::uint64_t>(dims_.samples) * runBytes);
+    const auto blocks = static_cast<double>(
+        (static_cast<std::uint64_t>(dims_.crosslines) + perBlock - 1) / perBlock);
+    ASSERT_GT(blocks, 4.0);
+    dropFromPageCache(volumeFile_);
+    if (cachedPages(volumeFile_) != 0) {
+        GTEST_SKIP() << "this filesystem keeps its pages (tmpfs?): nothing to count";
+    }
+    const std::string rebuilt = (dir_ / "rebuilt.bin").string();
+    std::uint64_t pages = 0;
+    int drops = 0;
+    double last = 0.0;
+    SliceCopy::build(
+        plain, rebuilt, "key 1",
+        [&](double f) {
+            EXPECT_GE(f, last);
+            EXPECT_LE(f, 1.0);
+            last = f;
+            if (std::abs(f * blocks - std::round(f * blocks)) < 1e-9) {  // a block's end
+                pages += cachedPages(volumeFile_);
+                dropFromPageCache(volumeFile_);
+                ++drops;
+            }
+            return true;
+        },
+        blockBytes);
+    EXPECT_EQ(last, 1.0);
+    EXPECT_EQ(drops, static_cast<int>(blocks));
+    const std::uint64_t volumePages = (fs::file_size(volumeFile_) + kPage - 1) / kPage;
+    // Each inline's part of a block may share a page with the next block's.
+    EXPECT_GE(pages, volumePages * 9 / 10);
+    EXPECT_LE(pages, volumePages * 6 / 5) << volumePages << " pages in the volume";
+    // The same file, bit for bit, at any block size: whole crosslines, and parts of one.
+    for (const std::uint64_t bytes : {blockBytes, std::uint64_t{64} << 10}) {
+        fs::remove(rebuilt);
+        SliceCopy::build(plain, rebuilt, "key 1", {}, bytes);
+        std::vector<char> again(fs::file_size(rebuilt));
+        ASSERT_EQ(again.size(), whole.size()) << bytes;
+        std::ifstream(rebuilt, std::ios::binary)
+            .read(again.data(), static_cast<std::streamsize>(again.size()));
+        EXPECT_TRUE(again == whole) << bytes << " bytes a block";
+    }
+}
+
 }  // namespace
 }  // namespace seisview::volume

@@ -46,6 +46,9 @@ using QuantizeProgress = std::function<bool(double)>;
 class QuantizationCancelled : public std::runtime_error {
   public:
     QuantizationCancelled() : std::runtime_error("the quantisation of the volume was cancelled") {}
+
+  protected:
+    explicit QuantizationCancelled(const char* what) : std::runtime_error(what) {}
 };
 
 class QuantizedVolume {

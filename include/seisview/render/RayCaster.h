@@ -44,9 +44,12 @@ struct RenderOptions {
     /// skipping and early termination work inside the clip as without it.
     std::vector<ClipPlane> clipPlanes;
     /// Of detail: 0 samples the volume itself, L > 0 the level 2^L times coarser along each axis
-    /// (RayCaster::levelCount; beyond the last, the last), made on first use. The sample
-    /// distance, the crop and the clip planes keep their meaning: a given sample distance is
-    /// scaled with the level's spacing, a crop is converted to its indices, planes are world.
+    /// (RayCaster::levelCount; beyond the last, the last). A level not made yet is made on first
+    /// use for a volume of up to 2^24 samples (a fraction of a second); a larger volume's frame
+    /// takes the coarsest level made so far instead (prepareLevels makes them in the background).
+    /// The sample distance, the crop and the clip planes keep their meaning: a given sample
+    /// distance is scaled with the level's spacing, a crop is converted to its indices, planes are
+    /// world.
     int level = 0;
 };
 
@@ -83,8 +86,10 @@ class RayCaster {
     /// and the image only blurs), then longer steps (up to twice the still sample distance:
     /// opacity correction keeps the colours, thin features may flicker), then fewer rays again
     /// (up to 4). The still settings where they already fit.
+    /// `plannedSeconds`, where given, receives the time these settings are expected to take (the
+    /// still time over the work they save), for a caller that corrects the estimate.
     RenderOptions interactiveOptions(const RenderOptions& still, double stillSeconds,
-                                     double budgetSeconds) const;
+                                     double budgetSeconds, double* plannedSeconds = nullptr) const;
 
     /// How many coarser levels of detail the volume has (each about half the last along every
     /// axis, down to about 32 samples; none for a volume that small already).

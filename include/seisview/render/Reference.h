@@ -57,6 +57,7 @@ struct RenderReport {
     std::uint64_t blocksLeapt = 0;       // leaps over a transparent block or an empty cube of them
     std::uint64_t runs = 0;              // stretches of visible blocks sampled in one go
     int blockSize = 0;                   // of the min-max grid the ray caster used (0: none)
+    int level = 0;                       // of detail the ray caster rendered
     std::vector<double> threadSeconds;   // busy time of each worker
 };
 

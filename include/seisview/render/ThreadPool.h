@@ -21,7 +21,8 @@ class ThreadPool {
 
     unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
     /// Runs task(index, worker) for index in [0, count); returns when all are done. `worker` is in
-    /// [0, size()). The first exception a task throws is rethrown here.
+    /// [0, size()). The first exception a task throws is rethrown here. Callers on several
+    /// threads take turns (a task must not call run on its own pool).
     void run(std::int64_t count, const std::function<void(std::int64_t, unsigned)>& task);
 
   private:
@@ -29,6 +30,7 @@ class ThreadPool {
     void drain(unsigned worker);
 
     std::vector<std::thread> workers_;
+    std::mutex runMutex_;  // one batch at a time
     std::mutex mutex_;
     std::condition_variable wake_;
     std::condition_variable done_;

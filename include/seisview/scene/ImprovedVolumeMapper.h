@@ -106,8 +106,8 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     render::RenderReport lastReport_;
     double lastSeconds_ = 0.0;
     double lastStillSeconds_ = 0.0;
-    // How much longer interactive frames took than their settings were chosen for (rays and
-    // samples are not all of a frame's cost); learnt from frame to frame.
+    // How much longer interactive frames take than the ray caster's estimate from the still
+    // frame (rays and samples are not all of a frame's cost); learnt from frame to frame.
     double interactiveCorrection_ = 1.0;
     render::Image lastImage_;
     render::DepthImage lastDepth_;

@@ -35,9 +35,12 @@ class SliceCopy {
                                                  const Dims& dims);
     /// Writes the copy of `volume` to `file` (its folder made where missing) through a temporary
     /// file renamed into place; a cancel or an error, or a volume cut short meanwhile
-    /// (VolumeError), leaves no file. Reads the volume in passes of up to 256 MiB of output.
+    /// (VolumeError), leaves no file. Reads the volume once: in blocks of whole crosslines (of
+    /// every inline and sample) of up to `blockBytes` (256 MiB; a smaller one for tests), each
+    /// block's runs written whole at their places in the file.
     static void build(const Volume& volume, const std::string& file, const std::string& key,
-                      const SliceCopyProgress& progress = {});
+                      const SliceCopyProgress& progress = {},
+                      std::uint64_t blockBytes = std::uint64_t{256} << 20);
 
     ~SliceCopy();
     SliceCopy(const SliceCopy&) = delete;
@@ -86,6 +89,7 @@ struct SliceCopyStatus {
 /// or damaged is built again. Throws VolumeError for a volume without a derived cache or one cut
 /// short while it was read (nothing is then written), SliceCopyCancelled, or std::runtime_error
 /// naming the file where it cannot be written.
+/// `progress` goes once from 0 to 1 over the check and the build.
 SliceCopyStatus prepareSliceCopy(const Volume& volume, const SliceCopyProgress& progress = {});
 
 /// The volume with its slice copy attached when its derived cache holds a current one (only the
