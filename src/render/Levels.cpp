@@ -335,6 +335,90 @@ Level coarserLevel(const volume::Volume& volume, const Placement& placement, Thr
     return level;
 }
 
+Level sampledLevel(const volume::Volume& volume, const Placement& placement, ThreadPool& pool,
+                   const QuantizeProgress& progress) {
+    if (volume.empty() || !volume.dims().valid()) {
+        throw std::invalid_argument("levels of detail: the volume is empty");
+    }
+    const volume::Dims& dims = volume.dims();
+    const volume::Dims coarse = coarserDims(dims);
+    // Along one axis: coarse j's fine sample below and the weight of the one above.
+    struct Tap {
+        std::int64_t below;
+        double above;
+    };
+    const auto taps = [](std::int64_t n, std::int64_t m) {
+        std::vector<Tap> t(static_cast<std::size_t>(m));
+        for (std::int64_t j = 0; j < m; ++j) {
+            const double c = m == n ? static_cast<double>(j)
+                                    : static_cast<double>(j) * static_cast<double>(n - 1) /
+                                          static_cast<double>(m - 1);
+            auto below = static_cast<std::int64_t>(std::floor(c));
+            below = std::clamp<std::int64_t>(below, 0, std::max<std::int64_t>(n - 2, 0));
+            const double above =
+                n == 1 ? 0.0 : std::clamp(c - static_cast<double>(below), 0.0, 1.0);
+            t[static_cast<std::size_t>(j)] = {below, above};
+        }
+        return t;
+    };
+    const std::vector<Tap> ts = taps(dims.samples, coarse.samples);
+    const std::vector<Tap> tx = taps(dims.crosslines, coarse.crosslines);
+    const std::vector<Tap> ti = taps(dims.inlines, coarse.inlines);
+    std::vector<float> out(coarse.count());
+    LevelProgress report(progress, coarse.inlines);
+    pool.run(coarse.inlines, [&](std::int64_t k, unsigned) {
+        if (report.cancelled()) {
+            return;
+        }
+        const Tap& a = ti[static_cast<std::size_t>(k)];
+        float* dest = out.data() + static_cast<std::size_t>(k) *
+                                       static_cast<std::size_t>(coarse.crosslines * coarse.samples);
+        for (std::int64_t y = 0; y < coarse.crosslines; ++y) {
+            const Tap& b = tx[static_cast<std::size_t>(y)];
+            for (std::int64_t x = 0; x < coarse.samples; ++x) {
+                const Tap& c = ts[static_cast<std::size_t>(x)];
+                double sum = 0.0;
+                double weight = 0.0;
+                for (int di = 0; di < 2; ++di) {
+                    const double wi = di == 0 ? 1.0 - a.above : a.above;
+                    for (int dy = 0; dy < 2; ++dy) {
+                        const double wy = dy == 0 ? 1.0 - b.above : b.above;
+                        for (int dx = 0; dx < 2; ++dx) {
+                            const double w = wi * wy * (dx == 0 ? 1.0 - c.above : c.above);
+                            if (w <= 0.0) {
+                                continue;  // also keeps the index inside an axis of one
+                            }
+                            const float v = volume.at(c.below + dx, b.below + dy, a.below + di);
+                            if (std::isfinite(v)) {
+                                sum += w * static_cast<double>(v);
+                                weight += w;
+                            }
+                        }
+                    }
+                }
+                dest[y * coarse.samples + x] = weight > 0.0
+                                                   ? static_cast<float>(sum / weight)
+                                                   : std::numeric_limits<float>::quiet_NaN();
+            }
+        }
+        report.inlineDone();
+    });
+    if (report.cancelled()) {
+        throw LevelsCancelled();
+    }
+    volume.throwIfDamaged();
+    Level level;
+    level.volume = volume::Volume::fromSamples(coarse, std::move(out));
+    level.placement.origin = placement.origin;
+    const auto step = [](std::int64_t n, std::int64_t m) {
+        return m == n ? 1.0 : static_cast<double>(n - 1) / static_cast<double>(m - 1);
+    };
+    level.placement.spacing = Vec3{placement.spacing.x * step(dims.samples, coarse.samples),
+                                   placement.spacing.y * step(dims.crosslines, coarse.crosslines),
+                                   placement.spacing.z * step(dims.inlines, coarse.inlines)};
+    return level;
+}
+
 std::vector<Level> levelChain(const volume::Volume& volume, const Placement& placement,
                               ThreadPool& pool, const LevelChainOptions& options,
                               const QuantizeProgress& progress) {

@@ -85,6 +85,16 @@ class LevelsCancelled : public QuantizationCancelled {
 Level coarserLevel(const volume::Volume& volume, const Placement& placement, ThreadPool& pool,
                    const QuantizeProgress& progress = {});
 
+/// The same level (dimensions, placement, progress, errors) point-sampled instead of filtered:
+/// each coarse sample the fine samples' trilinear interpolant at its position (for an odd axis
+/// exactly every other fine sample), non-finite corners left out with the weights renormalised,
+/// NaN where every corner of non-zero weight is not finite. It keeps the amplitudes a transfer
+/// function classifies: a low-pass level of band-limited seismic, or of noise, loses the peaks
+/// that a steep opacity function shows, and draws fainter than the volume (docs/performance.md);
+/// point samples alias instead. What the ray caster's levels are made of.
+Level sampledLevel(const volume::Volume& volume, const Placement& placement, ThreadPool& pool,
+                   const QuantizeProgress& progress = {});
+
 struct LevelChainOptions {
     /// The chain ends at the first level whose largest axis is at most this (>= 2).
     std::int64_t stopSize = 32;

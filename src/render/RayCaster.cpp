@@ -103,8 +103,13 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
     // flicker), which change the picture less than a coarser level.
     const double longerSteps = std::clamp(speedup, 1.0, 2.0);
     speedup /= longerSteps;
-    // Then coarser levels: each halves the samples a ray takes (and the data it reads is an
-    // eighth), blurring the volume as the fewer rays blur the image.
+    // Then fewer rays again (up to 4).
+    const double fewerStill = std::clamp(std::sqrt(speedup), 1.0, 2.0);
+    speedup /= fewerStill * fewerStill;
+    fast.imageSampleDistance = stillRays * fewerRays * fewerStill;
+    // Only then coarser levels: each halves the samples a ray takes and the data it reads is an
+    // eighth, but what a steep transfer function shows of a coarser volume differs the most
+    // (docs/performance.md): for surveys too large for the rest to do.
     int level = still.level;
     const int levels = levelCount();
     while (speedup > 1.0 + 1e-9 && level < levels) {  // not for rounding's sake
@@ -112,9 +117,6 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
         speedup /= 2.0;
     }
     fast.level = level;
-    // Then fewer rays again (up to 4).
-    const double fewerStill = std::clamp(std::sqrt(speedup), 1.0, 2.0);
-    fast.imageSampleDistance = stillRays * fewerRays * fewerStill;
     const double stillStep =
         still.sampleDistance > 0.0 ? still.sampleDistance : 0.5 * smallestSpacing(placement_);
     fast.sampleDistance = stillStep * longerSteps;
@@ -183,7 +185,7 @@ RayCaster& RayCaster::levelCaster(int level, const QuantizeProgress& progress) {
         // A pool of its own: a frame may be running on pool_ from another thread meanwhile.
         ThreadPool pool(threads_);
         detail::Level coarser =
-            detail::coarserLevel(finer.volume_, finer.placement_, pool, progress);
+            detail::sampledLevel(finer.volume_, finer.placement_, pool, progress);
         levels_.push_back(
             std::make_unique<RayCaster>(std::move(coarser.volume), coarser.placement, threads_));
     }

@@ -60,7 +60,7 @@ TEST(LevelOfDetail, ALevelRendersItsOwnSamplesInTheSameWorld) {
     RayCaster caster(layeredVolume(kDims), kPlacement, 2);
     ASSERT_EQ(caster.levelCount(), 2);
     ThreadPool pool(2);
-    const detail::Level one = detail::coarserLevel(caster.volume(), kPlacement, pool);
+    const detail::Level one = detail::sampledLevel(caster.volume(), kPlacement, pool);
     RayCaster direct(one.volume, one.placement, 2);
     const Camera camera = cameraAt(kPlacement, kDims, 150.0);
     const TransferFunction t = transfer();
@@ -123,9 +123,12 @@ TEST(LevelOfDetail, InteractiveFramesTakeLevelsOnlyWhenRaysAndStepsAreNotEnough)
     const RenderOptions steps = caster.interactiveOptions(still, 0.3, 0.04);
     EXPECT_EQ(steps.level, 0) << "longer steps first";
     EXPECT_GT(steps.sampleDistance, 1.5 * 0.25);
-    const RenderOptions one = caster.interactiveOptions(still, 0.6, 0.04);
+    const RenderOptions rays4 = caster.interactiveOptions(still, 0.6, 0.04);
+    EXPECT_EQ(rays4.level, 0) << "then fewer rays again";
+    EXPECT_GT(rays4.imageSampleDistance, 2.0);
+    const RenderOptions one = caster.interactiveOptions(still, 2.0, 0.04);
     EXPECT_EQ(one.level, 1);
-    EXPECT_DOUBLE_EQ(one.imageSampleDistance, 2.0);
+    EXPECT_DOUBLE_EQ(one.imageSampleDistance, 4.0);
     EXPECT_DOUBLE_EQ(one.sampleDistance, 2.0 * 0.25);
     const RenderOptions most = caster.interactiveOptions(still, 100.0, 0.04);
     EXPECT_EQ(most.level, caster.levelCount());

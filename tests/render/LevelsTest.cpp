@@ -340,5 +340,95 @@ TEST(Levels, ReportsProgressAndCancels) {
     EXPECT_LT(calls, 32);
 }
 
+// The point-sampled level: the trilinear interpolant at each coarse position, written here from
+// the contract alone.
+TEST(Levels, ASampledLevelIsTheInterpolantAtTheCoarsePositions) {
+    for (const volume::Dims dims :
+         {volume::Dims{7, 5, 9}, volume::Dims{8, 6, 4}, volume::Dims{1, 6, 3},
+          volume::Dims{2, 2, 2}, volume::Dims{33, 1, 16}}) {
+        const volume::Volume fine = randomVolume(dims, 11);
+        ThreadPool pool(2);
+        const Placement place{{1.0, 2.0, 3.0}, {0.5, 2.0, 4.0}};
+        const Level level = sampledLevel(fine, place, pool);
+        const volume::Dims& c = level.volume.dims();
+        ASSERT_EQ(c.samples, expectedSize(dims.samples));
+        ASSERT_EQ(c.crosslines, expectedSize(dims.crosslines));
+        ASSERT_EQ(c.inlines, expectedSize(dims.inlines));
+        const auto position = [](std::int64_t j, std::int64_t n, std::int64_t m) {
+            return m == n ? static_cast<double>(j)
+                          : static_cast<double>(j) * (n - 1) / static_cast<double>(m - 1);
+        };
+        const auto at = [&](std::int64_t s, std::int64_t x, std::int64_t i) {
+            return static_cast<double>(fine.at(s, x, i));
+        };
+        for (std::int64_t k = 0; k < c.inlines; ++k) {
+            for (std::int64_t y = 0; y < c.crosslines; ++y) {
+                for (std::int64_t x = 0; x < c.samples; ++x) {
+                    const double p[3] = {position(x, dims.samples, c.samples),
+                                         position(y, dims.crosslines, c.crosslines),
+                                         position(k, dims.inlines, c.inlines)};
+                    const std::int64_t n[3] = {dims.samples, dims.crosslines, dims.inlines};
+                    std::int64_t lo[3];
+                    double f[3];
+                    for (int a = 0; a < 3; ++a) {
+                        lo[a] = std::min<std::int64_t>(static_cast<std::int64_t>(p[a]),
+                                                       std::max<std::int64_t>(n[a] - 2, 0));
+                        f[a] = n[a] == 1 ? 0.0 : p[a] - static_cast<double>(lo[a]);
+                    }
+                    double expected = 0.0;
+                    for (int corner = 0; corner < 8; ++corner) {
+                        double w = 1.0;
+                        std::int64_t q[3];
+                        for (int a = 0; a < 3; ++a) {
+                            const int up = (corner >> a) & 1;
+                            w *= up ? f[a] : 1.0 - f[a];
+                            q[a] = lo[a] + up;
+                        }
+                        if (w > 0.0) {
+                            expected += w * at(q[0], q[1], q[2]);
+                        }
+                    }
+                    EXPECT_NEAR(level.volume.at(x, y, k), expected, 1e-4)
+                        << x << " " << y << " " << k;
+                }
+            }
+        }
+        // An odd axis is exact decimation; the box is the volume's.
+        if (dims.samples % 2 == 1 && dims.samples > 2) {
+            EXPECT_EQ(level.volume.at(1, 0, 0), fine.at(2, 0, 0));
+        }
+        EXPECT_NEAR(level.placement.origin.x + level.placement.spacing.x * (c.samples - 1),
+                    place.origin.x + place.spacing.x * (dims.samples - 1), 1e-9);
+        EXPECT_NEAR(level.placement.origin.z + level.placement.spacing.z * (c.inlines - 1),
+                    place.origin.z + place.spacing.z * (dims.inlines - 1), 1e-9);
+    }
+}
+
+TEST(Levels, ASampledLevelKeepsTheAmplitudesAndLeavesOutWhatIsNotFinite) {
+    // Noise at the voxel scale: a low-pass level loses most of its amplitude, samples keep it.
+    const volume::Dims dims{33, 33, 33};
+    const volume::Volume noise = randomVolume(dims, 5);
+    ThreadPool pool(2);
+    const auto largest = [](const volume::Volume& v) {
+        double m = 0.0;
+        for (std::uint64_t i = 0; i < v.dims().count(); ++i) {
+            m = std::max(m, std::fabs(static_cast<double>(v.data()[i])));
+        }
+        return m;
+    };
+    EXPECT_GT(largest(sampledLevel(noise, {}, pool).volume), 0.9 * largest(noise));
+    EXPECT_LT(largest(coarserLevel(noise, {}, pool).volume), 0.6 * largest(noise));
+    // NaN and infinity: left out; NaN where no corner is finite.
+    std::vector<float> samples(27, 1.0f);
+    samples[2] = kNaN;  // sample 2 of the first trace: coarse sample 1 sits on it alone
+    samples[1] = kInf;
+    const Level level = sampledLevel(makeVolume({3, 3, 3}, std::move(samples)), {}, pool);
+    EXPECT_TRUE(std::isnan(level.volume.at(1, 0, 0)));
+    EXPECT_EQ(level.volume.at(0, 0, 0), 1.0f);
+    int calls = 0;
+    EXPECT_THROW(sampledLevel(noise, {}, pool, [&](double) { return ++calls < 3; }),
+                 LevelsCancelled);
+}
+
 }  // namespace
 }  // namespace seisview::render::detail
