@@ -249,6 +249,28 @@ class LevelProgress {
     std::atomic<bool> cancelled_{false};
 };
 
+// A level's end, whichever way its samples were made: a cancel or a volume cut short meanwhile
+// leaves nothing; the placement keeps the origin, each spacing times the axis's coarse step.
+Level finishedLevel(const volume::Volume& volume, const Placement& placement,
+                    const volume::Dims& coarse, std::vector<float> samples,
+                    const LevelProgress& report) {
+    if (report.cancelled()) {
+        throw LevelsCancelled();
+    }
+    volume.throwIfDamaged();
+    const volume::Dims& fine = volume.dims();
+    const auto step = [](std::int64_t n, std::int64_t m) {
+        return m == n ? 1.0 : static_cast<double>(n - 1) / static_cast<double>(m - 1);
+    };
+    Level level;
+    level.volume = volume::Volume::fromSamples(coarse, std::move(samples));
+    level.placement.origin = placement.origin;
+    level.placement.spacing = Vec3{placement.spacing.x * step(fine.samples, coarse.samples),
+                                   placement.spacing.y * step(fine.crosslines, coarse.crosslines),
+                                   placement.spacing.z * step(fine.inlines, coarse.inlines)};
+    return level;
+}
+
 }  // namespace
 
 std::int64_t coarserSize(std::int64_t n) {
@@ -321,18 +343,7 @@ Level coarserLevel(const volume::Volume& volume, const Placement& placement, Thr
             report.inlineDone();
         }
     });
-    if (report.cancelled()) {
-        throw LevelsCancelled();
-    }
-    volume.throwIfDamaged();
-
-    Level level;
-    level.volume = volume::Volume::fromSamples(coarse, std::move(out));
-    level.placement.origin = placement.origin;
-    level.placement.spacing =
-        Vec3{placement.spacing.x * samples.step, placement.spacing.y * crosslines.step,
-             placement.spacing.z * inlines.step};
-    return level;
+    return finishedLevel(volume, placement, coarse, std::move(out), report);
 }
 
 Level sampledLevel(const volume::Volume& volume, const Placement& placement, ThreadPool& pool,
@@ -403,20 +414,7 @@ Level sampledLevel(const volume::Volume& volume, const Placement& placement, Thr
         }
         report.inlineDone();
     });
-    if (report.cancelled()) {
-        throw LevelsCancelled();
-    }
-    volume.throwIfDamaged();
-    Level level;
-    level.volume = volume::Volume::fromSamples(coarse, std::move(out));
-    level.placement.origin = placement.origin;
-    const auto step = [](std::int64_t n, std::int64_t m) {
-        return m == n ? 1.0 : static_cast<double>(n - 1) / static_cast<double>(m - 1);
-    };
-    level.placement.spacing = Vec3{placement.spacing.x * step(dims.samples, coarse.samples),
-                                   placement.spacing.y * step(dims.crosslines, coarse.crosslines),
-                                   placement.spacing.z * step(dims.inlines, coarse.inlines)};
-    return level;
+    return finishedLevel(volume, placement, coarse, std::move(out), report);
 }
 
 std::vector<Level> levelChain(const volume::Volume& volume, const Placement& placement,
