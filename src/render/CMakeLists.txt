@@ -7,6 +7,7 @@ add_library(seisview_render
   QuantizedVolume.cpp
   RayCaster.cpp
   EmptySpace.cpp
+  LevelCache.cpp
   Levels.cpp
   RayRun.cpp
   ThreadPool.cpp

@@ -258,20 +258,26 @@ Level finishedLevel(const volume::Volume& volume, const Placement& placement,
         throw LevelsCancelled();
     }
     volume.throwIfDamaged();
-    const volume::Dims& fine = volume.dims();
-    const auto step = [](std::int64_t n, std::int64_t m) {
-        return m == n ? 1.0 : static_cast<double>(n - 1) / static_cast<double>(m - 1);
-    };
     Level level;
     level.volume = volume::Volume::fromSamples(coarse, std::move(samples));
-    level.placement.origin = placement.origin;
-    level.placement.spacing = Vec3{placement.spacing.x * step(fine.samples, coarse.samples),
-                                   placement.spacing.y * step(fine.crosslines, coarse.crosslines),
-                                   placement.spacing.z * step(fine.inlines, coarse.inlines)};
+    level.placement = coarserPlacement(volume.dims(), placement);
     return level;
 }
 
 }  // namespace
+
+Placement coarserPlacement(const volume::Dims& fine, const Placement& placement) {
+    const volume::Dims coarse = coarserDims(fine);
+    const auto step = [](std::int64_t n, std::int64_t m) {
+        return m == n ? 1.0 : static_cast<double>(n - 1) / static_cast<double>(m - 1);
+    };
+    Placement coarser;
+    coarser.origin = placement.origin;
+    coarser.spacing = Vec3{placement.spacing.x * step(fine.samples, coarse.samples),
+                           placement.spacing.y * step(fine.crosslines, coarse.crosslines),
+                           placement.spacing.z * step(fine.inlines, coarse.inlines)};
+    return coarser;
+}
 
 std::int64_t coarserSize(std::int64_t n) {
     return n <= 2 ? n : (n + 1) / 2;

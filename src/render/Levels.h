@@ -76,6 +76,10 @@ class LevelsCancelled : public QuantizationCancelled {
         : QuantizationCancelled("the levels of detail of the volume were cancelled") {}
 };
 
+/// Where the level one coarser than a volume of `fine` placed by `placement` sits: the same
+/// origin, each spacing times that axis's h (1 for an axis kept).
+Placement coarserPlacement(const volume::Dims& fine, const Placement& placement);
+
 /// The level one coarser than `volume` (placed by `placement`): dimensions coarserDims, the same
 /// origin, each spacing times that axis's h (1 for an axis kept). Runs on all of the pool's
 /// threads. `progress` (the fraction of coarse inlines done, 0..1) is called after each coarse

@@ -8,9 +8,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include <unistd.h>
+
 #include "Classification.h"
 #include "ClipIntervals.h"
 #include "IntervalIterator.h"
+#include "LevelCache.h"
 #include "Levels.h"
 #include "MinMaxGrid.h"
 #include "RayRun.h"
@@ -64,7 +67,11 @@ AxisPosition fixedPosition(double p, std::int64_t n) {
 }
 
 RayCaster::RayCaster(volume::Volume volume, Placement placement, unsigned threads)
-    : volume_(std::move(volume)), placement_(placement), threads_(threads), pool_(threads) {
+    : volume_(std::move(volume)),
+      placement_(placement),
+      threads_(threads),
+      memoryBudget_(defaultMemoryBudget()),
+      pool_(threads) {
     if (volume_.empty()) {
         throw std::invalid_argument("nothing to render: the volume is empty");
     }
@@ -80,9 +87,15 @@ RayCaster::~RayCaster() {
 }
 
 void RayCaster::finishCacheWrites() {
-    std::lock_guard<std::mutex> lock(writerMutex_);
-    if (cacheWriter_.joinable()) {
-        cacheWriter_.join();
+    {
+        const std::lock_guard<std::mutex> lock(writerMutex_);
+        if (cacheWriter_.joinable()) {
+            cacheWriter_.join();
+        }
+    }
+    const std::lock_guard<std::mutex> lock(levelsMutex_);
+    for (const auto& level : levels_) {
+        level->finishCacheWrites();
     }
 }
 
@@ -178,16 +191,114 @@ int RayCaster::levelForScreen(const Camera& camera, int width, int height,
     return level;
 }
 
+void RayCaster::setMemoryBudget(std::uint64_t bytes) {
+    memoryBudget_.store(bytes);
+    const std::lock_guard<std::mutex> lock(levelsMutex_);
+    for (const auto& level : levels_) {
+        level->setMemoryBudget(bytes);
+    }
+}
+
+std::uint64_t RayCaster::memoryBudget() const {
+    return memoryBudget_.load();
+}
+
+std::uint64_t RayCaster::defaultMemoryBudget() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long pageSize = ::sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || pageSize <= 0) {
+        return std::uint64_t{1} << 30;  // unknown: a size any machine seisview runs on has
+    }
+    return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(pageSize) / 4;
+}
+
+int RayCaster::finestLevelInBudget(Quantization quantization) const {
+    const int levels = levelCount();
+    if (quantization == Quantization::Float) {
+        return 0;
+    }
+    const std::uint64_t bytesPerCode = quantization == Quantization::Bits8 ? 1 : 2;
+    // The copies of levels l, l + 1, ... (interactive frames take the coarser ones too).
+    std::vector<std::uint64_t> copies;
+    for (volume::Dims d = volume_.dims();; d = detail::coarserDims(d)) {
+        copies.push_back((d.count() + detail::kCodePadding) * bytesPerCode);
+        if (static_cast<int>(copies.size()) > levels) {
+            break;
+        }
+    }
+    std::uint64_t fromHere = 0;
+    const std::uint64_t budget = memoryBudget();
+    int finest = levels;
+    for (int l = levels; l >= 0; --l) {
+        fromHere += copies[static_cast<std::size_t>(l)];
+        if (fromHere > budget) {
+            break;
+        }
+        finest = l;
+    }
+    return finest;
+}
+
+std::uint64_t RayCaster::quantizedBytes() const {
+    std::uint64_t bytes = 0;
+    {
+        const std::lock_guard<std::mutex> lock(cacheMutex_);
+        for (const auto& [bits, copy] : quantized_) {
+            if (copy) {
+                bytes += (copy->dims().count() + detail::kCodePadding) *
+                         static_cast<std::uint64_t>(bits / 8);
+            }
+        }
+    }
+    const std::lock_guard<std::mutex> lock(levelsMutex_);
+    for (const auto& level : levels_) {
+        bytes += level->quantizedBytes();
+    }
+    return bytes;
+}
+
+std::string RayCaster::levelCacheFile(int level) const {
+    const auto& cache = volume_.derivedCache();
+    return cache ? detail::levelSamplesFile(*cache, level) : std::string();
+}
+
 RayCaster& RayCaster::levelCaster(int level, const QuantizeProgress& progress) {
     std::lock_guard<std::mutex> lock(levelsMutex_);
     while (static_cast<int>(levels_.size()) < level) {
         const RayCaster& finer = levels_.empty() ? *this : *levels_.back();
-        // A pool of its own: a frame may be running on pool_ from another thread meanwhile.
-        ThreadPool pool(threads_);
-        detail::Level coarser =
-            detail::sampledLevel(finer.volume_, finer.placement_, pool, progress);
-        levels_.push_back(
-            std::make_unique<RayCaster>(std::move(coarser.volume), coarser.placement, threads_));
+        const int made = static_cast<int>(levels_.size()) + 1;
+        const volume::Dims dims = detail::coarserDims(finer.volume_.dims());
+        const Placement placement =
+            detail::coarserPlacement(finer.volume_.dims(), finer.placement_);
+        const auto& cache = volume_.derivedCache();
+        std::optional<volume::Volume> samples;
+        if (cache) {
+            const volume::DerivedCache own = detail::levelCache(*cache, made);
+            samples = detail::readLevelSamples(levelCacheFile(made), own.key, dims, progress);
+            if (!samples) {
+                // A pool of its own: a frame may be running on pool_ from another thread.
+                ThreadPool pool(threads_);
+                detail::Level coarser =
+                    detail::sampledLevel(finer.volume_, finer.placement_, pool, progress);
+                try {
+                    // Mapped from the file once written: the page cache holds it, not us.
+                    samples =
+                        detail::writeLevelSamples(levelCacheFile(made), own.key, coarser.volume);
+                } catch (const std::exception& e) {
+                    // The cache only saves time: a work area that cannot take it still renders.
+                    const std::lock_guard<std::mutex> problem(problemMutex_);
+                    cacheProblem_ = e.what();
+                    samples = std::move(coarser.volume);
+                }
+            }
+            samples = samples->withDerivedCache(own);
+        } else {
+            ThreadPool pool(threads_);
+            samples = std::move(
+                detail::sampledLevel(finer.volume_, finer.placement_, pool, progress).volume);
+        }
+        levels_.push_back(std::make_unique<RayCaster>(std::move(*samples), placement, threads_));
+        levels_.back()->setMemoryBudget(memoryBudget());
     }
     return *levels_[static_cast<std::size_t>(level) - 1];
 }
@@ -219,10 +330,13 @@ void RayCaster::prepareLevels(int level, Quantization quantization, int blockSiz
         const double share = weights[step] / total;
         return [&progress, start, share](double f) { return progress(start + share * f); };
     };
+    const int finest = finestLevelInBudget(quantization);
     for (int l = 1; l <= last; ++l) {
         RayCaster& caster = levelCaster(l, stage());
         done += weights[step++];
-        caster.prepare(quantization, blockSize, stage());
+        if (l >= finest) {  // a level too large for the budget is only a step to the next
+            caster.prepare(quantization, blockSize, stage());
+        }
         done += weights[step++];
     }
 }
@@ -264,8 +378,20 @@ const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& pr
 }
 
 std::string RayCaster::cacheProblem() const {
-    std::lock_guard<std::mutex> lock(problemMutex_);
-    return cacheProblem_;
+    {
+        const std::lock_guard<std::mutex> lock(problemMutex_);
+        if (!cacheProblem_.empty()) {
+            return cacheProblem_;
+        }
+    }
+    const std::lock_guard<std::mutex> lock(levelsMutex_);
+    for (const auto& level : levels_) {
+        std::string problem = level->cacheProblem();
+        if (!problem.empty()) {
+            return problem;
+        }
+    }
+    return {};
 }
 
 std::string RayCaster::quantizedCacheFile(int bits) const {
@@ -286,6 +412,11 @@ std::string RayCaster::gridCacheFile(Quantization quantization, int blockSize) c
 
 void RayCaster::prepare(Quantization quantization, int blockSize,
                         const QuantizeProgress& progress) {
+    const int finest = finestLevelInBudget(quantization);
+    if (finest > 0) {
+        prepareLevels(finest, quantization, blockSize, progress);
+        return;
+    }
     if (quantization != Quantization::Float) {
         (void)quantized(quantization == Quantization::Bits8 ? 8 : 16, progress);
     }
@@ -362,10 +493,13 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     if (options.blockSize != 0 && options.blockSize < 2) {
         throw std::invalid_argument("min-max blocks need at least 2 voxels");
     }
-    int level = std::min(options.level, levelCount());
-    if (level > 0 && volume_.dims().count() > kLevelsMadeInFrame) {
+    // A level whose copy does not fit the budget is never taken: where even the finest that
+    // fits is not made yet, this frame makes it, however long that takes.
+    const int finest = finestLevelInBudget(options.quantization);
+    int level = std::max(std::min(options.level, levelCount()), finest);
+    if (level > finest && volume_.dims().count() > kLevelsMadeInFrame) {
         const std::lock_guard<std::mutex> lock(levelsMutex_);
-        level = std::min(level, static_cast<int>(levels_.size()));
+        level = std::max(finest, std::min(level, static_cast<int>(levels_.size())));
     }
     if (level > 0) {
         RayCaster& coarse = levelCaster(level);

@@ -4,6 +4,8 @@
 // back compositing with early ray termination; rays that leap over blocks of a min-max grid whose
 // values are all transparent. Image tiles are scheduled dynamically on a persistent thread pool.
 
+#include <atomic>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -91,6 +93,20 @@ class RayCaster {
     RenderOptions interactiveOptions(const RenderOptions& still, double stillSeconds,
                                      double budgetSeconds, double* plannedSeconds = nullptr) const;
 
+    /// The memory the quantised copies may take, this volume's and its levels' together:
+    /// a frame at a level whose copy (with the coarser levels' copies) would not fit renders
+    /// the finest level that does, so that a survey larger than memory renders from its levels
+    /// (RenderReport::level says which). Defaults to defaultMemoryBudget().
+    void setMemoryBudget(std::uint64_t bytes);
+    std::uint64_t memoryBudget() const;
+    /// A quarter of the machine's physical memory.
+    static std::uint64_t defaultMemoryBudget();
+    /// The finest level (0 .. levelCount()) whose quantised copy of these bits, with those of
+    /// the coarser levels, fits the memory budget; levelCount() where none does, 0 for Float
+    /// (which reads the samples, mapped, without a copy).
+    int finestLevelInBudget(Quantization quantization) const;
+    /// The bytes of the quantised copies held now, this volume's and its levels'.
+    std::uint64_t quantizedBytes() const;
     /// How many coarser levels of detail the volume has (each about half the last along every
     /// axis, down to about 32 samples; none for a volume that small already).
     int levelCount() const;
@@ -105,22 +121,30 @@ class RayCaster {
     /// copy is read from it when it is current, else made and written there on a thread of its
     /// own while rendering goes on.
     const QuantizedVolume& quantized(int bits, const QuantizeProgress& progress = {});
-    /// Waits for the write to the derived cache under way, if any (the destructor does too).
+    /// Waits for the writes to the derived cache under way, the levels' too (the destructor
+    /// waits too).
     void finishCacheWrites();
     /// Why the last finished write to the volume's derived cache failed (the copy is used all
     /// the same); empty where none did.
     std::string cacheProblem() const;
     /// Makes now what the first render with these settings would: the quantised copy (with
-    /// progress and cancel) and the min-max grid. Safe on another thread than render's.
+    /// progress and cancel) and the min-max grid, of the volume or, where its copy does not fit
+    /// the memory budget, of the finest level whose copy does (and the levels on the way).
+    /// Safe on another thread than render's.
     void prepare(Quantization quantization, int blockSize, const QuantizeProgress& progress = {});
-    /// Makes the levels of detail up to `level` (at most levelCount()) and their quantised
-    /// copies and grids, as interactive frames would on first use.
+    /// Makes the levels of detail up to `level` (at most levelCount()) and the quantised
+    /// copies and grids of those within the memory budget, as interactive frames would on first
+    /// use. Where the volume has a derived cache, each level's samples are read from it when
+    /// current (then mapped, not held in memory), else made and written there; its copies and
+    /// grids are cached beside them (docs/formats.md).
     void prepareLevels(int level, Quantization quantization, int blockSize,
                        const QuantizeProgress& progress = {});
     /// Where the volume's derived cache keeps the quantised copy of these bits and the min-max
     /// grid of these settings (blockSize 0: the fine grid prepare makes); empty without one.
     std::string quantizedCacheFile(int bits) const;
     std::string gridCacheFile(Quantization quantization, int blockSize) const;
+    /// Where the derived cache keeps level `level`'s samples; empty without one.
+    std::string levelCacheFile(int level) const;
 
   private:
     /// The min-max grid of this block size for the quantisation's codes, made on first use and
@@ -134,10 +158,11 @@ class RayCaster {
     volume::Volume volume_;
     Placement placement_;
     unsigned threads_;
+    std::atomic<std::uint64_t> memoryBudget_;
     ThreadPool pool_;
-    std::mutex levelsMutex_;
+    mutable std::mutex levelsMutex_;
     std::vector<std::unique_ptr<RayCaster>> levels_;  // levels 1, 2, ...
-    std::mutex cacheMutex_;
+    mutable std::mutex cacheMutex_;
     std::mutex writerMutex_;
     std::thread cacheWriter_;
     mutable std::mutex problemMutex_;
