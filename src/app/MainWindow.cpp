@@ -47,6 +47,7 @@
 #include "seisview/app/WellsPanel.h"
 #include "seisview/app/WorkAreaPanel.h"
 #include "seisview/app/WorkAreaText.h"
+#include "seisview/volume/SliceCopy.h"
 #include "seisview/volume/WorkAreaHistogram.h"
 #include "seisview/workarea/WorkArea.h"
 #include "ui_MainWindow.h"
@@ -55,6 +56,12 @@ namespace seisview::app {
 namespace {
 
 struct PreparationOutcome {
+    bool cancelled = false;
+    QString error;
+};
+
+struct SliceCopyOutcome {
+    volume::Volume volume;  // with the copy attached, once built
     bool cancelled = false;
     QString error;
 };
@@ -169,6 +176,12 @@ struct MainWindow::Private {
     bool closingCutShort = false;   // a volume found cut short; closed once the frame ends
     QProgressBar* prepareBar = nullptr;
     QToolButton* prepareCancelButton = nullptr;
+    // The work area's slice copy, built on a worker thread the same way.
+    QFutureWatcher<SliceCopyOutcome> sliceCopyWatcher;
+    std::atomic<bool> sliceCopyCancel{false};
+    bool sliceCopyBusy = false;  // from its start until its outcome is taken or abandoned
+    QProgressBar* sliceCopyBar = nullptr;
+    QToolButton* sliceCopyCancelButton = nullptr;
     // Wells: the store's panel in a dock, the selected well's column beside the 2-D view.
     QDockWidget* wellsDock = nullptr;
     WellsPanel* wells = nullptr;
@@ -207,6 +220,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
     connect(ui.workAreaPanel, &WorkAreaPanel::openRequested, this, &MainWindow::openWorkArea);
     connect(ui.workAreaPanel, &WorkAreaPanel::createRequested, this, [this] { createWorkArea(); });
     connect(ui.workAreaPanel, &WorkAreaPanel::recentChanged, this, [this] { updateRecentMenu(); });
+    connect(ui.workAreaPanel, &WorkAreaPanel::aboutToDelete, this, [this](const QString& path) {
+        if (d_->area != nullptr &&
+            QFileInfo(QString::fromStdString(d_->area->path)) == QFileInfo(path)) {
+            abandonSliceCopy();  // no copy half written into a folder being removed
+        }
+    });
     connect(ui.workAreaPanel, &WorkAreaPanel::deleted, this, [this](const QString& path) {
         if (d_->area != nullptr &&
             QFileInfo(QString::fromStdString(d_->area->path)) == QFileInfo(path)) {
@@ -240,6 +259,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
 MainWindow::~MainWindow() {
     d_->openWatcher.waitForFinished();
     abandonVolumePreparation();
+    abandonSliceCopy();
     d_->view2d->removeEventFilter(this);
     // The views hold the scene's renderer: let go of it before the scene goes.
     d_->view3d->setScene(nullptr);
@@ -275,6 +295,23 @@ void MainWindow::setupViews() {
             &MainWindow::cancelVolumePreparation);
     connect(&d_->prepareWatcher, &QFutureWatcher<PreparationOutcome>::finished, this,
             &MainWindow::onVolumePrepared);
+    d_->sliceCopyBar = new QProgressBar(this);
+    d_->sliceCopyBar->setObjectName("sliceCopyProgress");
+    d_->sliceCopyBar->setRange(0, 100);
+    d_->sliceCopyBar->setFormat(tr("Copying the slices %p%"));
+    d_->sliceCopyBar->setMaximumWidth(220);
+    d_->sliceCopyCancelButton = new QToolButton(this);
+    d_->sliceCopyCancelButton->setObjectName("cancelSliceCopy");
+    d_->sliceCopyCancelButton->setText(tr("Cancel"));
+    d_->sliceCopyCancelButton->setToolTip(
+        tr("Stop copying the slices; time slices and crosslines stay read from the volume"));
+    statusBar()->addPermanentWidget(d_->sliceCopyBar);
+    statusBar()->addPermanentWidget(d_->sliceCopyCancelButton);
+    d_->sliceCopyBar->hide();
+    d_->sliceCopyCancelButton->hide();
+    connect(d_->sliceCopyCancelButton, &QToolButton::clicked, this, &MainWindow::cancelSliceCopy);
+    connect(&d_->sliceCopyWatcher, &QFutureWatcher<SliceCopyOutcome>::finished, this,
+            &MainWindow::onSliceCopyBuilt);
 
     d_->renderers = new QActionGroup(this);
     const std::pair<QAction*, scene::RendererKind> renderers[] = {
@@ -887,6 +924,103 @@ void MainWindow::onVolumePrepared() {
     emit volumeShown();
 }
 
+void MainWindow::startSliceCopy() {
+    // A kriged grid is small, and its arrays other than the estimate would have no copy.
+    if (d_->area == nullptr || d_->scene == nullptr || d_->sliceCopyBusy ||
+        d_->area->manifest.kind == workarea::WorkAreaKind::Kriged ||
+        !d_->area->volume.derivedCache() || d_->area->volume.hasSliceCopy()) {
+        return;
+    }
+    d_->sliceCopyCancel = false;
+    d_->sliceCopyBusy = true;
+    d_->sliceCopyBar->setValue(0);
+    d_->sliceCopyBar->show();
+    d_->sliceCopyCancelButton->show();
+    QProgressBar* bar = d_->sliceCopyBar;
+    std::atomic<bool>* cancel = &d_->sliceCopyCancel;  // outlives the job: abandoning waits
+    d_->sliceCopyWatcher.setFuture(QtConcurrent::run([volume = d_->area->volume, bar, cancel] {
+        SliceCopyOutcome outcome;
+        // Abandoned before it started (waitForFinished may run it here, on the GUI thread).
+        if (cancel->load()) {
+            outcome.cancelled = true;
+            return outcome;
+        }
+        int shown = 0;
+        const volume::SliceCopyProgress progress = [bar, cancel, &shown](double fraction) {
+            const int percent = static_cast<int>(fraction * 100.0);
+            if (percent != shown) {  // a hundred updates at most, not one per read
+                shown = percent;
+                QMetaObject::invokeMethod(
+                    bar, [bar, percent] { bar->setValue(percent); }, Qt::QueuedConnection);
+            }
+            return !cancel->load();
+        };
+        try {
+            (void)volume::prepareSliceCopy(volume, progress);
+            outcome.volume = volume::withCurrentSliceCopy(volume);  // its header read here
+        } catch (const volume::SliceCopyCancelled&) {
+            outcome.cancelled = true;
+        } catch (const std::exception& e) {
+            outcome.error = messageOf(e);
+        }
+        return outcome;
+    }));
+}
+
+bool MainWindow::buildingSliceCopy() const {
+    return d_->sliceCopyBusy;
+}
+
+void MainWindow::cancelSliceCopy() {
+    d_->sliceCopyCancel = true;  // onSliceCopyBuilt says so
+}
+
+void MainWindow::abandonSliceCopy() {
+    if (!d_->sliceCopyBusy) {
+        return;
+    }
+    d_->sliceCopyBusy = false;  // its finish, when it comes, is no outcome
+    d_->sliceCopyCancel = true;
+    d_->sliceCopyWatcher.waitForFinished();  // within a read of 16 inlines' part of a block
+    d_->sliceCopyBar->hide();
+    d_->sliceCopyCancelButton->hide();
+}
+
+void MainWindow::onSliceCopyBuilt() {
+    // Not the finish of one abandoned since (while another may be running).
+    if (!d_->sliceCopyBusy || !d_->sliceCopyWatcher.future().isFinished()) {
+        return;
+    }
+    d_->sliceCopyBusy = false;
+    d_->sliceCopyBar->hide();
+    d_->sliceCopyCancelButton->hide();
+    const SliceCopyOutcome outcome = d_->sliceCopyWatcher.result();
+    if (outcome.cancelled) {
+        statusBar()->showMessage(tr("Slice copy cancelled: slices are read from the volume"), 5000);
+        return;
+    }
+    if (!outcome.error.isEmpty()) {
+        // The copy only saves reading: the slices go on from the volume.
+        statusBar()->showMessage(tr("The slice copy was not written: %1").arg(outcome.error),
+                                 10000);
+        closeIfCutShort();  // where the volume was found cut short meanwhile
+        return;
+    }
+    if (d_->area == nullptr || !outcome.volume.hasSliceCopy() ||
+        outcome.volume.data() != d_->area->volume.data()) {
+        return;
+    }
+    // The open work area, the scene (its sections, Export) and the 2-D view read from the copy
+    // from now on.
+    auto area = std::make_shared<volume::OpenWorkArea>(*d_->area);
+    area->volume = d_->area->volume.withSliceCopy(outcome.volume.sliceCopy());
+    d_->area = std::move(area);
+    if (d_->scene != nullptr) {
+        d_->scene->useSliceCopy(d_->area->volume.sliceCopy());
+        d_->view2d->setShownVolume(d_->area->volume, d_->scene->categorical());
+    }
+}
+
 void MainWindow::export3d(const QString& path, const QSize& size) {
     const QImage image = d_->view3d->renderImage(size);
     if (image.isNull() || !image.save(path, "PNG")) {
@@ -1011,6 +1145,10 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
     }
     d_->undo->clear();
     abandonVolumePreparation();
+    // A rebuild of the same work area (a new vertical exaggeration) lets its copy go on.
+    if (area == nullptr || d_->area == nullptr || area->volume.data() != d_->area->volume.data()) {
+        abandonSliceCopy();
+    }
     d_->view3d->setScene(nullptr);
     d_->slices->setScene(nullptr);
     d_->sections->setScene(nullptr);
@@ -1116,6 +1254,7 @@ void MainWindow::showWorkArea(std::shared_ptr<const volume::OpenWorkArea> area) 
             showVolume(true);
         }
     }
+    startSliceCopy();
     // The wells checked Show are drawn in a kriged work area (a seismic one disables them), and
     // the section goes through the selected well.
     updateWells();

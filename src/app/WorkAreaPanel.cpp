@@ -195,6 +195,7 @@ void WorkAreaPanel::deleteWithQuestion(const QString& path) {
                 "kept.")
                  .arg(path),
              [this, path] {
+                 emit aboutToDelete(path);
                  try {
                      workarea::deleteWorkArea(path.toStdString());
                  } catch (const std::exception& e) {

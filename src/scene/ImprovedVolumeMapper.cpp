@@ -160,6 +160,18 @@ volume::Dims ImprovedVolumeMapper::SyncSource() {
     return dims;
 }
 
+void ImprovedVolumeMapper::SetMemoryBudget(std::uint64_t bytes) {
+    if (bytes == MemoryBudget) {
+        return;
+    }
+    MemoryBudget = bytes;
+    if (internals_->caster != nullptr) {
+        internals_->caster->setMemoryBudget(bytes > 0 ? bytes
+                                                      : render::RayCaster::defaultMemoryBudget());
+    }
+    Modified();
+}
+
 void ImprovedVolumeMapper::SyncCaster(const render::Placement& placement) {
     Internals& in = *internals_;
     if (in.caster == nullptr || !samePlacement(placement, in.placement) ||
@@ -168,6 +180,9 @@ void ImprovedVolumeMapper::SyncCaster(const render::Placement& placement) {
             in.source, placement, static_cast<unsigned>(std::max(0, NumberOfThreads)));
         in.placement = placement;
         in.casterThreads = NumberOfThreads;
+        if (MemoryBudget > 0) {
+            in.caster->setMemoryBudget(MemoryBudget);
+        }
         in.casterPrepared = std::make_shared<std::atomic<bool>>(false);
         interactiveCorrection_ = 1.0;  // learnt of another caster
     }
@@ -337,7 +352,9 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
             flipColumns(depth);
         }
         lastSeconds_ =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            frameSecondsForTesting_
+                ? frameSecondsForTesting_()
+                : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (lastInteractive_ && InteractiveAdaptive && plannedSeconds > 0.0) {
             // Halfway (geometrically) towards what this frame took against what its settings
             // were expected to take: against the plan, not the budget, so that settings the

@@ -397,6 +397,7 @@ struct Scene::Impl {
             improved = vtkSmartPointer<ImprovedVolumeMapper>::New();  // skips NaN itself
             improved->SetInputData(image);
             improved->SetNumberOfThreads(static_cast<int>(options.threads));
+            improved->SetMemoryBudget(options.memoryBudget);
         } else if (k == RendererKind::VtkFixed && fixed == nullptr) {
             fixed = vtkFixedPointVolumeRayCastMapper::SafeDownCast(
                 makeVtkVolumeMapper(k, vtkInput(), d, options.threads));
@@ -683,6 +684,11 @@ vtkRenderer* Scene::renderer() const {
 }
 const volume::OpenWorkArea& Scene::workArea() const {
     return impl_->workArea;
+}
+void Scene::useSliceCopy(std::shared_ptr<const volume::SliceCopy> copy) {
+    if (!impl_->kriged && copy != nullptr) {
+        impl_->workArea.volume = impl_->workArea.volume.withSliceCopy(std::move(copy));
+    }
 }
 const SurveyFrame& Scene::frame() const {
     return impl_->frame;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "Commands.h"
 #include "Interrupt.h"
@@ -94,14 +95,20 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                 err << "\n";
             }
             std::optional<Prepared> prepared;
+            std::optional<std::string> prepareError;
             // The work area is whole and in place: its cache next. A failure there leaves the
-            // conversion done, and says so.
+            // conversion done, and says so (after the JSON report, which carries it too).
             const auto prepare = [&] {
                 try {
                     prepared = prepareWorkArea(result.path, console, err);
                 } catch (const std::exception& e) {
+                    prepareError = e.what();
+                }
+            };
+            const auto throwIfNotPrepared = [&] {
+                if (prepareError) {
                     throw std::runtime_error(result.path +
-                                             ": converted, but not prepared: " + e.what());
+                                             ": converted, but not prepared: " + *prepareError);
                 }
             };
             const workarea::Manifest& m = result.manifest;
@@ -130,7 +137,11 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                 if (prepared) {
                     report["prepared"] = preparedJson(*prepared);
                 }
+                if (prepareError) {
+                    report["prepare_error"] = *prepareError;
+                }
                 out << report.dump() << "\n";
+                throwIfNotPrepared();  // the exit status and message as without --json
             } else {
                 out << result.path << ": " << m.inlines.count << " inlines x " << m.crosslines.count
                     << " crosslines x " << m.samples.count << " samples";
@@ -146,6 +157,7 @@ void addConvertCommand(CLI::App& app, Action& action, const Console& console) {
                 if (options->prepare) {  // the conversion reported first, whatever comes next
                     out << std::flush;
                     prepare();
+                    throwIfNotPrepared();
                 }
                 if (prepared) {
                     out << "derived cache prepared, " << std::setprecision(2) << prepared->seconds

@@ -1,11 +1,12 @@
 // seis prepare: a work area's whole derived cache built now (the quantised copy, the min-max
-// grid, the slice copy) instead of on first use in the window.
+// grid, the levels of detail, the slice copy) instead of on first use in the window.
 
 #include <sys/stat.h>
 
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
@@ -44,9 +45,24 @@ FileStamp stampOf(const std::string& file) {
     return {true, st.st_ino, st.st_mtim.tv_sec * 1'000'000'000 + st.st_mtim.tv_nsec, st.st_size};
 }
 
+// The stamps of a folder's files: a level's samples, quantised copy and grid.
+std::map<std::string, FileStamp> stampsIn(const std::string& folder) {
+    std::map<std::string, FileStamp> stamps;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+        stamps[entry.path().string()] = stampOf(entry.path().string());
+    }
+    return stamps;
+}
+
+std::string reasonBuilt(bool built, bool existed) {
+    return !built ? "" : existed ? "stale or damaged" : "missing";
+}
+
 }  // namespace
 
-Prepared prepareWorkArea(const std::string& folder, const Console& console, std::ostream& err) {
+Prepared prepareWorkArea(const std::string& folder, const Console& console, std::ostream& err,
+                         std::uint64_t memoryBudget) {
     const auto start = Clock::now();
     // Refuses a damaged work area, naming what is wrong, before anything is written.
     const volume::OpenWorkArea area = volume::openWorkArea(folder);
@@ -72,6 +88,10 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
         // The window's defaults (RenderOptions): 16-bit codes, the grid of its fine blocks.
         const render::RenderOptions frame;
         render::RayCaster caster(area.volume, render::Placement{});
+        if (memoryBudget > 0) {
+            caster.setMemoryBudget(memoryBudget);
+        }
+        const bool fits = caster.finestLevelInBudget(frame.quantization) == 0;
         const auto absolute = [](const std::string& file) {
             return std::filesystem::absolute(file).lexically_normal().string();
         };
@@ -80,35 +100,59 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
             absolute(caster.gridCacheFile(frame.quantization, frame.blockSize));
         const FileStamp codesBefore = stampOf(codesFile);
         const FileStamp gridBefore = stampOf(gridFile);
+        const auto finished = [&] {
+            caster.finishCacheWrites();
+            if (InterruptGuard::interrupted()) {
+                throw render::QuantizationCancelled();
+            }
+            if (!caster.cacheProblem().empty()) {
+                throw std::runtime_error(caster.cacheProblem());
+            }
+            area.volume.throwIfDamaged();
+        };
         auto step = Clock::now();
-        share = 0.6;
-        const bool codesBuilt = !caster.quantized(16, progress).fromCache();
-        const double codesSeconds = secondsSince(step);
-        step = Clock::now();
-        caster.prepare(frame.quantization, frame.blockSize, progress);  // the grid now
-        caster.finishCacheWrites();
-        if (InterruptGuard::interrupted()) {
-            throw render::QuantizationCancelled();
-        }
-        if (!caster.cacheProblem().empty()) {
-            throw std::runtime_error(caster.cacheProblem());
-        }
-        area.volume.throwIfDamaged();
-        const double gridSeconds = secondsSince(step);
-        const bool gridBuilt = !(stampOf(gridFile) == gridBefore);
-        prepared.caches.push_back({"quantized_copy", "quantised copy (16-bit)", codesFile,
-                                   codesBuilt,
-                                   !codesBuilt          ? ""
-                                   : codesBefore.exists ? "stale or damaged"
-                                                        : "missing",
-                                   codesSeconds});
-        prepared.caches.push_back({"min_max_grid", "min-max grid (8^3 blocks)", gridFile, gridBuilt,
-                                   !gridBuilt          ? ""
-                                   : gridBefore.exists ? "stale or damaged"
-                                                       : "missing",
-                                   gridSeconds});
+        share = 0.5;
+        if (fits) {
+            const bool codesBuilt = !caster.quantized(16, progress).fromCache();
+            const double codesSeconds = secondsSince(step);
+            step = Clock::now();
+            caster.prepare(frame.quantization, frame.blockSize, progress);  // the grid now
+            finished();
+            const double gridSeconds = secondsSince(step);
+            const bool gridBuilt = !(stampOf(gridFile) == gridBefore);
+            prepared.caches.push_back({"quantized_copy", "quantised copy (16-bit)", codesFile,
+                                       codesBuilt, reasonBuilt(codesBuilt, codesBefore.exists),
+                                       codesSeconds});
+            prepared.caches.push_back({"min_max_grid", "min-max grid (8^3 blocks)", gridFile,
+                                       gridBuilt, reasonBuilt(gridBuilt, gridBefore.exists),
+                                       gridSeconds});
 
+        } else {
+            const std::string over = "larger than the memory budget (" +
+                                     std::to_string(caster.memoryBudget() >> 20) + " MiB)";
+            prepared.caches.push_back(
+                {"quantized_copy", "quantised copy (16-bit)", codesFile, false, over, 0.0, true});
+            prepared.caches.push_back(
+                {"min_max_grid", "min-max grid (8^3 blocks)", gridFile, false, over, 0.0, true});
+        }
+        // The levels of detail, one at a time (each from the one before), with their copies.
+        const int levels = caster.levelCount();
         done = share;
+        share = 0.2 / std::max(levels, 1);
+        for (int level = 1; level <= levels; ++level) {
+            step = Clock::now();
+            const std::string levelFolder = absolute(
+                std::filesystem::path(caster.levelCacheFile(level)).parent_path().string());
+            const auto before = stampsIn(levelFolder);
+            caster.prepareLevels(level, frame.quantization, frame.blockSize, progress);
+            finished();
+            const bool built = stampsIn(levelFolder) != before;
+            prepared.caches.push_back(
+                {"level_" + std::to_string(level), "level of detail " + std::to_string(level),
+                 levelFolder, built, reasonBuilt(built, !before.empty()), secondsSince(step)});
+            done += share;
+        }
+        done = 0.7;
         share = 1.0 - done;
         step = Clock::now();
         const volume::SliceCopyStatus slices = volume::prepareSliceCopy(area.volume, progress);
@@ -130,9 +174,11 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
 void writePrepared(const Prepared& prepared, std::ostream& out) {
     for (const PreparedCache& c : prepared.caches) {
         out << "  " << std::left << std::setw(34) << c.what << std::setw(26)
-            << (c.built ? "built (" + c.reason + ")" : std::string("current")) << std::right
-            << std::fixed << std::setprecision(2) << std::setw(7) << c.seconds << " s  " << c.file
-            << "\n";
+            << (c.built     ? "built (" + c.reason + ")"
+                : c.skipped ? std::string("skipped")
+                            : std::string("current"))
+            << std::right << std::fixed << std::setprecision(2) << std::setw(7) << c.seconds
+            << " s  " << c.file << "\n";
     }
 }
 
@@ -146,6 +192,7 @@ nlohmann::ordered_json preparedJson(const Prepared& prepared) {
                           {"file", c.file},
                           {"built", c.built},
                           {"reason", c.reason},
+                          {"skipped", c.skipped},
                           {"seconds", c.seconds}});
     }
     report["caches"] = caches;
@@ -156,17 +203,24 @@ void addPrepareCommand(CLI::App& app, Action& action, const Console& console) {
     struct Options {
         std::string workArea;
         bool json = false;
+        std::uint64_t memoryMiB = 0;
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
         "prepare",
         "build a work area's derived cache now (the ray caster's quantised copy and min-max grid, "
-        "the slice copy), or check that it is current and whole");
+        "the levels of detail, the slice copy), or check that it is current and whole");
     command->add_option("workarea", options->workArea, "the work area")->required();
     command->add_flag("--json", options->json, "print one JSON object");
+    command
+        ->add_option("--memory", options->memoryMiB,
+                     "MiB the quantised copies may take, as the window's (default: a quarter of "
+                     "the machine's memory); the volume's own is skipped where it does not fit")
+        ->check(CLI::PositiveNumber);
     command->callback([options, &action, console] {
         action = [options, console](std::ostream& out, std::ostream& err) {
-            const Prepared prepared = prepareWorkArea(options->workArea, console, err);
+            const Prepared prepared =
+                prepareWorkArea(options->workArea, console, err, options->memoryMiB << 20);
             if (options->json) {
                 out << preparedJson(prepared).dump() << "\n";
                 return kSuccess;

@@ -60,9 +60,10 @@ struct RenderOptions {
     std::vector<std::string> randomLines;
     std::string array;  // kriged: the array shown; empty: the estimate
     int frames = 1;
-    bool interactive = false;  // the window's settings while the camera moves
-    bool orbit = false;        // the frames turn a full circle about the vertical
-    unsigned threads = 0;      // of every renderer; 0: one per core
+    bool interactive = false;     // the window's settings while the camera moves
+    bool orbit = false;           // the frames turn a full circle about the vertical
+    unsigned threads = 0;         // of every renderer; 0: one per core
+    std::uint64_t memoryMiB = 0;  // of the improved renderer's quantised copies; 0: its default
     bool json = false;
     std::string reference;
     double verticalScale = 0.0;
@@ -227,6 +228,7 @@ int runRender(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     sceneOptions.threeSlices = false;
     sceneOptions.verticalScale = o.verticalScale;  // 0: automatic
     sceneOptions.threads = o.threads;
+    sceneOptions.memoryBudget = o.memoryMiB << 20;
     scene::Scene view(std::move(workArea), sceneOptions);
     // A kriged grid has no lines or times, a survey no x, y, z: the other kind's options are
     // refused rather than guessed at.
@@ -612,6 +614,12 @@ void addRenderCommand(CLI::App& app, Action& action) {
                      "threads of every renderer, VTK's fixed-point mapper too (0: one per "
                      "core)")
         ->check(CLI::Range(0u, 1024u));
+    command
+        ->add_option("--memory", o->memoryMiB,
+                     "MiB the improved renderer's quantised copies may take (default: a quarter "
+                     "of the machine's memory); a survey whose copy does not fit renders from "
+                     "its levels of detail")
+        ->check(CLI::PositiveNumber);
     command->add_option("--frames", o->frames, "frames timed after one warm-up (1)")
         ->check(CLI::Range(1, 10000));
     command->add_option("--wells", o->wells,

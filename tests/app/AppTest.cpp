@@ -99,6 +99,7 @@
 #include "seisview/segy/Error.h"
 #include "seisview/segy/SegyFile.h"
 #include "seisview/segy/Synthetic.h"
+#include "seisview/volume/SliceCopy.h"
 #include "seisview/volume/WorkAreaVolume.h"
 #include "seisview/wells/WellStore.h"
 #include "seisview/workarea/AmplitudeTally.h"
@@ -241,6 +242,9 @@ class AppTest : public QObject {
     void damagedWorkAreaIsMarkedAndRefused();
     void workAreaDeletedWhileOpen();
     void volumeCutShortWhileOpenClosesIt();
+    void sliceCopyIsBuiltInTheBackground();
+    void sliceCopyThatCannotBeWrittenLeavesTheSlicesAsTheyWere();
+    void sliceCopyStopsWhenCancelledOrLeft();
 
   private:
     /// A window with the tiny work area (or `path`) open; null when it did not open.
@@ -1280,6 +1284,7 @@ void AppTest::bigVolumeIsPreparedOffTheGuiThread() {
     const std::filesystem::path cache = std::filesystem::path(big.toStdString()) / "cache";
     QTRY_VERIFY_WITH_TIMEOUT(std::filesystem::exists(cache / "quantized-16.bin"), kWait);
     QVERIFY(std::filesystem::exists(cache / "grid-16-bit-8.bin"));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildingSliceCopy(), kWait);  // nothing writes there now
 
     // Opened again (a new scene, nothing prepared) with no cache to read back (a file stands
     // where its folder would be) and the preparation cancelled at once: the volume stays off,
@@ -2945,6 +2950,7 @@ void AppTest::workAreaDeletedWhileOpen() {
     QVERIFY(scene != nullptr);
     const auto inlineSlice = scene->primarySlice(scene::SliceAxis::InLine);
     QVERIFY(inlineSlice.has_value());
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildingSliceCopy(), kWait);  // nothing writes there now
     std::filesystem::remove_all(std::filesystem::path(doomed.toStdString()) / "cache");
     workarea::deleteWorkArea(doomed.toStdString());
     QVERIFY(!std::filesystem::exists(doomed.toStdString()));
@@ -2984,6 +2990,205 @@ void AppTest::volumeCutShortWhileOpenClosesIt() {
                  box->text().contains("was truncated while seisview read it"),
              qPrintable(box->text()));
     box->close();
+}
+
+namespace {
+
+// The volume's samples in memory: no slice copy, every slice read from the samples themselves.
+volume::Volume inMemory(const volume::Volume& volume) {
+    return volume::Volume::fromSamples(
+        volume.dims(), std::vector<float>(volume.data(), volume.data() + volume.dims().count()));
+}
+
+// What a SliceView2D showing `samples` draws of `axis` at `index`, in `window`'s colours.
+QImage sliceDrawnFrom(const app::MainWindow& window, const volume::Volume& samples,
+                      scene::SliceAxis axis, std::int64_t index) {
+    app::SliceView2D view;
+    view.setWorkArea(window.workArea());
+    view.setShownVolume(samples);
+    view.setColorMap(window.view2d()->colorMap());
+    view.setSlice(axis, index);
+    return view.sliceImage();
+}
+
+// Whether a slice copy, or a part of one, lies in `cache`.
+bool anySliceCopyIn(const std::filesystem::path& cache) {
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(cache, error)) {
+        if (entry.path().filename().string().rfind(volume::kSliceCopyName, 0) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// Whether the work area's cache holds its current slice copy, whole, and nothing else of one.
+bool onlyWholeSliceCopyIn(const QString& workArea) {
+    const std::filesystem::path cache = std::filesystem::path(workArea.toStdString()) / "cache";
+    for (const auto& entry : std::filesystem::directory_iterator(cache)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(volume::kSliceCopyName, 0) == 0 && name != volume::kSliceCopyName) {
+            return false;
+        }
+    }
+    const volume::OpenWorkArea area = volume::openWorkArea(workArea.toStdString());
+    return area.volume.hasSliceCopy() && area.volume.sliceCopy()->verify();
+}
+
+}  // namespace
+
+void AppTest::sliceCopyIsBuiltInTheBackground() {
+    // Opened once, a work area gets its slice copy off the GUI thread; the open volume and the
+    // 2-D view then read time slices and crosslines from it: the samples' values, bit for bit.
+    const QString path = copyOfWorkArea(workArea_, dir_.filePath("slice-copy-areas"), "copied");
+    const std::filesystem::path cache = std::filesystem::path(path.toStdString()) / "cache";
+    std::filesystem::remove_all(cache);
+    const auto opened = openWindow(path);
+    QVERIFY(opened != nullptr);
+    app::MainWindow& window = *opened;
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildingSliceCopy(), kWait);
+    QVERIFY(std::filesystem::exists(cache / volume::kSliceCopyName));
+    QVERIFY(!window.findChild<QProgressBar*>("sliceCopyProgress")->isVisible());
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+    const auto area = window.workArea();  // the window's, with the copy attached
+    const volume::Volume& shown = area->volume;
+    QVERIFY(shown.hasSliceCopy());
+    // The scene's sections and Export read from it too.
+    QVERIFY(window.scene() != nullptr);
+    QVERIFY(window.scene()->workArea().volume.hasSliceCopy());
+    QCOMPARE(window.scene()->workArea().volume.sliceCopy(), shown.sliceCopy());
+    const volume::Dims dims = shown.dims();
+    for (const std::int64_t t : {std::int64_t{0}, dims.samples / 2, dims.samples - 1}) {
+        const std::vector<float> slice = shown.timeSlice(t);
+        for (std::int64_t il = 0; il < dims.inlines; ++il) {
+            for (std::int64_t xl = 0; xl < dims.crosslines; ++xl) {
+                QCOMPARE(slice[static_cast<std::size_t>(il * dims.crosslines + xl)],
+                         shown.at(t, xl, il));
+            }
+        }
+    }
+    const std::vector<float> crossline = shown.crosslineSlice(dims.crosslines / 3);
+    for (std::int64_t il = 0; il < dims.inlines; ++il) {
+        for (std::int64_t t = 0; t < dims.samples; ++t) {
+            QCOMPARE(crossline[static_cast<std::size_t>(il * dims.samples + t)],
+                     shown.at(t, dims.crosslines / 3, il));
+        }
+    }
+    QVERIFY(!shown.sliceCopy()->damaged());  // every run read was whole
+
+    // The 2-D view's time slice is the one drawn from the samples.
+    const volume::Volume samples = inMemory(shown);
+    window.view2d()->setSlice(scene::SliceAxis::TimeSlice, dims.samples / 2);
+    QVERIFY(!window.view2d()->sliceImage().isNull());
+    QCOMPARE(window.view2d()->sliceImage(),
+             sliceDrawnFrom(window, samples, scene::SliceAxis::TimeSlice, dims.samples / 2));
+    // It reads the copy: a copy damaged under it is found so, and the view draws from the
+    // samples instead (the last byte of the file is in the last time slice's last run).
+    {
+        std::fstream file(cache / volume::kSliceCopyName,
+                          std::ios::in | std::ios::out | std::ios::binary);
+        file.seekg(-1, std::ios::end);
+        const char last = static_cast<char>(file.get());
+        file.seekp(-1, std::ios::end);
+        file.put(static_cast<char>(last ^ 0x5a));
+    }
+    window.view2d()->setSlice(scene::SliceAxis::TimeSlice, dims.samples - 1);
+    QVERIFY(window.workArea()->volume.sliceCopy()->damaged());
+    QVERIFY(!window.workArea()->volume.hasSliceCopy());
+    QCOMPARE(window.view2d()->sliceImage(),
+             sliceDrawnFrom(window, samples, scene::SliceAxis::TimeSlice, dims.samples - 1));
+}
+
+void AppTest::sliceCopyThatCannotBeWrittenLeavesTheSlicesAsTheyWere() {
+    // A cache that cannot be written (a file stands where its folder would be): the window says
+    // so in the status bar, and the slices are read from the volume as before.
+    const QString path = copyOfWorkArea(workArea_, dir_.filePath("unwritable-areas"), "stuck");
+    const std::filesystem::path cache = std::filesystem::path(path.toStdString()) / "cache";
+    std::filesystem::remove_all(cache);
+    std::ofstream(cache) << "not a folder";
+    const auto opened = openWindow(path);
+    QVERIFY(opened != nullptr);
+    app::MainWindow& window = *opened;
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildingSliceCopy(), kWait);
+    const QString message = window.statusBar()->currentMessage();
+    QVERIFY2(message.contains("The slice copy was not written") &&
+                 message.contains(QString::fromStdString(cache.string())),
+             qPrintable(message));
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+    QVERIFY(window.scene() != nullptr);
+    const auto area = window.workArea();
+    const volume::Volume& shown = area->volume;
+    QVERIFY(!shown.hasSliceCopy());
+    const volume::Dims dims = shown.dims();
+    window.view2d()->setSlice(scene::SliceAxis::TimeSlice, 7);
+    QVERIFY(!window.view2d()->sliceImage().isNull());
+    QCOMPARE(window.view2d()->sliceImage(),
+             sliceDrawnFrom(window, inMemory(shown), scene::SliceAxis::TimeSlice, 7));
+    const std::vector<float> slice = shown.timeSlice(7);
+    QCOMPARE(slice[static_cast<std::size_t>(dims.crosslines + 2)], shown.at(7, 2, 1));
+}
+
+void AppTest::sliceCopyStopsWhenCancelledOrLeft() {
+    // 150 x 150 x 300 samples (27 MB): its copy takes longer than the test takes to stop it.
+    segy::SyntheticSpec spec;
+    spec.inlines = 150;
+    spec.crosslines = 150;
+    spec.samples = 300;
+    spec.format = segy::SampleFormat::Int16;
+    const QString source = dir_.filePath("copied-volume.sgy");
+    QVERIFY(QDir().mkpath(dir_.filePath("copy-areas")));
+    const QString big = dir_.filePath("copy-areas/big");
+    segy::writeSyntheticSurvey(source.toStdString(), spec);
+    workarea::convertToWorkArea(source.toStdString(), big.toStdString());
+    QFile::remove(source);
+    const std::filesystem::path cache = std::filesystem::path(big.toStdString()) / "cache";
+    {
+        // Cancelled from the status bar: nothing on disk, the slices from the volume.
+        app::MainWindow window;
+        window.resize(1000, 700);
+        window.show();
+        QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+        auto* cancel = window.findChild<QToolButton*>("cancelSliceCopy");
+        QVERIFY(cancel != nullptr);
+        window.openWorkArea(big);
+        QVERIFY(opened.wait(kWait));
+        QVERIFY(window.buildingSliceCopy());
+        QVERIFY(cancel->isVisible());
+        QTest::mouseClick(cancel, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!window.buildingSliceCopy(), kWait);
+        QVERIFY(!cancel->isVisible());
+        QVERIFY2(window.statusBar()->currentMessage().contains("Slice copy cancelled"),
+                 qPrintable(window.statusBar()->currentMessage()));
+        QVERIFY(!window.workArea()->volume.hasSliceCopy());
+        QVERIFY(!anySliceCopyIn(cache));
+        QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+        // Opened again, it starts again; the window closed meanwhile stops it.
+        opened.clear();
+        window.openWorkArea(big);
+        QVERIFY(opened.wait(kWait));
+        QVERIFY(window.buildingSliceCopy());
+    }
+    QVERIFY(!anySliceCopyIn(cache));
+    // Left for another work area while it builds: stopped too; the other one gets its own.
+    app::MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.openWorkArea(big);
+    QVERIFY(opened.wait(kWait));
+    QVERIFY(window.buildingSliceCopy());
+    const QString other = copyOfWorkArea(workArea_, dir_.filePath("copy-areas"), "other");
+    opened.clear();
+    window.openWorkArea(other);
+    QVERIFY(opened.wait(kWait));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildingSliceCopy(), kWait);
+    QVERIFY(window.workArea()->volume.hasSliceCopy());
+    QVERIFY(std::filesystem::exists(std::filesystem::path(other.toStdString()) / "cache" /
+                                    volume::kSliceCopyName));
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+    // Whether the first stopped or was done by then, no part of a copy was left: a copy there
+    // is whole and current.
+    QVERIFY(!anySliceCopyIn(cache) || onlyWholeSliceCopyIn(big));
 }
 
 int main(int argc, char** argv) {

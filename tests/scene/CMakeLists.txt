@@ -6,6 +6,7 @@ add_executable(scene_tests
   ColorMapsTest.cpp
   ExportedVtiTest.cpp
   GeoreferencedSceneTest.cpp
+  InteractiveCorrectionTest.cpp
   KrigedSceneTest.cpp
   SceneRenderTest.cpp
   SceneTest.cpp

@@ -3,8 +3,10 @@
 // writing anything, and `seis export` of one slice is the same bytes from the slice copy.
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -86,12 +88,22 @@ TEST(PrepareCli, BuildsTheWholeCacheOnceAndSlicesExportTheSameFromIt) {
     const json first = prepareJson(wa);
     EXPECT_EQ(fs::path(first.at("path").get<std::string>()), fs::absolute(wa));
     const auto made = byName(first);
-    ASSERT_EQ(made.size(), 3u) << first;
-    for (const char* name : {"quantized_copy", "min_max_grid", "slice_copy"}) {
+    ASSERT_EQ(made.size(), 4u) << first;  // 57 x 23 x 31 samples: one level, 29 x 12 x 16
+    for (const char* name : {"quantized_copy", "min_max_grid", "level_1", "slice_copy"}) {
         ASSERT_EQ(made.count(name), 1u) << name;
         EXPECT_TRUE(made.at(name).at("built").get<bool>()) << name;
+        EXPECT_FALSE(made.at(name).at("skipped").get<bool>()) << name;
         EXPECT_EQ(made.at(name).at("reason"), "missing") << name;
+    }
+    for (const char* name : {"quantized_copy", "min_max_grid", "slice_copy"}) {
         EXPECT_TRUE(fs::is_regular_file(made.at(name).at("file").get<std::string>())) << name;
+    }
+    // A level's folder: its samples, and its own quantised copy and grid.
+    const fs::path level = made.at("level_1").at("file").get<std::string>();
+    EXPECT_EQ(level.parent_path(),
+              fs::path(made.at("slice_copy").at("file").get<std::string>()).parent_path());
+    for (const char* file : {"samples-float32.bin", "quantized-16.bin"}) {
+        EXPECT_TRUE(fs::is_regular_file(level / file)) << file;
     }
     EXPECT_EQ(fs::path(made.at("slice_copy").at("file").get<std::string>()).filename(),
               seisview::volume::kSliceCopyName);
@@ -139,6 +151,37 @@ TEST(PrepareCli, RebuildsWhatIsDamagedAndKeepsWhatIsCurrent) {
     }
 }
 
+TEST(PrepareCli, ACopyLargerThanTheMemoryBudgetIsLeftToTheLevels) {
+    const TempDir dir;
+    // 200 x 60 x 50 samples: a 16-bit copy of 1.1 MiB, level 1's (100 x 30 x 25) 0.14 MiB.
+    synth(dir / "s.sgy", {"--inlines", "50", "--crosslines", "60", "--samples", "200"});
+    ASSERT_TRUE(exitedWith(run({"convert", (dir / "s.sgy").string(), (dir / "wa").string()}), 0));
+    const RunResult r = run({"prepare", (dir / "wa").string(), "--memory", "1", "--json"});
+    ASSERT_TRUE(exitedWith(r, 0)) << r;
+    json report;
+    ASSERT_TRUE(parseJson(r.out, report)) << r.out;
+    const auto caches = byName(report);
+    for (const char* name : {"quantized_copy", "min_max_grid"}) {
+        EXPECT_TRUE(caches.at(name).at("skipped").get<bool>()) << name;
+        EXPECT_FALSE(caches.at(name).at("built").get<bool>()) << name;
+        EXPECT_NE(caches.at(name).at("reason").get<std::string>().find("memory budget (1 MiB)"),
+                  std::string::npos)
+            << report;
+        EXPECT_FALSE(fs::exists(caches.at(name).at("file").get<std::string>())) << name;
+    }
+    for (const char* name : {"level_1", "level_2", "level_3", "slice_copy"}) {
+        EXPECT_TRUE(caches.at(name).at("built").get<bool>()) << name;
+    }
+    EXPECT_TRUE(fs::is_regular_file(fs::path(caches.at("level_1").at("file").get<std::string>()) /
+                                    "quantized-16.bin"));
+    const RunResult text = run({"prepare", (dir / "wa").string(), "--memory", "1"});
+    EXPECT_TRUE(exitedWith(text, 0)) << text;
+    EXPECT_NE(text.out.find("skipped"), std::string::npos) << text.out;
+
+    const RunResult zero = run({"prepare", (dir / "wa").string(), "--memory", "0"});
+    EXPECT_TRUE(exitedWith(zero, 2)) << zero;
+}
+
 TEST(PrepareCli, BadInputIsRefusedNamingTheFileAndNothingIsWritten) {
     const TempDir dir;
     const RunResult missing = run({"prepare", (dir / "nothere").string()});
@@ -168,10 +211,10 @@ TEST(PrepareCli, ConvertPrepareBuildsTheCacheRightAfter) {
     ASSERT_TRUE(parseJson(r.out, report)) << r.out;
     ASSERT_TRUE(report.contains("prepared")) << report;
     const auto caches = byName(report.at("prepared"));
-    ASSERT_EQ(caches.size(), 3u);
+    ASSERT_EQ(caches.size(), 4u);
     for (const auto& [name, cache] : caches) {
         EXPECT_TRUE(cache.at("built").get<bool>()) << name;
-        EXPECT_TRUE(fs::is_regular_file(cache.at("file").get<std::string>())) << name;
+        EXPECT_TRUE(fs::exists(cache.at("file").get<std::string>())) << name;
     }
     EXPECT_TRUE(seisview::volume::openWorkArea((dir / "wa").string()).volume.hasSliceCopy());
 
@@ -185,6 +228,54 @@ TEST(PrepareCli, ConvertPrepareBuildsTheCacheRightAfter) {
         run({"convert", (dir / "s.sgy").string(), (dir / "wc").string(), "--json"});
     ASSERT_TRUE(exitedWith(plain, 0)) << plain;
     EXPECT_FALSE(fs::exists(dir / "wc" / "cache"));
+}
+
+// A preparation that fails after the conversion: the slice copy (the samples again, behind a
+// larger header) is the one file larger than the volume file, so a file size limit between the
+// two lets the conversion and the ray caster's caches be written and stops the slice copy.
+TEST(PrepareCli, ConvertPrepareThatFailsStillReportsTheConversion) {
+    const TempDir dir;
+    synth(dir / "s.sgy", {"--inlines", "20", "--crosslines", "20", "--samples", "50"});
+    const RunResult probe =
+        run({"convert", (dir / "s.sgy").string(), (dir / "probe").string(), "--prepare"});
+    ASSERT_TRUE(exitedWith(probe, 0)) << probe;
+    const auto volumeSize = fs::file_size(dir / "probe" / "volume.vti");
+    const auto sliceCopySize =
+        fs::file_size(dir / "probe" / "cache" / seisview::volume::kSliceCopyName);
+    ASSERT_GT(sliceCopySize, volumeSize) << "no file size limit stops the slice copy alone";
+
+    // The limit and the ignored SIGXFSZ (write fails with EFBIG instead) pass to the child; this
+    // process has them only while it starts the child.
+    rlimit before{};
+    ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+    rlimit limited = before;
+    limited.rlim_cur = (volumeSize + sliceCopySize) / 2;
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
+    const auto previousHandler = std::signal(SIGXFSZ, SIG_IGN);
+    seisview::test::Child child = seisview::test::spawn(
+        {"convert", (dir / "s.sgy").string(), (dir / "wa").string(), "--prepare", "--json"});
+    std::signal(SIGXFSZ, previousHandler);
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &before), 0);
+    const RunResult r = seisview::test::finish(child);
+
+    // Exit status 1, as without --json, and the message says the conversion is done.
+    EXPECT_TRUE(exitedWith(r, 1)) << r;
+    EXPECT_NE(r.err.find("converted, but not prepared"), std::string::npos) << r;
+    EXPECT_NE(r.err.find(seisview::volume::kSliceCopyName), std::string::npos) << r;
+    // The conversion's report all the same, with the preparation's failure in it.
+    json report;
+    ASSERT_TRUE(parseJson(r.out, report)) << r;
+    EXPECT_EQ(fs::path(report.at("path").get<std::string>()), fs::absolute(dir / "wa"));
+    EXPECT_EQ(report.at("inline").at("count"), 20);
+    EXPECT_EQ(report.at("missing_traces"), 0);
+    EXPECT_FALSE(report.contains("prepared")) << report;
+    ASSERT_TRUE(report.contains("prepare_error")) << report;
+    const std::string error = report.at("prepare_error").get<std::string>();
+    EXPECT_NE(error.find(seisview::volume::kSliceCopyName), std::string::npos) << error;
+    EXPECT_NE(r.err.find("converted, but not prepared: " + error), std::string::npos)
+        << "standard error and the report name different failures: " << r;
+    // The work area is whole: it opens, without a slice copy.
+    EXPECT_FALSE(seisview::volume::openWorkArea((dir / "wa").string()).volume.hasSliceCopy());
 }
 
 TEST(PrepareCli, HelpListsPrepare) {

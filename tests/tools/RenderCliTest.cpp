@@ -237,6 +237,33 @@ TEST_F(RenderCommand, VtkFixedPointRunsOnTheThreadsAsked) {
     }
 }
 
+TEST_F(RenderCommand, ASurveyWhoseCopyDoesNotFitTheMemoryRendersFromItsLevels) {
+    const TempDir dir;
+    // 200 x 60 x 50 samples: a 16-bit copy of 1.1 MiB, level 1's with the coarser ones 0.16 MiB.
+    seisview::test::synth(dir / "s.sgy",
+                          {"--inlines", "50", "--crosslines", "60", "--samples", "200"});
+    const fs::path wa = dir / "wa";
+    ASSERT_TRUE(exitedWith(run({"convert", (dir / "s.sgy").string(), wa.string()}), 0));
+    const auto level = [&](const std::vector<std::string>& extra) {
+        std::vector<std::string> args = {"render", wa.string(), "-o",    (dir / "f.png").string(),
+                                         "--size", "640x480",   "--json"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult r = run(args);
+        EXPECT_TRUE(exitedWith(r, 0)) << r;
+        json j;
+        EXPECT_TRUE(parseJson(r.out, j)) << r;
+        EXPECT_EQ(pngSize(dir / "f.png"), std::make_pair(640, 480));
+        return j["level"];
+    };
+    EXPECT_EQ(level({}), 0);  // voxels of about a pixel: the volume itself
+    EXPECT_FALSE(fs::exists(wa / "cache" / "level-1"));
+    EXPECT_EQ(level({"--memory", "1"}), 1);
+    EXPECT_TRUE(fs::is_regular_file(wa / "cache" / "level-1" / "samples-float32.bin"));
+    EXPECT_TRUE(fs::is_regular_file(wa / "cache" / "level-1" / "quantized-16.bin"));
+    expectUsage(run({"render", wa.string(), "-o", (dir / "f.png").string(), "--memory", "0"}),
+                "--memory");
+}
+
 TEST_F(RenderCommand, BadCommandLinesExit2) {
     const std::string out = (dir_ / "x.png").string();
     expectUsage(run({"render", workArea()}), "--output");

@@ -75,6 +75,14 @@ class MainWindow : public QMainWindow {
     /// What the status bar's Cancel does: the preparation stops, the volume stays off.
     void cancelVolumePreparation();
 
+    /// A seismic work area shown without a current slice copy (volume/SliceCopy.h) has one
+    /// built on a worker thread, with progress and Cancel in the status bar; its time slices and
+    /// crosslines read it once it is there. Until then, and where the cache cannot take it (said
+    /// in the status bar), they are read from the volume. Leaving the work area cancels it.
+    bool buildingSliceCopy() const;
+    /// What its Cancel does: nothing is left on disk, the slices stay read from the volume.
+    void cancelSliceCopy();
+
     /// The 3-D view or the 2-D slice as PNG at `size`; throws std::runtime_error naming the file.
     void export3d(const QString& path, const QSize& size);
     void export2d(const QString& path, const QSize& size);
@@ -145,6 +153,9 @@ class MainWindow : public QMainWindow {
     void askExport(bool threeD);
     void abandonVolumePreparation();
     void onVolumePrepared();
+    void startSliceCopy();
+    void abandonSliceCopy();
+    void onSliceCopyBuilt();
     /// The Edit menu, the View menu's vertical exaggeration, undo.
     void setupSession();
     /// Saves the open work area's session; a failure is said in the status bar.

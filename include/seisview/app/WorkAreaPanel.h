@@ -45,6 +45,8 @@ class WorkAreaPanel : public QWidget {
     void createRequested();
     void recentChanged(const QStringList& paths);
     void folderChanged(const QString& folder);
+    /// Just before its files go: what writes into it (a cache being built) stops first.
+    void aboutToDelete(const QString& workArea);
     void deleted(const QString& workArea);
 
   private:

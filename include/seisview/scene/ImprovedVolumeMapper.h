@@ -13,9 +13,11 @@
 
 #include <vtkVolumeMapper.h>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "seisview/render/Image.h"
 #include "seisview/render/QuantizedVolume.h"
@@ -58,6 +60,10 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     /// Worker threads of the ray caster; 0: one per core. Takes effect for new input.
     vtkSetMacro(NumberOfThreads, int);
     vtkGetMacro(NumberOfThreads, int);
+    /// Bytes the ray caster's quantised copies may take (RayCaster::setMemoryBudget); 0, the
+    /// default: the ray caster's own (a quarter of the machine's memory).
+    void SetMemoryBudget(std::uint64_t bytes);
+    std::uint64_t GetMemoryBudget() const { return MemoryBudget; }
 
     /// The work this mapper's first frame of `prop` would do before casting a ray (the ray
     /// caster's quantised copy and min-max grid: seconds for a big survey), as a function for
@@ -79,6 +85,13 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     /// drew. The same text goes to ErrorEvent observers; nothing is printed.
     const std::string& GetLastError() const { return lastError_; }
 
+    /// For tests: each frame's seconds (GetLastRenderSeconds, what the interactive frames plan
+    /// with and learn from) are what `seconds` returns after the frame instead of the clock's,
+    /// so that a test can say how long frames take. Empty (the default): the clock.
+    void SetFrameSecondsForTesting(std::function<double()> seconds) {
+        frameSecondsForTesting_ = std::move(seconds);
+    }
+
   protected:
     ImprovedVolumeMapper();
     ~ImprovedVolumeMapper() override;
@@ -90,6 +103,7 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     double InteractiveTimeThreshold = 1.0;
     vtkTypeBool IntermixIntersectingGeometry = 1;
     int NumberOfThreads = 0;
+    std::uint64_t MemoryBudget = 0;
 
   private:
     /// The input as a volume (no copy where it can); a new one drops the caster.
@@ -112,6 +126,7 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     render::Image lastImage_;
     render::DepthImage lastDepth_;
     std::string lastError_;
+    std::function<double()> frameSecondsForTesting_;
 };
 
 }  // namespace seisview::scene

@@ -119,6 +119,9 @@ class Scene {
         double verticalScale = 1.0;
         bool threeSlices = true;  // an InLine, a CrossLine and a TimeSlice through the middle
         unsigned threads = 0;     // of the improved ray caster; 0: one per core
+        /// Bytes the improved ray caster's quantised copies may take; 0: its default (a quarter
+        /// of the machine's memory). A survey whose copy does not fit renders from its levels.
+        std::uint64_t memoryBudget = 0;
     };
 
     explicit Scene(volume::OpenWorkArea workArea);
@@ -129,6 +132,11 @@ class Scene {
 
     vtkRenderer* renderer() const;
     const volume::OpenWorkArea& workArea() const;
+    /// From now on the volume's crossline and time slices (the sections, Export) are read from
+    /// `copy` (volume::SliceCopy, made by the window in the background once a work area opens):
+    /// the same samples, bit for bit, so nothing is drawn again. It must be of the volume's
+    /// dims; ignored for a kriged work area, which has none.
+    void useSliceCopy(std::shared_ptr<const volume::SliceCopy> copy);
     const SurveyFrame& frame() const;
     /// The samples as image data over the map (no copy): axes (sample, crossline, inline), origin
     /// 0, spacing frame().dataSpacing(). The props place it with frame().dataToWorld().
