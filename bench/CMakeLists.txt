@@ -55,3 +55,8 @@ endif()
 add_executable(slice_bench slice_bench.cpp)
 target_link_libraries(slice_bench PRIVATE seisview::volume seisview::render seisview::workarea
                                           seisview::segy seisview_options)
+
+# A survey of 1.5 times the machine's memory, made on the fly, rendered from its levels of detail
+# under the ray caster's memory budget, and deleted.
+add_executable(large_survey_bench large_survey_bench.cpp)
+target_link_libraries(large_survey_bench PRIVATE seisview::render seisview_options)

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "ColdFiles.h"
 #include "seisview/render/RayCaster.h"
 #include "seisview/segy/HeaderFields.h"
 #include "seisview/segy/Writer.h"
@@ -45,21 +46,8 @@ double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::uint64_t blockInput() {
-    rusage usage{};
-    ::getrusage(RUSAGE_SELF, &usage);
-    return static_cast<std::uint64_t>(usage.ru_inblock) * 512;
-}
-
-void drop(const std::string& file) {
-    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        return;
-    }
-    ::fsync(fd);
-    ::posix_fadvise(fd, 0, 0, POSIX_FADV_DONTNEED);
-    ::close(fd);
-}
+using seisview::bench::blockInput;
+using seisview::bench::dropFromPageCache;
 
 // A survey of IEEE floats, a smooth field plus noise, inline-sorted.
 void writeSurvey(const std::string& path, std::int64_t ni, std::int64_t nx, std::int64_t ns) {
@@ -180,7 +168,7 @@ int main(int argc, char** argv) {
         const auto mapped = [&] { return Volume::mapFile(volumeFile, offset, dims); };
 
         // seis prepare's steps, the volume cold.
-        drop(volumeFile);
+        dropFromPageCache(volumeFile);
         start = Clock::now();
         {
             seisview::render::RayCaster caster(mapped().withDerivedCache(cache),
@@ -190,7 +178,7 @@ int main(int argc, char** argv) {
             caster.finishCacheWrites();
         }
         std::printf("quantised copy and min-max grid (cold volume): %.1f s\n", secondsSince(start));
-        drop(volumeFile);
+        dropFromPageCache(volumeFile);
         start = Clock::now();
         seisview::volume::prepareSliceCopy(mapped().withDerivedCache(cache));
         std::printf("slice copy built (cold volume): %.1f s, %.2f GiB\n", secondsSince(start),
@@ -199,7 +187,7 @@ int main(int argc, char** argv) {
         const auto verified = seisview::volume::prepareSliceCopy(mapped().withDerivedCache(cache));
         std::printf("slice copy checked whole (seis prepare again, warm): %.1f s%s\n",
                     secondsSince(start), verified.built ? " (rebuilt!)" : "");
-        drop(copyFile);
+        dropFromPageCache(copyFile);
         start = Clock::now();
         seisview::volume::prepareSliceCopy(mapped().withDerivedCache(cache));
         std::printf("slice copy checked whole (cold): %.1f s\n", secondsSince(start));
@@ -208,8 +196,8 @@ int main(int argc, char** argv) {
                     "slice bytes", "bytes read", "ratio", "ms");
         for (const bool fromCopy : {false, true}) {
             for (const char axis : {'i', 'x', 't'}) {
-                drop(volumeFile);
-                drop(copyFile);
+                dropFromPageCache(volumeFile);
+                dropFromPageCache(copyFile);
                 Volume volume = mapped();
                 if (fromCopy) {
                     volume = seisview::volume::withCurrentSliceCopy(volume.withDerivedCache(cache));
