@@ -383,10 +383,27 @@ Level sampledLevel(const volume::Volume& volume, const Placement& placement, Thr
     const std::vector<Tap> ti = taps(dims.inlines, coarse.inlines);
     std::vector<float> out(coarse.count());
     LevelProgress report(progress, coarse.inlines);
+    // The fine inlines a coarse inline reads (one, where its weight above is zero), asked for
+    // whole before they are read: a mapped volume otherwise faults its pages in one at a time
+    // (it maps for random slices, without readahead), about 80 MB/s from this machine's disk
+    // against 2 GB/s read ahead. Those of the next coarse inline too, so that the disk reads
+    // while this one is worked out.
+    const auto readAhead = [&](std::int64_t k) {
+        if (!volume.isMapped() || k >= coarse.inlines) {
+            return;
+        }
+        const Tap& a = ti[static_cast<std::size_t>(k)];
+        (void)volume.inlineSlice(a.below);
+        if (a.above > 0.0) {
+            (void)volume.inlineSlice(a.below + 1);
+        }
+    };
     pool.run(coarse.inlines, [&](std::int64_t k, unsigned) {
         if (report.cancelled()) {
             return;
         }
+        readAhead(k);
+        readAhead(k + 1);
         const Tap& a = ti[static_cast<std::size_t>(k)];
         float* dest = out.data() + static_cast<std::size_t>(k) *
                                        static_cast<std::size_t>(coarse.crosslines * coarse.samples);
