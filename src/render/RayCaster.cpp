@@ -811,7 +811,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
         return coarse;
     }
     // Fewer rays than pixels: fill in bilinearly between the rays.
-    return detail::upsample(coarse, width, height, isd);
+    return detail::upsample(coarse, width, height, isd, &pool_);
 }
 
 }  // namespace seisview::render

@@ -7,6 +7,10 @@
 
 #include "seisview/render/Image.h"
 
+namespace seisview::render {
+class ThreadPool;
+}
+
 namespace seisview::render::detail {
 
 /// Rays across `pixels` at one every `spacing` pixels (spacing >= 1): at least one.
@@ -21,7 +25,9 @@ inline double rayPixel(int ray, double spacing) {
 }
 
 /// The width x height image filled bilinearly from `rays`, an image of one pixel a ray, the rays
-/// placed as rayPixel does (spacing >= 1); beyond the outermost rays, their colours.
-Image upsample(const Image& rays, int width, int height, double spacing);
+/// placed as rayPixel does (spacing >= 1); beyond the outermost rays, their colours. Rows on the
+/// pool's threads where one is given (the same values: each pixel is worked out alone).
+Image upsample(const Image& rays, int width, int height, double spacing,
+               ThreadPool* pool = nullptr);
 
 }  // namespace seisview::render::detail

@@ -39,6 +39,20 @@ vtkStandardNewMacro(ImprovedVolumeMapper);
 
 namespace {
 
+// std::lround(std::clamp(v, 0, 1) * 255) for the texture, without the library call per channel
+// (a tenth of an interactive frame): the float product is exact in double, and adding a half
+// and truncating rounds half away from zero as lround does for values >= 0 (checked for every
+// float in (0, 1)). NaN gives 0.
+inline unsigned char toByte(float v) {
+    if (!(v > 0.0f)) {
+        return 0;
+    }
+    if (v >= 1.0f) {
+        return 255;
+    }
+    return static_cast<unsigned char>(static_cast<int>(static_cast<double>(v * 255.0f) + 0.5));
+}
+
 // The cropping region flags that keep every region but the central one: the sub-volume kept
 // outside (0x7ffdfff). VTK names VTK_CROP_SUBVOLUME but not its inverse.
 constexpr int kCropInvertedSubVolume = 0x7ffffff & ~VTK_CROP_SUBVOLUME;
@@ -373,24 +387,17 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         // With every pixel doubled in both directions and S = 2W (2H) units, pixel x reads
         // between texels 2x and 2x + 1, which hold the same value: the image comes out exact.
         const std::size_t doubledWidth = 2 * static_cast<std::size_t>(width);
-        in.pixels.resize(doubledWidth * 2 * static_cast<std::size_t>(height) * 4);
+        const std::size_t rowBytes = doubledWidth * 4;
+        in.pixels.resize(rowBytes * 2 * static_cast<std::size_t>(height));
         for (int y = 0; y < height; ++y) {
-            for (int x = 0; x < width; ++x) {
-                const float* p = lastImage_.pixel(x, y);
-                unsigned char rgba[4];
+            unsigned char* row = in.pixels.data() + static_cast<std::size_t>(2 * y) * rowBytes;
+            const float* p = lastImage_.pixel(0, y);
+            for (std::size_t x = 0; x < static_cast<std::size_t>(width); ++x, p += 4) {
                 for (int c = 0; c < 4; ++c) {
-                    rgba[c] = static_cast<unsigned char>(
-                        std::lround(std::clamp(p[c], 0.0f, 1.0f) * 255.0f));
-                }
-                for (int dy = 0; dy < 2; ++dy) {
-                    unsigned char* row =
-                        in.pixels.data() + (static_cast<std::size_t>(2 * y + dy) * doubledWidth +
-                                            2 * static_cast<std::size_t>(x)) *
-                                               4;
-                    std::memcpy(row, rgba, 4);
-                    std::memcpy(row + 4, rgba, 4);
+                    row[8 * x + c] = row[8 * x + 4 + c] = toByte(p[c]);
                 }
             }
+            std::memcpy(row + rowBytes, row, rowBytes);
         }
         int size[2] = {2 * width, 2 * height};
         int imageOrigin[2] = {0, 0};

@@ -2,6 +2,7 @@
 // every ray with its tent weight at the pixel's place among the rays.
 
 #include "Upsample.h"
+#include "seisview/render/ThreadPool.h"
 
 #include <gtest/gtest.h>
 
@@ -63,6 +64,17 @@ TEST(Upsample, AgreesWithABruteForceFill) {
                 ASSERT_NEAR(image.rgba[i], expected.rgba[i], 1e-5f) << "at " << i;
             }
         }
+    }
+}
+
+// Rows on a pool's threads: the same floats as on one thread.
+TEST(Upsample, ThePoolsRowsAreTheSameBits) {
+    std::mt19937 random(7);
+    ThreadPool pool(3);
+    for (const double spacing : {2.0, 3.7}) {
+        const Image rays = randomRays(rayCount(203, spacing), rayCount(97, spacing), random);
+        EXPECT_EQ(upsample(rays, 203, 97, spacing, &pool).rgba,
+                  upsample(rays, 203, 97, spacing).rgba);
     }
 }
 
