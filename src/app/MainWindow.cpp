@@ -47,6 +47,7 @@
 #include "seisview/app/WellsPanel.h"
 #include "seisview/app/WorkAreaPanel.h"
 #include "seisview/app/WorkAreaText.h"
+#include "seisview/render/RayCaster.h"
 #include "seisview/volume/SliceCopy.h"
 #include "seisview/volume/WorkAreaHistogram.h"
 #include "seisview/workarea/WorkArea.h"
@@ -92,6 +93,9 @@ bool insideSurvey(const scene::SurveyFrame& frame, const scene::WellDisplay& wel
 // the user set the exaggeration (`verticalScale` > 0).
 scene::Scene::Options sceneOptions(const workarea::Manifest& m, double verticalScale) {
     scene::Scene::Options options;
+    options.memoryBudget =
+        static_cast<std::uint64_t>(std::max(0, QSettings().value("renderer/memoryMiB").toInt()))
+        << 20;
     const double automatic = scene::SurveyFrame::automaticVerticalScale(m);
     // Kept within a thousand times either way of the automatic scale: far beyond, the volume is a
     // sheet or a needle and rays would take millions of steps.
@@ -323,6 +327,21 @@ void MainWindow::setupViews() {
         action->setData(static_cast<int>(kind));  // a restored session checks its renderer's
         connect(action, &QAction::triggered, this, [this, kind = kind] { setRenderer(kind); });
     }
+
+    connect(ui.actionRendererMemory, &QAction::triggered, this, [this] {
+        const auto defaultMiB = static_cast<int>(render::RayCaster::defaultMemoryBudget() >> 20);
+        bool ok = false;
+        const int chosen = QInputDialog::getInt(
+            this, tr("Memory for the volume rendering"),
+            tr("MiB seisview's ray caster may take for its copies of the volume (%1 MiB, a "
+               "quarter of this machine's memory, by default); a survey whose copy does not "
+               "fit is drawn from its levels of detail:")
+                .arg(defaultMiB),
+            rendererMemory() > 0 ? rendererMemory() : defaultMiB, 1, 4 * defaultMiB, 64, &ok);
+        if (ok) {
+            setRendererMemory(chosen == defaultMiB ? 0 : chosen);
+        }
+    });
 
     const auto render3d = [this] { d_->view3d->renderNow(); };
     connect(ui.actionResetCamera, &QAction::triggered, this, [this, render3d] {
@@ -790,6 +809,24 @@ void MainWindow::setRenderer(scene::RendererKind kind) {
     } else {
         d_->view3d->renderNow();
     }
+}
+
+void MainWindow::setRendererMemory(int mebibytes) {
+    QSettings().setValue("renderer/memoryMiB", std::max(0, mebibytes));
+    if (d_->scene == nullptr) {
+        return;
+    }
+    abandonVolumePreparation();  // made for the budget before
+    d_->scene->setMemoryBudget(static_cast<std::uint64_t>(std::max(0, mebibytes)) << 20);
+    if (d_->ui.actionShowVolume->isChecked()) {
+        showVolume(true);  // the level the budget asks for, prepared first where it is big
+    } else {
+        d_->view3d->renderNow();
+    }
+}
+
+int MainWindow::rendererMemory() const {
+    return std::max(0, QSettings().value("renderer/memoryMiB").toInt());
 }
 
 void MainWindow::showArray(const QString& name) {

@@ -182,6 +182,8 @@ void ImprovedVolumeMapper::SetMemoryBudget(std::uint64_t bytes) {
     if (internals_->caster != nullptr) {
         internals_->caster->setMemoryBudget(bytes > 0 ? bytes
                                                       : render::RayCaster::defaultMemoryBudget());
+        // Another level may be needed now: made by a preparation again, not inside a frame.
+        *internals_->casterPrepared = false;
     }
     Modified();
 }

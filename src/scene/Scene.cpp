@@ -685,6 +685,15 @@ vtkRenderer* Scene::renderer() const {
 const volume::OpenWorkArea& Scene::workArea() const {
     return impl_->workArea;
 }
+void Scene::setMemoryBudget(std::uint64_t bytes) {
+    impl_->options.memoryBudget = bytes;
+    if (impl_->improved != nullptr) {
+        impl_->improved->SetMemoryBudget(bytes);
+    }
+}
+std::uint64_t Scene::memoryBudget() const {
+    return impl_->options.memoryBudget;
+}
 void Scene::useSliceCopy(std::shared_ptr<const volume::SliceCopy> copy) {
     if (!impl_->kriged && copy != nullptr) {
         impl_->workArea.volume = impl_->workArea.volume.withSliceCopy(std::move(copy));

@@ -245,6 +245,7 @@ class AppTest : public QObject {
     void sliceCopyIsBuiltInTheBackground();
     void sliceCopyThatCannotBeWrittenLeavesTheSlicesAsTheyWere();
     void sliceCopyStopsWhenCancelledOrLeft();
+    void rendererMemoryMakesABigSurveyDrawFromItsLevels();
 
   private:
     /// A window with the tiny work area (or `path`) open; null when it did not open.
@@ -3189,6 +3190,50 @@ void AppTest::sliceCopyStopsWhenCancelledOrLeft() {
     // Whether the first stopped or was done by then, no part of a copy was left: a copy there
     // is whole and current.
     QVERIFY(!anySliceCopyIn(cache) || onlyWholeSliceCopyIn(big));
+}
+
+void AppTest::rendererMemoryMakesABigSurveyDrawFromItsLevels() {
+    // 200 x 100 x 100 samples: a 16-bit copy of 3.8 MiB, level 1's (and the coarser ones') 0.5.
+    segy::SyntheticSpec spec;
+    spec.inlines = 100;
+    spec.crosslines = 100;
+    spec.samples = 200;
+    spec.format = segy::SampleFormat::Int16;
+    const QString source = dir_.filePath("memory-volume.sgy");
+    const QString area = dir_.filePath("memory-areas/memory");
+    QVERIFY(QDir().mkpath(dir_.filePath("memory-areas")));
+    segy::writeSyntheticSurvey(source.toStdString(), spec);
+    workarea::convertToWorkArea(source.toStdString(), area.toStdString());
+    QFile::remove(source);
+
+    const auto opened = openWindow(area);
+    QVERIFY(opened != nullptr);
+    app::MainWindow& window = *opened;
+    QCOMPARE(window.rendererMemory(), 0);
+    scene::Scene* scene = window.scene();
+    QVERIFY(scene != nullptr && scene->volumeVisible());
+    const auto lastLevel = [&] {
+        const auto* mapper =
+            scene::ImprovedVolumeMapper::SafeDownCast(window.scene()->volumeProp()->GetMapper());
+        return mapper != nullptr ? mapper->GetLastReport().level : -1;
+    };
+    QTRY_COMPARE_WITH_TIMEOUT(lastLevel(), 0, kWait);  // voxels of pixels: the volume itself
+
+    window.setRendererMemory(1);
+    QCOMPARE(window.rendererMemory(), 1);
+    QCOMPARE(QSettings().value("renderer/memoryMiB").toInt(), 1);
+    QCOMPARE(scene->memoryBudget(), std::uint64_t{1} << 20);
+    QTRY_COMPARE_WITH_TIMEOUT(lastLevel(), 1, kWait);
+    QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
+
+    // A work area opened later takes it too; 0 goes back to the default.
+    window.openWorkArea(area);
+    QTRY_VERIFY_WITH_TIMEOUT(window.scene() != nullptr && window.scene() != scene, kWait);
+    QCOMPARE(window.scene()->memoryBudget(), std::uint64_t{1} << 20);
+    window.setRendererMemory(0);
+    QCOMPARE(window.scene()->memoryBudget(), std::uint64_t{0});
+    QTRY_COMPARE_WITH_TIMEOUT(lastLevel(), 0, kWait);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.buildingSliceCopy(), kWait);
 }
 
 int main(int argc, char** argv) {

@@ -52,7 +52,8 @@ set(app_test_functions
   volumeCutShortWhileOpenClosesIt
   sliceCopyIsBuiltInTheBackground
   sliceCopyThatCannotBeWrittenLeavesTheSlicesAsTheyWere
-  sliceCopyStopsWhenCancelledOrLeft)
+  sliceCopyStopsWhenCancelledOrLeft
+  rendererMemoryMakesABigSurveyDrawFromItsLevels)
 # Under the sanitizers, LeakSanitizer finds 1.1 KB that libdbus (Qt's platform theme) and Mesa's
 # DRI driver never free; the driver is unloaded before LeakSanitizer reports, so no suppression
 # can name it. ASan and UBSan stay on; leak checking is off for these tests alone (seisview's own

@@ -61,6 +61,11 @@ class MainWindow : public QMainWindow {
     void showSliceIn2d(scene::SliceId id);
     std::optional<scene::SliceId> sliceIn2d() const;
     void setRenderer(scene::RendererKind kind);
+    /// MiB the improved renderer's copies of the volume may take (Renderer > Memory for the
+    /// volume rendering; kept in the settings); 0, the default: a quarter of the machine's
+    /// memory. A survey whose copy does not fit is drawn from its levels of detail.
+    void setRendererMemory(int mebibytes);
+    int rendererMemory() const;
     /// Shows another array of a kriged work area (Scene::arrayNames): volume, slices, 2-D view,
     /// the transfer function editor's range and histogram follow. Errors go to a message box.
     void showArray(const QString& name);

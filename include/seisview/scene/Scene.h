@@ -245,6 +245,11 @@ class Scene {
     bool volumeVisible() const;
     void setRendererKind(RendererKind kind);
     RendererKind rendererKind() const;
+    /// Bytes the improved renderer's quantised copies may take (Options::memoryBudget; 0: its
+    /// default, a quarter of the machine's memory). A smaller one than the volume's copy needs
+    /// makes the next frames, and volumePreparation, take a coarser level of detail.
+    void setMemoryBudget(std::uint64_t bytes);
+    std::uint64_t memoryBudget() const;
     vtkVolume* volumeProp() const;
     /// What the improved renderer's first frame of the volume would build before casting a ray
     /// (the quantised copy and the min-max grid: seconds for a big survey), as a function to run
