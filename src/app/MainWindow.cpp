@@ -19,6 +19,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QThreadPool>
 #include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
@@ -182,6 +183,9 @@ struct MainWindow::Private {
     QToolButton* prepareCancelButton = nullptr;
     // The work area's slice copy, built on a worker thread the same way.
     QFutureWatcher<SliceCopyOutcome> sliceCopyWatcher;
+    // A thread of its own: Qt's global pool has one thread a core, and a copy of minutes there
+    // beside the volume's preparation would hold back the opening of the next work area.
+    QThreadPool sliceCopyPool;
     std::atomic<bool> sliceCopyCancel{false};
     bool sliceCopyBusy = false;  // from its start until its outcome is taken or abandoned
     QProgressBar* sliceCopyBar = nullptr;
@@ -227,7 +231,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), d_(std::make_uniq
     connect(ui.workAreaPanel, &WorkAreaPanel::aboutToDelete, this, [this](const QString& path) {
         if (d_->area != nullptr &&
             QFileInfo(QString::fromStdString(d_->area->path)) == QFileInfo(path)) {
-            abandonSliceCopy();  // no copy half written into a folder being removed
+            // Nothing written into a folder being removed: no slice copy, no quantised copy or
+            // level of the volume's preparation.
+            abandonSliceCopy();
+            abandonVolumePreparation();
         }
     });
     connect(ui.workAreaPanel, &WorkAreaPanel::deleted, this, [this](const QString& path) {
@@ -975,33 +982,34 @@ void MainWindow::startSliceCopy() {
     d_->sliceCopyCancelButton->show();
     QProgressBar* bar = d_->sliceCopyBar;
     std::atomic<bool>* cancel = &d_->sliceCopyCancel;  // outlives the job: abandoning waits
-    d_->sliceCopyWatcher.setFuture(QtConcurrent::run([volume = d_->area->volume, bar, cancel] {
-        SliceCopyOutcome outcome;
-        // Abandoned before it started (waitForFinished may run it here, on the GUI thread).
-        if (cancel->load()) {
-            outcome.cancelled = true;
-            return outcome;
-        }
-        int shown = 0;
-        const volume::SliceCopyProgress progress = [bar, cancel, &shown](double fraction) {
-            const int percent = static_cast<int>(fraction * 100.0);
-            if (percent != shown) {  // a hundred updates at most, not one per read
-                shown = percent;
-                QMetaObject::invokeMethod(
-                    bar, [bar, percent] { bar->setValue(percent); }, Qt::QueuedConnection);
+    d_->sliceCopyWatcher.setFuture(
+        QtConcurrent::run(&d_->sliceCopyPool, [volume = d_->area->volume, bar, cancel] {
+            SliceCopyOutcome outcome;
+            // Abandoned before it started (waitForFinished may run it here, on the GUI thread).
+            if (cancel->load()) {
+                outcome.cancelled = true;
+                return outcome;
             }
-            return !cancel->load();
-        };
-        try {
-            (void)volume::prepareSliceCopy(volume, progress);
-            outcome.volume = volume::withCurrentSliceCopy(volume);  // its header read here
-        } catch (const volume::SliceCopyCancelled&) {
-            outcome.cancelled = true;
-        } catch (const std::exception& e) {
-            outcome.error = messageOf(e);
-        }
-        return outcome;
-    }));
+            int shown = 0;
+            const volume::SliceCopyProgress progress = [bar, cancel, &shown](double fraction) {
+                const int percent = static_cast<int>(fraction * 100.0);
+                if (percent != shown) {  // a hundred updates at most, not one per read
+                    shown = percent;
+                    QMetaObject::invokeMethod(
+                        bar, [bar, percent] { bar->setValue(percent); }, Qt::QueuedConnection);
+                }
+                return !cancel->load();
+            };
+            try {
+                (void)volume::prepareSliceCopy(volume, progress);
+                outcome.volume = volume::withCurrentSliceCopy(volume);  // its header read here
+            } catch (const volume::SliceCopyCancelled&) {
+                outcome.cancelled = true;
+            } catch (const std::exception& e) {
+                outcome.error = messageOf(e);
+            }
+            return outcome;
+        }));
 }
 
 bool MainWindow::buildingSliceCopy() const {

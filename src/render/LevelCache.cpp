@@ -38,7 +38,10 @@ std::string levelHeader(const volume::Dims& dims, const std::string& key) {
 
 volume::DerivedCache levelCache(const volume::DerivedCache& fine, int level) {
     const std::string name = "level-" + std::to_string(level);
-    return {(std::filesystem::path(fine.folder) / name).string(), fine.key + " " + name};
+    // The format in the key too: a level made another way is stale, and so are the copies and
+    // grids made from it.
+    return {(std::filesystem::path(fine.folder) / name).string(),
+            fine.key + " " + name + " " + std::string(kLevelMagic, sizeof(kLevelMagic))};
 }
 
 std::string levelSamplesFile(const volume::DerivedCache& fine, int level) {
@@ -92,11 +95,13 @@ std::optional<volume::Volume> readLevelSamples(const std::string& file, const st
 }
 
 volume::Volume writeLevelSamples(const std::string& file, const std::string& key,
-                                 const volume::Volume& level) {
+                                 const volume::Volume& level, const QuantizeProgress& progress) {
     const std::string header = levelHeader(level.dims(), key);
-    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+    // The cache folder (the level folder's parent) only where the work area is still there;
+    // writeFileAtomically makes the level's folder.
     std::error_code error;
-    std::filesystem::create_directories(folder, error);  // a failure shows in the write below
+    std::filesystem::create_directory(std::filesystem::path(file).parent_path().parent_path(),
+                                      error);  // a failure shows in the write below
     const char* bytes = reinterpret_cast<const char*>(level.data());
     const std::uint64_t sampleBytes = level.dims().count() * sizeof(float);
     writeFileAtomically(file, "a level of detail's samples", [&](std::ostream& out) {
@@ -108,6 +113,10 @@ volume::Volume writeLevelSamples(const std::string& file, const std::string& key
             sum.add(bytes + done, chunk);
             out.write(bytes + done, static_cast<std::streamsize>(chunk));
             done += chunk;
+            if (progress &&
+                !progress(static_cast<double>(done) / static_cast<double>(sampleBytes))) {
+                throw QuantizationCancelled();  // the temporary file is removed
+            }
         }
         writeValue(out, sum.value());
     });

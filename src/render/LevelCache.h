@@ -25,10 +25,13 @@ std::string levelSamplesFile(const volume::DerivedCache& fine, int level);
 std::optional<volume::Volume> readLevelSamples(const std::string& file, const std::string& key,
                                                const volume::Dims& dims,
                                                const QuantizeProgress& progress = {});
-/// Writes `level`'s samples and `key` to `file` (its folders made where missing) through a
-/// temporary file renamed into place, and returns them mapped from it. Throws
+/// Writes `level`'s samples and `key` to `file` through a temporary file renamed into place, and
+/// returns them mapped from it. The level's folder is made where missing, and the cache folder
+/// above it, but nothing above that: a work area deleted meanwhile is not brought back. Progress
+/// (the fraction written) may cancel (QuantizationCancelled, nothing left). Throws
 /// std::runtime_error naming the file.
 volume::Volume writeLevelSamples(const std::string& file, const std::string& key,
-                                 const volume::Volume& level);
+                                 const volume::Volume& level,
+                                 const QuantizeProgress& progress = {});
 
 }  // namespace seisview::render::detail

@@ -276,14 +276,25 @@ RayCaster& RayCaster::levelCaster(int level, const QuantizeProgress& progress) {
             const volume::DerivedCache own = detail::levelCache(*cache, made);
             samples = detail::readLevelSamples(levelCacheFile(made), own.key, dims, progress);
             if (!samples) {
+                // Making it is most of the work, writing it the rest (a disk writes slower
+                // than the samples are made).
+                const auto part = [&progress](double start, double share) -> QuantizeProgress {
+                    if (!progress) {
+                        return {};
+                    }
+                    return
+                        [&progress, start, share](double f) { return progress(start + share * f); };
+                };
                 // A pool of its own: a frame may be running on pool_ from another thread.
                 ThreadPool pool(threads_);
                 detail::Level coarser =
-                    detail::sampledLevel(finer.volume_, finer.placement_, pool, progress);
+                    detail::sampledLevel(finer.volume_, finer.placement_, pool, part(0.0, 0.7));
                 try {
                     // Mapped from the file once written: the page cache holds it, not us.
-                    samples =
-                        detail::writeLevelSamples(levelCacheFile(made), own.key, coarser.volume);
+                    samples = detail::writeLevelSamples(levelCacheFile(made), own.key,
+                                                        coarser.volume, part(0.7, 0.3));
+                } catch (const QuantizationCancelled&) {
+                    throw;  // a cancel is not a cache problem
                 } catch (const std::exception& e) {
                     // The cache only saves time: a work area that cannot take it still renders.
                     const std::lock_guard<std::mutex> problem(problemMutex_);

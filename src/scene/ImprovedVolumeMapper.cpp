@@ -178,12 +178,23 @@ void ImprovedVolumeMapper::SetMemoryBudget(std::uint64_t bytes) {
     if (bytes == MemoryBudget) {
         return;
     }
+    const auto effective = [](std::uint64_t b) {
+        return b > 0 ? b : render::RayCaster::defaultMemoryBudget();
+    };
+    const std::uint64_t before = effective(MemoryBudget);
     MemoryBudget = bytes;
-    if (internals_->caster != nullptr) {
-        internals_->caster->setMemoryBudget(bytes > 0 ? bytes
-                                                      : render::RayCaster::defaultMemoryBudget());
-        // Another level may be needed now: made by a preparation again, not inside a frame.
-        *internals_->casterPrepared = false;
+    Internals& in = *internals_;
+    if (in.caster != nullptr) {
+        if (effective(bytes) < before) {
+            // The copies made for the larger budget would stay: a new caster holds only what
+            // the smaller one allows (its levels come back from the work area's cache). A
+            // preparation still running keeps the old one alive until it ends.
+            in.caster.reset();
+        } else {
+            in.caster->setMemoryBudget(effective(bytes));
+            // A finer level may be taken now: prepared again as a first frame's work is.
+            *in.casterPrepared = false;
+        }
     }
     Modified();
 }

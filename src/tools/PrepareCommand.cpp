@@ -126,7 +126,6 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
             prepared.caches.push_back({"min_max_grid", "min-max grid (8^3 blocks)", gridFile,
                                        gridBuilt, reasonBuilt(gridBuilt, gridBefore.exists),
                                        gridSeconds});
-
         } else {
             const std::string over = "larger than the memory budget (" +
                                      std::to_string(caster.memoryBudget() >> 20) + " MiB)";

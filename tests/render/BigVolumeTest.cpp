@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "TestSupport.h"
@@ -86,11 +87,15 @@ TEST(RayCaster, VolumesPastTwoToTheThirtyOneSamples) {
     RenderOptions options;
     options.quantization = Quantization::Bits8;
     RayCaster bigCaster(big, {});
+    // The volume itself, whatever this machine's memory (a small one's default budget would
+    // take level 1, under 2^31 samples).
+    bigCaster.setMemoryBudget(std::numeric_limits<std::uint64_t>::max());
     RayCaster smallCaster(small, {smallOrigin, {1.0, 1.0, 1.0}});
     RenderReport report;
     const Image image = bigCaster.render(camera, transfer, 40, 40, options, nullptr, &report);
     const Image expected = smallCaster.render(camera, transfer, 40, 40, options);
     EXPECT_GT(report.blocksLeapt, 0u);
+    EXPECT_EQ(report.level, 0);
     // The box shows, where it should: the centre is covered, the corners are not.
     EXPECT_GT(image.pixel(20, 20)[3], 0.5f);
     EXPECT_EQ(image.pixel(1, 1)[3], 0.0f);

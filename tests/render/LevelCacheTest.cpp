@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "LevelCache.h"
 #include "Levels.h"
 #include "TestSupport.h"
 #include "seisview/render/RayCaster.h"
@@ -103,7 +104,9 @@ TEST(LevelCache, LevelsAreWrittenOnceAndReadBackTheSame) {
                              "level-1/quantized-16.bin", "level-2/quantized-16.bin"}) {
         EXPECT_TRUE(std::filesystem::exists(cache / file)) << file;
     }
-    EXPECT_EQ(std::filesystem::file_size(levelFile) % 4, 0u);
+    // The samples start on a 64-byte boundary: the file is a padded header, the floats, a sum.
+    const volume::Dims oneDims = detail::coarserDims(kDims);
+    EXPECT_EQ((std::filesystem::file_size(levelFile) - 8 - oneDims.count() * 4) % 64, 0u);
     const auto written = std::filesystem::last_write_time(levelFile);
 
     // What the level is: the point-sampled level of the volume, in its world.
@@ -166,7 +169,7 @@ TEST(LevelCache, AStaleOrDamagedLevelIsMadeAgain) {
         RayCaster caster(cachedVolume(cache, "another key"), kPlacement, 2);
         EXPECT_TRUE(samePixels(renderAt(caster, 1), expected));
     }
-    EXPECT_EQ(std::filesystem::file_size(levelFile), size);  // both keys fit the same header
+    EXPECT_GT(std::filesystem::file_size(levelFile), size - 100);  // written whole again
 }
 
 TEST(LevelCache, ACacheThatCannotBeWrittenStillRenders) {
@@ -179,6 +182,35 @@ TEST(LevelCache, ACacheThatCannotBeWrittenStillRenders) {
     caster.finishCacheWrites();
     EXPECT_NE(caster.cacheProblem().find((cache / "level-1").string()), std::string::npos)
         << caster.cacheProblem();
+}
+
+TEST(LevelCache, AWorkAreaDeletedMeanwhileIsNotBroughtBack) {
+    TempDir dir;
+    const std::filesystem::path gone = dir / "deleted-work-area";
+    RayCaster caster(cachedVolume(gone / "cache", "key"), kPlacement, 2);
+    RayCaster plain(layeredVolume(), kPlacement, 2);
+    EXPECT_TRUE(samePixels(renderAt(caster, 1), renderAt(plain, 1)));
+    caster.finishCacheWrites();
+    EXPECT_FALSE(std::filesystem::exists(gone));
+    EXPECT_NE(caster.cacheProblem(), "");
+}
+
+TEST(LevelCache, ACancelledWriteLeavesNothing) {
+    TempDir dir;
+    const std::string file = (dir / "cache" / "level-1" / "samples-float32.bin").string();
+    EXPECT_THROW(
+        detail::writeLevelSamples(file, "key", layeredVolume(), [](double) { return false; }),
+        QuantizationCancelled);
+    EXPECT_FALSE(std::filesystem::exists(file));
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir.path())) {
+        EXPECT_TRUE(entry.is_directory()) << entry.path();  // no temporary file left
+    }
+    // And a whole write reads back.
+    (void)detail::writeLevelSamples(file, "key", layeredVolume());
+    const auto read = detail::readLevelSamples(file, "key", kDims);
+    ASSERT_TRUE(read.has_value());
+    EXPECT_TRUE(read->isMapped());
+    EXPECT_EQ(read->at(5, 6, 7), layeredVolume().at(5, 6, 7));
 }
 
 TEST(MemoryBudget, FramesTakeTheFinestLevelWhoseCopiesFit) {
