@@ -48,7 +48,12 @@ double hatTentWeight(double i, double c, double h, double last) {
             points[count++] = p;
         }
     }
-    std::sort(points, points + count);
+    // At most four: by insertion (GCC 12 warns falsely of bounds in std::sort's inlined loops).
+    for (int k = 1; k < count; ++k) {
+        for (int j = k; j > 0 && points[j] < points[j - 1]; --j) {
+            std::swap(points[j], points[j - 1]);
+        }
+    }
     const auto f = [&](double x) {
         return std::max(0.0, 1.0 - std::abs(x - i)) * std::max(0.0, 1.0 - std::abs(x - c) / h);
     };
