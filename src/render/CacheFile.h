@@ -37,6 +37,28 @@ inline std::uint64_t checksumOf(const char* bytes, std::size_t size) {
     return sum.value();
 }
 
+/// A large cache file's contents: `header`, then the `size` bytes at `bytes` in chunks of 16 MiB
+/// (each added to the checksum as it goes out; `afterChunk`, where given, told the bytes done
+/// after each, may throw to cancel), then the checksum of all of it.
+inline void writeSummed(std::ostream& out, const std::string& header, const char* bytes,
+                        std::uint64_t size,
+                        const std::function<void(std::uint64_t)>& afterChunk = {}) {
+    constexpr std::uint64_t kChunkBytes = std::uint64_t{1} << 24;
+    Checksum sum;
+    sum.add(header);
+    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    for (std::uint64_t done = 0; out && done < size;) {
+        const std::uint64_t chunk = std::min(kChunkBytes, size - done);
+        sum.add(bytes + done, chunk);
+        out.write(bytes + done, static_cast<std::streamsize>(chunk));
+        done += chunk;
+        if (afterChunk) {
+            afterChunk(done);
+        }
+    }
+    writeValue(out, sum.value());
+}
+
 /// The caches' files are written whole or not at all, their folder made where missing.
 inline void writeFileAtomically(const std::string& file, const std::string& what,
                                 const std::function<void(std::ostream&)>& write) {

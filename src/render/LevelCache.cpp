@@ -105,20 +105,12 @@ volume::Volume writeLevelSamples(const std::string& file, const std::string& key
     const char* bytes = reinterpret_cast<const char*>(level.data());
     const std::uint64_t sampleBytes = level.dims().count() * sizeof(float);
     writeFileAtomically(file, "a level of detail's samples", [&](std::ostream& out) {
-        Checksum sum;
-        sum.add(header);
-        out.write(header.data(), static_cast<std::streamsize>(header.size()));
-        for (std::uint64_t done = 0; out && done < sampleBytes;) {
-            const std::uint64_t chunk = std::min(kChunkBytes, sampleBytes - done);
-            sum.add(bytes + done, chunk);
-            out.write(bytes + done, static_cast<std::streamsize>(chunk));
-            done += chunk;
+        writeSummed(out, header, bytes, sampleBytes, [&](std::uint64_t done) {
             if (progress &&
                 !progress(static_cast<double>(done) / static_cast<double>(sampleBytes))) {
                 throw QuantizationCancelled();  // the temporary file is removed
             }
-        }
-        writeValue(out, sum.value());
+        });
     });
     return volume::Volume::mapFile(file, header.size(), level.dims());
 }

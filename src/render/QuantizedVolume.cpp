@@ -330,16 +330,7 @@ void QuantizedVolume::writeCache(const std::string& file, const std::string& key
     const std::uint64_t codeBytes =
         (dims_.count() + detail::kCodePadding) * static_cast<std::uint64_t>(bits_ / 8);
     detail::writeFileAtomically(file, "the quantised copy's cache", [&](std::ostream& out) {
-        detail::Checksum sum;
-        sum.add(header);
-        out.write(header.data(), static_cast<std::streamsize>(header.size()));
-        for (std::uint64_t done = 0; out && done < codeBytes;) {
-            const std::uint64_t chunk = std::min(kCacheChunkBytes, codeBytes - done);
-            sum.add(codes + done, chunk);
-            out.write(codes + done, static_cast<std::streamsize>(chunk));
-            done += chunk;
-        }
-        detail::writeValue(out, sum.value());
+        detail::writeSummed(out, header, codes, codeBytes);
     });
 }
 

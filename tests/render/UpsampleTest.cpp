@@ -67,14 +67,39 @@ TEST(Upsample, AgreesWithABruteForceFill) {
     }
 }
 
-// Rows on a pool's threads: the same floats as on one thread.
-TEST(Upsample, ThePoolsRowsAreTheSameBits) {
+// The fill as it was written first, a pixel at a time: what the frames drew before the taps were
+// worked out once an axis and the rows shared out.
+Image pixelByPixel(const Image& rays, int width, int height, double spacing) {
+    Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        const double fy = std::clamp((y + 0.5) / spacing - 0.5, 0.0, rays.height - 1.0);
+        const int y0 = static_cast<int>(fy);
+        const int y1 = std::min(y0 + 1, rays.height - 1);
+        const float wy = static_cast<float>(fy - y0);
+        for (int x = 0; x < width; ++x) {
+            const double fx = std::clamp((x + 0.5) / spacing - 0.5, 0.0, rays.width - 1.0);
+            const int x0 = static_cast<int>(fx);
+            const int x1 = std::min(x0 + 1, rays.width - 1);
+            const float wx = static_cast<float>(fx - x0);
+            for (int c = 0; c < 4; ++c) {
+                const float top = rays.pixel(x0, y0)[c] * (1 - wx) + rays.pixel(x1, y0)[c] * wx;
+                const float bottom = rays.pixel(x0, y1)[c] * (1 - wx) + rays.pixel(x1, y1)[c] * wx;
+                image.pixel(x, y)[c] = top * (1 - wy) + bottom * wy;
+            }
+        }
+    }
+    return image;
+}
+
+// On one thread and on a pool's: the same floats, bit for bit, as the pixel-by-pixel fill.
+TEST(Upsample, TheSameBitsOnAnyThreads) {
     std::mt19937 random(7);
     ThreadPool pool(3);
-    for (const double spacing : {2.0, 3.7}) {
+    for (const double spacing : {1.5, 2.0, 3.7}) {
         const Image rays = randomRays(rayCount(203, spacing), rayCount(97, spacing), random);
-        EXPECT_EQ(upsample(rays, 203, 97, spacing, &pool).rgba,
-                  upsample(rays, 203, 97, spacing).rgba);
+        const Image expected = pixelByPixel(rays, 203, 97, spacing);
+        EXPECT_EQ(upsample(rays, 203, 97, spacing).rgba, expected.rgba);
+        EXPECT_EQ(upsample(rays, 203, 97, spacing, &pool).rgba, expected.rgba);
     }
 }
 
