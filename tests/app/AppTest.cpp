@@ -255,6 +255,10 @@ class AppTest : public QObject {
     QString kimberlinaStore();
     /// A small kriged work area (indicator kriging of the formation tops of `wells`, sampled
     /// every 100 m, onto `counts` nodes over their extent), made with the C++ API.
+    /// A work area of `inlines` x `crosslines` x `samples` 16-bit synthetic samples, converted
+    /// into NAME-areas/NAME (not the window's folder of work areas: other tests list it).
+    QString syntheticWorkArea(const QString& name, std::int64_t inlines, std::int64_t crosslines,
+                              std::int64_t samples);
     QString krigedFromWells(const QStringList& wells, const QString& name,
                             const std::array<std::int64_t, 3>& counts);
 
@@ -1235,17 +1239,7 @@ void AppTest::settingsPersistBetweenRuns() {
 void AppTest::bigVolumeIsPreparedOffTheGuiThread() {
     // 200 x 200 x 400 samples (64 MB): the first frame's quantised copy and min-max grid take a
     // good part of a second. Not in the window's folder of work areas (other tests list it).
-    segy::SyntheticSpec spec;
-    spec.inlines = 200;
-    spec.crosslines = 200;
-    spec.samples = 400;
-    spec.format = segy::SampleFormat::Int16;
-    const QString source = dir_.filePath("big-volume.sgy");
-    const QString big = dir_.filePath("big-areas/big");
-    QVERIFY(QDir().mkpath(dir_.filePath("big-areas")));
-    segy::writeSyntheticSurvey(source.toStdString(), spec);
-    workarea::convertToWorkArea(source.toStdString(), big.toStdString());
-    QFile::remove(source);
+    const QString big = syntheticWorkArea("big", 200, 200, 400);
     QVERIFY(std::uint64_t{200} * 200 * 400 >= app::MainWindow::kPrepareInBackgroundSamples);
 
     app::MainWindow window;
@@ -1542,6 +1536,22 @@ bool closeTo(const QColor& a, const QColor& b, int tolerance) {
 }
 
 }  // namespace
+
+QString AppTest::syntheticWorkArea(const QString& name, std::int64_t inlines,
+                                   std::int64_t crosslines, std::int64_t samples) {
+    segy::SyntheticSpec spec;
+    spec.inlines = inlines;
+    spec.crosslines = crosslines;
+    spec.samples = samples;
+    spec.format = segy::SampleFormat::Int16;
+    const QString source = dir_.filePath(name + "-volume.sgy");
+    const QString area = dir_.filePath(name + "-areas/" + name);
+    QDir().mkpath(dir_.filePath(name + "-areas"));
+    segy::writeSyntheticSurvey(source.toStdString(), spec);
+    workarea::convertToWorkArea(source.toStdString(), area.toStdString());
+    QFile::remove(source);
+    return area;
+}
 
 QString AppTest::kimberlinaStore() {
     if (!store_.isEmpty()) {
@@ -3194,17 +3204,7 @@ void AppTest::sliceCopyStopsWhenCancelledOrLeft() {
 
 void AppTest::rendererMemoryMakesABigSurveyDrawFromItsLevels() {
     // 200 x 100 x 100 samples: a 16-bit copy of 3.8 MiB, level 1's (and the coarser ones') 0.5.
-    segy::SyntheticSpec spec;
-    spec.inlines = 100;
-    spec.crosslines = 100;
-    spec.samples = 200;
-    spec.format = segy::SampleFormat::Int16;
-    const QString source = dir_.filePath("memory-volume.sgy");
-    const QString area = dir_.filePath("memory-areas/memory");
-    QVERIFY(QDir().mkpath(dir_.filePath("memory-areas")));
-    segy::writeSyntheticSurvey(source.toStdString(), spec);
-    workarea::convertToWorkArea(source.toStdString(), area.toStdString());
-    QFile::remove(source);
+    const QString area = syntheticWorkArea("memory", 100, 100, 200);
 
     const auto opened = openWindow(area);
     QVERIFY(opened != nullptr);
