@@ -26,9 +26,11 @@
 #include <QtConcurrent>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <thread>
 #include <utility>
 
 #include "seisview/app/AmplitudeHistogram.h"
@@ -187,6 +189,7 @@ struct MainWindow::Private {
     // beside the volume's preparation would hold back the opening of the next work area.
     QThreadPool sliceCopyPool;
     std::atomic<bool> sliceCopyCancel{false};
+    std::atomic<bool> sliceCopyHeld{false};  // holdSliceCopyForTesting
     bool sliceCopyBusy = false;  // from its start until its outcome is taken or abandoned
     QProgressBar* sliceCopyBar = nullptr;
     QToolButton* sliceCopyCancelButton = nullptr;
@@ -982,34 +985,38 @@ void MainWindow::startSliceCopy() {
     d_->sliceCopyCancelButton->show();
     QProgressBar* bar = d_->sliceCopyBar;
     std::atomic<bool>* cancel = &d_->sliceCopyCancel;  // outlives the job: abandoning waits
-    d_->sliceCopyWatcher.setFuture(
-        QtConcurrent::run(&d_->sliceCopyPool, [volume = d_->area->volume, bar, cancel] {
-            SliceCopyOutcome outcome;
-            // Abandoned before it started (waitForFinished may run it here, on the GUI thread).
-            if (cancel->load()) {
-                outcome.cancelled = true;
-                return outcome;
-            }
-            int shown = 0;
-            const volume::SliceCopyProgress progress = [bar, cancel, &shown](double fraction) {
-                const int percent = static_cast<int>(fraction * 100.0);
-                if (percent != shown) {  // a hundred updates at most, not one per read
-                    shown = percent;
-                    QMetaObject::invokeMethod(
-                        bar, [bar, percent] { bar->setValue(percent); }, Qt::QueuedConnection);
-                }
-                return !cancel->load();
-            };
-            try {
-                (void)volume::prepareSliceCopy(volume, progress);
-                outcome.volume = volume::withCurrentSliceCopy(volume);  // its header read here
-            } catch (const volume::SliceCopyCancelled&) {
-                outcome.cancelled = true;
-            } catch (const std::exception& e) {
-                outcome.error = messageOf(e);
-            }
+    std::atomic<bool>* held = &d_->sliceCopyHeld;
+    d_->sliceCopyWatcher.setFuture(QtConcurrent::run(&d_->sliceCopyPool, [volume = d_->area->volume,
+                                                                          bar, cancel, held] {
+        SliceCopyOutcome outcome;
+        // Abandoned before it started (waitForFinished may run it here, on the GUI thread).
+        if (cancel->load()) {
+            outcome.cancelled = true;
             return outcome;
-        }));
+        }
+        int shown = 0;
+        const volume::SliceCopyProgress progress = [bar, cancel, held, &shown](double fraction) {
+            while (held->load() && !cancel->load()) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            }
+            const int percent = static_cast<int>(fraction * 100.0);
+            if (percent != shown) {  // a hundred updates at most, not one per read
+                shown = percent;
+                QMetaObject::invokeMethod(
+                    bar, [bar, percent] { bar->setValue(percent); }, Qt::QueuedConnection);
+            }
+            return !cancel->load();
+        };
+        try {
+            (void)volume::prepareSliceCopy(volume, progress);
+            outcome.volume = volume::withCurrentSliceCopy(volume);  // its header read here
+        } catch (const volume::SliceCopyCancelled&) {
+            outcome.cancelled = true;
+        } catch (const std::exception& e) {
+            outcome.error = messageOf(e);
+        }
+        return outcome;
+    }));
 }
 
 bool MainWindow::buildingSliceCopy() const {
@@ -1018,6 +1025,10 @@ bool MainWindow::buildingSliceCopy() const {
 
 void MainWindow::cancelSliceCopy() {
     d_->sliceCopyCancel = true;  // onSliceCopyBuilt says so
+}
+
+void MainWindow::holdSliceCopyForTesting(bool held) {
+    d_->sliceCopyHeld = held;
 }
 
 void MainWindow::abandonSliceCopy() {

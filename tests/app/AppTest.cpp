@@ -3033,19 +3033,6 @@ bool anySliceCopyIn(const std::filesystem::path& cache) {
     return false;
 }
 
-// Whether the work area's cache holds its current slice copy, whole, and nothing else of one.
-bool onlyWholeSliceCopyIn(const QString& workArea) {
-    const std::filesystem::path cache = std::filesystem::path(workArea.toStdString()) / "cache";
-    for (const auto& entry : std::filesystem::directory_iterator(cache)) {
-        const std::string name = entry.path().filename().string();
-        if (name.rfind(volume::kSliceCopyName, 0) == 0 && name != volume::kSliceCopyName) {
-            return false;
-        }
-    }
-    const volume::OpenWorkArea area = volume::openWorkArea(workArea.toStdString());
-    return area.volume.hasSliceCopy() && area.volume.sliceCopy()->verify();
-}
-
 }  // namespace
 
 void AppTest::sliceCopyIsBuiltInTheBackground() {
@@ -3140,7 +3127,8 @@ void AppTest::sliceCopyThatCannotBeWrittenLeavesTheSlicesAsTheyWere() {
 }
 
 void AppTest::sliceCopyStopsWhenCancelledOrLeft() {
-    // 150 x 150 x 300 samples (27 MB): its copy takes longer than the test takes to stop it.
+    // 150 x 150 x 300 samples; each window holds its copy at its first step, so the test acts on
+    // one surely still building.
     segy::SyntheticSpec spec;
     spec.inlines = 150;
     spec.crosslines = 150;
@@ -3161,6 +3149,7 @@ void AppTest::sliceCopyStopsWhenCancelledOrLeft() {
         QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
         auto* cancel = window.findChild<QToolButton*>("cancelSliceCopy");
         QVERIFY(cancel != nullptr);
+        window.holdSliceCopyForTesting(true);
         window.openWorkArea(big);
         QVERIFY(opened.wait(kWait));
         QVERIFY(window.buildingSliceCopy());
@@ -3185,6 +3174,7 @@ void AppTest::sliceCopyStopsWhenCancelledOrLeft() {
     window.resize(1000, 700);
     window.show();
     QSignalSpy opened(&window, &app::MainWindow::workAreaOpened);
+    window.holdSliceCopyForTesting(true);
     window.openWorkArea(big);
     QVERIFY(opened.wait(kWait));
     QVERIFY(window.buildingSliceCopy());
@@ -3192,14 +3182,14 @@ void AppTest::sliceCopyStopsWhenCancelledOrLeft() {
     opened.clear();
     window.openWorkArea(other);
     QVERIFY(opened.wait(kWait));
+    QVERIFY(!anySliceCopyIn(cache));  // the first was stopped while held
+    window.holdSliceCopyForTesting(false);
     QTRY_VERIFY_WITH_TIMEOUT(!window.buildingSliceCopy(), kWait);
     QVERIFY(window.workArea()->volume.hasSliceCopy());
     QVERIFY(std::filesystem::exists(std::filesystem::path(other.toStdString()) / "cache" /
                                     volume::kSliceCopyName));
     QVERIFY(findBox(&window, app::kErrorBoxName) == nullptr);
-    // Whether the first stopped or was done by then, no part of a copy was left: a copy there
-    // is whole and current.
-    QVERIFY(!anySliceCopyIn(cache) || onlyWholeSliceCopyIn(big));
+    QVERIFY(!anySliceCopyIn(cache));
 }
 
 void AppTest::rendererMemoryMakesABigSurveyDrawFromItsLevels() {

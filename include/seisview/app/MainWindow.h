@@ -87,6 +87,9 @@ class MainWindow : public QMainWindow {
     bool buildingSliceCopy() const;
     /// What its Cancel does: nothing is left on disk, the slices stay read from the volume.
     void cancelSliceCopy();
+    /// Tests only: while held, a slice copy waits at its next step (until released or
+    /// cancelled), so a test can act on one that is surely still building.
+    void holdSliceCopyForTesting(bool held);
 
     /// The 3-D view or the 2-D slice as PNG at `size`; throws std::runtime_error naming the file.
     void export3d(const QString& path, const QSize& size);
