@@ -69,7 +69,7 @@ void BM_RayRun(benchmark::State& state) {
         f.in.step[0] = 0.25;
         f.in.step[1] = 0.2;
         f.in.step[2] = 0.35;
-        float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        float color[4] = {0.0f, 0.0f, 0.0f, 1.0f};  // transmittance 1
         const std::int64_t end = seisview::render::detail::compositeRun(Kind, f.in, 0, 160, color);
         benchmark::DoNotOptimize(color);
         samples += end;

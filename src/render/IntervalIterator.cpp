@@ -179,9 +179,11 @@ bool IntervalIterator::next(SampleRun& run) {
         }
         const bool checkFinite = g.nonFinite[b] != 0;
         // Carry the run on through the following blocks that are not transparent either (nor
-        // touch non-finite samples), so that runs are long and batches full.
+        // touch non-finite samples), so that batches are full; but only until it holds
+        // kRunSamples, as most rays turn opaque within a few blocks and need no walk past that.
         double runExit = std::min({blockEnd[0], blockEnd[1], blockEnd[2]});
-        while (!checkFinite && runExit < exit) {
+        const double extendTo = std::min(exit, t + kRunSamples * samples_.dt);
+        while (!checkFinite && runExit < extendTo) {
             const int a = blockEnd[0] <= blockEnd[1] ? (blockEnd[0] <= blockEnd[2] ? 0 : 2)
                                                      : (blockEnd[1] <= blockEnd[2] ? 1 : 2);
             block[a] += d[a] > 0.0 ? 1 : -1;

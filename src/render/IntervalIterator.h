@@ -89,15 +89,19 @@ struct SampleRun {
 /// its position lies in a transparent block (or, within rounding, on the face of one, where it
 /// interpolates only voxels that block holds), so it classifies to zero opacity or touches a
 /// non-finite voxel. A run without checkFinite covers consecutive blocks that are neither
-/// transparent nor touch a non-finite voxel, as many as follow each other along the ray, so
-/// that batches are full. A block is the one holding the sample's position clamped to the
-/// volume (clamped to the last block on each axis).
+/// transparent nor touch a non-finite voxel, as many as follow each other along the ray until
+/// it holds kRunSamples samples, so that batches are full. A block is the one holding the sample's
+/// position clamped to the volume (clamped to the last block on each axis).
 ///
 /// The caller composites each run front to back and stops asking where the ray is opaque;
 /// what it has not composited of a run is not yielded again. blocksLeapt() counts the leaps
 /// over a transparent block or an empty cube of them (RenderReport::blocksLeapt).
 class IntervalIterator {
   public:
+    /// Where a run carried on through visible blocks stops (at the end of a block): four
+    /// batches of the fast run.
+    static constexpr double kRunSamples = 64.0;
+
     IntervalIterator(const IntervalContext& context, const IndexRay& ray, double entry, double exit,
                      double dt);
 

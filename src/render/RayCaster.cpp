@@ -529,12 +529,61 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 o.crop->hi[a] *= scale;
             }
         }
-        Image image = coarse.render(camera, transfer, width, height, o, depth, report);
+        Image image = coarse.renderLevel(camera, transfer, width, height, o, depth, report, *this);
         if (report != nullptr) {
             report->level = level;
         }
         return image;
     }
+    return renderLevel(camera, transfer, width, height, options, depth, report, *this);
+}
+
+void RayCaster::recycle(Image&& image) {
+    constexpr std::size_t kSpares = 3;  // a frame's rays, its image, the image shown
+    if (image.rgba.capacity() == 0) {
+        return;
+    }
+    const std::lock_guard<std::mutex> lock(sparesMutex_);
+    if (spares_.size() == kSpares) {
+        // The smallest goes: frames keep their sizes, so the large ones come back.
+        const auto smallest = std::min_element(
+            spares_.begin(), spares_.end(),
+            [](const auto& a, const auto& b) { return a.capacity() < b.capacity(); });
+        if (smallest->capacity() >= image.rgba.capacity()) {
+            return;
+        }
+        spares_.erase(smallest);
+    }
+    spares_.push_back(std::move(image.rgba));
+}
+
+Image RayCaster::spareImage(int width, int height) {
+    const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
+    Image image;
+    image.width = width;
+    image.height = height;
+    {
+        const std::lock_guard<std::mutex> lock(sparesMutex_);
+        // The smallest spare that holds it, so that a larger one stays for a larger image.
+        auto best = spares_.end();
+        for (auto it = spares_.begin(); it != spares_.end(); ++it) {
+            if (it->capacity() >= size &&
+                (best == spares_.end() || it->capacity() < best->capacity())) {
+                best = it;
+            }
+        }
+        if (best != spares_.end()) {
+            image.rgba = std::move(*best);
+            spares_.erase(best);
+        }
+    }
+    image.rgba.resize(size);
+    return image;
+}
+
+Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& transfer, int width,
+                             int height, const RenderOptions& options, const DepthImage* depth,
+                             RenderReport* report, RayCaster& spares) {
     const volume::Dims& dims = volume_.dims();
     const double smallest =
         std::min({placement_.spacing.x, placement_.spacing.y, placement_.spacing.z});
@@ -565,7 +614,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     const double isd = std::max(1.0, options.imageSampleDistance);
     const int rayWidth = detail::rayCount(width, isd);
     const int rayHeight = detail::rayCount(height, isd);
-    Image coarse(rayWidth, rayHeight);
+    Image coarse = spares.spareImage(rayWidth, rayHeight);  // castRay writes every pixel
     const RayGenerator rays(camera, width, height);
     int tileWidth = kTileSquare;
     int tileHeight = kTileSquare;
@@ -648,7 +697,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
         }
         std::int64_t k = intervals.position();
         detail::SampleRun visibleRun;
-        while (color[3] < threshold && intervals.next(visibleRun)) {
+        while (detail::opacityOf(color) < threshold && intervals.next(visibleRun)) {
             k = visibleRun.begin;
             const bool checkFinite = visibleRun.checkFinite;
             const std::int64_t end = visibleRun.end;
@@ -660,7 +709,7 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                 k = detail::compositeRun(runKind, run, k, std::min(end, whole), color);
                 r.samples += static_cast<std::uint64_t>(k - before);
             }
-            for (; k < end && color[3] < threshold; ++k) {
+            for (; k < end && detail::opacityOf(color) < threshold; ++k) {
                 const double ts = samples.at(k);
                 const AxisPosition px = fixedPosition(o[0] + d[0] * ts, n[0]);
                 const AxisPosition py = fixedPosition(o[1] + d[1] * ts, n[1]);
@@ -746,14 +795,16 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
                         sample[c] *= ratio;
                     }
                 }
-                const float remaining = 1.0f - color[3];
-                for (int c = 0; c < 4; ++c) {
-                    color[c] += remaining * sample[c];
+                // Front to back in transmittance, as the batched run does (RayRun.h).
+                const float transmittance = color[3];
+                for (int c = 0; c < 3; ++c) {
+                    color[c] += transmittance * sample[c];
                 }
+                color[3] = transmittance * (1.0f - sample[3]);
             }
         }
         r.blocksLeapt += intervals.blocksLeapt();
-        return color[3] >= threshold && k < intervals.stop();
+        return detail::opacityOf(color) >= threshold && k < intervals.stop();
     };
     const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {
         ++r.rays;
@@ -763,21 +814,23 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
             detail::clipIntervals(ray, index, volumeBox, options.crop, options.cropInverted,
                                   options.clipPlanes, 0.0, limit);
         if (kept.count == 0) {
+            std::fill(out, out + 4, 0.0f);
             return;
         }
         ++r.raysHit;
-        float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        float color[4] = {0.0f, 0.0f, 0.0f, 1.0f};  // transmittance last (RayRun.h)
         for (int i = 0; i < kept.count; ++i) {
             // Front to back; opaque after the first interval, the second one is hidden.
-            if ((i > 0 && color[3] >= threshold) ||
+            if ((i > 0 && detail::opacityOf(color) >= threshold) ||
                 walk(index, kept.interval[i].entry, kept.interval[i].exit, r, color)) {
                 ++r.raysEndedEarly;
                 break;
             }
         }
-        for (int c = 0; c < 4; ++c) {
+        for (int c = 0; c < 3; ++c) {
             out[c] = color[c];
         }
+        out[3] = detail::opacityOf(color);
     };
 
     pool_.run(static_cast<std::int64_t>(tilesX) * tilesY, [&](std::int64_t tile, unsigned worker) {
@@ -822,7 +875,10 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
         return coarse;
     }
     // Fewer rays than pixels: fill in bilinearly between the rays.
-    return detail::upsample(coarse, width, height, isd, &pool_);
+    Image image = spares.spareImage(width, height);
+    detail::upsampleInto(coarse, image, isd, &pool_);
+    spares.recycle(std::move(coarse));
+    return image;
 }
 
 }  // namespace seisview::render

@@ -31,9 +31,9 @@ constexpr std::uint32_t kUnit = 1u << kFraction;
 constexpr std::uint64_t kHalf = kUnit >> 1;
 
 // The colour being composited, in locals: through a pointer, every sample would store and
-// reload it. Kept as colour and transmittance (1 - opacity): from one sample to the next the
-// transmittance then takes one multiplication, where the opacity (a += (1 - a) alpha) takes a
-// subtraction, a multiplication and an addition.
+// reload it. Kept as colour and transmittance (1 - opacity), as the caller keeps it: from one
+// sample to the next the transmittance takes one multiplication, where the opacity
+// (a += (1 - a) alpha) takes a subtraction, a multiplication and an addition.
 struct Composite {
     float r;
     float g;
@@ -41,12 +41,12 @@ struct Composite {
     float transmittance;
 
     explicit Composite(const float color[4])
-        : r(color[0]), g(color[1]), b(color[2]), transmittance(1.0f - color[3]) {}
+        : r(color[0]), g(color[1]), b(color[2]), transmittance(color[3]) {}
     void store(float color[4]) const {
         color[0] = r;
         color[1] = g;
         color[2] = b;
-        color[3] = opacity();
+        color[3] = transmittance;
     }
     float opacity() const { return 1.0f - transmittance; }
     // One classified sample, front to back: the table is indexed by the code's position among
@@ -166,7 +166,7 @@ SEISVIEW_ALWAYS_INLINE void prefetchAhead(const RunInputs& in, std::int64_t next
 
 template <typename Code>
 std::int64_t runPortable(const RunInputs& in, std::int64_t k, std::int64_t end, float color[4]) {
-    while (k < end && color[3] < in.threshold) {
+    while (k < end && opacityOf(color) < in.threshold) {
         std::uint32_t code[kBatch];
         prefetchAhead<Code>(in, k, end);
         interpolateBatch<Code>(in, k, code);
@@ -186,10 +186,10 @@ struct CompositeSse {
     __m128 transmittance;  // in every lane
 
     explicit CompositeSse(const float color[4])
-        : rgb(_mm_loadu_ps(color)), transmittance(_mm_set1_ps(1.0f - color[3])) {}
+        : rgb(_mm_loadu_ps(color)), transmittance(_mm_set1_ps(color[3])) {}
     void store(float color[4]) const {
         _mm_storeu_ps(color, rgb);
-        color[3] = opacity();
+        color[3] = _mm_cvtss_f32(transmittance);
     }
     float opacity() const { return 1.0f - _mm_cvtss_f32(transmittance); }
     SEISVIEW_ALWAYS_INLINE void add(const RunInputs& in, std::uint32_t code) {
@@ -360,7 +360,7 @@ SEISVIEW_AVX2 inline int compositeVisible(const RunInputs& in, const std::uint32
 template <typename Code>
 SEISVIEW_AVX2 std::int64_t runAvx2(const RunInputs& in, std::int64_t k, std::int64_t end,
                                    float color[4]) {
-    if (!(k < end && color[3] < in.threshold)) {
+    if (!(k < end && opacityOf(color) < in.threshold)) {
         return k;
     }
     // Pipelined: the next batch is interpolated before this one is composited, so that its
@@ -374,10 +374,9 @@ SEISVIEW_AVX2 std::int64_t runAvx2(const RunInputs& in, std::int64_t k, std::int
             prefetchAhead<Code>(in, k + kBatch, end);
             interpolateUpTo<Code>(in, k + kBatch, end - k - kBatch, codes[1 - current]);
         }
-        const int taken = compositeVisible(in, codes[current], count, color);
-        k += taken;
-        if (taken < kBatch || k >= end) {
-            return k;  // the threshold reached, or the run's end
+        k += compositeVisible(in, codes[current], count, color);
+        if (k >= end || opacityOf(color) >= in.threshold) {
+            return k;  // the run's end, or the threshold reached (at the batch's last lane too)
         }
         current = 1 - current;
     }
@@ -484,7 +483,7 @@ SEISVIEW_AVX512 inline int compositeVisible512(const RunInputs& in, __m512i batc
 template <typename Code>
 SEISVIEW_AVX512 std::int64_t runAvx512(const RunInputs& in, std::int64_t k, std::int64_t end,
                                        float color[4]) {
-    if (!(k < end && color[3] < in.threshold)) {
+    if (!(k < end && opacityOf(color) < in.threshold)) {
         return k;
     }
     // Pipelined as runAvx2: the next batch's gathers start before this one is composited.
@@ -496,10 +495,9 @@ SEISVIEW_AVX512 std::int64_t runAvx512(const RunInputs& in, std::int64_t k, std:
             prefetchAhead<Code>(in, k + kBatch, end);
             next = interpolateBatchAvx512<Code>(in, k + kBatch);
         }
-        const int taken = compositeVisible512(in, current, count, color);
-        k += taken;
-        if (taken < kBatch || k >= end) {
-            return k;  // the threshold reached, or the run's end
+        k += compositeVisible512(in, current, count, color);
+        if (k >= end || opacityOf(color) >= in.threshold) {
+            return k;  // the run's end, or the threshold reached (at the batch's last lane too)
         }
         current = next;
     }

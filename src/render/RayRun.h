@@ -54,7 +54,15 @@ bool runAvailable(RunKind kind);
 RunKind fastestRun();
 const char* runName(RunKind kind);
 
-/// Composites samples [k, end) into `color` (premultiplied RGBA), stopping after the sample at
+/// A ray's colour while it is composited: premultiplied red, green and blue, and the
+/// transmittance (1 - opacity), {0, 0, 0, 1} before the first sample. Carried as transmittance,
+/// not opacity, so that where a ray's samples are split into runs and batches changes no bit
+/// (1 - (1 - t) is not t in floating point).
+inline float opacityOf(const float color[4]) {
+    return 1.0f - color[3];
+}
+
+/// Composites samples [k, end) into `color` (see opacityOf), stopping after the sample at
 /// which the opacity reaches the threshold. Returns the index of the next sample. A vector
 /// version whose 32-bit gather offsets cannot hold a batch's span of the volume, or that the
 /// CPU lacks, falls back to the next one down.

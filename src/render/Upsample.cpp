@@ -30,6 +30,13 @@ std::vector<Tap> taps(int pixels, int rays, double spacing) {
 
 Image upsample(const Image& rays, int width, int height, double spacing, ThreadPool* pool) {
     Image image(width, height);
+    upsampleInto(rays, image, spacing, pool);
+    return image;
+}
+
+void upsampleInto(const Image& rays, Image& image, double spacing, ThreadPool* pool) {
+    const int width = image.width;
+    const int height = image.height;
     const std::vector<Tap> columns = taps(width, rays.width, spacing);
     const std::vector<Tap> rows = taps(height, rays.height, spacing);
     const auto row = [&](std::int64_t y, unsigned) {
@@ -55,7 +62,6 @@ Image upsample(const Image& rays, int width, int height, double spacing, ThreadP
             row(y, 0);
         }
     }
-    return image;
 }
 
 }  // namespace seisview::render::detail

@@ -29,5 +29,7 @@ inline double rayPixel(int ray, double spacing) {
 /// pool's threads where one is given (the same values: each pixel is worked out alone).
 Image upsample(const Image& rays, int width, int height, double spacing,
                ThreadPool* pool = nullptr);
+/// The same into `image` (its size the output's; every pixel written).
+void upsampleInto(const Image& rays, Image& image, double spacing, ThreadPool* pool = nullptr);
 
 }  // namespace seisview::render::detail

@@ -327,7 +327,9 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         }
 
         // Ray lengths from the depth buffer: the opaque geometry drawn before the volume.
-        render::DepthImage depth;
+        render::DepthImage depth = std::move(lastDepth_);  // its memory, for this frame's
+        depth.width = depth.height = 0;
+        depth.distance.clear();
         const render::DepthImage* depthPointer = nullptr;
         if (IntermixIntersectingGeometry) {
             in.zbuffer.resize(static_cast<std::size_t>(width) * height);
@@ -335,8 +337,8 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
                                                             in.zbuffer.data()) == 0) {
                 throw std::runtime_error("cannot read the depth buffer");
             }
-            depth = depthFromZBuffer(in.zbuffer, width, height, camera,
-                                     renderer->GetTiledAspectRatio());
+            depthFromZBuffer(in.zbuffer, width, height, camera, renderer->GetTiledAspectRatio(),
+                             depth);
             const bool any = std::any_of(depth.distance.begin(), depth.distance.end(),
                                          [](double d) { return std::isfinite(d); });
             if (any) {
@@ -371,6 +373,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         if (view.mirrored && depthPointer != nullptr) {
             flipColumns(depth);
         }
+        in.caster->recycle(std::move(lastImage_));  // this frame draws into its memory
         lastImage_ = in.caster->render(view.camera, in.transfer, width, height, options,
                                        depthPointer, &lastReport_);
         *in.casterPrepared = true;

@@ -150,6 +150,13 @@ render::Camera cameraOf(vtkCamera* camera) {
 
 render::DepthImage depthFromZBuffer(const std::vector<float>& zbuffer, int width, int height,
                                     vtkCamera* camera, double aspect) {
+    render::DepthImage depth;
+    depthFromZBuffer(zbuffer, width, height, camera, aspect, depth);
+    return depth;
+}
+
+void depthFromZBuffer(const std::vector<float>& zbuffer, int width, int height, vtkCamera* camera,
+                      double aspect, render::DepthImage& depth) {
     if (zbuffer.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
         throw std::invalid_argument("the depth buffer's size differs from the viewport's");
     }
@@ -157,7 +164,6 @@ render::DepthImage depthFromZBuffer(const std::vector<float>& zbuffer, int width
     toWorld->DeepCopy(camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
     toWorld->Invert();
     const render::RayGenerator rays(cameraOf(camera), width, height);
-    render::DepthImage depth;
     depth.width = width;
     depth.height = height;
     depth.distance.assign(zbuffer.size(), std::numeric_limits<double>::infinity());
@@ -178,7 +184,6 @@ render::DepthImage depthFromZBuffer(const std::vector<float>& zbuffer, int width
             depth.distance[i] = std::max(0.0, render::dot(p - ray.origin, ray.direction));
         }
     }
-    return depth;
 }
 
 PlacedView placedView(const vtkMatrix4x4* propMatrix, const double imageOrigin[3],

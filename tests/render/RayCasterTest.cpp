@@ -407,6 +407,39 @@ TEST(RayCaster, ImageSampleDistanceCastsFewerRays) {
     EXPECT_LT(compareImages(image, full).rmse, 12.0);
 }
 
+// A window draws frame after frame: each one draws into the memory of one given back, and must
+// come out as a fresh caster's frame would, whatever the image held (rays that miss the volume
+// and pixels filled between rays too).
+TEST(RayCaster, FramesDrawnIntoRecycledImagesEqualFreshOnes) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    TransferFunction dense = seismicTransfer();
+    dense.opacity = {};
+    dense.opacity.addPoint(-2.0, 0.9);
+    dense.opacity.addPoint(2.0, 0.9);
+    const TransferFunction typical = seismicTransfer();
+    RenderOptions fewerRays;
+    fewerRays.imageSampleDistance = 2.0;
+    RayCaster recycling(volume, {});
+    RayCaster fresh(volume, {});
+    // Near and far: the far frame's rays mostly miss, onto pixels the near, dense one filled.
+    const Camera cameras[] = {obliqueCamera(dims, 1.2), obliqueCamera(dims, 6.0)};
+    Image shown = recycling.render(cameras[0], dense, 48, 40);
+    for (int frame = 0; frame < 6; ++frame) {
+        const Camera& camera = cameras[frame % 2];
+        const TransferFunction& transfer = frame % 3 == 0 ? dense : typical;
+        const RenderOptions options = frame < 3 ? RenderOptions{} : fewerRays;
+        const float* memory = shown.rgba.data();
+        recycling.recycle(std::move(shown));
+        shown = recycling.render(camera, transfer, 48, 40, options);
+        if (frame < 3) {
+            EXPECT_EQ(shown.rgba.data(), memory) << "frame " << frame << " took new memory";
+        }
+        const Image expected = fresh.render(camera, transfer, 48, 40, options);
+        ASSERT_EQ(shown.rgba, expected.rgba) << "frame " << frame;
+    }
+}
+
 TEST(RayCaster, OnePixelAndLargeImages) {
     const volume::Dims dims{16, 16, 16};
     const auto volume = seismicVolume(dims);

@@ -22,7 +22,10 @@ struct Fixture {
     std::vector<std::uint8_t> codes8;
     std::vector<std::array<float, 4>> table;
 
-    Fixture(std::int64_t samples, std::int64_t crosslines, std::int64_t inlines, unsigned seed)
+    /// Opacities up to `strongest`: weak ones (the default) keep rays running long, strong ones
+    /// end them within a few batches, at any lane.
+    Fixture(std::int64_t samples, std::int64_t crosslines, std::int64_t inlines, unsigned seed,
+            float strongest = 0.02f)
         : n{samples, crosslines, inlines} {
         const auto count = static_cast<std::size_t>(samples * crosslines * inlines);
         std::mt19937 random(seed);
@@ -33,10 +36,9 @@ struct Fixture {
             codes16[i] = static_cast<std::uint16_t>(code(random));
             codes8[i] = static_cast<std::uint8_t>(1 + codes16[i] % 255);
         }
-        // Weak opacities, so that rays run long before they end.
         table.resize(65537);
         for (std::size_t i = 0; i < table.size(); ++i) {
-            const float a = 0.02f * static_cast<float>((i * 7919) % 97) / 97.0f;
+            const float a = strongest * static_cast<float>((i * 7919) % 97) / 97.0f;
             table[i] = {a * 0.3f, a * 0.5f, a * 0.9f, a};
         }
     }
@@ -90,29 +92,75 @@ TEST(RayRun, VectorRunsEqualThePortableRun) {
         SCOPED_TRACE(runName(kind));
         std::mt19937 random(3);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
-        for (const auto& shape :
-             {std::array<std::int64_t, 3>{37, 29, 23}, {1, 17, 9}, {12, 1, 1}}) {
-            const Fixture f(shape[0], shape[1], shape[2], 11);
-            for (int bits : {8, 16}) {
-                for (int trial = 0; trial < 300; ++trial) {
-                    double start[3];
-                    double step[3];
-                    for (int a = 0; a < 3; ++a) {
-                        start[a] = unit(random) * static_cast<double>(shape[a] - 1);
-                        step[a] = (unit(random) - 0.5) * (trial % 3 == 0 ? 4.0 : 0.6);
+        int endedAtLastLane = 0;  // rays that turned opaque at the last sample of a batch
+        for (const float strongest : {0.02f, 0.6f}) {
+            for (const auto& shape :
+                 {std::array<std::int64_t, 3>{37, 29, 23}, {1, 17, 9}, {12, 1, 1}}) {
+                const Fixture f(shape[0], shape[1], shape[2], 11, strongest);
+                for (int bits : {8, 16}) {
+                    for (int trial = 0; trial < 300; ++trial) {
+                        double start[3];
+                        double step[3];
+                        for (int a = 0; a < 3; ++a) {
+                            start[a] = unit(random) * static_cast<double>(shape[a] - 1);
+                            step[a] = (unit(random) - 0.5) * (trial % 3 == 0 ? 4.0 : 0.6);
+                        }
+                        const RunInputs in = f.inputs(bits, start, step);
+                        const std::int64_t first = trial % 5;
+                        const std::int64_t end = first + 1 + trial % 70;
+                        float portable[4] = {0.0f, 0.0f, 0.0f, 1.0f};  // transmittance 1
+                        float vector[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+                        const std::int64_t a =
+                            compositeRun(RunKind::Portable, in, first, end, portable);
+                        const std::int64_t b = compositeRun(kind, in, first, end, vector);
+                        ASSERT_EQ(a, b) << "bits " << bits << " trial " << trial;
+                        for (int c = 0; c < 4; ++c) {
+                            ASSERT_EQ(portable[c], vector[c])
+                                << "bits " << bits << " trial " << trial;
+                        }
+                        endedAtLastLane += a < end && (a - first) % kBatch == 0 ? 1 : 0;
                     }
-                    const RunInputs in = f.inputs(bits, start, step);
-                    const std::int64_t first = trial % 5;
-                    const std::int64_t end = first + 1 + trial % 70;
-                    float portable[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-                    float vector[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-                    const std::int64_t a =
-                        compositeRun(RunKind::Portable, in, first, end, portable);
-                    const std::int64_t b = compositeRun(kind, in, first, end, vector);
-                    ASSERT_EQ(a, b) << "bits " << bits << " trial " << trial;
-                    for (int c = 0; c < 4; ++c) {
-                        ASSERT_EQ(portable[c], vector[c]) << "bits " << bits << " trial " << trial;
-                    }
+                }
+            }
+        }
+        EXPECT_GT(endedAtLastLane, 0);
+    }
+}
+
+// The interval iterator hands a ray's samples over in runs wherever blocks and leaps split them,
+// and each run starts its batches afresh: where the splits fall must change no bit.
+TEST(RayRun, WhereARunIsSplitChangesNoBit) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const Fixture f(37, 29, 23, 11);
+    for (const RunKind kind : {RunKind::Portable, RunKind::Avx2, RunKind::Avx512}) {
+        SCOPED_TRACE(runName(kind));
+        for (int bits : {8, 16}) {
+            for (int trial = 0; trial < 200; ++trial) {
+                double start[3];
+                double step[3];
+                for (int a = 0; a < 3; ++a) {
+                    start[a] = unit(random) * static_cast<double>(f.n[a] - 1);
+                    step[a] = (unit(random) - 0.5) * 0.3;
+                }
+                const RunInputs in = f.inputs(bits, start, step);
+                const std::int64_t end = 20 + trial % 150;
+                float whole[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+                const std::int64_t reached = compositeRun(kind, in, 0, end, whole);
+                float split[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+                std::int64_t k = 0;
+                int pieces = 0;
+                while (k < end && opacityOf(split) < in.threshold) {
+                    const std::int64_t piece = 1 + static_cast<std::int64_t>(unit(random) * 15.0);
+                    k = compositeRun(kind, in, k, std::min(end, k + piece), split);
+                    ++pieces;
+                }
+                ASSERT_EQ(k, reached) << "bits " << bits << " trial " << trial;
+                for (int c = 0; c < 4; ++c) {
+                    ASSERT_EQ(split[c], whole[c]) << "bits " << bits << " trial " << trial;
+                }
+                if (reached == end) {
+                    ASSERT_GT(pieces, 1);
                 }
             }
         }
@@ -144,7 +192,7 @@ TEST(RayRun, SkippingTransparentCodesChangesNothing) {
                                                skipping.transparentLow, skipping.transparentSpan));
             skipping.skipTransparent = true;
             const std::int64_t end = 1 + trial % 90;
-            float reference[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            float reference[4] = {0.0f, 0.0f, 0.0f, 1.0f};  // transmittance 1
             const std::int64_t k = compositeRun(RunKind::Portable, all, 0, end, reference);
             const auto check = [&](float color[4], std::int64_t taken, const char* run) {
                 ASSERT_EQ(taken, k) << run << " bits " << bits << " trial " << trial;
@@ -153,7 +201,7 @@ TEST(RayRun, SkippingTransparentCodesChangesNothing) {
                 }
             };
             for (const RunKind kind : {RunKind::Portable, RunKind::Avx2, RunKind::Avx512}) {
-                float color[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+                float color[4] = {0.0f, 0.0f, 0.0f, 1.0f};  // transmittance 1
                 check(color, compositeRun(kind, skipping, 0, end, color), runName(kind));
             }
         }

@@ -81,6 +81,10 @@ class RayCaster {
     Image render(const Camera& camera, const TransferFunction& transfer, int width, int height,
                  const RenderOptions& options = {}, const DepthImage* depth = nullptr,
                  RenderReport* report = nullptr);
+    /// Gives back an image a frame returned, for the next frames to draw into: new memory faults
+    /// in a page at a time, about 50 ms for the 16 MB of a 1024^2 frame on a virtual machine.
+    /// Keeps at most a few; their pixels are overwritten.
+    void recycle(Image&& image);
 
     /// The level of detail for frames while the camera moves: from the still settings and the
     /// seconds the last still frame took, settings expected to fit in `budgetSeconds`. Fewer
@@ -147,6 +151,14 @@ class RayCaster {
     std::string levelCacheFile(int level) const;
 
   private:
+    /// The frame at level 0 of this caster; its images from `spares` (the top caster's).
+    Image renderLevel(const Camera& camera, const TransferFunction& transfer, int width, int height,
+                      const RenderOptions& options, const DepthImage* depth, RenderReport* report,
+                      RayCaster& spares);
+    /// A width x height image whose pixels the caller writes every one of: a spare's memory
+    /// where one is large enough.
+    Image spareImage(int width, int height);
+
     /// The min-max grid of this block size for the quantisation's codes, made on first use and
     /// kept (read from and written to the derived cache where the volume has one).
     const detail::MinMaxGrid& grid(Quantization quantization, int blockSize);
@@ -169,6 +181,8 @@ class RayCaster {
     std::string cacheProblem_;
     std::map<int, std::unique_ptr<QuantizedVolume>> quantized_;
     std::map<std::pair<int, int>, std::unique_ptr<detail::MinMaxGrid>> grids_;
+    std::mutex sparesMutex_;
+    std::vector<std::vector<float>> spares_;  // recycle()
 };
 
 }  // namespace seisview::render

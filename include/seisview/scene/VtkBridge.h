@@ -43,6 +43,10 @@ render::Camera cameraOf(vtkCamera* camera);
 /// to the geometry drawn there, +infinity where the depth is 1 (nothing drawn).
 render::DepthImage depthFromZBuffer(const std::vector<float>& zbuffer, int width, int height,
                                     vtkCamera* camera, double aspect);
+/// The same into `depth`, in the memory it holds (a frame after another need not fault in new
+/// pages).
+void depthFromZBuffer(const std::vector<float>& zbuffer, int width, int height, vtkCamera* camera,
+                      double aspect, render::DepthImage& depth);
 
 /// A volume's frame: world = rotation * p + translation, p in the placement's coordinates
 /// (axis-aligned, spacing along the volume's axes), and the camera in that frame. A prop matrix
