@@ -627,6 +627,13 @@ std::int64_t compositeRun(RunKind kind, const RunInputs& in, std::int64_t k, std
     }
 }
 
+void prefetchSamples(const RunInputs& in, std::int64_t k, std::int64_t count) {
+    for (std::int64_t i = 0; i < count; i += 8) {
+        in.bits == 8 ? prefetchSample<std::uint8_t>(in, k + i)
+                     : prefetchSample<std::uint16_t>(in, k + i);
+    }
+}
+
 void interpolateCodes(RunKind kind, const RunInputs& in, std::int64_t k, std::uint32_t* code) {
     switch (runnable(kind, in)) {
 #if SEISVIEW_AVX2_RUN

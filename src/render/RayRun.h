@@ -68,6 +68,9 @@ inline float opacityOf(const float color[4]) {
 /// CPU lacks, falls back to the next one down.
 std::int64_t compositeRun(RunKind kind, const RunInputs& in, std::int64_t k, std::int64_t end,
                           float color[4]);
+/// Asks for the cache lines that samples k, k + 8, ... below k + count interpolate from: where
+/// a ray enters the visible part of the volume, its first batch would otherwise wait for them.
+void prefetchSamples(const RunInputs& in, std::int64_t k, std::int64_t count);
 /// The 16.16 fixed-point codes of samples k .. k + kBatch - 1 by `kind` (with the same
 /// fallback): what the runs composite.
 /// Sixteen samples a batch (two AVX2 vectors): measured 17 % faster than eight, the same as 32.
