@@ -246,6 +246,11 @@ std::function<void(const render::QuantizeProgress&)> ImprovedVolumeMapper::GetPr
 
 void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
     lastError_.clear();
+    const double frameStart =
+        clockForTesting_
+            ? clockForTesting_()
+            : std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                  .count();
     try {
         Internals& in = *internals_;
         const volume::Dims dims = SyncSource();
@@ -356,9 +361,19 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         const double allocated = prop->GetAllocatedRenderTime();
         double plannedSeconds = 0.0;
         lastInteractive_ = allocated < InteractiveTimeThreshold;
+        if (lastInteractive_ && lastFrameStart_ >= 0.0) {
+            // Back to back (the user did not pause for longer than a budget): what the period
+            // held besides the ray caster is the frame's other work.
+            const double other = frameStart - lastFrameStart_ - lastSeconds_;
+            if (other < allocated) {
+                otherSeconds_ = std::max(0.0, other);
+            }
+        }
+        lastFrameStart_ = lastInteractive_ ? frameStart : -1.0;
         if (lastInteractive_ && InteractiveAdaptive) {
+            const double castBudget = std::max(0.5 * allocated, allocated - otherSeconds_);
             options = in.caster->interactiveOptions(
-                options, lastStillSeconds_ * interactiveCorrection_, allocated, &plannedSeconds);
+                options, lastStillSeconds_ * interactiveCorrection_, castBudget, &plannedSeconds);
         } else if (lastInteractive_) {
             const double still =
                 SampleDistance > 0.0
@@ -368,6 +383,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
             options.sampleDistance = still * std::max(1.0, InteractiveSampleDistanceFactor);
             options.imageSampleDistance = std::max(1.0, InteractiveImageSampleDistance);
         }
+        lastPlannedSeconds_ = plannedSeconds;
         lastReport_ = render::RenderReport();
         const auto start = std::chrono::steady_clock::now();
         if (view.mirrored && depthPointer != nullptr) {

@@ -1,7 +1,8 @@
 // ImprovedVolumeMapper's correction of its interactive-frame estimate, with the frames' seconds
 // said by the test (SetFrameSecondsForTesting) instead of measured: frames slower than planned
 // make the next ones cheaper, frames as planned keep their settings, a new volume (a new ray
-// caster) starts afresh.
+// caster) starts afresh; and what a frame spends besides the ray caster (SetClockForTesting)
+// comes off the ray caster's budget.
 
 #include <gtest/gtest.h>
 #include <vtkFloatArray.h>
@@ -131,6 +132,44 @@ TEST(InteractiveCorrection, ANewVolumeStartsAfresh) {
     const render::RenderReport afresh = f.frame(true);
     EXPECT_EQ(afresh.rays, first.rays);
     EXPECT_EQ(afresh.samples, first.samples);
+}
+
+// Frames whose ray casting takes what was planned, each followed by `other` seconds of the
+// window's own work: the ray caster is given the budget less that, once it has been seen.
+TEST(InteractiveCorrection, WhatAFrameSpendsBesidesTheVolumeComesOffItsBudget) {
+    Frames f;
+    double clock = 100.0;
+    f.mapper->SetClockForTesting([&clock] { return clock; });
+    f.mapper->SetFrameSecondsForTesting(
+        [&f] { return f.interactive ? f.mapper->GetLastPlannedSeconds() : kStillSeconds; });
+    const double budget = 1.0 / kInteractiveRate;
+    double other = 0.0;
+    const auto frame = [&](bool interactive) {
+        const render::RenderReport report = f.frame(interactive);
+        clock += f.mapper->GetLastRenderSeconds() + other;
+        return report;
+    };
+    frame(false);
+    clock += 5.0;  // the user starts turning a while after the still frame
+    other = 0.4 * budget;
+    const render::RenderReport first = frame(true);
+    // Nothing seen of the window's work yet: the whole budget.
+    EXPECT_NEAR(f.mapper->GetLastPlannedSeconds(), budget, 1e-6);
+    const render::RenderReport second = frame(true);
+    EXPECT_NEAR(f.mapper->GetInteractiveOtherSeconds(), 0.4 * budget, 1e-9);
+    EXPECT_NEAR(f.mapper->GetLastPlannedSeconds(), 0.6 * budget, 1e-6);
+    EXPECT_LT(second.samples, first.samples);
+    // A pause longer than a budget is not the window's work: what was learnt stays.
+    clock += 3.0;
+    const render::RenderReport afterPause = frame(true);
+    EXPECT_NEAR(f.mapper->GetInteractiveOtherSeconds(), 0.4 * budget, 1e-9);
+    EXPECT_EQ(afterPause.samples, second.samples);
+    // However slow the rest of the frame, the ray caster keeps half the budget.
+    other = 0.9 * budget;
+    frame(true);
+    frame(true);
+    EXPECT_NEAR(f.mapper->GetInteractiveOtherSeconds(), 0.9 * budget, 1e-9);
+    EXPECT_NEAR(f.mapper->GetLastPlannedSeconds(), 0.5 * budget, 1e-6);
 }
 
 }  // namespace

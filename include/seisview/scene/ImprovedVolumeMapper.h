@@ -91,6 +91,19 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     void SetFrameSecondsForTesting(std::function<double()> seconds) {
         frameSecondsForTesting_ = std::move(seconds);
     }
+    /// For tests: the clock (in seconds) that frame periods are timed with, instead of
+    /// std::chrono::steady_clock.
+    void SetClockForTesting(std::function<double()> now) { clockForTesting_ = std::move(now); }
+
+    /// What interactive frames spend besides the ray caster (the depth buffer, the texture and
+    /// the rest of the window's frame): the start of one frame to the start of the next, less the
+    /// ray caster's time, learnt while frames follow each other without a pause. It comes off the
+    /// ray caster's budget, so that the whole frame keeps the rate asked, not only the volume
+    /// (but the ray caster keeps at least half the budget).
+    double GetInteractiveOtherSeconds() const { return otherSeconds_; }
+    /// The seconds the last interactive frame's settings were planned to take in the ray caster;
+    /// 0 for a still frame.
+    double GetLastPlannedSeconds() const { return lastPlannedSeconds_; }
 
   protected:
     ImprovedVolumeMapper();
@@ -127,6 +140,10 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     render::DepthImage lastDepth_;
     std::string lastError_;
     std::function<double()> frameSecondsForTesting_;
+    std::function<double()> clockForTesting_;
+    double lastFrameStart_ = -1.0;  // the clock at the last interactive frame's start
+    double otherSeconds_ = 0.0;
+    double lastPlannedSeconds_ = 0.0;
 };
 
 }  // namespace seisview::scene
