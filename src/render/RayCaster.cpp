@@ -581,6 +581,43 @@ Image RayCaster::spareImage(int width, int height) {
     return image;
 }
 
+std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
+    Quantization quantization, const RenderOptions& options, const detail::Classification& table) {
+    const detail::MinMaxGrid* chosen =
+        &grid(quantization, options.blockSize == 0 ? kFineBlock : options.blockSize);
+    {
+        const std::lock_guard<std::mutex> lock(contextMutex_);
+        const ContextKey& k = contextKey_;
+        if (context_ != nullptr && k.grid == chosen && k.blockSize == options.blockSize &&
+            k.skipping == options.emptySpaceSkipping && k.shift == table.shift &&
+            k.opaqueBefore == table.opaqueBefore) {
+            return context_;
+        }
+    }
+    // Transparent blocks for this opacity function: O(blocks) with the prefix counts.
+    const auto transparentBlocks = [&](const detail::MinMaxGrid& grid) {
+        return options.emptySpaceSkipping ? detail::transparentBlocks(grid, table)
+                                          : std::vector<std::uint8_t>(grid.low.size(), 0);
+    };
+    const detail::MinMaxGrid* const asked = chosen;
+    std::vector<std::uint8_t> transparent = transparentBlocks(*chosen);
+    if (options.blockSize == 0) {
+        const auto skippable = std::count(transparent.begin(), transparent.end(), 1);
+        if (static_cast<double>(skippable) <
+            kCoarseBelow * static_cast<double>(transparent.size())) {
+            chosen = &grid(quantization, kCoarseBlock);
+            transparent = transparentBlocks(*chosen);
+        }
+    }
+    auto context = std::make_shared<const detail::IntervalContext>(*chosen, std::move(transparent),
+                                                                   volume_.dims());
+    const std::lock_guard<std::mutex> lock(contextMutex_);
+    contextKey_ = {asked, options.blockSize, options.emptySpaceSkipping, table.shift,
+                   table.opaqueBefore};
+    context_ = context;
+    return context;
+}
+
 Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& transfer, int width,
                              int height, const RenderOptions& options, const DepthImage* depth,
                              RenderReport* report, RayCaster& spares) {
@@ -591,25 +628,12 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
     const Quantization q = options.quantization;
     const QuantizedVolume* codes =
         q == Quantization::Float ? nullptr : &quantized(q == Quantization::Bits8 ? 8 : 16);
-    const detail::MinMaxGrid* chosen =
-        &grid(q, options.blockSize == 0 ? kFineBlock : options.blockSize);
-    const detail::Classification table = detail::classify(transfer, chosen->mapping, dt);
-    // Transparent blocks for this opacity function: O(blocks) with the prefix counts.
-    const auto transparentBlocks = [&](const detail::MinMaxGrid& grid) {
-        return options.emptySpaceSkipping ? detail::transparentBlocks(grid, table)
-                                          : std::vector<std::uint8_t>(grid.low.size(), 0);
-    };
-    std::vector<std::uint8_t> transparent = transparentBlocks(*chosen);
-    if (options.blockSize == 0) {
-        const auto skippable = std::count(transparent.begin(), transparent.end(), 1);
-        if (static_cast<double>(skippable) <
-            kCoarseBelow * static_cast<double>(transparent.size())) {
-            chosen = &grid(q, kCoarseBlock);
-            transparent = transparentBlocks(*chosen);
-        }
-    }
-    const detail::MinMaxGrid& g = *chosen;
-    const detail::IntervalContext context(g, std::move(transparent), dims);
+    const detail::Classification table = detail::classify(
+        transfer, grid(q, options.blockSize == 0 ? kFineBlock : options.blockSize).mapping, dt);
+    const std::shared_ptr<const detail::IntervalContext> frameContext =
+        intervalContext(q, options, table);
+    const detail::IntervalContext& context = *frameContext;
+    const detail::MinMaxGrid& g = context.grid;
 
     const double isd = std::max(1.0, options.imageSampleDistance);
     const int rayWidth = detail::rayCount(width, isd);

@@ -21,8 +21,10 @@
 namespace seisview::render {
 
 namespace detail {
-struct MinMaxGrid;  // src/render/MinMaxGrid.h
-}
+struct MinMaxGrid;       // src/render/MinMaxGrid.h
+struct Classification;   // src/render/Classification.h
+struct IntervalContext;  // src/render/IntervalIterator.h
+}  // namespace detail
 
 struct RenderOptions {
     double sampleDistance = 0.0;       // world units along the ray; 0: half the smallest spacing
@@ -158,6 +160,13 @@ class RayCaster {
     /// A width x height image whose pixels the caller writes every one of: a spare's memory
     /// where one is large enough.
     Image spareImage(int width, int height);
+    /// The grid a frame walks (the block size chosen, see RenderOptions::blockSize) with its
+    /// transparent blocks for this classification: the last frame's where only the colours or
+    /// the camera changed (which blocks are transparent depends only on which table entries
+    /// are), since finding them takes milliseconds on one thread for a 512^3 volume.
+    std::shared_ptr<const detail::IntervalContext> intervalContext(
+        Quantization quantization, const RenderOptions& options,
+        const detail::Classification& table);
 
     /// The min-max grid of this block size for the quantisation's codes, made on first use and
     /// kept (read from and written to the derived cache where the volume has one).
@@ -183,6 +192,16 @@ class RayCaster {
     std::map<std::pair<int, int>, std::unique_ptr<detail::MinMaxGrid>> grids_;
     std::mutex sparesMutex_;
     std::vector<std::vector<float>> spares_;  // recycle()
+    struct ContextKey {
+        const detail::MinMaxGrid* grid = nullptr;  // the grid of the options' block size
+        int blockSize = 0;
+        bool skipping = true;
+        int shift = 0;
+        std::vector<std::uint32_t> opaqueBefore;  // Classification::opaqueBefore
+    };
+    std::mutex contextMutex_;
+    ContextKey contextKey_;
+    std::shared_ptr<const detail::IntervalContext> context_;
 };
 
 }  // namespace seisview::render
