@@ -867,6 +867,41 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
         out[3] = detail::opacityOf(color);
     };
 
+    // The volume's outline on the image: the bounds of its corners' projections, a pixel wider
+    // for rounding. A ray outside misses the volume and is not cast (two thirds of the rays of
+    // the default view at 512^2). No outline where a corner is behind the camera.
+    double outline[4] = {-std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::infinity()};  // columns, then rows
+    {
+        double bounds[4] = {
+            std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+            std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+        bool inFront = true;
+        for (int corner = 0; corner < 8 && inFront; ++corner) {
+            const double i = (corner & 1) ? volumeBox.hi.x : volumeBox.lo.x;
+            const double j = (corner & 2) ? volumeBox.hi.y : volumeBox.lo.y;
+            const double k = (corner & 4) ? volumeBox.hi.z : volumeBox.lo.z;
+            const Vec3 world{placement_.origin.x + i * placement_.spacing.x,
+                             placement_.origin.y + j * placement_.spacing.y,
+                             placement_.origin.z + k * placement_.spacing.z};
+            double column = 0.0;
+            double row = 0.0;
+            inFront = rays.project(world, column, row);
+            bounds[0] = std::min(bounds[0], column);
+            bounds[1] = std::max(bounds[1], column);
+            bounds[2] = std::min(bounds[2], row);
+            bounds[3] = std::max(bounds[3], row);
+        }
+        if (inFront) {
+            outline[0] = bounds[0] - 1.0;
+            outline[1] = bounds[1] + 1.0;
+            outline[2] = bounds[2] - 1.0;
+            outline[3] = bounds[3] + 1.0;
+        }
+    }
+
     pool_.run(static_cast<std::int64_t>(tilesX) * tilesY, [&](std::int64_t tile, unsigned worker) {
         const auto started = std::chrono::steady_clock::now();
         RenderReport& r = reports[worker].counts;
@@ -877,6 +912,12 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
                 // The ray's position in full-resolution pixels.
                 const double column = detail::rayPixel(x, isd);
                 const double row = detail::rayPixel(y, isd);
+                if (!(column >= outline[0] && column <= outline[1] && row >= outline[2] &&
+                      row <= outline[3])) {
+                    ++r.rays;
+                    std::fill_n(coarse.pixel(x, y), 4, 0.0f);
+                    continue;
+                }
                 double limit = std::numeric_limits<double>::infinity();
                 if (depth != nullptr) {
                     const int dx = std::clamp(static_cast<int>(std::lround(column)), 0, width - 1);

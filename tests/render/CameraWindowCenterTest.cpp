@@ -69,5 +69,38 @@ TEST(CameraWindowCenter, ZeroIsTheUsualCentredView) {
     EXPECT_NEAR(centre.direction.z, -1.0, 1e-12);
 }
 
+// What the ray caster's outline of the volume rests on: a point projected to (column, row) lies
+// on the ray through (column, row); a point behind a perspective camera projects nowhere.
+TEST(CameraProject, APointLiesOnTheRayThroughWhereItProjects) {
+    for (const bool parallel : {false, true}) {
+        SCOPED_TRACE(parallel ? "parallel" : "perspective");
+        Camera camera;
+        camera.position = {3.0, -40.0, 12.0};
+        camera.focalPoint = {5.0, 2.0, -1.0};
+        camera.viewUp = {0.0, 0.0, 1.0};
+        camera.viewAngleDeg = 35.0;
+        camera.parallel = parallel;
+        camera.parallelScale = 7.5;
+        camera.windowCenterX = 0.3;
+        camera.windowCenterY = -0.2;
+        const RayGenerator rays(camera, 40, 30);
+        for (const Vec3& point :
+             {Vec3{5.0, 2.0, -1.0}, Vec3{-7.0, 10.0, 4.0}, Vec3{9.0, -3.0, 8.5}}) {
+            double column = 0.0;
+            double row = 0.0;
+            ASSERT_TRUE(rays.project(point, column, row));
+            const Ray ray = rays.ray(column, row);
+            const Vec3 q = point - ray.origin;
+            const double along = dot(q, ray.direction);
+            const Vec3 off = q - ray.direction * along;
+            EXPECT_LT(std::sqrt(dot(off, off)), 1e-9) << column << " " << row;
+        }
+        double column = 0.0;
+        double row = 0.0;
+        const Vec3 behind = camera.position * 2.0 - camera.focalPoint;
+        EXPECT_EQ(rays.project(behind, column, row), parallel);
+    }
+}
+
 }  // namespace
 }  // namespace seisview::render

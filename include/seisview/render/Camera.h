@@ -41,6 +41,25 @@ class RayGenerator {
         return {camera_.position, normalized(forward_ + right_ * u + up_ * v)};
     }
 
+    /// Where `point` appears: the (column, row) whose ray passes through it, as ray() takes them;
+    /// false for a point not in front of a perspective camera.
+    bool project(const Vec3& point, double& column, double& row) const {
+        const Vec3 q = point - camera_.position;
+        double u = dot(q, right_);
+        double v = dot(q, up_);
+        if (!camera_.parallel) {
+            const double z = dot(q, forward_);
+            if (!(z > 0.0)) {
+                return false;
+            }
+            u /= z;
+            v /= z;
+        }
+        column = (u / halfWidth_ + 1.0 - camera_.windowCenterX) / perColumn_ - 0.5;
+        row = (v / halfHeight_ + 1.0 - camera_.windowCenterY) / perRow_ - 0.5;
+        return true;
+    }
+
   private:
     Camera camera_;
     Vec3 forward_;
