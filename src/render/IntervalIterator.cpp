@@ -4,6 +4,8 @@
 #include <limits>
 #include <utility>
 
+#include "EmptySpace.h"
+
 namespace seisview::render::detail {
 
 std::vector<std::uint8_t> transparentBlocks(const MinMaxGrid& grid, const Classification& table) {
@@ -21,6 +23,11 @@ IntervalContext::IntervalContext(const MinMaxGrid& g, std::vector<std::uint8_t> 
       transparent(std::move(transparentBlocks)),
       distance(g.distances(transparent)),
       n{dims.samples, dims.crosslines, dims.inlines} {
+    std::vector<std::uint8_t> plain(transparent.size());
+    for (std::size_t b = 0; b < plain.size(); ++b) {
+        plain[b] = transparent[b] == 0 && g.nonFinite[b] == 0;
+    }
+    runReach = blockDistances(plain, g.blocks);
     std::int64_t lowest[3] = {g.blocks[0], g.blocks[1], g.blocks[2]};
     std::int64_t highest[3] = {-1, -1, -1};
     for (std::int64_t bz = 0; bz < g.blocks[2]; ++bz) {
@@ -183,7 +190,21 @@ bool IntervalIterator::next(SampleRun& run) {
         // kRunSamples, as most rays turn opaque within a few blocks and need no walk past that.
         double runExit = std::min({blockEnd[0], blockEnd[1], blockEnd[2]});
         const double extendTo = std::min(exit, t + kRunSamples * samples_.dt);
-        while (!checkFinite && runExit < extendTo) {
+        const std::int64_t reach = checkFinite ? 0 : context_.runReach[b];
+        if (reach > 1) {
+            // Every block within reach - 1 of this one may be crossed: on to where the ray
+            // leaves that cube at once (or where the run stops anyway).
+            double cubeExit = std::numeric_limits<double>::infinity();
+            for (int a = 0; a < 3; ++a) {
+                if (d[a] != 0.0) {
+                    const std::int64_t face = d[a] > 0.0 ? block[a] + reach : block[a] - reach + 1;
+                    cubeExit = std::min(
+                        cubeExit, (static_cast<double>(face * blockSize) - o[a]) * inverse[a]);
+                }
+            }
+            runExit = std::max(runExit, std::min(extendTo, cubeExit));
+        }
+        while (reach <= 1 && !checkFinite && runExit < extendTo) {
             const int a = blockEnd[0] <= blockEnd[1] ? (blockEnd[0] <= blockEnd[2] ? 0 : 2)
                                                      : (blockEnd[1] <= blockEnd[2] ? 1 : 2);
             block[a] += d[a] > 0.0 ? 1 : -1;

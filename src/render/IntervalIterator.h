@@ -58,6 +58,10 @@ struct IntervalContext {
     const MinMaxGrid& grid;
     std::vector<std::uint8_t> transparent;
     std::vector<std::uint8_t> distance;
+    // The same for the blocks a run may cross without a look (neither transparent nor touching
+    // a non-finite voxel): d where every block within d - 1 of one is such a block too, so that
+    // a run leaves the whole cube at once instead of stepping block by block.
+    std::vector<std::uint8_t> runReach;
     std::int64_t n[3];
     bool anyVisible = false;
     IndexBox visible{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};  // in index coordinates
