@@ -146,8 +146,12 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
             caster.prepareLevels(level, frame.quantization, frame.blockSize, progress);
             finished();
             const bool built = stampsIn(levelFolder) != before;
+            // A level finer than the budget takes has its samples made (the coarser ones come
+            // from them) but no quantised copy or grid: frames never render it.
+            const bool copied = level >= caster.finestLevelInBudget(frame.quantization);
             prepared.caches.push_back(
-                {"level_" + std::to_string(level), "level of detail " + std::to_string(level),
+                {"level_" + std::to_string(level),
+                 "level of detail " + std::to_string(level) + (copied ? "" : ", samples only"),
                  levelFolder, built, reasonBuilt(built, !before.empty()), secondsSince(step)});
             done += share;
         }
