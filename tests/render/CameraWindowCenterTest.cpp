@@ -31,16 +31,22 @@ Camera tileCamera(const Camera& whole, int x, int y) {
     return tile;
 }
 
+// An oblique camera, perspective or parallel.
+Camera obliqueCamera(bool parallel) {
+    Camera camera;
+    camera.position = {3.0, -40.0, 12.0};
+    camera.focalPoint = {5.0, 2.0, -1.0};
+    camera.viewUp = {0.0, 0.0, 1.0};
+    camera.viewAngleDeg = 35.0;
+    camera.parallel = parallel;
+    camera.parallelScale = 7.5;
+    return camera;
+}
+
 TEST(CameraWindowCenter, ATileCastsTheRaysOfItsPartOfTheWholeImage) {
     for (const bool parallel : {false, true}) {
         SCOPED_TRACE(parallel ? "parallel" : "perspective");
-        Camera whole;
-        whole.position = {3.0, -40.0, 12.0};
-        whole.focalPoint = {5.0, 2.0, -1.0};
-        whole.viewUp = {0.0, 0.0, 1.0};
-        whole.viewAngleDeg = 35.0;
-        whole.parallel = parallel;
-        whole.parallelScale = 7.5;
+        const Camera whole = obliqueCamera(parallel);
         constexpr int kWidth = 12;  // of a tile
         constexpr int kHeight = 8;
         const RayGenerator wholeRays(whole, 2 * kWidth, 2 * kHeight);
@@ -74,13 +80,7 @@ TEST(CameraWindowCenter, ZeroIsTheUsualCentredView) {
 TEST(CameraProject, APointLiesOnTheRayThroughWhereItProjects) {
     for (const bool parallel : {false, true}) {
         SCOPED_TRACE(parallel ? "parallel" : "perspective");
-        Camera camera;
-        camera.position = {3.0, -40.0, 12.0};
-        camera.focalPoint = {5.0, 2.0, -1.0};
-        camera.viewUp = {0.0, 0.0, 1.0};
-        camera.viewAngleDeg = 35.0;
-        camera.parallel = parallel;
-        camera.parallelScale = 7.5;
+        Camera camera = obliqueCamera(parallel);
         camera.windowCenterX = 0.3;
         camera.windowCenterY = -0.2;
         const RayGenerator rays(camera, 40, 30);

@@ -48,6 +48,15 @@ TransferFunction seismicTransfer(double amplitude = 1.0) {
     return t;
 }
 
+// Opaque enough that most rays end early, wherever they enter.
+TransferFunction denseTransfer() {
+    TransferFunction dense = seismicTransfer();
+    dense.opacity = {};
+    dense.opacity.addPoint(-2.0, 0.9);
+    dense.opacity.addPoint(2.0, 0.9);
+    return dense;
+}
+
 Camera obliqueCamera(const volume::Dims& dims, double distance = 2.5) {
     const Vec3 centre{0.5 * (dims.samples - 1), 0.5 * (dims.crosslines - 1),
                       0.5 * (dims.inlines - 1)};
@@ -201,10 +210,7 @@ TEST(RayCaster, ConstantSlabMatchesTheClosedFormAtAnySampleDistance) {
 TEST(RayCaster, EarlyTerminationStopsRaysAtTheThreshold) {
     const volume::Dims dims{48, 40, 32};
     const auto volume = seismicVolume(dims);
-    TransferFunction dense = seismicTransfer();
-    dense.opacity = {};
-    dense.opacity.addPoint(-2.0, 0.9);
-    dense.opacity.addPoint(2.0, 0.9);
+    const TransferFunction dense = denseTransfer();
     RayCaster caster(volume, {});
     RenderOptions early;
     RenderOptions never;
@@ -413,10 +419,7 @@ TEST(RayCaster, ImageSampleDistanceCastsFewerRays) {
 TEST(RayCaster, FramesDrawnIntoRecycledImagesEqualFreshOnes) {
     const volume::Dims dims{48, 40, 32};
     const auto volume = seismicVolume(dims);
-    TransferFunction dense = seismicTransfer();
-    dense.opacity = {};
-    dense.opacity.addPoint(-2.0, 0.9);
-    dense.opacity.addPoint(2.0, 0.9);
+    const TransferFunction dense = denseTransfer();
     const TransferFunction typical = seismicTransfer();
     RenderOptions fewerRays;
     fewerRays.imageSampleDistance = 2.0;
@@ -662,10 +665,7 @@ TEST(RayCaster, EmptySpaceSkippingAndEarlyTerminationWorkInsideAClip) {
     // An opaque function ends rays at the threshold inside the clip as well, and in the part
     // before an inverted box (the part after it is not walked).
     const auto volume = seismicVolume(dims);
-    TransferFunction dense = seismicTransfer();
-    dense.opacity = {};
-    dense.opacity.addPoint(-2.0, 0.9);
-    dense.opacity.addPoint(2.0, 0.9);
+    const TransferFunction dense = denseTransfer();
     RayCaster opaque(volume, {});
     for (const NamedClip& clip : testClips()) {
         SCOPED_TRACE(clip.name);
