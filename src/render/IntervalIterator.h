@@ -102,8 +102,8 @@ struct SampleRun {
 /// over a transparent block or an empty cube of them (RenderReport::blocksLeapt).
 class IntervalIterator {
   public:
-    /// Where a run carried on through visible blocks stops (at the end of a block): four
-    /// batches of the fast run.
+    /// Where a run carried on through visible blocks stops (at the end of a block, or inside
+    /// one where it crosses a cube of them at once): four batches of the fast run.
     static constexpr double kRunSamples = 64.0;
 
     IntervalIterator(const IntervalContext& context, const IndexRay& ray, double entry, double exit,

@@ -141,14 +141,15 @@ SEISVIEW_ALWAYS_INLINE void prefetchSample(const RunInputs& in, std::int64_t k) 
             std::min(std::max(in.start[a] + static_cast<double>(k) * in.step[a], 0.0), in.last[a]);
         offset += static_cast<std::int64_t>(p) * stride[a];
     }
-    const char* c =
-        static_cast<const char*>(in.codes) + offset * static_cast<std::int64_t>(sizeof(Code));
-    const std::int64_t y = in.cornerY * static_cast<std::int64_t>(sizeof(Code));
-    const std::int64_t z = in.cornerZ * static_cast<std::int64_t>(sizeof(Code));
-    __builtin_prefetch(c);
-    __builtin_prefetch(c + y);
-    __builtin_prefetch(c + z);
-    __builtin_prefetch(c + y + z);
+    // Addresses as integers: at the last voxel the far corners lie past the codes, which a
+    // prefetch may ask for but pointer arithmetic may not form.
+    const std::uintptr_t c = reinterpret_cast<std::uintptr_t>(in.codes) +
+                             static_cast<std::uintptr_t>(offset) * sizeof(Code);
+    const auto y = static_cast<std::uintptr_t>(in.cornerY) * sizeof(Code);
+    const auto z = static_cast<std::uintptr_t>(in.cornerZ) * sizeof(Code);
+    for (const std::uintptr_t at : {c, c + y, c + z, c + y + z}) {
+        __builtin_prefetch(reinterpret_cast<const void*>(at));
+    }
 }
 
 // Asks for the cache lines that the batch after next will read, at two of its samples: rays

@@ -1,5 +1,6 @@
 #include "seisview/scene/ImprovedVolumeMapper.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkCommand.h>
@@ -7,6 +8,7 @@
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
@@ -18,6 +20,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
+#include <vtkWeakPointer.h>
 
 #include <algorithm>
 #include <array>
@@ -28,6 +31,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "seisview/render/RayCaster.h"
@@ -114,14 +118,71 @@ struct ImprovedVolumeMapper::Internals {
 
     std::vector<float> zbuffer;
     std::vector<unsigned char> pixels;
+
+    // The render window whose frames are timed from its start to its end event, for what they
+    // spend besides the ray caster (GetInteractiveOtherSeconds); idle time between frames is not
+    // in them.
+    vtkWeakPointer<vtkRenderWindow> timedWindow;
+    vtkNew<vtkCallbackCommand> onWindowStart;
+    vtkNew<vtkCallbackCommand> onWindowEnd;
+    unsigned long startTag = 0;
+    unsigned long endTag = 0;
+    double windowFrameStart = -1.0;
+    bool castInFrame = false;  // the ray caster drew in the window's frame under way
 };
 
 ImprovedVolumeMapper::ImprovedVolumeMapper() : internals_(std::make_unique<Internals>()) {
     internals_->display =
         vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
+    internals_->onWindowStart->SetClientData(this);
+    internals_->onWindowStart->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+        auto* mapper = static_cast<ImprovedVolumeMapper*>(self);
+        mapper->internals_->windowFrameStart = mapper->Now();
+        mapper->internals_->castInFrame = false;
+    });
+    internals_->onWindowEnd->SetClientData(this);
+    internals_->onWindowEnd->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+        auto* mapper = static_cast<ImprovedVolumeMapper*>(self);
+        Internals& in = *mapper->internals_;
+        if (in.castInFrame && in.windowFrameStart >= 0.0) {
+            mapper->otherSeconds_ =
+                std::max(0.0, mapper->Now() - in.windowFrameStart - mapper->lastSeconds_);
+        }
+        in.castInFrame = false;
+    });
 }
 
-ImprovedVolumeMapper::~ImprovedVolumeMapper() = default;
+ImprovedVolumeMapper::~ImprovedVolumeMapper() {
+    if (vtkRenderWindow* window = internals_->timedWindow) {
+        window->RemoveObserver(internals_->startTag);
+        window->RemoveObserver(internals_->endTag);
+    }
+}
+
+double ImprovedVolumeMapper::Now() const {
+    return clockForTesting_
+               ? clockForTesting_()
+               : std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                     .count();
+}
+
+void ImprovedVolumeMapper::TimeFramesOf(vtkRenderWindow* window) {
+    Internals& in = *internals_;
+    if (window == in.timedWindow) {
+        return;
+    }
+    if (vtkRenderWindow* old = in.timedWindow) {
+        old->RemoveObserver(in.startTag);
+        old->RemoveObserver(in.endTag);
+    }
+    in.timedWindow = window;
+    in.windowFrameStart = -1.0;  // this frame's start was not seen
+    in.castInFrame = false;
+    if (window != nullptr) {
+        in.startTag = window->AddObserver(vtkCommand::StartEvent, in.onWindowStart);
+        in.endTag = window->AddObserver(vtkCommand::EndEvent, in.onWindowEnd);
+    }
+}
 
 void ImprovedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
     Superclass::PrintSelf(os, indent);
@@ -246,11 +307,7 @@ std::function<void(const render::QuantizeProgress&)> ImprovedVolumeMapper::GetPr
 
 void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
     lastError_.clear();
-    const double frameStart =
-        clockForTesting_
-            ? clockForTesting_()
-            : std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-                  .count();
+    TimeFramesOf(renderer->GetRenderWindow());
     try {
         Internals& in = *internals_;
         const volume::Dims dims = SyncSource();
@@ -361,15 +418,6 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         const double allocated = prop->GetAllocatedRenderTime();
         double plannedSeconds = 0.0;
         lastInteractive_ = allocated < InteractiveTimeThreshold;
-        if (lastInteractive_ && lastFrameStart_ >= 0.0) {
-            // Back to back (the user did not pause for longer than a budget): what the period
-            // held besides the ray caster is the frame's other work.
-            const double other = frameStart - lastFrameStart_ - lastSeconds_;
-            if (other < allocated) {
-                otherSeconds_ = std::max(0.0, other);
-            }
-        }
-        lastFrameStart_ = lastInteractive_ ? frameStart : -1.0;
         if (lastInteractive_ && InteractiveAdaptive) {
             const double castBudget = std::max(0.5 * allocated, allocated - otherSeconds_);
             options = in.caster->interactiveOptions(
@@ -389,7 +437,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         if (view.mirrored && depthPointer != nullptr) {
             flipColumns(depth);
         }
-        in.caster->recycle(std::move(lastImage_));  // this frame draws into its memory
+        in.caster->recycle(std::exchange(lastImage_, {}));  // this frame draws into its memory
         lastImage_ = in.caster->render(view.camera, in.transfer, width, height, options,
                                        depthPointer, &lastReport_);
         *in.casterPrepared = true;
@@ -401,6 +449,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
             frameSecondsForTesting_
                 ? frameSecondsForTesting_()
                 : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        in.castInFrame = true;
         if (lastInteractive_ && InteractiveAdaptive && plannedSeconds > 0.0) {
             // Halfway (geometrically) towards what this frame took against what its settings
             // were expected to take: against the plan, not the budget, so that settings the

@@ -421,23 +421,29 @@ TEST(RayCaster, FramesDrawnIntoRecycledImagesEqualFreshOnes) {
     const auto volume = seismicVolume(dims);
     const TransferFunction dense = denseTransfer();
     const TransferFunction typical = seismicTransfer();
-    RenderOptions fewerRays;
-    fewerRays.imageSampleDistance = 2.0;
     RayCaster recycling(volume, {});
-    RayCaster fresh(volume, {});
     // Near and far: the far frame's rays mostly miss, onto pixels the near, dense one filled.
     const Camera cameras[] = {obliqueCamera(dims, 1.2), obliqueCamera(dims, 6.0)};
+    // Frames that change what the last one kept (the image, the transparent blocks): fewer
+    // rays, another sample distance, another block size, no skipping.
+    std::vector<RenderOptions> settings(6);
+    settings[3].imageSampleDistance = 2.0;
+    settings[4].sampleDistance = 0.9;
+    settings[4].blockSize = 8;
+    settings[5].emptySpaceSkipping = false;
+    settings[5].imageSampleDistance = 1.5;
     Image shown = recycling.render(cameras[0], dense, 48, 40);
-    for (int frame = 0; frame < 6; ++frame) {
+    for (std::size_t frame = 0; frame < 12; ++frame) {
         const Camera& camera = cameras[frame % 2];
         const TransferFunction& transfer = frame % 3 == 0 ? dense : typical;
-        const RenderOptions options = frame < 3 ? RenderOptions{} : fewerRays;
+        const RenderOptions& options = settings[frame % settings.size()];
         const float* memory = shown.rgba.data();
         recycling.recycle(std::move(shown));
         shown = recycling.render(camera, transfer, 48, 40, options);
         if (frame < 3) {
             EXPECT_EQ(shown.rgba.data(), memory) << "frame " << frame << " took new memory";
         }
+        RayCaster fresh(volume, {});  // nothing kept from a frame before
         const Image expected = fresh.render(camera, transfer, 48, 40, options);
         ASSERT_EQ(shown.rgba, expected.rgba) << "frame " << frame;
     }

@@ -132,11 +132,19 @@ TEST(RayRun, VectorRunsEqualThePortableRun) {
 TEST(RayRun, WhereARunIsSplitChangesNoBit) {
     std::mt19937 random(7);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const Fixture f(37, 29, 23, 11);
+    // Weak opacities keep rays running to the end; strong ones end them, so that a split also
+    // falls next to where a ray turns opaque.
+    const Fixture weak(37, 29, 23, 11);
+    const Fixture strong(37, 29, 23, 11, 0.6f);
     for (const RunKind kind : {RunKind::Portable, RunKind::Avx2, RunKind::Avx512}) {
+        if (!runAvailable(kind)) {
+            continue;
+        }
         SCOPED_TRACE(runName(kind));
+        int ended = 0;
         for (int bits : {8, 16}) {
             for (int trial = 0; trial < 200; ++trial) {
+                const Fixture& f = trial % 2 == 0 ? weak : strong;
                 double start[3];
                 double step[3];
                 for (int a = 0; a < 3; ++a) {
@@ -149,21 +157,18 @@ TEST(RayRun, WhereARunIsSplitChangesNoBit) {
                 const std::int64_t reached = compositeRun(kind, in, 0, end, whole);
                 float split[4] = {0.0f, 0.0f, 0.0f, 1.0f};
                 std::int64_t k = 0;
-                int pieces = 0;
                 while (k < end && opacityOf(split) < in.threshold) {
                     const std::int64_t piece = 1 + static_cast<std::int64_t>(unit(random) * 15.0);
                     k = compositeRun(kind, in, k, std::min(end, k + piece), split);
-                    ++pieces;
                 }
                 ASSERT_EQ(k, reached) << "bits " << bits << " trial " << trial;
                 for (int c = 0; c < 4; ++c) {
                     ASSERT_EQ(split[c], whole[c]) << "bits " << bits << " trial " << trial;
                 }
-                if (reached == end) {
-                    ASSERT_GT(pieces, 1);
-                }
+                ended += reached < end ? 1 : 0;
             }
         }
+        EXPECT_GT(ended, 50);  // the strong opacities ended rays
     }
 }
 

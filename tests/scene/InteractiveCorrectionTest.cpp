@@ -63,6 +63,8 @@ struct Frames {
         mapper->SetFrameSecondsForTesting([this] {
             return interactive ? overPlan * volume->GetAllocatedRenderTime() : kStillSeconds;
         });
+        // A clock that stands still: the window's frames spend nothing besides the ray caster.
+        mapper->SetClockForTesting([this] { return clock; });
     }
     ~Frames() { window.removeRenderer(renderer); }
 
@@ -82,6 +84,7 @@ struct Frames {
     vtkNew<ImprovedVolumeMapper> mapper;
     bool interactive = false;
     double overPlan = 1.0;
+    double clock = 100.0;
 };
 
 TEST(InteractiveCorrection, FramesSlowerThanPlannedMakeTheNextOnesCheaper) {
@@ -134,40 +137,39 @@ TEST(InteractiveCorrection, ANewVolumeStartsAfresh) {
     EXPECT_EQ(afresh.samples, first.samples);
 }
 
-// Frames whose ray casting takes what was planned, each followed by `other` seconds of the
-// window's own work: the ray caster is given the budget less that, once it has been seen.
+// Frames whose ray casting takes what was planned, and `other` seconds more of the window's own
+// work within the window's frame: the ray caster is given the budget less that, once seen; idle
+// time between frames (the user's pauses, waiting for the mouse) is not counted.
 TEST(InteractiveCorrection, WhatAFrameSpendsBesidesTheVolumeComesOffItsBudget) {
     Frames f;
-    double clock = 100.0;
-    f.mapper->SetClockForTesting([&clock] { return clock; });
-    f.mapper->SetFrameSecondsForTesting(
-        [&f] { return f.interactive ? f.mapper->GetLastPlannedSeconds() : kStillSeconds; });
-    const double budget = 1.0 / kInteractiveRate;
     double other = 0.0;
-    const auto frame = [&](bool interactive) {
-        const render::RenderReport report = f.frame(interactive);
-        clock += f.mapper->GetLastRenderSeconds() + other;
-        return report;
-    };
-    frame(false);
-    clock += 5.0;  // the user starts turning a while after the still frame
+    // The ray caster's time, and the rest of the window's frame, pass on the test's clock.
+    f.mapper->SetFrameSecondsForTesting([&] {
+        const double cast = f.interactive ? f.mapper->GetLastPlannedSeconds() : kStillSeconds;
+        f.clock += cast + other;
+        return cast;
+    });
+    const double budget = 1.0 / kInteractiveRate;
+    f.frame(false);
+    EXPECT_EQ(f.mapper->GetInteractiveOtherSeconds(), 0.0);
     other = 0.4 * budget;
-    const render::RenderReport first = frame(true);
+    f.clock += 5.0;  // the user starts turning a while after the still frame
+    const render::RenderReport first = f.frame(true);
     // Nothing seen of the window's work yet: the whole budget.
     EXPECT_NEAR(f.mapper->GetLastPlannedSeconds(), budget, 1e-6);
-    const render::RenderReport second = frame(true);
     EXPECT_NEAR(f.mapper->GetInteractiveOtherSeconds(), 0.4 * budget, 1e-9);
+    const render::RenderReport second = f.frame(true);
     EXPECT_NEAR(f.mapper->GetLastPlannedSeconds(), 0.6 * budget, 1e-6);
     EXPECT_LT(second.samples, first.samples);
-    // A pause longer than a budget is not the window's work: what was learnt stays.
-    clock += 3.0;
-    const render::RenderReport afterPause = frame(true);
+    // Time between frames is not the window's work.
+    f.clock += 0.8 * budget;
+    const render::RenderReport afterWaiting = f.frame(true);
     EXPECT_NEAR(f.mapper->GetInteractiveOtherSeconds(), 0.4 * budget, 1e-9);
-    EXPECT_EQ(afterPause.samples, second.samples);
+    EXPECT_EQ(afterWaiting.samples, second.samples);
     // However slow the rest of the frame, the ray caster keeps half the budget.
     other = 0.9 * budget;
-    frame(true);
-    frame(true);
+    f.frame(true);
+    f.frame(true);
     EXPECT_NEAR(f.mapper->GetInteractiveOtherSeconds(), 0.9 * budget, 1e-9);
     EXPECT_NEAR(f.mapper->GetLastPlannedSeconds(), 0.5 * budget, 1e-6);
 }

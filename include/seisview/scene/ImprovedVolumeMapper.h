@@ -24,6 +24,8 @@
 #include "seisview/render/Reference.h"
 #include "seisview/volume/Volume.h"
 
+class vtkRenderWindow;
+
 namespace seisview::scene {
 
 class ImprovedVolumeMapper : public vtkVolumeMapper {
@@ -95,11 +97,11 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     /// std::chrono::steady_clock.
     void SetClockForTesting(std::function<double()> now) { clockForTesting_ = std::move(now); }
 
-    /// What interactive frames spend besides the ray caster (the depth buffer, the texture and
-    /// the rest of the window's frame): the start of one frame to the start of the next, less the
-    /// ray caster's time, learnt while frames follow each other without a pause. It comes off the
-    /// ray caster's budget, so that the whole frame keeps the rate asked, not only the volume
-    /// (but the ray caster keeps at least half the budget).
+    /// What a frame spends besides the ray caster (the depth buffer, the texture and the rest of
+    /// the window's frame): the render window's last frame, its start event to its end event,
+    /// less the ray caster's time in it. It comes off the interactive frames' budget, so that the
+    /// whole frame keeps the rate asked, not only the volume (but the ray caster keeps at least
+    /// half the budget).
     double GetInteractiveOtherSeconds() const { return otherSeconds_; }
     /// The seconds the last interactive frame's settings were planned to take in the ray caster;
     /// 0 for a still frame.
@@ -119,6 +121,9 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     std::uint64_t MemoryBudget = 0;
 
   private:
+    double Now() const;  // seconds, from the test's clock where one is set
+    /// Times the frames of `window` (GetInteractiveOtherSeconds); the one timed before is let go.
+    void TimeFramesOf(vtkRenderWindow* window);
     /// The input as a volume (no copy where it can); a new one drops the caster.
     volume::Dims SyncSource();
     /// A ray caster for the source at this placement (a new one when it changed).
@@ -141,7 +146,6 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     std::string lastError_;
     std::function<double()> frameSecondsForTesting_;
     std::function<double()> clockForTesting_;
-    double lastFrameStart_ = -1.0;  // the clock at the last interactive frame's start
     double otherSeconds_ = 0.0;
     double lastPlannedSeconds_ = 0.0;
 };
