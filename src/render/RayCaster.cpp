@@ -894,7 +894,8 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
             bounds[2] = std::min(bounds[2], row);
             bounds[3] = std::max(bounds[3], row);
         }
-        if (inFront) {
+        // (A degenerate camera, a parallel scale or view angle of zero, projects to no number.)
+        if (inFront && std::all_of(bounds, bounds + 4, [](double b) { return std::isfinite(b); })) {
             outline[0] = bounds[0] - 1.0;
             outline[1] = bounds[1] + 1.0;
             outline[2] = bounds[2] - 1.0;

@@ -370,6 +370,12 @@ TEST(RayCaster, CamerasInsideAlignedGrazingAndFar) {
     grazing.parallelScale = 12.0;
     cameras.push_back(grazing);
     cameras.push_back(obliqueCamera(dims, 200.0));  // far away
+    // A parallel view of no size: every ray is the one through the focal point, and the
+    // volume's outline (the rays not cast) has no finite bounds.
+    Camera pinhole = obliqueCamera(dims);
+    pinhole.parallel = true;
+    pinhole.parallelScale = 0.0;
+    cameras.push_back(pinhole);
     for (const Camera& camera : cameras) {
         const Image image = caster.render(camera, transfer, 32, 32);
         const Image reference = renderReference(volume, {}, camera, transfer, 32, 32);
