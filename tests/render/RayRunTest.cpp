@@ -62,6 +62,19 @@ struct Fixture {
         in.threshold = 0.99f;
         return in;
     }
+
+    /// A ray from a random point of the volume with random steps of up to stepSpan / 2 a
+    /// sample along each axis.
+    RunInputs randomInputs(int bits, std::mt19937& random, double stepSpan) const {
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        double start[3];
+        double step[3];
+        for (int a = 0; a < 3; ++a) {
+            start[a] = unit(random) * static_cast<double>(n[a] - 1);
+            step[a] = (unit(random) - 0.5) * stepSpan;
+        }
+        return inputs(bits, start, step);
+    }
 };
 
 // The vector versions this CPU runs (each test skips where there is none).
@@ -145,13 +158,7 @@ TEST(RayRun, WhereARunIsSplitChangesNoBit) {
         for (int bits : {8, 16}) {
             for (int trial = 0; trial < 200; ++trial) {
                 const Fixture& f = trial % 2 == 0 ? weak : strong;
-                double start[3];
-                double step[3];
-                for (int a = 0; a < 3; ++a) {
-                    start[a] = unit(random) * static_cast<double>(f.n[a] - 1);
-                    step[a] = (unit(random) - 0.5) * 0.3;
-                }
-                const RunInputs in = f.inputs(bits, start, step);
+                const RunInputs in = f.randomInputs(bits, random, 0.3);
                 const std::int64_t end = 20 + trial % 150;
                 float whole[4] = {0.0f, 0.0f, 0.0f, 1.0f};
                 const std::int64_t reached = compositeRun(kind, in, 0, end, whole);
@@ -176,7 +183,6 @@ TEST(RayRun, SkippingTransparentCodesChangesNothing) {
     // About 38 % of the random codes classify to zero: entries 20000 .. 45000 transparent for
     // 16-bit codes, 90 .. 187 for 8-bit ones.
     std::mt19937 random(5);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (int bits : {8, 16}) {
         Fixture f(37, 29, 23, 17);
         const std::size_t first = bits == 8 ? 90 : 20000;
@@ -185,13 +191,7 @@ TEST(RayRun, SkippingTransparentCodesChangesNothing) {
             f.table[i] = {0.0f, 0.0f, 0.0f, 0.0f};
         }
         for (int trial = 0; trial < 200; ++trial) {
-            double start[3];
-            double step[3];
-            for (int a = 0; a < 3; ++a) {
-                start[a] = unit(random) * static_cast<double>(f.n[a] - 1);
-                step[a] = (unit(random) - 0.5) * 0.6;
-            }
-            const RunInputs all = f.inputs(bits, start, step);
+            const RunInputs all = f.randomInputs(bits, random, 0.6);
             RunInputs skipping = all;
             ASSERT_TRUE(widestTransparentCodes(f.table.data(), f.table.size(), 0,
                                                skipping.transparentLow, skipping.transparentSpan));
