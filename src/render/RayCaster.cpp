@@ -582,9 +582,9 @@ Image RayCaster::spareImage(int width, int height) {
 }
 
 std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
-    Quantization quantization, const RenderOptions& options, const detail::Classification& table) {
-    const detail::MinMaxGrid* chosen =
-        &grid(quantization, options.blockSize == 0 ? kFineBlock : options.blockSize);
+    Quantization quantization, const detail::MinMaxGrid& asked, const RenderOptions& options,
+    const detail::Classification& table) {
+    const detail::MinMaxGrid* chosen = &asked;
     {
         const std::lock_guard<std::mutex> lock(contextMutex_);
         const ContextKey& k = contextKey_;
@@ -599,7 +599,6 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
         return options.emptySpaceSkipping ? detail::transparentBlocks(grid, table)
                                           : std::vector<std::uint8_t>(grid.low.size(), 0);
     };
-    const detail::MinMaxGrid* const asked = chosen;
     std::vector<std::uint8_t> transparent = transparentBlocks(*chosen);
     if (options.blockSize == 0) {
         const auto skippable = std::count(transparent.begin(), transparent.end(), 1);
@@ -612,7 +611,7 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
     auto context = std::make_shared<const detail::IntervalContext>(*chosen, std::move(transparent),
                                                                    volume_.dims());
     const std::lock_guard<std::mutex> lock(contextMutex_);
-    contextKey_ = {asked, options.blockSize, options.emptySpaceSkipping, table.shift,
+    contextKey_ = {&asked, options.blockSize, options.emptySpaceSkipping, table.shift,
                    table.opaqueBefore};
     context_ = context;
     return context;
@@ -628,10 +627,11 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
     const Quantization q = options.quantization;
     const QuantizedVolume* codes =
         q == Quantization::Float ? nullptr : &quantized(q == Quantization::Bits8 ? 8 : 16);
-    const detail::Classification table = detail::classify(
-        transfer, grid(q, options.blockSize == 0 ? kFineBlock : options.blockSize).mapping, dt);
+    const detail::MinMaxGrid& asked =
+        grid(q, options.blockSize == 0 ? kFineBlock : options.blockSize);
+    const detail::Classification table = detail::classify(transfer, asked.mapping, dt);
     const std::shared_ptr<const detail::IntervalContext> frameContext =
-        intervalContext(q, options, table);
+        intervalContext(q, asked, options, table);
     const detail::IntervalContext& context = *frameContext;
     const detail::MinMaxGrid& g = context.grid;
 

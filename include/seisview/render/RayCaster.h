@@ -164,8 +164,10 @@ class RayCaster {
     /// transparent blocks for this classification: the last frame's where only the colours or
     /// the camera changed (which blocks are transparent depends only on which table entries
     /// are), since finding them takes milliseconds on one thread for a 512^3 volume.
+    /// `asked` is the grid of the options' block size (the fine one for 0), which the table was
+    /// classified with.
     std::shared_ptr<const detail::IntervalContext> intervalContext(
-        Quantization quantization, const RenderOptions& options,
+        Quantization quantization, const detail::MinMaxGrid& asked, const RenderOptions& options,
         const detail::Classification& table);
 
     /// The min-max grid of this block size for the quantisation's codes, made on first use and
