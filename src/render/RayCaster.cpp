@@ -638,10 +638,10 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
     const double isd = std::max(1.0, options.imageSampleDistance);
     const int rayWidth = detail::rayCount(width, isd);
     const int rayHeight = detail::rayCount(height, isd);
-    const bool fewerRays = rayWidth != width || rayHeight != height;
+    const bool fillIn = (rayWidth != width || rayHeight != height) && options.fillBetweenRays;
     // The full-size image first, so that it takes the largest spare and a missing one costs
     // only the rays' smaller image (the first frame with fewer rays after a still one).
-    Image image = fewerRays ? spares.spareImage(width, height) : Image();
+    Image image = fillIn ? spares.spareImage(width, height) : Image();
     Image coarse = spares.spareImage(rayWidth, rayHeight);  // castRay writes every pixel
     const RayGenerator rays(camera, width, height);
     int tileWidth = kTileSquare;
@@ -947,7 +947,7 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
             report->threadSeconds.push_back(r.threadSeconds[0]);
         }
     }
-    if (!fewerRays) {
+    if (!fillIn) {
         return coarse;
     }
     // Fewer rays than pixels: fill in bilinearly between the rays.

@@ -3,6 +3,7 @@
 add_library(seisview_scene
   ColorMaps.cpp
   ImageFiles.cpp
+  ImageQuad.cpp
   ImprovedVolumeMapper.cpp
   Scene.cpp
   SceneAnnotations.cpp

@@ -14,7 +14,8 @@
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
-#include <vtkRayCastImageDisplayHelper.h>
+#include <vtkProp3D.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -34,6 +35,7 @@
 #include <utility>
 #include <vector>
 
+#include "ImageQuad.h"
 #include "seisview/render/RayCaster.h"
 #include "seisview/scene/VtkBridge.h"
 
@@ -86,6 +88,21 @@ render::ClipPlane clipPlaneOf(vtkPlane* plane, const PlacedView& view) {
     return clip;
 }
 
+// Whether the renderer shows anything besides `volume` that can be in front of it: what could
+// write the depth buffer (a 3-D prop: actors, image slices, other volumes). Reading the depth
+// buffer of a frame without any costs 1.4 ms at 800 x 600 and ends no ray.
+bool anyOtherGeometry(vtkRenderer* renderer, vtkVolume* volume) {
+    vtkPropCollection* props = renderer->GetViewProps();
+    vtkCollectionSimpleIterator cookie;
+    props->InitTraversal(cookie);
+    while (vtkProp* prop = props->GetNextProp(cookie)) {
+        if (prop != volume && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) != nullptr) {
+            return true;
+        }
+    }
+    return false;
+}
+
 bool samePlacement(const render::Placement& a, const render::Placement& b) {
     for (int c = 0; c < 3; ++c) {
         if (a.origin[c] != b.origin[c] || a.spacing[c] != b.spacing[c]) {
@@ -98,7 +115,7 @@ bool samePlacement(const render::Placement& a, const render::Placement& b) {
 }  // namespace
 
 struct ImprovedVolumeMapper::Internals {
-    vtkSmartPointer<vtkRayCastImageDisplayHelper> display;
+    ImageQuad display;
 
     // The input's samples as a Volume (no copy for image data made by newImageDataOver).
     const float* sourceData = nullptr;
@@ -132,8 +149,6 @@ struct ImprovedVolumeMapper::Internals {
 };
 
 ImprovedVolumeMapper::ImprovedVolumeMapper() : internals_(std::make_unique<Internals>()) {
-    internals_->display =
-        vtkSmartPointer<vtkRayCastImageDisplayHelper>::Take(vtkRayCastImageDisplayHelper::New());
     internals_->onWindowStart->SetClientData(this);
     internals_->onWindowStart->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
         auto* mapper = static_cast<ImprovedVolumeMapper*>(self);
@@ -196,9 +211,7 @@ void ImprovedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent) {
 }
 
 void ImprovedVolumeMapper::ReleaseGraphicsResources(vtkWindow* window) {
-    if (internals_->display != nullptr) {
-        internals_->display->ReleaseGraphicsResources(window);
-    }
+    internals_->display.releaseGraphicsResources(window);
 }
 
 volume::Dims ImprovedVolumeMapper::SyncSource() {
@@ -393,7 +406,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         depth.width = depth.height = 0;
         depth.distance.clear();
         const render::DepthImage* depthPointer = nullptr;
-        if (IntermixIntersectingGeometry) {
+        if (IntermixIntersectingGeometry && anyOtherGeometry(renderer, prop)) {
             in.zbuffer.resize(static_cast<std::size_t>(width) * height);
             if (renderer->GetRenderWindow()->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1,
                                                             in.zbuffer.data()) == 0) {
@@ -413,6 +426,7 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         options.crop = crop;
         options.cropInverted = cropInverted && crop.has_value();
         options.clipPlanes = std::move(clipPlanes);
+        options.fillBetweenRays = false;  // the texture fills in between the rays
         // Still frames take a coarser level only where its voxels are far below a pixel.
         options.level = in.caster->levelForScreen(view.camera, width, height);
         const double allocated = prop->GetAllocatedRenderTime();
@@ -441,10 +455,6 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         lastImage_ = in.caster->render(view.camera, in.transfer, width, height, options,
                                        depthPointer, &lastReport_);
         *in.casterPrepared = true;
-        if (view.mirrored) {
-            flipColumns(lastImage_);
-            flipColumns(depth);
-        }
         lastSeconds_ =
             frameSecondsForTesting_
                 ? frameSecondsForTesting_()
@@ -462,32 +472,24 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         }
         lastDepth_ = std::move(depth);
 
-        // vtkRayCastImageDisplayHelper draws a texture of S texels over S viewport units with
-        // linear filtering, sampling texel centres 0.5 .. S - 0.5 across the quad: with one texel
-        // per pixel that stretches the image by (S - 1) / S, up to half a pixel at the borders.
-        // With every pixel doubled in both directions and S = 2W (2H) units, pixel x reads
-        // between texels 2x and 2x + 1, which hold the same value: the image comes out exact.
-        const std::size_t doubledWidth = 2 * static_cast<std::size_t>(width);
-        const std::size_t rowBytes = doubledWidth * 4;
-        in.pixels.resize(rowBytes * 2 * static_cast<std::size_t>(height));
-        for (int y = 0; y < height; ++y) {
-            unsigned char* row = in.pixels.data() + static_cast<std::size_t>(2 * y) * rowBytes;
+        // To bytes for the texture, one texel a ray; a mirrored view's columns are reversed by
+        // the quad.
+        const int rayWidth = lastImage_.width;
+        const int rayHeight = lastImage_.height;
+        const std::size_t rowBytes = 4 * static_cast<std::size_t>(rayWidth);
+        in.pixels.resize(rowBytes * static_cast<std::size_t>(rayHeight));
+        for (int y = 0; y < rayHeight; ++y) {
+            unsigned char* row = in.pixels.data() + static_cast<std::size_t>(y) * rowBytes;
             const float* p = lastImage_.pixel(0, y);
-            for (std::size_t x = 0; x < static_cast<std::size_t>(width); ++x, p += 4) {
-                for (int c = 0; c < 4; ++c) {
-                    row[8 * x + c] = row[8 * x + 4 + c] = toByte(p[c]);
-                }
+            for (std::size_t i = 0; i < 4 * static_cast<std::size_t>(rayWidth); ++i) {
+                row[i] = toByte(p[i]);
             }
-            std::memcpy(row + rowBytes, row, rowBytes);
         }
-        int size[2] = {2 * width, 2 * height};
-        int imageOrigin[2] = {0, 0};
-        in.display->PreMultipliedColorsOn();
-        // In front of everything: the rays already end at the geometry, so the depth test must
-        // not cut the image again.
-        constexpr float kNearestDepth = 1e-6f;
-        in.display->RenderTexture(prop, renderer, size, size, size, imageOrigin, kNearestDepth,
-                                  in.pixels.data());
+        const double raySpacing = rayWidth == width && rayHeight == height
+                                      ? 1.0
+                                      : std::max(1.0, options.imageSampleDistance);
+        in.display.draw(renderer, in.pixels.data(), rayWidth, rayHeight, raySpacing, view.mirrored,
+                        width, height);
     } catch (const std::exception& e) {
         lastError_ = e.what();
         InvokeEvent(vtkCommand::ErrorEvent, const_cast<char*>(lastError_.c_str()));

@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include "Upsample.h"
+
 namespace seisview::render {
 namespace {
 
@@ -417,6 +419,34 @@ TEST(RayCaster, ImageSampleDistanceCastsFewerRays) {
     EXPECT_EQ(image.width, 64);
     EXPECT_EQ(fewer.rays, 32u * 32u);
     EXPECT_LT(compareImages(image, full).rmse, 12.0);
+}
+
+// For a display that fills in between the rays itself: the rays' own image, whose fill is the
+// frame filled in, ray for ray the same.
+TEST(RayCaster, TheRaysImageIsTheFrameBeforeItIsFilledIn) {
+    const volume::Dims dims{48, 40, 32};
+    const auto volume = seismicVolume(dims);
+    const TransferFunction transfer = seismicTransfer();
+    RayCaster caster(volume, {});
+    for (const double spacing : {1.5, 2.0, 3.7}) {
+        SCOPED_TRACE(spacing);
+        RenderOptions options;
+        options.imageSampleDistance = spacing;
+        const Image filled = caster.render(obliqueCamera(dims), transfer, 61, 47, options);
+        options.fillBetweenRays = false;
+        RenderReport report;
+        const Image rays =
+            caster.render(obliqueCamera(dims), transfer, 61, 47, options, nullptr, &report);
+        EXPECT_EQ(rays.width, static_cast<int>(std::ceil(61 / spacing)));
+        EXPECT_EQ(rays.height, static_cast<int>(std::ceil(47 / spacing)));
+        EXPECT_EQ(report.rays, static_cast<std::uint64_t>(rays.width) * rays.height);
+        EXPECT_EQ(detail::upsample(rays, 61, 47, spacing).rgba, filled.rgba);
+    }
+    // One ray a pixel: the frame itself either way.
+    RenderOptions still;
+    still.fillBetweenRays = false;
+    EXPECT_EQ(caster.render(obliqueCamera(dims), transfer, 61, 47, still).rgba,
+              caster.render(obliqueCamera(dims), transfer, 61, 47).rgba);
 }
 
 // A window draws frame after frame: each one draws into the memory of one given back, and must

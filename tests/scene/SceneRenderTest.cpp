@@ -231,6 +231,13 @@ TEST(SceneRender, AVoxelLandsAtItsWorldPointWithDecreasingInlines) {
         SCOPED_TRACE(rendererName(kind));
         expectBrightSpotAt(s, kind, world, "voxel-decreasing");
     }
+    // An interactive frame's rays, fewer than the pixels, mirrored too.
+    s.scene.setInteractiveOptions(1.5, 1.0);
+    s.scene.setInteractive(true);
+    SCOPED_TRACE("interactive, one ray every 1.5 pixels");
+    expectBrightSpotAt(s, RendererKind::Improved, world, "voxel-decreasing-interactive");
+    EXPECT_TRUE(s.improved()->GetLastFrameInteractive());
+    EXPECT_LT(s.improved()->GetLastImage().width, kWidth);
 }
 
 TEST(SceneRender, ASliceShowsAVoxelAtItsWorldPoint) {
@@ -280,6 +287,63 @@ TEST(SceneRender, OurMapperDrawsTheRenderLayersImage) {
         s.scene.workArea().volume, kPlacement, camera, s.scene.transferFunction(), kWidth, kHeight);
     const render::ImageError truth = render::compareImages(window, overBlack(reference));
     EXPECT_LT(truth.rmse, 1.5);
+}
+
+// An interactive frame with fewer rays than pixels: the mapper keeps the rays' own image, and the
+// window shows it filled in between the rays as the ray caster fills it in (the texture unit's
+// bilinear weights, to 8 bits), the rays where the ray caster places them.
+TEST(SceneRender, InteractiveFramesShowTheRaysFilledInBetween) {
+    Shown s;
+    s.showSlices(false);
+    constexpr double kRaySpacing = 1.5;  // not a whole number: the rays fall between pixels
+    s.scene.setInteractiveOptions(kRaySpacing, 1.0);
+    s.scene.setInteractive(true);
+    const render::Image window = s.frame();
+    ImprovedVolumeMapper* mapper = s.improved();
+    ASSERT_TRUE(mapper->GetLastFrameInteractive());
+    ASSERT_TRUE(mapper->GetLastError().empty()) << mapper->GetLastError();
+    EXPECT_EQ(mapper->GetLastImage().width, 64);   // ceil(96 / 1.5)
+    EXPECT_EQ(mapper->GetLastImage().height, 48);  // ceil(72 / 1.5)
+
+    render::RayCaster caster(s.scene.workArea().volume, kPlacement, 2);
+    render::RenderOptions options;
+    options.sampleDistance = s.scene.sampleDistance();
+    options.imageSampleDistance = kRaySpacing;
+    const render::Camera camera = placementCamera(s.scene.renderer()->GetActiveCamera());
+    const render::Image filled =
+        caster.render(camera, s.scene.transferFunction(), kWidth, kHeight, options);
+    EXPECT_GT(test::meanRgb(overBlack(filled)), 0.02);
+    const render::ImageError shown = render::compareImages(window, overBlack(filled));
+    EXPECT_LE(shown.maxDifference, 2.0);
+    EXPECT_LT(shown.rmse, 0.6);
+    if (shown.maxDifference > 2.0) {
+        const render::Image e = overBlack(filled);
+        test::writeFailure("interactive-window", window, &e);
+    }
+
+    // Half a pixel off would show: the test tells.
+    render::Image shifted = filled;
+    for (int y = 0; y < kHeight; ++y) {
+        for (int x = 0; x < kWidth; ++x) {
+            for (int c = 0; c < 4; ++c) {
+                shifted.pixel(x, y)[c] =
+                    0.5f * (filled.pixel(x, y)[c] + filled.pixel(std::max(0, x - 1), y)[c]);
+            }
+        }
+    }
+    EXPECT_GT(render::compareImages(window, overBlack(shifted)).rmse, 2.0 * shown.rmse);
+}
+
+// Nothing but the volume in the renderer: no geometry can end a ray, the depth buffer is not read.
+TEST(SceneRender, AFrameWithoutGeometryReadsNoDepth) {
+    Shown s;
+    s.showSlices(false);
+    s.frame();
+    EXPECT_TRUE(s.improved()->GetLastDepth().distance.empty());
+    s.showSlices(true);
+    s.frame();
+    EXPECT_EQ(s.improved()->GetLastDepth().distance.size(),
+              static_cast<std::size_t>(kWidth) * kHeight);
 }
 
 // An opaque time slice through the middle: behind it the volume is hidden, in front of it the

@@ -55,6 +55,12 @@ struct RenderOptions {
     /// distance is scaled with the level's spacing, a crop is converted to its indices, planes are
     /// world.
     int level = 0;
+    /// With fewer rays than pixels: true, the default, returns the width x height image filled
+    /// in bilinearly between the rays; false returns the rays' own image, one pixel a ray
+    /// (ceil(width / imageSampleDistance) x ceil(height / ...)), ray (i, j) through the point
+    /// ((i + 0.5) d, (j + 0.5) d) pixels from the image's corner (d = imageSampleDistance), for a
+    /// display that fills in between them itself.
+    bool fillBetweenRays = true;
 };
 
 /// Fixed-point trilinear weights: 16 fraction bits, w0 + w1 = 2^16 exactly.

@@ -6,7 +6,7 @@
 // planes (vtkPlanes in world coordinates, each keeping the side its normal points to, as VTK's
 // mappers do), and the renderer's allocated time (interactive frames are coarser). It
 // renders the active camera with render::RayCaster, ends rays at the opaque geometry already in
-// the depth buffer, and draws the image through vtkRayCastImageDisplayHelper.
+// the depth buffer, and draws the image as a texture over the viewport, one texel a ray.
 //
 // Input: one-component float image data. Image data made by newImageDataOver (VtkBridge.h) is
 // rendered from the work area's map itself; other float input is copied once.
@@ -76,8 +76,11 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     /// work runs waits for it.
     std::function<void(const render::QuantizeProgress&)> GetPreparation(vtkVolume* prop);
 
-    /// What the last frame did: interactive or still, its report, its time, its image
-    /// (premultiplied RGBA, rows from the bottom, the viewport's size) and its ray lengths.
+    /// What the last frame did: interactive or still, its report, its time, its image and its
+    /// ray lengths, as the ray caster made them: premultiplied RGBA, rows from the bottom, one
+    /// pixel a ray (the viewport's size in a still frame; interactive frames may cast fewer rays,
+    /// which the window's texture fills in between), a mirrored view's columns in the mirrored
+    /// world (reversed from the window's).
     bool GetLastFrameInteractive() const { return lastInteractive_; }
     const render::RenderReport& GetLastReport() const { return lastReport_; }
     double GetLastRenderSeconds() const { return lastSeconds_; }
