@@ -8,6 +8,7 @@
 #include <vtkShaderProgram.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextureObject.h>
+#include <vtkWeakPointer.h>
 #include <vtk_glew.h>
 
 #include <stdexcept>
@@ -35,7 +36,7 @@ void main()
 struct ImageQuad::Gl {
     vtkSmartPointer<vtkTextureObject> texture;
     std::unique_ptr<vtkOpenGLQuadHelper> quad;
-    vtkOpenGLRenderWindow* window = nullptr;
+    vtkWeakPointer<vtkOpenGLRenderWindow> window;  // null once that window is gone
 };
 
 ImageQuad::ImageQuad() : gl_(std::make_unique<Gl>()) {}
@@ -58,13 +59,13 @@ void ImageQuad::draw(vtkRenderer* renderer, const unsigned char* rgba, int width
     if (window == nullptr) {
         throw std::runtime_error("the volume's image needs an OpenGL render window");
     }
-    Gl& gl = *gl_;
-    if (window != gl.window) {
-        if (gl.window != nullptr) {
-            releaseGraphicsResources(gl.window);
-        }
-        gl.window = window;
+    if (window != gl_->window) {
+        // Another window: the texture and shader of the last one go (each releases itself with
+        // the window it was made in, if that still lives: the last window may be gone).
+        gl_ = std::make_unique<Gl>();
+        gl_->window = window;
     }
+    Gl& gl = *gl_;
     const bool exact = spacing <= 1.0 && width == viewportWidth && height == viewportHeight;
     if (gl.texture == nullptr) {
         gl.texture = vtkSmartPointer<vtkTextureObject>::New();
