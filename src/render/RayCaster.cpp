@@ -41,6 +41,15 @@ constexpr double kCoarseBelow = 0.1;
 
 // The levels of detail end at the first whose largest axis is at most this many samples.
 constexpr std::int64_t kCoarsestLevelSize = 32;
+
+// The interactive frames' cost model (interactiveOptions), fitted to the window's default view of
+// a 512^3 survey at 800 x 600 on the 2-core VM (docs/performance.md): a frame's time falls as
+// the steps' length to this power (three times the steps: 1.4 times faster) ...
+constexpr double kStepCostExponent = 0.35;
+// ... and as the spacing of the rays to this one (half as many each way: 2.8 times faster).
+constexpr double kRayCostExponent = 1.5;
+constexpr double kLongestSteps = 3.0;  // times the still frame's sample distance
+constexpr double kFewestRays = 4.0;    // the most pixels between rays
 // Up to this many samples a frame makes the level it asks for (a fraction of a second); beyond,
 // it waits for prepareLevels rather than freeze the window.
 constexpr std::uint64_t kLevelsMadeInFrame = std::uint64_t{1} << 24;
@@ -109,17 +118,20 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
         return fast;
     }
     double speedup = stillSeconds / budgetSeconds;
+    // Longer steps first: opacity correction keeps the colours, and in the window's default
+    // view three times the still steps lost 0.1 dB where the rays that save as much lost 2 dB
+    // (docs/performance.md). A frame's cost falls only as a small power of the steps' length,
+    // most of it being per ray.
+    const double longerSteps =
+        std::clamp(std::pow(speedup, 1.0 / kStepCostExponent), 1.0, kLongestSteps);
+    speedup /= std::pow(longerSteps, kStepCostExponent);
+    // Then fewer rays (the image only blurs), up to kFewestRays times fewer each way; a frame
+    // costs less than their count: rays farther apart share fewer cache lines.
     const double stillRays = std::max(1.0, still.imageSampleDistance);
-    const double fewerRays = std::min(2.0, std::sqrt(speedup));
-    speedup /= fewerRays * fewerRays;
-    // Then longer steps (up to twice: opacity correction keeps the colours, thin features may
-    // flicker), which change the picture less than a coarser level.
-    const double longerSteps = std::clamp(speedup, 1.0, 2.0);
-    speedup /= longerSteps;
-    // Then fewer rays again (up to 4).
-    const double fewerStill = std::clamp(std::sqrt(speedup), 1.0, 2.0);
-    speedup /= fewerStill * fewerStill;
-    fast.imageSampleDistance = stillRays * fewerRays * fewerStill;
+    const double fewerRays = std::clamp(std::pow(speedup, 1.0 / kRayCostExponent), 1.0,
+                                        std::max(1.0, kFewestRays / stillRays));
+    speedup /= std::pow(fewerRays, kRayCostExponent);
+    fast.imageSampleDistance = stillRays * fewerRays;
     // Only then coarser levels: each halves the samples a ray takes and the data it reads is an
     // eighth, but what a steep transfer function shows of a coarser volume differs the most
     // (docs/performance.md): for surveys too large for the rest to do.
@@ -134,8 +146,9 @@ RenderOptions RayCaster::interactiveOptions(const RenderOptions& still, double s
         still.sampleDistance > 0.0 ? still.sampleDistance : 0.5 * smallestSpacing(placement_);
     fast.sampleDistance = stillStep * longerSteps;
     if (plannedSeconds != nullptr) {
-        const double saved = fewerRays * fewerRays * longerSteps *
-                             std::pow(2.0, level - still.level) * fewerStill * fewerStill;
+        const double saved = std::pow(longerSteps, kStepCostExponent) *
+                             std::pow(fewerRays, kRayCostExponent) *
+                             std::pow(2.0, level - still.level);
         *plannedSeconds = stillSeconds / saved;
     }
     return fast;

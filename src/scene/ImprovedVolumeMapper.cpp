@@ -10,6 +10,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
@@ -160,6 +161,9 @@ ImprovedVolumeMapper::ImprovedVolumeMapper() : internals_(std::make_unique<Inter
         auto* mapper = static_cast<ImprovedVolumeMapper*>(self);
         Internals& in = *mapper->internals_;
         if (in.castInFrame && in.windowFrameStart >= 0.0) {
+            if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(in.timedWindow.GetPointer())) {
+                gl->WaitForCompletion();
+            }
             mapper->otherSeconds_ =
                 std::max(0.0, mapper->Now() - in.windowFrameStart - mapper->lastSeconds_);
         }

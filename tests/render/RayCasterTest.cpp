@@ -779,30 +779,37 @@ TEST(RayCaster, InteractiveLevelOfDetailFitsTheBudget) {
     RayCaster caster(volume, {{0.0, 0.0, 0.0}, {1.0, 2.0, 4.0}});
     const RenderOptions still;
     // Within the budget: nothing changes.
-    const RenderOptions same = caster.interactiveOptions(still, 0.05, 0.1);
+    double planned = 0.0;
+    const RenderOptions same = caster.interactiveOptions(still, 0.05, 0.1, &planned);
     EXPECT_EQ(same.imageSampleDistance, still.imageSampleDistance);
     EXPECT_EQ(same.sampleDistance, still.sampleDistance);
-    // Four times over: half as many rays each way, the same steps.
-    const RenderOptions four = caster.interactiveOptions(still, 0.4, 0.1);
-    EXPECT_DOUBLE_EQ(four.imageSampleDistance, 2.0);
-    EXPECT_DOUBLE_EQ(four.sampleDistance, 0.5);  // half the smallest spacing, as still
-    // Eight times over: steps twice as long too.
-    const RenderOptions eight = caster.interactiveOptions(still, 0.8, 0.1);
-    EXPECT_DOUBLE_EQ(eight.imageSampleDistance, 2.0);
-    EXPECT_DOUBLE_EQ(eight.sampleDistance, 1.0);
-    // Far over: bounded, so the picture stays recognisable.
-    const RenderOptions far = caster.interactiveOptions(still, 100.0, 0.1);
+    EXPECT_DOUBLE_EQ(planned, 0.05);
+    // A little over: longer steps alone (a frame costs steps^-0.35).
+    const RenderOptions little = caster.interactiveOptions(still, 0.12, 0.1, &planned);
+    EXPECT_DOUBLE_EQ(little.imageSampleDistance, 1.0);
+    EXPECT_NEAR(little.sampleDistance, 0.5 * std::pow(1.2, 1.0 / 0.35), 1e-12);
+    EXPECT_NEAR(planned, 0.1, 1e-12);
+    // Four times over: steps three times as long, then fewer rays (spacing^-1.5) for the rest.
+    const RenderOptions four = caster.interactiveOptions(still, 0.4, 0.1, &planned);
+    EXPECT_DOUBLE_EQ(four.sampleDistance, 1.5);  // three times half the smallest spacing
+    EXPECT_NEAR(four.imageSampleDistance, std::pow(4.0 / std::pow(3.0, 0.35), 1.0 / 1.5), 1e-12);
+    EXPECT_NEAR(planned, 0.1, 1e-12);
+    // Far over: bounded, so the picture stays recognisable, then the coarsest level.
+    RenderOptions far = caster.interactiveOptions(still, 100.0, 0.1, &planned);
     EXPECT_DOUBLE_EQ(far.imageSampleDistance, 4.0);
-    EXPECT_DOUBLE_EQ(far.sampleDistance, 1.0);
-    // And the work shrinks as promised, measured on a render: a quarter of the rays, and with
-    // steps twice as long about an eighth of the samples.
+    EXPECT_DOUBLE_EQ(far.sampleDistance, 1.5);
+    EXPECT_EQ(far.level, caster.levelCount());
+    EXPECT_GT(planned, 0.1);
+    far.level = 0;
+    // And the work shrinks as promised, measured on a render: a sixteenth of the rays, and with
+    // steps three times as long about a 48th of the samples.
     RenderReport full;
     RenderReport fast;
     const Image a = caster.render(obliqueCamera(dims), transfer, 64, 64, still, nullptr, &full);
-    const Image b = caster.render(obliqueCamera(dims), transfer, 64, 64, eight, nullptr, &fast);
-    EXPECT_EQ(fast.rays * 4, full.rays);
-    EXPECT_LT(static_cast<double>(fast.samples), 0.15 * static_cast<double>(full.samples));
-    EXPECT_LT(compareImages(b, a).rmse, 12.0);
+    const Image b = caster.render(obliqueCamera(dims), transfer, 64, 64, far, nullptr, &fast);
+    EXPECT_EQ(fast.rays * 16, full.rays);
+    EXPECT_LT(static_cast<double>(fast.samples), 0.03 * static_cast<double>(full.samples));
+    EXPECT_LT(compareImages(b, a).rmse, 20.0);
 }
 
 TEST(ThreadPool, RunsEveryTaskOnceAndPassesOnFailures) {

@@ -95,13 +95,14 @@ class RayCaster {
     void recycle(Image&& image);
 
     /// The level of detail for frames while the camera moves: from the still settings and the
-    /// seconds the last still frame took, settings expected to fit in `budgetSeconds`. Fewer
-    /// rays first (the image sample distance, up to 2: a frame costs about its inverse square,
-    /// and the image only blurs), then longer steps (up to twice the still sample distance:
-    /// opacity correction keeps the colours, thin features may flicker), then fewer rays again
-    /// (up to 4). The still settings where they already fit.
+    /// seconds the last still frame took, settings expected to fit in `budgetSeconds`. Longer
+    /// steps first (up to three times the still sample distance: opacity correction keeps the
+    /// colours; a frame's cost falls as about the 0.35th power of the steps' length), then fewer
+    /// rays (up to one every 4 pixels, filled in between: the image blurs; the cost falls as
+    /// about the 1.5th power of their spacing), then coarser levels (each half the cost). The
+    /// still settings where they already fit.
     /// `plannedSeconds`, where given, receives the time these settings are expected to take (the
-    /// still time over the work they save), for a caller that corrects the estimate.
+    /// still time over the work they save, by that model), for a caller that corrects it.
     RenderOptions interactiveOptions(const RenderOptions& still, double stillSeconds,
                                      double budgetSeconds, double* plannedSeconds = nullptr) const;
 
