@@ -66,7 +66,7 @@ void ImageQuad::draw(vtkRenderer* renderer, const unsigned char* rgba, int width
         gl_->window = window;
     }
     Gl& gl = *gl_;
-    const bool exact = spacing <= 1.0 && width == viewportWidth && height == viewportHeight;
+    const bool exact = spacing == 1.0 && width == viewportWidth && height == viewportHeight;
     if (gl.texture == nullptr) {
         gl.texture = vtkSmartPointer<vtkTextureObject>::New();
         gl.texture->SetContext(window);
@@ -77,8 +77,8 @@ void ImageQuad::draw(vtkRenderer* renderer, const unsigned char* rgba, int width
     const int filter = exact ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
     gl.texture->SetMinificationFilter(filter);
     gl.texture->SetMagnificationFilter(filter);
-    // (A new texture each frame, as VTK's own display helper makes it: a texture's storage
-    // updated in place takes a GL call the scene does not link against.)
+    // (The texture's storage specified anew each frame, as VTK's own display helper does:
+    // updating it in place takes a GL call the scene does not link against.)
     if (!gl.texture->Create2DFromRaw(static_cast<unsigned>(width), static_cast<unsigned>(height), 4,
                                      VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba))) {
         throw std::runtime_error("cannot make the volume's texture");
@@ -103,10 +103,12 @@ void ImageQuad::draw(vtkRenderer* renderer, const unsigned char* rgba, int width
     vtkOpenGLState* state = window->GetState();
     vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
     vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
     vtkOpenGLState::ScopedglDepthMask depthMask(state);
     vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
     // The rays end at the geometry already: the depth test must not cut the image again.
     state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_CULL_FACE);  // whatever an actor before left on
     state->vtkglDepthMask(GL_FALSE);
     state->vtkglEnable(GL_BLEND);
     state->vtkglBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over

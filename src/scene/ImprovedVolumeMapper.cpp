@@ -1,5 +1,6 @@
 #include "seisview/scene/ImprovedVolumeMapper.h"
 
+#include <vtkActor2D.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
@@ -15,7 +16,6 @@
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
-#include <vtkProp3D.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -89,15 +89,17 @@ render::ClipPlane clipPlaneOf(vtkPlane* plane, const PlacedView& view) {
     return clip;
 }
 
-// Whether the renderer shows anything besides `volume` that can be in front of it: what could
-// write the depth buffer (a 3-D prop: actors, image slices, other volumes). Reading the depth
+// Whether the renderer shows anything besides `volume` that could write the depth buffer in
+// front of it: any visible prop but 2-D actors (drawn over the scene) and volumes (which write
+// no depth). Widgets' representations are plain vtkProps, assemblies too. Reading the depth
 // buffer of a frame without any costs 1.4 ms at 800 x 600 and ends no ray.
 bool anyOtherGeometry(vtkRenderer* renderer, vtkVolume* volume) {
     vtkPropCollection* props = renderer->GetViewProps();
     vtkCollectionSimpleIterator cookie;
     props->InitTraversal(cookie);
     while (vtkProp* prop = props->GetNextProp(cookie)) {
-        if (prop != volume && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) != nullptr) {
+        if (prop != volume && prop->GetVisibility() && vtkActor2D::SafeDownCast(prop) == nullptr &&
+            vtkVolume::SafeDownCast(prop) == nullptr) {
             return true;
         }
     }
@@ -161,7 +163,11 @@ ImprovedVolumeMapper::ImprovedVolumeMapper() : internals_(std::make_unique<Inter
         auto* mapper = static_cast<ImprovedVolumeMapper*>(self);
         Internals& in = *mapper->internals_;
         if (in.castInFrame && in.windowFrameStart >= 0.0) {
-            if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(in.timedWindow.GetPointer())) {
+            // The GL work the frame queued, which a software renderer does only at the finish:
+            // part of what an interactive frame costs besides the ray caster. (Not for still
+            // frames: a window that swaps before its end event would wait for the display.)
+            auto* gl = vtkOpenGLRenderWindow::SafeDownCast(in.timedWindow.GetPointer());
+            if (gl != nullptr && mapper->lastInteractive_) {
                 gl->WaitForCompletion();
             }
             mapper->otherSeconds_ =
@@ -489,9 +495,9 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
                 row[i] = toByte(p[i]);
             }
         }
-        const double raySpacing = rayWidth == width && rayHeight == height
-                                      ? 1.0
-                                      : std::max(1.0, options.imageSampleDistance);
+        // The rays' spacing, also where there are as many rays as pixels (a spacing just over 1):
+        // they were cast at rayPixel's places, which the quad puts back.
+        const double raySpacing = std::max(1.0, options.imageSampleDistance);
         in.display.draw(renderer, in.pixels.data(), rayWidth, rayHeight, raySpacing, view.mirrored,
                         width, height);
     } catch (const std::exception& e) {

@@ -809,7 +809,7 @@ TEST(RayCaster, InteractiveLevelOfDetailFitsTheBudget) {
     const Image b = caster.render(obliqueCamera(dims), transfer, 64, 64, far, nullptr, &fast);
     EXPECT_EQ(fast.rays * 16, full.rays);
     EXPECT_LT(static_cast<double>(fast.samples), 0.03 * static_cast<double>(full.samples));
-    EXPECT_LT(compareImages(b, a).rmse, 20.0);
+    EXPECT_LT(compareImages(b, a).rmse, 16.0);  // 13 here: rays every 4 pixels blur it
 }
 
 TEST(ThreadPool, RunsEveryTaskOnceAndPassesOnFailures) {

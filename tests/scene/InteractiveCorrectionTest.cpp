@@ -28,7 +28,8 @@ namespace {
 
 // 32^3 samples: the ray caster has no coarser levels (RayCaster::levelCount), so interactive
 // frames trade only rays and steps, which come in any fraction: whenever the still frame takes
-// 1 to 32 times the budget, the settings are planned to take the budget exactly.
+// 1 to 11.7 times the budget (3^0.35 x 4^1.5, RayCaster::interactiveOptions), the settings are
+// planned to take the budget exactly.
 constexpr int kSize = 32;
 constexpr double kStillSeconds = 0.2;
 constexpr double kInteractiveRate = 10.0;  // frames a second: a budget of about 0.1 s
@@ -95,10 +96,10 @@ TEST(InteractiveCorrection, FramesSlowerThanPlannedMakeTheNextOnesCheaper) {
     for (int i = 0; i < 4; ++i) {
         frames.push_back(f.frame(true));
     }
-    // The first plans with the still frame's time alone: half the rays.
+    // The first plans with the still frame's time alone: longer steps, and fewer rays.
     EXPECT_LT(frames[0].rays, still.rays);
-    // Each frame that took twice its plan raises the estimate by sqrt(2): fewer rays (up to one
-    // every 2 pixels), then longer steps.
+    // Each frame that took twice its plan raises the estimate by sqrt(2): fewer rays still (the
+    // steps are at their longest already).
     EXPECT_LT(frames[1].rays, frames[0].rays);
     EXPECT_LT(frames[2].rays, frames[1].rays);
     for (std::size_t i = 1; i < frames.size(); ++i) {

@@ -2,8 +2,15 @@
 // against the render layer, intermixing with an opaque slice, renderers swapped in one scene,
 // golden images and how strict their comparison is.
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPropAssembly.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
@@ -217,7 +224,7 @@ TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {
 }
 
 // Inlines numbered downwards (146, 144, ...): the prop matrix mirrors, which our mapper renders
-// in the mirrored world and flips back.
+// in the mirrored world and draws with its columns reversed.
 TEST(SceneRender, AVoxelLandsAtItsWorldPointWithDecreasingInlines) {
     volume::OpenWorkArea w = cubeWorkArea();
     w.manifest.inlines = {146, 100, -2, kInlines};
@@ -232,9 +239,9 @@ TEST(SceneRender, AVoxelLandsAtItsWorldPointWithDecreasingInlines) {
         expectBrightSpotAt(s, kind, world, "voxel-decreasing");
     }
     // An interactive frame's rays, fewer than the pixels, mirrored too.
-    s.scene.setInteractiveOptions(1.5, 1.0);
+    s.scene.setInteractiveOptions(1.7, 1.0);  // 57 x 43 rays: not a whole number a pixel
     s.scene.setInteractive(true);
-    SCOPED_TRACE("interactive, one ray every 1.5 pixels");
+    SCOPED_TRACE("interactive, one ray every 1.7 pixels");
     expectBrightSpotAt(s, RendererKind::Improved, world, "voxel-decreasing-interactive");
     EXPECT_TRUE(s.improved()->GetLastFrameInteractive());
     EXPECT_LT(s.improved()->GetLastImage().width, kWidth);
@@ -295,15 +302,16 @@ TEST(SceneRender, OurMapperDrawsTheRenderLayersImage) {
 TEST(SceneRender, InteractiveFramesShowTheRaysFilledInBetween) {
     Shown s;
     s.showSlices(false);
-    constexpr double kRaySpacing = 1.5;  // not a whole number: the rays fall between pixels
+    // Not a divisor of the window's size either: the rays cover more than the window.
+    constexpr double kRaySpacing = 1.7;
     s.scene.setInteractiveOptions(kRaySpacing, 1.0);
     s.scene.setInteractive(true);
     const render::Image window = s.frame();
     ImprovedVolumeMapper* mapper = s.improved();
     ASSERT_TRUE(mapper->GetLastFrameInteractive());
     ASSERT_TRUE(mapper->GetLastError().empty()) << mapper->GetLastError();
-    EXPECT_EQ(mapper->GetLastImage().width, 64);   // ceil(96 / 1.5)
-    EXPECT_EQ(mapper->GetLastImage().height, 48);  // ceil(72 / 1.5)
+    EXPECT_EQ(mapper->GetLastImage().width, 57);   // ceil(96 / 1.7)
+    EXPECT_EQ(mapper->GetLastImage().height, 43);  // ceil(72 / 1.7)
 
     render::RayCaster caster(s.scene.workArea().volume, kPlacement, 2);
     render::RenderOptions options;
@@ -321,20 +329,25 @@ TEST(SceneRender, InteractiveFramesShowTheRaysFilledInBetween) {
         test::writeFailure("interactive-window", window, &e);
     }
 
-    // Half a pixel off would show: the test tells.
-    render::Image shifted = filled;
-    for (int y = 0; y < kHeight; ++y) {
-        for (int x = 0; x < kWidth; ++x) {
-            for (int c = 0; c < 4; ++c) {
-                shifted.pixel(x, y)[c] =
-                    0.5f * (filled.pixel(x, y)[c] + filled.pixel(std::max(0, x - 1), y)[c]);
+    // Half a pixel off along either axis would show: the test tells.
+    for (const bool across : {true, false}) {
+        render::Image shifted = filled;
+        for (int y = 0; y < kHeight; ++y) {
+            for (int x = 0; x < kWidth; ++x) {
+                const float* before = across ? filled.pixel(std::max(0, x - 1), y)
+                                             : filled.pixel(x, std::max(0, y - 1));
+                for (int c = 0; c < 4; ++c) {
+                    shifted.pixel(x, y)[c] = 0.5f * (filled.pixel(x, y)[c] + before[c]);
+                }
             }
         }
+        EXPECT_GT(render::compareImages(window, overBlack(shifted)).rmse, 2.0 * shown.rmse)
+            << (across ? "across" : "up");
     }
-    EXPECT_GT(render::compareImages(window, overBlack(shifted)).rmse, 2.0 * shown.rmse);
 }
 
 // Nothing but the volume in the renderer: no geometry can end a ray, the depth buffer is not read.
+// A slice, or a prop that is not a vtkProp3D (a widget's representation, an assembly), can.
 TEST(SceneRender, AFrameWithoutGeometryReadsNoDepth) {
     Shown s;
     s.showSlices(false);
@@ -344,6 +357,27 @@ TEST(SceneRender, AFrameWithoutGeometryReadsNoDepth) {
     s.frame();
     EXPECT_EQ(s.improved()->GetLastDepth().distance.size(),
               static_cast<std::size_t>(kWidth) * kHeight);
+
+    s.showSlices(false);
+    vtkNew<vtkPoints> points;
+    points->InsertNextPoint(0.0, 0.0, 0.0);
+    vtkNew<vtkCellArray> vertices;
+    const vtkIdType first = 0;
+    vertices->InsertNextCell(1, &first);
+    vtkNew<vtkPolyData> dot;
+    dot->SetPoints(points);
+    dot->SetVerts(vertices);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(dot);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkNew<vtkPropAssembly> assembly;
+    assembly->AddPart(actor);
+    s.scene.renderer()->AddViewProp(assembly);
+    s.frame();
+    EXPECT_EQ(s.improved()->GetLastDepth().distance.size(),
+              static_cast<std::size_t>(kWidth) * kHeight);
+    s.scene.renderer()->RemoveViewProp(assembly);
 }
 
 // An opaque time slice through the middle: behind it the volume is hidden, in front of it the
