@@ -103,9 +103,9 @@ class ImprovedVolumeMapper : public vtkVolumeMapper {
     /// What a frame spends besides the ray caster (the depth buffer, the texture and the rest of
     /// the window's frame): the render window's last frame, its start event to its end event
     /// (in an interactive frame with the drawing it queued finished, glFinish: a software
-    /// renderer draws only then), less the ray caster's time in it. It comes off the interactive frames' budget, so that the
-    /// whole frame keeps the rate asked, not only the volume (but the ray caster keeps at least
-    /// half the budget).
+    /// renderer draws only then), less the ray caster's time in it. It comes off the interactive
+    /// frames' budget, so that the whole frame keeps the rate asked, not only the volume (but the
+    /// ray caster keeps at least half the budget).
     double GetInteractiveOtherSeconds() const { return otherSeconds_; }
     /// The seconds the last interactive frame's settings were planned to take in the ray caster;
     /// 0 for a still frame.
