@@ -92,11 +92,10 @@ void ImageQuad::draw(vtkRenderer* renderer, const unsigned char* rgba, int width
         throw std::runtime_error("cannot compile the volume's texture shader");
     }
 
-    // Pixel position X (0..viewport) is texel coordinate X / s; texture coordinates are texel
-    // coordinates over the texture's size.
-    const double s = exact ? 1.0 : spacing;
-    const float scaleX = static_cast<float>(viewportWidth / (s * width));
-    const float scaleY = static_cast<float>(viewportHeight / (s * height));
+    // Pixel position X (0..viewport) is texel coordinate X / spacing; texture coordinates are
+    // texel coordinates over the texture's size.
+    const float scaleX = static_cast<float>(viewportWidth / (spacing * width));
+    const float scaleY = static_cast<float>(viewportHeight / (spacing * height));
     const float offset[2] = {mirrored ? scaleX : 0.0f, 0.0f};
     const float scale[2] = {mirrored ? -scaleX : scaleX, scaleY};
 

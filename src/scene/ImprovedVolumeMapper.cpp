@@ -29,7 +29,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -484,22 +483,13 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
 
         // To bytes for the texture, one texel a ray; a mirrored view's columns are reversed by
         // the quad.
-        const int rayWidth = lastImage_.width;
-        const int rayHeight = lastImage_.height;
-        const std::size_t rowBytes = 4 * static_cast<std::size_t>(rayWidth);
-        in.pixels.resize(rowBytes * static_cast<std::size_t>(rayHeight));
-        for (int y = 0; y < rayHeight; ++y) {
-            unsigned char* row = in.pixels.data() + static_cast<std::size_t>(y) * rowBytes;
-            const float* p = lastImage_.pixel(0, y);
-            for (std::size_t i = 0; i < 4 * static_cast<std::size_t>(rayWidth); ++i) {
-                row[i] = toByte(p[i]);
-            }
-        }
+        in.pixels.resize(lastImage_.rgba.size());
+        std::transform(lastImage_.rgba.begin(), lastImage_.rgba.end(), in.pixels.begin(), toByte);
         // The rays' spacing, also where there are as many rays as pixels (a spacing just over 1):
         // they were cast at rayPixel's places, which the quad puts back.
         const double raySpacing = std::max(1.0, options.imageSampleDistance);
-        in.display.draw(renderer, in.pixels.data(), rayWidth, rayHeight, raySpacing, view.mirrored,
-                        width, height);
+        in.display.draw(renderer, in.pixels.data(), lastImage_.width, lastImage_.height, raySpacing,
+                        view.mirrored, width, height);
     } catch (const std::exception& e) {
         lastError_ = e.what();
         InvokeEvent(vtkCommand::ErrorEvent, const_cast<char*>(lastError_.c_str()));
