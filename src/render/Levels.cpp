@@ -474,15 +474,10 @@ std::vector<Level> levelChain(const volume::Volume& volume, const Placement& pla
     double done = 0.0;
     for (const volume::Dims& d : inputs) {
         const double share = static_cast<double>(d.count());
-        QuantizeProgress levelProgress;
-        if (progress) {
-            levelProgress = [&](double fraction) {
-                return progress((done + fraction * share) / total);
-            };
-        }
         const volume::Volume& from = chain.empty() ? volume : chain.back().volume;
         const Placement& at = chain.empty() ? placement : chain.back().placement;
-        Level level = coarserLevel(from, at, pool, levelProgress);
+        Level level =
+            coarserLevel(from, at, pool, progressPart(progress, done / total, share / total));
         chain.push_back(std::move(level));
         done += share;
     }

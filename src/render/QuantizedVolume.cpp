@@ -42,6 +42,13 @@ void adviseHugePages(const void* data, std::size_t bytes) {
 
 }  // namespace
 
+QuantizeProgress progressPart(const QuantizeProgress& progress, double start, double share) {
+    if (!progress) {
+        return {};
+    }
+    return [&progress, start, share](double f) { return progress(start + share * f); };
+}
+
 const char* quantizationName(Quantization q) {
     switch (q) {
         case Quantization::Bits8:

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <thread>
 
@@ -38,6 +39,31 @@ constexpr int kTileShort = 8;
 constexpr int kFineBlock = 8;
 constexpr int kCoarseBlock = 16;
 constexpr double kCoarseBelow = 0.1;
+
+// What each step of preparing levels 1 .. last weighs, for one progress over them: the samples
+// it reads (a level's making reads the finer level, its quantising and grid its own samples).
+std::vector<double> levelWeights(volume::Dims d, int last) {
+    std::vector<double> weights;
+    for (int l = 1; l <= last; ++l) {
+        const double finer = static_cast<double>(d.count());
+        d = detail::coarserDims(d);
+        weights.push_back(finer);
+        weights.push_back(static_cast<double>(d.count()));
+    }
+    return weights;
+}
+
+// `progress`, remembering the last fraction it was given: work done instead of a cache read
+// that failed on the way goes on from there, so the bar never moves back.
+QuantizeProgress reachedProgress(const QuantizeProgress& progress, double& reached) {
+    if (!progress) {
+        return {};
+    }
+    return [&progress, &reached](double f) {
+        reached = f;
+        return progress(f);
+    };
+}
 
 // The levels of detail end at the first whose largest axis is at most this many samples.
 constexpr std::int64_t kCoarsestLevelSize = 32;
@@ -287,25 +313,23 @@ RayCaster& RayCaster::levelCaster(int level, const QuantizeProgress& progress) {
         std::optional<volume::Volume> samples;
         if (cache) {
             const volume::DerivedCache own = detail::levelCache(*cache, made);
-            samples = detail::readLevelSamples(levelCacheFile(made), own.key, dims, progress);
+            double reached = 0.0;
+            samples = detail::readLevelSamples(levelCacheFile(made), own.key, dims,
+                                               reachedProgress(progress, reached));
             if (!samples) {
                 // Making it is most of the work, writing it the rest (a disk writes slower
-                // than the samples are made).
-                const auto part = [&progress](double start, double share) -> QuantizeProgress {
-                    if (!progress) {
-                        return {};
-                    }
-                    return
-                        [&progress, start, share](double f) { return progress(start + share * f); };
-                };
+                // than the samples are made); from where the check of the cache stopped.
+                const double rest = 1.0 - reached;
                 // A pool of its own: a frame may be running on pool_ from another thread.
                 ThreadPool pool(threads_);
                 detail::Level coarser =
-                    detail::sampledLevel(finer.volume_, finer.placement_, pool, part(0.0, 0.7));
+                    detail::sampledLevel(finer.volume_, finer.placement_, pool,
+                                         progressPart(progress, reached, 0.7 * rest));
                 try {
                     // Mapped from the file once written: the page cache holds it, not us.
-                    samples = detail::writeLevelSamples(levelCacheFile(made), own.key,
-                                                        coarser.volume, part(0.7, 0.3));
+                    samples = detail::writeLevelSamples(
+                        levelCacheFile(made), own.key, coarser.volume,
+                        progressPart(progress, reached + 0.7 * rest, 0.3 * rest));
                 } catch (const QuantizationCancelled&) {
                     throw;  // a cancel is not a cache problem
                 } catch (const std::exception& e) {
@@ -330,29 +354,12 @@ RayCaster& RayCaster::levelCaster(int level, const QuantizeProgress& progress) {
 void RayCaster::prepareLevels(int level, Quantization quantization, int blockSize,
                               const QuantizeProgress& progress) {
     const int last = std::min(level, levelCount());
-    // One progress over all of it: each step weighs the samples it reads (a level's making
-    // reads the finer level, its quantising and grid its own samples).
-    std::vector<double> weights;
-    volume::Dims d = volume_.dims();
-    for (int l = 1; l <= last; ++l) {
-        const double finer = static_cast<double>(d.count());
-        d = detail::coarserDims(d);
-        weights.push_back(finer);
-        weights.push_back(static_cast<double>(d.count()));
-    }
-    double total = 0.0;
-    for (const double w : weights) {
-        total += w;
-    }
+    const std::vector<double> weights = levelWeights(volume_.dims(), last);
+    const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
     double done = 0.0;
     std::size_t step = 0;
-    const auto stage = [&]() -> QuantizeProgress {
-        if (!progress) {
-            return {};
-        }
-        const double start = done / total;
-        const double share = weights[step] / total;
-        return [&progress, start, share](double f) { return progress(start + share * f); };
+    const auto stage = [&]() {
+        return progressPart(progress, done / total, weights[step] / total);
     };
     const int finest = finestLevelInBudget(quantization);
     for (int l = 1; l <= last; ++l) {
@@ -363,6 +370,23 @@ void RayCaster::prepareLevels(int level, Quantization quantization, int blockSiz
         }
         done += weights[step++];
     }
+}
+
+void RayCaster::prepareAll(Quantization quantization, int blockSize,
+                           const QuantizeProgress& progress) {
+    const int levels = levelCount();
+    if (finestLevelInBudget(quantization) > 0) {
+        prepareLevels(levels, quantization, blockSize, progress);  // the finest in budget first
+        return;
+    }
+    // The volume's own copy reads its samples once; the levels as prepareLevels weighs them.
+    const std::vector<double> weights = levelWeights(volume_.dims(), levels);
+    const double own =
+        quantization == Quantization::Float ? 0.0 : static_cast<double>(volume_.dims().count());
+    const double total = own + std::accumulate(weights.begin(), weights.end(), 0.0);
+    const double share = total > 0.0 ? own / total : 1.0;
+    prepare(quantization, blockSize, progressPart(progress, 0.0, share));
+    prepareLevels(levels, quantization, blockSize, progressPart(progress, share, 1.0 - share));
 }
 
 const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& progress) {
@@ -377,9 +401,12 @@ const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& pr
         return *slot;
     }
     const std::string file = quantizedCacheFile(bits);
-    slot = QuantizedVolume::readCache(file, cache->key, volume_.dims(), bits, progress);
+    double reached = 0.0;
+    slot = QuantizedVolume::readCache(file, cache->key, volume_.dims(), bits,
+                                      reachedProgress(progress, reached));
     if (!slot) {
-        slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_, progress);
+        slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_,
+                                                 progressPart(progress, reached, 1.0 - reached));
         // Written while the first frames render (a copy of a large survey takes seconds to
         // write); the copy lives as long as the caster, which waits for the write.
         std::lock_guard<std::mutex> writing(writerMutex_);

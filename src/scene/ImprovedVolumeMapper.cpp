@@ -275,8 +275,9 @@ void ImprovedVolumeMapper::SetMemoryBudget(std::uint64_t bytes) {
             in.caster.reset();
         } else {
             in.caster->setMemoryBudget(effective(bytes));
-            // A finer level may be taken now: prepared again as a first frame's work is.
-            *in.casterPrepared = false;
+            // A finer level may be taken now: prepared again as a first frame's work is. A new
+            // flag, so that a preparation still running for the old budget marks only its own.
+            in.casterPrepared = std::make_shared<std::atomic<bool>>(false);
         }
     }
     Modified();
@@ -318,11 +319,10 @@ std::function<void(const render::QuantizeProgress&)> ImprovedVolumeMapper::GetPr
     }
     return [caster = internals_->caster,
             prepared = internals_->casterPrepared](const render::QuantizeProgress& progress) {
-        // What the frames ask for: RenderOptions' quantisation and block size.
+        // What the frames ask for (RenderOptions' quantisation and block size), and the levels
+        // of detail the interactive frames of a large volume take.
         const render::RenderOptions frame;
-        caster->prepare(frame.quantization, frame.blockSize, progress);
-        // And the levels of detail the interactive frames of a large volume take.
-        caster->prepareLevels(caster->levelCount(), frame.quantization, frame.blockSize, progress);
+        caster->prepareAll(frame.quantization, frame.blockSize, progress);
         *prepared = true;
     };
 }

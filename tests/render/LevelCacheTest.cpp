@@ -150,6 +150,15 @@ TEST(LevelCache, AStaleOrDamagedLevelIsMadeAgain) {
     const auto damaged = test::readFile(levelFile);
     {
         RayCaster caster(cachedVolume(cache, "key"), kPlacement, 2);
+        std::vector<double> heard;
+        caster.prepareLevels(1, Quantization::Bits16, 0, [&heard](double f) {
+            heard.push_back(f);
+            return true;
+        });
+        // The level made after a check that failed at its end goes on from there.
+        EXPECT_TRUE(std::is_sorted(heard.begin(), heard.end())) << "the bar never moves back";
+        ASSERT_FALSE(heard.empty());
+        EXPECT_NEAR(heard.back(), 1.0, 1e-9);
         EXPECT_TRUE(samePixels(renderAt(caster, 1), expected));
     }
     EXPECT_NE(test::readFile(levelFile), damaged);  // written whole again
@@ -252,6 +261,31 @@ TEST(MemoryBudget, FramesTakeTheFinestLevelWhoseCopiesFit) {
     // A level asked for that is coarser than the budget needs is taken as asked.
     renderAt(caster, 2, &report);
     EXPECT_EQ(report.level, 2);
+}
+
+TEST(MemoryBudget, PreparingEverythingIsOneBarWithinTheBudgetOrOverIt) {
+    const volume::Dims one = detail::coarserDims(kDims);
+    const volume::Dims two = detail::coarserDims(one);
+    for (const std::uint64_t budget : {std::uint64_t{0}, codesOf(one) + codesOf(two)}) {
+        SCOPED_TRACE(budget);
+        RayCaster caster(layeredVolume(), kPlacement, 2);
+        if (budget > 0) {
+            caster.setMemoryBudget(budget);
+        }
+        std::vector<double> heard;
+        caster.prepareAll(Quantization::Bits16, 0, [&heard](double f) {
+            heard.push_back(f);
+            return true;
+        });
+        EXPECT_TRUE(std::is_sorted(heard.begin(), heard.end())) << "one bar, never back";
+        ASSERT_FALSE(heard.empty());
+        EXPECT_NEAR(heard.back(), 1.0, 1e-9);
+        // The volume's copy where it fits, the levels' within the budget either way.
+        const std::uint64_t expected =
+            (budget == 0 ? codesOf(kDims) : 0) + codesOf(one) + codesOf(two);
+        EXPECT_EQ(caster.quantizedBytes(), expected);
+        EXPECT_LE(caster.quantizedBytes(), caster.memoryBudget());
+    }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -380,7 +381,15 @@ TEST(QuantizedCache, ADamagedCopyIsMadeAgainAndRewrittenWhole) {
             const ino_t damaged = inodeOf(file);
 
             RayCaster second(cached, {});
-            const QuantizedVolume& copy = second.quantized(bits);
+            std::vector<double> heard;
+            const QuantizedVolume& copy = second.quantized(bits, [&heard](double f) {
+                heard.push_back(f);
+                return true;
+            });
+            // The copy made after a check that failed at its end goes on from there.
+            EXPECT_TRUE(std::is_sorted(heard.begin(), heard.end())) << "the bar never moves back";
+            ASSERT_FALSE(heard.empty());
+            EXPECT_NEAR(heard.back(), 1.0, 1e-9);
             EXPECT_FALSE(copy.fromCache());
             EXPECT_TRUE(sameCodes(copy, fresh));
             EXPECT_EQ(copy.mapping().offset, fresh.mapping().offset);

@@ -185,6 +185,7 @@ TEST(SceneRender, VolumePreparedOnAnotherThreadDrawsTheSameFrame) {
     worker.join();
     ASSERT_FALSE(heard.empty());
     EXPECT_DOUBLE_EQ(heard.back(), 1.0);
+    EXPECT_TRUE(std::is_sorted(heard.begin(), heard.end())) << "one bar: the copy, then levels";
     EXPECT_FALSE(prepared.scene.volumePreparation()) << "nothing is left to prepare";
     Shown direct;
     const render::Image expected = direct.frame();
@@ -204,6 +205,17 @@ TEST(SceneRender, CancelledPreparationLeavesTheWorkForTheFirstFrame) {
     EXPECT_FALSE(s.scene.volumePreparation());
     s.scene.setRendererKind(RendererKind::VtkFixed);
     EXPECT_FALSE(s.scene.volumePreparation()) << "VTK's mappers have nothing to prepare";
+}
+
+TEST(SceneRender, APreparationForAnEarlierBudgetLeavesTheFinerLevelToPrepare) {
+    Scene::Options options = sceneOptions();
+    options.memoryBudget = 1;  // no copy fits: the frames take the coarsest level
+    Shown s(test::syntheticWorkArea(), options);
+    auto job = s.scene.volumePreparation();
+    ASSERT_TRUE(job);
+    s.scene.setMemoryBudget(std::uint64_t{1} << 30);  // room for the volume's own copy now
+    job({});  // the preparation begun for the old budget ends after the change
+    EXPECT_TRUE(s.scene.volumePreparation()) << "the volume's own copy is still to make";
 }
 
 TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {

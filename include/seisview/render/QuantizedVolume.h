@@ -43,6 +43,10 @@ CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool
 /// returning false stops the construction with QuantizationCancelled.
 using QuantizeProgress = std::function<bool(double)>;
 
+/// `progress` mapped onto [start, start + share] of its range: the bar of one step of a larger
+/// piece of work. Empty where `progress` is; holds it by reference (it must outlive the result).
+QuantizeProgress progressPart(const QuantizeProgress& progress, double start, double share);
+
 class QuantizationCancelled : public std::runtime_error {
   public:
     QuantizationCancelled() : std::runtime_error("the quantisation of the volume was cancelled") {}

@@ -152,6 +152,10 @@ class RayCaster {
     /// grids are cached beside them (docs/formats.md).
     void prepareLevels(int level, Quantization quantization, int blockSize,
                        const QuantizeProgress& progress = {});
+    /// What a window prepares before its frames need it, with one progress over all of it:
+    /// prepare's copy and grid, and every level of detail (prepareLevels up to levelCount()).
+    void prepareAll(Quantization quantization, int blockSize,
+                    const QuantizeProgress& progress = {});
     /// Where the volume's derived cache keeps the quantised copy of these bits and the min-max
     /// grid of these settings (blockSize 0: the fine grid prepare makes); empty without one.
     std::string quantizedCacheFile(int bits) const;
