@@ -238,8 +238,7 @@ int main(int argc, char** argv) {
                 caster.levelCount(), gib(caster.memoryBudget()),
                 caster.finestLevelInBudget(still.quantization), gib(dims.count() * 2));
             start = Clock::now();
-            caster.prepare(still.quantization, still.blockSize);
-            caster.prepareLevels(caster.levelCount(), still.quantization, still.blockSize);
+            caster.prepareAll(still.quantization, still.blockSize);  // as the window does
             caster.finishCacheWrites();
             std::printf(
                 "  prepared in %.1f s, %.2f GiB read from disk%s%s\n", secondsSince(start),

@@ -37,8 +37,23 @@ constexpr int kTileShort = 8;
 // a typical seismic function leaves 1 % of 8^3 blocks transparent and renders 5-7 % faster on
 // 16^3 blocks; a sparse one leaves 90 % and renders 12-16 % slower on them.
 constexpr int kFineBlock = 8;
-constexpr int kCoarseBlock = 16;
 constexpr double kCoarseBelow = 0.1;
+// And for the sample distance: blocks over which a ray takes at least kSamplesPerBlock samples,
+// so that stepping from block to block costs little against the samples a leap saves (8^3 at
+// the default half-voxel steps). Interactive frames' steps of 1.5 voxels on 512^3 at 800x600:
+// 32^3 blocks 7-11 % faster than 8^3 for the strong presets, the same within the noise for
+// seismic-soft and opaque; still frames the same with any of them.
+constexpr double kSamplesPerBlock = 16.0;
+constexpr int kLargestBlock = 64;
+
+int blockForSteps(double sampleDistance, double smallestSpacing) {
+    const double wanted = kSamplesPerBlock * sampleDistance / smallestSpacing;
+    int block = kFineBlock;
+    while (block < kLargestBlock && block < wanted * (1.0 - 1e-9)) {
+        block *= 2;
+    }
+    return block;
+}
 
 // What each step of preparing levels 1 .. last weighs, for one progress over them: the samples
 // it reads (a level's making reads the finer level, its quantising and grid its own samples).
@@ -70,8 +85,9 @@ constexpr std::int64_t kCoarsestLevelSize = 32;
 
 // The interactive frames' cost model (interactiveOptions), fitted to the window's default view of
 // a 512^3 survey at 800 x 600 on the 2-core VM (docs/performance.md): a frame's time falls as
-// the steps' length to this power (three times the steps: 1.4 times faster) ...
-constexpr double kStepCostExponent = 0.35;
+// the steps' length to this power (three times the steps, in blocks grown with them: 1.6 times
+// faster) ...
+constexpr double kStepCostExponent = 0.45;
 // ... and as the spacing of the rays to this one (half as many each way: 2.8 times faster).
 constexpr double kRayCostExponent = 1.5;
 constexpr double kLongestSteps = 3.0;  // times the still frame's sample distance
@@ -644,7 +660,7 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
         const auto skippable = std::count(transparent.begin(), transparent.end(), 1);
         if (static_cast<double>(skippable) <
             kCoarseBelow * static_cast<double>(transparent.size())) {
-            chosen = &grid(quantization, kCoarseBlock);
+            chosen = &grid(quantization, 2 * asked.block);
             transparent = transparentBlocks(*chosen);
         }
     }
@@ -668,7 +684,7 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
     const QuantizedVolume* codes =
         q == Quantization::Float ? nullptr : &quantized(q == Quantization::Bits8 ? 8 : 16);
     const detail::MinMaxGrid& asked =
-        grid(q, options.blockSize == 0 ? kFineBlock : options.blockSize);
+        grid(q, options.blockSize == 0 ? blockForSteps(dt, smallest) : options.blockSize);
     const detail::Classification table = detail::classify(transfer, asked.mapping, dt);
     const std::shared_ptr<const detail::IntervalContext> frameContext =
         intervalContext(q, asked, options, table);

@@ -442,7 +442,8 @@ void ImprovedVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* prop) {
         double plannedSeconds = 0.0;
         lastInteractive_ = allocated < InteractiveTimeThreshold;
         if (lastInteractive_ && InteractiveAdaptive) {
-            const double castBudget = std::max(0.5 * allocated, allocated - otherSeconds_);
+            const double frameBudget = kInteractiveHeadroom * allocated;
+            const double castBudget = std::max(0.5 * frameBudget, frameBudget - otherSeconds_);
             options = in.caster->interactiveOptions(
                 options, lastStillSeconds_ * interactiveCorrection_, castBudget, &plannedSeconds);
         } else if (lastInteractive_) {

@@ -124,9 +124,9 @@ TEST(LevelOfDetail, InteractiveFramesTakeLevelsOnlyWhenRaysAndStepsAreNotEnough)
     const RenderOptions rays = caster.interactiveOptions(still, 0.12, 0.04);
     EXPECT_EQ(rays.level, 0) << "three times over: fewer rays too";
     EXPECT_DOUBLE_EQ(rays.sampleDistance, 3.0 * 0.25);
-    EXPECT_GT(rays.imageSampleDistance, 1.5);
+    EXPECT_GT(rays.imageSampleDistance, 1.4);
     EXPECT_LT(rays.imageSampleDistance, 4.0);
-    // Rays and steps together save 3^0.35 x 4^1.5, 11.7 times.
+    // Rays and steps together save 3^0.45 x 4^1.5, 13.1 times.
     const RenderOptions one = caster.interactiveOptions(still, 0.6, 0.04);
     EXPECT_EQ(one.level, 1) << "fifteen times over: a level once rays and steps are spent";
     EXPECT_DOUBLE_EQ(one.imageSampleDistance, 4.0);

@@ -148,6 +148,19 @@ TEST(RayCaster, BlockSizeFollowsTheTransferFunction) {
     RenderOptions noSkipping;
     noSkipping.emptySpaceSkipping = false;
     EXPECT_EQ(blockSizeOf(spot, sparse, noSkipping).first, 16);
+    // Longer steps take larger blocks, which a ray crosses in 16 samples or more: a voxel's
+    // steps 16^3 (32^3 where nothing is skipped), three voxels' 64^3 (one block of this
+    // volume, which the spot touches: nothing to skip, twice that).
+    RenderOptions longSteps;
+    longSteps.sampleDistance = 1.0;
+    const auto [typicalLong, typicalLongImage] = blockSizeOf(seismic, typical, longSteps);
+    EXPECT_EQ(typicalLong, 32);
+    EXPECT_EQ(blockSizeOf(spot, sparse, longSteps).first, 16);
+    longSteps.sampleDistance = 3.0;
+    EXPECT_EQ(blockSizeOf(spot, sparse, longSteps).first, 128);
+    longSteps.sampleDistance = 1.0;
+    longSteps.blockSize = 8;
+    EXPECT_EQ(blockSizeOf(seismic, typical, longSteps).second, typicalLongImage);
 }
 
 TEST(RayCaster, EmptySpaceSkippingChangesNothingButTheWork) {
@@ -784,15 +797,15 @@ TEST(RayCaster, InteractiveLevelOfDetailFitsTheBudget) {
     EXPECT_EQ(same.imageSampleDistance, still.imageSampleDistance);
     EXPECT_EQ(same.sampleDistance, still.sampleDistance);
     EXPECT_DOUBLE_EQ(planned, 0.05);
-    // A little over: longer steps alone (a frame costs steps^-0.35).
+    // A little over: longer steps alone (a frame costs steps^-0.45).
     const RenderOptions little = caster.interactiveOptions(still, 0.12, 0.1, &planned);
     EXPECT_DOUBLE_EQ(little.imageSampleDistance, 1.0);
-    EXPECT_NEAR(little.sampleDistance, 0.5 * std::pow(1.2, 1.0 / 0.35), 1e-12);
+    EXPECT_NEAR(little.sampleDistance, 0.5 * std::pow(1.2, 1.0 / 0.45), 1e-12);
     EXPECT_NEAR(planned, 0.1, 1e-12);
     // Four times over: steps three times as long, then fewer rays (spacing^-1.5) for the rest.
     const RenderOptions four = caster.interactiveOptions(still, 0.4, 0.1, &planned);
     EXPECT_DOUBLE_EQ(four.sampleDistance, 1.5);  // three times half the smallest spacing
-    EXPECT_NEAR(four.imageSampleDistance, std::pow(4.0 / std::pow(3.0, 0.35), 1.0 / 1.5), 1e-12);
+    EXPECT_NEAR(four.imageSampleDistance, std::pow(4.0 / std::pow(3.0, 0.45), 1.0 / 1.5), 1e-12);
     EXPECT_NEAR(planned, 0.1, 1e-12);
     // Far over: bounded, so the picture stays recognisable, then the coarsest level.
     RenderOptions far = caster.interactiveOptions(still, 100.0, 0.1, &planned);

@@ -28,7 +28,7 @@ namespace {
 
 // 32^3 samples: the ray caster has no coarser levels (RayCaster::levelCount), so interactive
 // frames trade only rays and steps, which come in any fraction: whenever the still frame takes
-// 1 to 11.7 times the budget (3^0.35 x 4^1.5, RayCaster::interactiveOptions), the settings are
+// 1 to 13.1 times the budget (3^0.45 x 4^1.5, RayCaster::interactiveOptions), the settings are
 // planned to take the budget exactly.
 constexpr int kSize = 32;
 constexpr double kStillSeconds = 0.2;
@@ -46,7 +46,7 @@ vtkSmartPointer<vtkImageData> rampImage() {
 }
 
 // One volume in an offscreen window. Still frames take kStillSeconds; interactive frames take
-// `overPlan` times the time allocated to the volume, which is their plan (see kSize).
+// `overPlan` times their plan (see kSize).
 struct Frames {
     Frames() : window(96, 72) {
         mapper->SetInputData(rampImage());
@@ -62,7 +62,7 @@ struct Frames {
         renderer->ResetCamera();
         window.addRenderer(renderer);
         mapper->SetFrameSecondsForTesting([this] {
-            return interactive ? overPlan * volume->GetAllocatedRenderTime() : kStillSeconds;
+            return interactive ? overPlan * mapper->GetLastPlannedSeconds() : kStillSeconds;
         });
         // A clock that stands still: the window's frames spend nothing besides the ray caster.
         mapper->SetClockForTesting([this] { return clock; });
@@ -150,7 +150,8 @@ TEST(InteractiveCorrection, WhatAFrameSpendsBesidesTheVolumeComesOffItsBudget) {
         f.clock += cast + other;
         return cast;
     });
-    const double budget = 1.0 / kInteractiveRate;
+    // What the frames are planned for: the time allocated, less a little headroom.
+    const double budget = ImprovedVolumeMapper::kInteractiveHeadroom / kInteractiveRate;
     f.frame(false);
     EXPECT_EQ(f.mapper->GetInteractiveOtherSeconds(), 0.0);
     other = 0.4 * budget;

@@ -30,9 +30,11 @@ struct RenderOptions {
     double sampleDistance = 0.0;       // world units along the ray; 0: half the smallest spacing
     double imageSampleDistance = 1.0;  // >= 1: one ray per this many pixels, filled in between
     double terminationOpacity = 0.99;  // a ray ends when its opacity reaches this
-    /// Of the min-max grid, in voxels (at least 2). 0, the default: chosen for the transfer
-    /// function, 16 where fewer than a tenth of the 8^3 blocks are transparent (skipping could
-    /// save little there, and a ray steps through an eighth as many blocks), else 8.
+    /// Of the min-max grid, in voxels (at least 2). 0, the default: chosen for the sample
+    /// distance and the transfer function: the smallest of 8, 16, 32, 64 over which a ray takes
+    /// at least 16 samples (8 at the default half-voxel steps), and twice that where fewer than
+    /// a tenth of those blocks are transparent (skipping could save little there, and a ray
+    /// steps through an eighth as many blocks).
     int blockSize = 0;
     Quantization quantization = Quantization::Bits16;
     bool emptySpaceSkipping = true;
