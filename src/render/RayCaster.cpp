@@ -32,10 +32,10 @@ constexpr int kTileSquare = 16;
 constexpr int kTileLong = 128;
 constexpr int kTileShort = 8;
 
-// The block sizes the renderer chooses between (RenderOptions::blockSize 0): the coarse one
-// where fewer than kCoarseBelow of the fine blocks are transparent. Measured on a 256^3 survey,
-// a typical seismic function leaves 1 % of 8^3 blocks transparent and renders 5-7 % faster on
-// 16^3 blocks; a sparse one leaves 90 % and renders 12-16 % slower on them.
+// The block size the renderer chooses (RenderOptions::blockSize 0): twice the one for the steps
+// (below) where fewer than kCoarseBelow of its blocks are transparent. Measured on a 256^3
+// survey at the default steps, a typical seismic function leaves 1 % of 8^3 blocks transparent
+// and renders 5-7 % faster on 16^3 blocks; a sparse one leaves 90 % and renders 12-16 % slower.
 constexpr int kFineBlock = 8;
 constexpr double kCoarseBelow = 0.1;
 // And for the sample distance: blocks over which a ray takes at least kSamplesPerBlock samples,
@@ -44,6 +44,9 @@ constexpr double kCoarseBelow = 0.1;
 // 32^3 blocks 7-11 % faster than 8^3 for the strong presets, the same within the noise for
 // seismic-soft and opaque; still frames the same with any of them.
 constexpr double kSamplesPerBlock = 16.0;
+// Interval contexts kept: a still frame's and an interactive frame's (their grids differ), which
+// alternate as the camera stops and moves.
+constexpr std::size_t kContextsKept = 2;
 constexpr int kLargestBlock = 64;
 
 int blockForSteps(double sampleDistance, double smallestSpacing) {
@@ -68,16 +71,28 @@ std::vector<double> levelWeights(volume::Dims d, int last) {
     return weights;
 }
 
-// `progress`, remembering the last fraction it was given: work done instead of a cache read
-// that failed on the way goes on from there, so the bar never moves back.
-QuantizeProgress reachedProgress(const QuantizeProgress& progress, double& reached) {
+// A cached copy's check as it is read, reported over the first kCheckShare of its step and
+// remembered in `reached`: a copy made instead of one that failed its check goes on from there
+// (the bar never moves back, and still moves while the copy is made); one that passed ends the
+// step (finishStep). Reading a copy takes about a quarter of the time making it does.
+constexpr double kCheckShare = 0.25;
+
+QuantizeProgress checkProgress(const QuantizeProgress& progress, double& reached) {
     if (!progress) {
         return {};
     }
     return [&progress, &reached](double f) {
-        reached = f;
-        return progress(f);
+        reached = kCheckShare * f;
+        return progress(reached);
     };
+}
+
+// The end of a step whose last reports may have fallen short of it (a cache read that passed
+// its check, steps that report nothing): nothing is left to cancel.
+void finishStep(const QuantizeProgress& progress) {
+    if (progress) {
+        (void)progress(1.0);
+    }
 }
 
 // The levels of detail end at the first whose largest axis is at most this many samples.
@@ -331,8 +346,10 @@ RayCaster& RayCaster::levelCaster(int level, const QuantizeProgress& progress) {
             const volume::DerivedCache own = detail::levelCache(*cache, made);
             double reached = 0.0;
             samples = detail::readLevelSamples(levelCacheFile(made), own.key, dims,
-                                               reachedProgress(progress, reached));
-            if (!samples) {
+                                               checkProgress(progress, reached));
+            if (samples) {
+                finishStep(progress);
+            } else {
                 // Making it is most of the work, writing it the rest (a disk writes slower
                 // than the samples are made); from where the check of the cache stopped.
                 const double rest = 1.0 - reached;
@@ -386,6 +403,7 @@ void RayCaster::prepareLevels(int level, Quantization quantization, int blockSiz
         }
         done += weights[step++];
     }
+    finishStep(progress);  // the levels too large for the budget report only their making
 }
 
 void RayCaster::prepareAll(Quantization quantization, int blockSize,
@@ -403,6 +421,7 @@ void RayCaster::prepareAll(Quantization quantization, int blockSize,
     const double share = total > 0.0 ? own / total : 1.0;
     prepare(quantization, blockSize, progressPart(progress, 0.0, share));
     prepareLevels(levels, quantization, blockSize, progressPart(progress, share, 1.0 - share));
+    finishStep(progress);  // Float's steps make only grids, which report nothing
 }
 
 const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& progress) {
@@ -419,8 +438,10 @@ const QuantizedVolume& RayCaster::quantized(int bits, const QuantizeProgress& pr
     const std::string file = quantizedCacheFile(bits);
     double reached = 0.0;
     slot = QuantizedVolume::readCache(file, cache->key, volume_.dims(), bits,
-                                      reachedProgress(progress, reached));
-    if (!slot) {
+                                      checkProgress(progress, reached));
+    if (slot) {
+        finishStep(progress);
+    } else {
         slot = std::make_unique<QuantizedVolume>(volume_, bits, &pool_,
                                                  progressPart(progress, reached, 1.0 - reached));
         // Written while the first frames render (a copy of a large survey takes seconds to
@@ -530,7 +551,9 @@ const detail::MinMaxGrid& RayCaster::grid(Quantization quantization, int blockSi
     };
     auto g = std::make_unique<detail::MinMaxGrid>(
         blockSize, volume_.dims(),
-        codes != nullptr ? codes->mapping() : codeMapping(volume_, 16, &pool_));
+        codes != nullptr  ? codes->mapping()
+        : fine != nullptr ? fine->mapping  // the fine grid's: no second pass over the volume
+                          : codeMapping(volume_, 16, &pool_));
     const volume::Volume::SequentialPass pass(volume_);
     if (fine != nullptr) {
         detail::mergeFine(*fine, *g);
@@ -643,11 +666,14 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
     const detail::MinMaxGrid* chosen = &asked;
     {
         const std::lock_guard<std::mutex> lock(contextMutex_);
-        const ContextKey& k = contextKey_;
-        if (context_ != nullptr && k.grid == chosen && k.blockSize == options.blockSize &&
-            k.skipping == options.emptySpaceSkipping && k.shift == table.shift &&
-            k.opaqueBefore == table.opaqueBefore) {
-            return context_;
+        for (auto it = contexts_.begin(); it != contexts_.end(); ++it) {
+            const ContextKey& k = it->key;
+            if (k.grid == chosen && k.blockSize == options.blockSize &&
+                k.skipping == options.emptySpaceSkipping && k.shift == table.shift &&
+                k.opaqueBefore == table.opaqueBefore) {
+                std::rotate(contexts_.begin(), it, it + 1);  // the most recent first
+                return contexts_.front().context;
+            }
         }
     }
     // Transparent blocks for this opacity function: O(blocks) with the prefix counts.
@@ -667,9 +693,12 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
     auto context = std::make_shared<const detail::IntervalContext>(*chosen, std::move(transparent),
                                                                    volume_.dims());
     const std::lock_guard<std::mutex> lock(contextMutex_);
-    contextKey_ = {&asked, options.blockSize, options.emptySpaceSkipping, table.shift,
-                   table.opaqueBefore};
-    context_ = context;
+    contexts_.insert(contexts_.begin(), {{&asked, options.blockSize, options.emptySpaceSkipping,
+                                          table.shift, table.opaqueBefore},
+                                         context});
+    if (contexts_.size() > kContextsKept) {
+        contexts_.pop_back();
+    }
     return context;
 }
 

@@ -214,8 +214,11 @@ TEST(SceneRender, APreparationForAnEarlierBudgetLeavesTheFinerLevelToPrepare) {
     auto job = s.scene.volumePreparation();
     ASSERT_TRUE(job);
     s.scene.setMemoryBudget(std::uint64_t{1} << 30);  // room for the volume's own copy now
-    job({});  // the preparation begun for the old budget ends after the change
-    EXPECT_TRUE(s.scene.volumePreparation()) << "the volume's own copy is still to make";
+    // The job handed out for the old budget ends after the change: it marks its own budget's
+    // work done, not the new budget's (a job that was running would have made only the old
+    // budget's level; this one, run now, happens to find the new budget and make its copy).
+    job({});
+    EXPECT_TRUE(s.scene.volumePreparation()) << "the new budget's preparation is still asked for";
 }
 
 TEST(SceneRender, AVoxelLandsAtItsWorldPointInEveryRenderer) {

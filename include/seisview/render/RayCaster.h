@@ -34,7 +34,7 @@ struct RenderOptions {
     /// distance and the transfer function: the smallest of 8, 16, 32, 64 over which a ray takes
     /// at least 16 samples (8 at the default half-voxel steps), and twice that where fewer than
     /// a tenth of those blocks are transparent (skipping could save little there, and a ray
-    /// steps through an eighth as many blocks).
+    /// steps through half as many blocks).
     int blockSize = 0;
     Quantization quantization = Quantization::Bits16;
     bool emptySpaceSkipping = true;
@@ -99,7 +99,7 @@ class RayCaster {
     /// The level of detail for frames while the camera moves: from the still settings and the
     /// seconds the last still frame took, settings expected to fit in `budgetSeconds`. Longer
     /// steps first (up to three times the still sample distance: opacity correction keeps the
-    /// colours; a frame's cost falls as about the 0.35th power of the steps' length), then fewer
+    /// colours; a frame's cost falls as about the 0.45th power of the steps' length), then fewer
     /// rays (up to one every 4 pixels, filled in between: the image blurs; the cost falls as
     /// about the 1.5th power of their spacing), then coarser levels (each half the cost). The
     /// still settings where they already fit.
@@ -177,8 +177,8 @@ class RayCaster {
     /// transparent blocks for this classification: the last frame's where only the colours or
     /// the camera changed (which blocks are transparent depends only on which table entries
     /// are), since finding them takes milliseconds on one thread for a 512^3 volume.
-    /// `asked` is the grid of the options' block size (the fine one for 0), which the table was
-    /// classified with.
+    /// `asked` is the grid of the options' block size (for 0, the one for the sample distance),
+    /// which the table was classified with. A still frame's and an interactive frame's are kept.
     std::shared_ptr<const detail::IntervalContext> intervalContext(
         Quantization quantization, const detail::MinMaxGrid& asked, const RenderOptions& options,
         const detail::Classification& table);
@@ -214,9 +214,12 @@ class RayCaster {
         int shift = 0;
         std::vector<std::uint32_t> opaqueBefore;  // Classification::opaqueBefore
     };
+    struct CachedContext {
+        ContextKey key;
+        std::shared_ptr<const detail::IntervalContext> context;
+    };
     std::mutex contextMutex_;
-    ContextKey contextKey_;
-    std::shared_ptr<const detail::IntervalContext> context_;
+    std::vector<CachedContext> contexts_;  // the most recently used first
 };
 
 }  // namespace seisview::render
