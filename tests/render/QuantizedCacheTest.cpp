@@ -390,6 +390,9 @@ TEST(QuantizedCache, ADamagedCopyIsMadeAgainAndRewrittenWhole) {
             EXPECT_TRUE(std::is_sorted(heard.begin(), heard.end())) << "the bar never moves back";
             ASSERT_FALSE(heard.empty());
             EXPECT_NEAR(heard.back(), 1.0, 1e-9);
+            // And it moves while the copy is made, after the check's share of the step.
+            EXPECT_TRUE(std::any_of(heard.begin(), heard.end(),
+                                    [](double f) { return f > 0.3 && f < 1.0; }));
             EXPECT_FALSE(copy.fromCache());
             EXPECT_TRUE(sameCodes(copy, fresh));
             EXPECT_EQ(copy.mapping().offset, fresh.mapping().offset);
