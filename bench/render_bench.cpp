@@ -933,6 +933,9 @@ int run(const Options& options) {
                 o.blockSize = 16;
                 variants.push_back({"  (16^3 blocks)", o});
                 o = base;
+                o.blockSize = 32;
+                variants.push_back({"  (32^3 blocks)", o});
+                o = base;
                 o.emptySpaceSkipping = false;
                 variants.push_back({"  (no skipping)", o});
                 o = base;

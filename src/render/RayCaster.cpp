@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -32,31 +33,19 @@ constexpr int kTileSquare = 16;
 constexpr int kTileLong = 128;
 constexpr int kTileShort = 8;
 
-// The block size the renderer chooses (RenderOptions::blockSize 0): twice the one for the steps
-// (below) where fewer than kCoarseBelow of its blocks are transparent. Measured on a 256^3
-// survey at the default steps, a typical seismic function leaves 1 % of 8^3 blocks transparent
-// and renders 5-7 % faster on 16^3 blocks; a sparse one leaves 90 % and renders 12-16 % slower.
 constexpr int kFineBlock = 8;
-constexpr double kCoarseBelow = 0.1;
-// And for the sample distance: blocks over which a ray takes at least kSamplesPerBlock samples,
-// so that stepping from block to block costs little against the samples a leap saves (8^3 at
-// the default half-voxel steps). Interactive frames' steps of 1.5 voxels on 512^3 at 800x600:
-// 32^3 blocks 7-11 % faster than 8^3 for the strong presets, the same within the noise for
-// seismic-soft and opaque; still frames the same with any of them.
-constexpr double kSamplesPerBlock = 16.0;
-// Interval contexts kept: a still frame's and an interactive frame's (their grids differ), which
-// alternate as the camera stops and moves.
+// The block sizes the renderer chooses from (RenderOptions::blockSize 0), for each frame the one
+// of least expected cost per voxel of a ray's path: the samples it takes in blocks that are not
+// transparent, (1 - transparent share) / step (in voxels), and the steps from block to block,
+// kBlockStepCost / block, in samples. Fitted on the benchmark's 256^3 survey at 512^2 (typical
+// and sparse functions, steps of 0.5, 1 and 1.5 voxels, blocks of 8 to 32 and none), whose best
+// block it picks in each case within the noise: the sparse function 8^3 at half-voxel steps and
+// 16^3 at 1.5 voxels, the typical one 32^3 and up at 1.5 voxels (a quarter faster than 8^3).
+constexpr int kBlockSizes[] = {8, 16, 32, 64};
+constexpr double kBlockStepCost = 2.8;
+// Interval contexts kept: a still frame's and an interactive frame's (their grids may differ),
+// which alternate as the camera stops and moves.
 constexpr std::size_t kContextsKept = 2;
-constexpr int kLargestBlock = 64;
-
-int blockForSteps(double sampleDistance, double smallestSpacing) {
-    const double wanted = kSamplesPerBlock * sampleDistance / smallestSpacing;
-    int block = kFineBlock;
-    while (block < kLargestBlock && block < wanted * (1.0 - 1e-9)) {
-        block *= 2;
-    }
-    return block;
-}
 
 // What each step of preparing levels 1 .. last weighs, for one progress over them: the samples
 // it reads (a level's making reads the finer level, its quantising and grid its own samples).
@@ -662,40 +651,62 @@ Image RayCaster::spareImage(int width, int height) {
 
 std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
     Quantization quantization, const detail::MinMaxGrid& asked, const RenderOptions& options,
-    const detail::Classification& table) {
-    const detail::MinMaxGrid* chosen = &asked;
-    {
-        const std::lock_guard<std::mutex> lock(contextMutex_);
-        for (auto it = contexts_.begin(); it != contexts_.end(); ++it) {
-            const ContextKey& k = it->key;
-            if (k.grid == chosen && k.blockSize == options.blockSize &&
-                k.skipping == options.emptySpaceSkipping && k.shift == table.shift &&
-                k.opaqueBefore == table.opaqueBefore) {
-                std::rotate(contexts_.begin(), it, it + 1);  // the most recent first
-                return contexts_.front().context;
-            }
-        }
-    }
+    const detail::Classification& table, double stepVoxels) {
     // Transparent blocks for this opacity function: O(blocks) with the prefix counts.
     const auto transparentBlocks = [&](const detail::MinMaxGrid& grid) {
         return options.emptySpaceSkipping ? detail::transparentBlocks(grid, table)
                                           : std::vector<std::uint8_t>(grid.low.size(), 0);
     };
-    std::vector<std::uint8_t> transparent = transparentBlocks(*chosen);
+    const auto sameTable = [&](const ContextKey& k) {
+        return k.skipping == options.emptySpaceSkipping && k.shift == table.shift &&
+               k.opaqueBefore == table.opaqueBefore;
+    };
+    const detail::MinMaxGrid* chosen = &asked;
     if (options.blockSize == 0) {
-        const auto skippable = std::count(transparent.begin(), transparent.end(), 1);
-        if (static_cast<double>(skippable) <
-            kCoarseBelow * static_cast<double>(transparent.size())) {
-            chosen = &grid(quantization, 2 * asked.block);
-            transparent = transparentBlocks(*chosen);
+        // Each size's transparent share, kept while the table's transparent entries are.
+        std::unique_lock<std::mutex> lock(contextMutex_);
+        if (transparentShares_.empty() || sharesQuantization_ != quantization ||
+            !sameTable(sharesKey_)) {
+            lock.unlock();
+            std::vector<double> shares;
+            for (const int block : kBlockSizes) {
+                const std::vector<std::uint8_t> t = transparentBlocks(grid(quantization, block));
+                shares.push_back(static_cast<double>(std::count(t.begin(), t.end(), 1)) /
+                                 static_cast<double>(t.size()));
+            }
+            lock.lock();
+            sharesKey_ = {nullptr, 0, options.emptySpaceSkipping, table.shift, table.opaqueBefore};
+            sharesQuantization_ = quantization;
+            transparentShares_ = std::move(shares);
+        }
+        double best = std::numeric_limits<double>::infinity();
+        int bestBlock = kFineBlock;
+        for (std::size_t i = 0; i < std::size(kBlockSizes); ++i) {
+            const double cost = (1.0 - transparentShares_[i]) / stepVoxels +
+                                kBlockStepCost / static_cast<double>(kBlockSizes[i]);
+            if (cost < best) {
+                best = cost;
+                bestBlock = kBlockSizes[i];
+            }
+        }
+        lock.unlock();
+        chosen = &grid(quantization, bestBlock);
+    }
+    {
+        const std::lock_guard<std::mutex> lock(contextMutex_);
+        for (auto it = contexts_.begin(); it != contexts_.end(); ++it) {
+            if (it->key.grid == chosen && sameTable(it->key)) {
+                std::rotate(contexts_.begin(), it, it + 1);  // the most recent first
+                return contexts_.front().context;
+            }
         }
     }
-    auto context = std::make_shared<const detail::IntervalContext>(*chosen, std::move(transparent),
-                                                                   volume_.dims());
+    auto context = std::make_shared<const detail::IntervalContext>(
+        *chosen, transparentBlocks(*chosen), volume_.dims());
     const std::lock_guard<std::mutex> lock(contextMutex_);
-    contexts_.insert(contexts_.begin(), {{&asked, options.blockSize, options.emptySpaceSkipping,
-                                          table.shift, table.opaqueBefore},
-                                         context});
+    contexts_.insert(
+        contexts_.begin(),
+        {{chosen, 0, options.emptySpaceSkipping, table.shift, table.opaqueBefore}, context});
     if (contexts_.size() > kContextsKept) {
         contexts_.pop_back();
     }
@@ -713,10 +724,10 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
     const QuantizedVolume* codes =
         q == Quantization::Float ? nullptr : &quantized(q == Quantization::Bits8 ? 8 : 16);
     const detail::MinMaxGrid& asked =
-        grid(q, options.blockSize == 0 ? blockForSteps(dt, smallest) : options.blockSize);
+        grid(q, options.blockSize == 0 ? kFineBlock : options.blockSize);
     const detail::Classification table = detail::classify(transfer, asked.mapping, dt);
     const std::shared_ptr<const detail::IntervalContext> frameContext =
-        intervalContext(q, asked, options, table);
+        intervalContext(q, asked, options, table, dt / smallest);
     const detail::IntervalContext& context = *frameContext;
     const detail::MinMaxGrid& g = context.grid;
 

@@ -113,10 +113,10 @@ volume::Volume brightSpotVolume(const volume::Dims& dims) {
     return volume::Volume::fromSamples(dims, std::move(samples));
 }
 
-TEST(RayCaster, BlockSizeFollowsTheTransferFunction) {
+TEST(RayCaster, BlockSizeFollowsTheTransferFunctionAndTheSteps) {
     // A typical seismic function hides the amplitudes around zero, which every block spans:
-    // nothing to skip, so the coarse blocks (fewer block steps a ray). One that shows only a
-    // bright spot leaves most blocks transparent: the fine blocks, which skip more.
+    // nothing to skip, so the largest blocks (the fewest steps from block to block). One that
+    // shows only a bright spot leaves most blocks transparent: the fine blocks, which skip more.
     const volume::Dims dims{48, 40, 32};
     const TransferFunction typical = seismicTransfer();
     TransferFunction sparse = seismicTransfer();
@@ -134,10 +134,10 @@ TEST(RayCaster, BlockSizeFollowsTheTransferFunction) {
     RayCaster spot(brightSpotVolume(dims), {});
     const auto [typicalBlock, typicalImage] = blockSizeOf(seismic, typical, {});
     const auto [sparseBlock, sparseImage] = blockSizeOf(spot, sparse, {});
-    EXPECT_EQ(typicalBlock, 16);
+    EXPECT_EQ(typicalBlock, 64);
     EXPECT_EQ(sparseBlock, 8);
     // The choice changes the work, never the image.
-    for (int block : {8, 16}) {
+    for (int block : {8, 16, 32}) {
         RenderOptions fixed;
         fixed.blockSize = block;
         EXPECT_EQ(blockSizeOf(seismic, typical, fixed).second, typicalImage) << block;
@@ -147,20 +147,22 @@ TEST(RayCaster, BlockSizeFollowsTheTransferFunction) {
     // A function that hides nothing leaves nothing to skip either.
     RenderOptions noSkipping;
     noSkipping.emptySpaceSkipping = false;
-    EXPECT_EQ(blockSizeOf(spot, sparse, noSkipping).first, 16);
-    // Longer steps take larger blocks, which a ray crosses in 16 samples or more: a voxel's
-    // steps 16^3 (32^3 where nothing is skipped), three voxels' 64^3 (one block of this
-    // volume, which the spot touches: nothing to skip, twice that).
+    EXPECT_EQ(blockSizeOf(spot, sparse, noSkipping).first, 64);
+    // Longer steps take larger blocks: a leap saves fewer samples, a step between blocks costs
+    // as much as before.
     RenderOptions longSteps;
-    longSteps.sampleDistance = 1.0;
-    const auto [typicalLong, typicalLongImage] = blockSizeOf(seismic, typical, longSteps);
-    EXPECT_EQ(typicalLong, 32);
-    EXPECT_EQ(blockSizeOf(spot, sparse, longSteps).first, 16);
+    int previous = sparseBlock;
+    for (const double distance : {1.0, 2.0, 3.0}) {
+        longSteps.sampleDistance = distance;
+        const int block = blockSizeOf(spot, sparse, longSteps).first;
+        EXPECT_GE(block, previous) << distance;
+        previous = block;
+    }
+    EXPECT_GT(previous, sparseBlock);
     longSteps.sampleDistance = 3.0;
-    EXPECT_EQ(blockSizeOf(spot, sparse, longSteps).first, 128);
-    longSteps.sampleDistance = 1.0;
+    const auto longImage = blockSizeOf(spot, sparse, longSteps).second;
     longSteps.blockSize = 8;
-    EXPECT_EQ(blockSizeOf(seismic, typical, longSteps).second, typicalLongImage);
+    EXPECT_EQ(blockSizeOf(spot, sparse, longSteps).second, longImage);
 }
 
 TEST(RayCaster, EmptySpaceSkippingChangesNothingButTheWork) {

@@ -31,10 +31,9 @@ struct RenderOptions {
     double imageSampleDistance = 1.0;  // >= 1: one ray per this many pixels, filled in between
     double terminationOpacity = 0.99;  // a ray ends when its opacity reaches this
     /// Of the min-max grid, in voxels (at least 2). 0, the default: chosen for the sample
-    /// distance and the transfer function: the smallest of 8, 16, 32, 64 over which a ray takes
-    /// at least 16 samples (8 at the default half-voxel steps), and twice that where fewer than
-    /// a tenth of those blocks are transparent (skipping could save little there, and a ray
-    /// steps through half as many blocks).
+    /// distance and the transfer function from 8, 16, 32 and 64, the one of least expected
+    /// cost: smaller blocks leave more of a ray's path transparent to leap, larger ones take
+    /// fewer steps from block to block, which long steps feel most.
     int blockSize = 0;
     Quantization quantization = Quantization::Bits16;
     bool emptySpaceSkipping = true;
@@ -177,11 +176,12 @@ class RayCaster {
     /// transparent blocks for this classification: the last frame's where only the colours or
     /// the camera changed (which blocks are transparent depends only on which table entries
     /// are), since finding them takes milliseconds on one thread for a 512^3 volume.
-    /// `asked` is the grid of the options' block size (for 0, the one for the sample distance),
-    /// which the table was classified with. A still frame's and an interactive frame's are kept.
+    /// `asked` is the grid of the options' block size (the fine one for 0), which the table was
+    /// classified with; for 0 the block size is chosen for the steps, `stepVoxels` (the sample
+    /// distance over the smallest spacing). A still frame's and an interactive frame's are kept.
     std::shared_ptr<const detail::IntervalContext> intervalContext(
         Quantization quantization, const detail::MinMaxGrid& asked, const RenderOptions& options,
-        const detail::Classification& table);
+        const detail::Classification& table, double stepVoxels);
 
     /// The min-max grid of this block size for the quantisation's codes, made on first use and
     /// kept (read from and written to the derived cache where the volume has one).
@@ -220,6 +220,9 @@ class RayCaster {
     };
     std::mutex contextMutex_;
     std::vector<CachedContext> contexts_;  // the most recently used first
+    ContextKey sharesKey_;  // the table (not the grid) of transparentShares_, and its codes:
+    Quantization sharesQuantization_ = Quantization::Bits16;
+    std::vector<double> transparentShares_;  // of the blocks of each size chosen from
 };
 
 }  // namespace seisview::render
