@@ -43,9 +43,10 @@ constexpr int kFineBlock = 8;
 // 16^3 at 1.5 voxels, the typical one 32^3 and up at 1.5 voxels (a quarter faster than 8^3).
 constexpr int kBlockSizes[] = {8, 16, 32, 64};
 constexpr double kBlockStepCost = 2.8;
-// Interval contexts kept: a still frame's and an interactive frame's (their grids may differ),
-// which alternate as the camera stops and moves.
-constexpr std::size_t kContextsKept = 2;
+// Interval contexts kept: one a block size, so that still and interactive frames (whose grids
+// may differ, and an interactive frame's with its steps) find theirs as the camera stops and
+// moves. A coarse grid's context is small.
+constexpr std::size_t kContextsKept = std::size(kBlockSizes);
 
 // What each step of preparing levels 1 .. last weighs, for one progress over them: the samples
 // it reads (a level's making reads the finer level, its quantising and grid its own samples).
@@ -657,16 +658,12 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
         return options.emptySpaceSkipping ? detail::transparentBlocks(grid, table)
                                           : std::vector<std::uint8_t>(grid.low.size(), 0);
     };
-    const auto sameTable = [&](const ContextKey& k) {
-        return k.skipping == options.emptySpaceSkipping && k.shift == table.shift &&
-               k.opaqueBefore == table.opaqueBefore;
-    };
+    TableKey key{quantization, options.emptySpaceSkipping, table.shift, table.opaqueBefore};
     const detail::MinMaxGrid* chosen = &asked;
     if (options.blockSize == 0) {
         // Each size's transparent share, kept while the table's transparent entries are.
         std::unique_lock<std::mutex> lock(contextMutex_);
-        if (transparentShares_.empty() || sharesQuantization_ != quantization ||
-            !sameTable(sharesKey_)) {
+        if (transparentShares_.empty() || !(sharesKey_ == key)) {
             lock.unlock();
             std::vector<double> shares;
             for (const int block : kBlockSizes) {
@@ -675,8 +672,7 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
                                  static_cast<double>(t.size()));
             }
             lock.lock();
-            sharesKey_ = {nullptr, 0, options.emptySpaceSkipping, table.shift, table.opaqueBefore};
-            sharesQuantization_ = quantization;
+            sharesKey_ = key;
             transparentShares_ = std::move(shares);
         }
         double best = std::numeric_limits<double>::infinity();
@@ -695,7 +691,7 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
     {
         const std::lock_guard<std::mutex> lock(contextMutex_);
         for (auto it = contexts_.begin(); it != contexts_.end(); ++it) {
-            if (it->key.grid == chosen && sameTable(it->key)) {
+            if (it->grid == chosen && it->table == key) {
                 std::rotate(contexts_.begin(), it, it + 1);  // the most recent first
                 return contexts_.front().context;
             }
@@ -704,9 +700,7 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
     auto context = std::make_shared<const detail::IntervalContext>(
         *chosen, transparentBlocks(*chosen), volume_.dims());
     const std::lock_guard<std::mutex> lock(contextMutex_);
-    contexts_.insert(
-        contexts_.begin(),
-        {{chosen, 0, options.emptySpaceSkipping, table.shift, table.opaqueBefore}, context});
+    contexts_.insert(contexts_.begin(), {chosen, std::move(key), context});
     if (contexts_.size() > kContextsKept) {
         contexts_.pop_back();
     }

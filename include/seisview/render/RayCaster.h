@@ -178,7 +178,7 @@ class RayCaster {
     /// are), since finding them takes milliseconds on one thread for a 512^3 volume.
     /// `asked` is the grid of the options' block size (the fine one for 0), which the table was
     /// classified with; for 0 the block size is chosen for the steps, `stepVoxels` (the sample
-    /// distance over the smallest spacing). A still frame's and an interactive frame's are kept.
+    /// distance over the smallest spacing). One context a block size is kept.
     std::shared_ptr<const detail::IntervalContext> intervalContext(
         Quantization quantization, const detail::MinMaxGrid& asked, const RenderOptions& options,
         const detail::Classification& table, double stepVoxels);
@@ -207,21 +207,26 @@ class RayCaster {
     std::map<std::pair<int, int>, std::unique_ptr<detail::MinMaxGrid>> grids_;
     std::mutex sparesMutex_;
     std::vector<std::vector<float>> spares_;  // recycle()
-    struct ContextKey {
-        const detail::MinMaxGrid* grid = nullptr;  // the grid of the options' block size
-        int blockSize = 0;
+    // What decides which blocks of a grid are transparent: its codes and the table's
+    // transparent entries.
+    struct TableKey {
+        Quantization quantization = Quantization::Bits16;
         bool skipping = true;
         int shift = 0;
         std::vector<std::uint32_t> opaqueBefore;  // Classification::opaqueBefore
+        bool operator==(const TableKey& o) const {
+            return quantization == o.quantization && skipping == o.skipping && shift == o.shift &&
+                   opaqueBefore == o.opaqueBefore;
+        }
     };
     struct CachedContext {
-        ContextKey key;
+        const detail::MinMaxGrid* grid = nullptr;
+        TableKey table;
         std::shared_ptr<const detail::IntervalContext> context;
     };
     std::mutex contextMutex_;
-    std::vector<CachedContext> contexts_;  // the most recently used first
-    ContextKey sharesKey_;  // the table (not the grid) of transparentShares_, and its codes:
-    Quantization sharesQuantization_ = Quantization::Bits16;
+    std::vector<CachedContext> contexts_;    // the most recently used first
+    TableKey sharesKey_;                     // the table of transparentShares_
     std::vector<double> transparentShares_;  // of the blocks of each size chosen from
 };
 
