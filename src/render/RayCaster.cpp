@@ -7,6 +7,7 @@
 #include <iterator>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -660,33 +661,37 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
     };
     TableKey key{quantization, options.emptySpaceSkipping, table.shift, table.opaqueBefore};
     const detail::MinMaxGrid* chosen = &asked;
+    std::optional<std::size_t> chosenSize;  // in kBlockSizes, where chosen here
     if (options.blockSize == 0) {
-        // Each size's transparent share, kept while the table's transparent entries are.
+        // Each size's transparent blocks and share, kept while the table's transparent entries
+        // are: the choice needs the shares, the context the chosen size's blocks.
         std::unique_lock<std::mutex> lock(contextMutex_);
-        if (transparentShares_.empty() || !(sharesKey_ == key)) {
+        if (blockSizes_.empty() || !(blockSizesKey_ == key)) {
             lock.unlock();
-            std::vector<double> shares;
+            std::vector<SizeTransparency> sizes;
             for (const int block : kBlockSizes) {
-                const std::vector<std::uint8_t> t = transparentBlocks(grid(quantization, block));
-                shares.push_back(static_cast<double>(std::count(t.begin(), t.end(), 1)) /
-                                 static_cast<double>(t.size()));
+                std::vector<std::uint8_t> t = transparentBlocks(grid(quantization, block));
+                const double share = static_cast<double>(std::count(t.begin(), t.end(), 1)) /
+                                     static_cast<double>(t.size());
+                sizes.push_back({std::move(t), share});
             }
             lock.lock();
-            sharesKey_ = key;
-            transparentShares_ = std::move(shares);
+            blockSizesKey_ = key;
+            blockSizes_ = std::move(sizes);
         }
         double best = std::numeric_limits<double>::infinity();
-        int bestBlock = kFineBlock;
+        std::size_t bestIndex = 0;  // the smallest size wins a tie
         for (std::size_t i = 0; i < std::size(kBlockSizes); ++i) {
-            const double cost = (1.0 - transparentShares_[i]) / stepVoxels +
+            const double cost = (1.0 - blockSizes_[i].share) / stepVoxels +
                                 kBlockStepCost / static_cast<double>(kBlockSizes[i]);
             if (cost < best) {
                 best = cost;
-                bestBlock = kBlockSizes[i];
+                bestIndex = i;
             }
         }
         lock.unlock();
-        chosen = &grid(quantization, bestBlock);
+        chosenSize = bestIndex;
+        chosen = &grid(quantization, kBlockSizes[bestIndex]);
     }
     {
         const std::lock_guard<std::mutex> lock(contextMutex_);
@@ -697,8 +702,19 @@ std::shared_ptr<const detail::IntervalContext> RayCaster::intervalContext(
             }
         }
     }
-    auto context = std::make_shared<const detail::IntervalContext>(
-        *chosen, transparentBlocks(*chosen), volume_.dims());
+    // The chosen size's transparent blocks as the choice found them, where still current.
+    std::vector<std::uint8_t> transparent;
+    if (chosenSize) {
+        const std::lock_guard<std::mutex> lock(contextMutex_);
+        if (blockSizesKey_ == key && *chosenSize < blockSizes_.size()) {
+            transparent = blockSizes_[*chosenSize].transparent;
+        }
+    }
+    if (transparent.empty()) {
+        transparent = transparentBlocks(*chosen);
+    }
+    auto context = std::make_shared<const detail::IntervalContext>(*chosen, std::move(transparent),
+                                                                   volume_.dims());
     const std::lock_guard<std::mutex> lock(contextMutex_);
     contexts_.insert(contexts_.begin(), {chosen, std::move(key), context});
     if (contexts_.size() > kContextsKept) {

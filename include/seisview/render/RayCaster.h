@@ -225,9 +225,13 @@ class RayCaster {
         std::shared_ptr<const detail::IntervalContext> context;
     };
     std::mutex contextMutex_;
-    std::vector<CachedContext> contexts_;    // the most recently used first
-    TableKey sharesKey_;                     // the table of transparentShares_
-    std::vector<double> transparentShares_;  // of the blocks of each size chosen from
+    std::vector<CachedContext> contexts_;  // the most recently used first
+    struct SizeTransparency {
+        std::vector<std::uint8_t> transparent;  // detail::transparentBlocks of that size's grid
+        double share = 0.0;                     // of its blocks
+    };
+    TableKey blockSizesKey_;                    // the table of blockSizes_
+    std::vector<SizeTransparency> blockSizes_;  // each size chosen from, in kBlockSizes' order
 };
 
 }  // namespace seisview::render
