@@ -1,5 +1,6 @@
 # render: the ray casters (reference and improved) and image metrics. No VTK, no Qt.
 add_library(seisview_render
+  Bricks.cpp
   Camera.cpp
   Classification.cpp
   IntervalIterator.cpp

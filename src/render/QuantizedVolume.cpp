@@ -18,6 +18,7 @@
 #endif
 
 #include "CacheFile.h"
+#include "Quantize.h"
 #include "RayRun.h"
 #include "seisview/render/ThreadPool.h"
 
@@ -158,8 +159,15 @@ CodeMapping codeMappingOf(const volume::Volume& volume, int bits, ThreadPool* po
 
 }  // namespace
 
-CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool) {
-    return codeMappingOf(volume, bits, pool, nullptr);
+CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool,
+                        const QuantizeProgress& progress) {
+    if (!progress) {
+        return codeMappingOf(volume, bits, pool, nullptr);
+    }
+    ChunkProgress chunks(progress, chunkCount(volume.dims().count()));
+    const CodeMapping mapping = codeMappingOf(volume, bits, pool, &chunks);
+    chunks.throwIfCancelled();
+    return mapping;
 }
 
 double CodeMapping::codeOf(double value) const {
@@ -180,7 +188,7 @@ QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadP
     mapping_ = codeMappingOf(volume, bits, pool, &chunks);
     chunks.throwIfCancelled();
     const float* data = volume.data();
-    const double inverse = mapping_.scale > 0.0 ? 1.0 / mapping_.scale : 0.0;
+    const double inverse = detail::inverseScale(mapping_);
     const volume::Volume::SequentialPass pass(volume);
     const unsigned workers = pool != nullptr ? pool->size() : 1;
     std::vector<std::uint64_t> nonFinite(workers, 0);
@@ -192,23 +200,15 @@ QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadP
         Code* out = storage.get();
         adviseHugePages(out, (n + detail::kCodePadding) * sizeof(Code));
         std::fill(out + n, out + n + detail::kCodePadding, Code{0});
-        const double top = static_cast<double>(maxCode());
-        forEachChunk(
-            n, pool, &chunks, [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
-                std::uint64_t bad = 0;
-                for (std::uint64_t i = first; i < end; ++i) {
-                    const float v = data[i];
-                    const bool finite = std::fabs(v) <= std::numeric_limits<float>::max();
-                    bad += finite ? 0 : 1;
-                    // Rounded to nearest (x >= 0 for a finite value), clamped: 1 .. maxCode; 0
-                    // for NaN and infinities.
-                    const double x =
-                        finite ? (static_cast<double>(v) - mapping_.offset) * inverse : 0.0;
-                    const double code = std::min(1.0 + std::floor(x + 0.5), top);
-                    out[i] = finite ? static_cast<Code>(code) : Code{0};
-                }
-                nonFinite[worker] += bad;
-            });
+        forEachChunk(n, pool, &chunks,
+                     [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
+                         std::uint64_t bad = 0;
+                         for (std::uint64_t i = first; i < end; ++i) {
+                             out[i] = detail::quantizeSample<Code>(data[i], mapping_, inverse);
+                             bad += out[i] == 0 ? 1 : 0;
+                         }
+                         nonFinite[worker] += bad;
+                     });
         chunks.throwIfCancelled();
     };
     if (bits == 8) {

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "Bricks.h"
 #include "Classification.h"
 #include "ClipIntervals.h"
 #include "IntervalIterator.h"
@@ -35,6 +36,8 @@ constexpr int kTileLong = 128;
 constexpr int kTileShort = 8;
 
 constexpr int kFineBlock = 8;
+// Of a bricked copy's making, the pass that finds the range (the other makes the bricks).
+constexpr double kMappingShare = 0.4;
 // The block sizes the renderer chooses from (RenderOptions::blockSize 0), for each frame the one
 // of least expected cost per voxel of a ray's path: the samples it takes in blocks that are not
 // transparent, (1 - transparent share) / step (in voxels), and the steps from block to block,
@@ -254,6 +257,12 @@ int RayCaster::levelForScreen(const Camera& camera, int width, int height,
 
 void RayCaster::setMemoryBudget(std::uint64_t bytes) {
     memoryBudget_.store(bytes);
+    {
+        const std::lock_guard<std::mutex> lock(bricksMutex_);
+        if (bricks_) {
+            bricks_->setCapacity(brickCapacity());
+        }
+    }
     const std::lock_guard<std::mutex> lock(levelsMutex_);
     for (const auto& level : levels_) {
         level->setMemoryBudget(bytes);
@@ -274,6 +283,194 @@ std::uint64_t RayCaster::defaultMemoryBudget() {
 }
 
 int RayCaster::finestLevelInBudget(Quantization quantization) const {
+    return frameBricks(quantization) ? 0 : finestCopyInBudget(quantization);
+}
+
+bool RayCaster::ownCopyFits(Quantization quantization) const {
+    if (quantization == Quantization::Float) {
+        return true;
+    }
+    const std::uint64_t bytesPerCode = quantization == Quantization::Bits8 ? 1 : 2;
+    std::uint64_t copies = 0;
+    volume::Dims d = volume_.dims();
+    for (int l = 0; l <= levelCount(); ++l, d = detail::coarserDims(d)) {
+        copies += (d.count() + detail::kCodePadding) * bytesPerCode;
+    }
+    return copies <= memoryBudget();
+}
+
+std::uint64_t RayCaster::brickCapacity() const {
+    std::uint64_t coarser = 0;
+    volume::Dims d = volume_.dims();
+    for (int l = 1; l <= levelCount(); ++l) {
+        d = detail::coarserDims(d);
+        coarser += (d.count() + detail::kCodePadding) * sizeof(std::uint16_t);
+    }
+    const std::uint64_t budget = memoryBudget();
+    return budget > coarser ? budget - coarser : 0;
+}
+
+std::shared_ptr<detail::BrickCache> RayCaster::frameBricks(Quantization quantization) const {
+    if (quantization != Quantization::Bits16 || ownCopyFits(quantization)) {
+        return nullptr;
+    }
+    std::shared_ptr<detail::BrickCache> bricks;
+    {
+        const std::lock_guard<std::mutex> lock(bricksMutex_);
+        bricks = bricks_;
+    }
+    // Room for the brick each worker reads at least: fewer would make none.
+    if (!bricks || brickCapacity() < pool_.size() * bricks->brickBytes()) {
+        return nullptr;
+    }
+    return bricks;
+}
+
+std::string RayCaster::brickCacheFile() const {
+    const auto& cache = volume_.derivedCache();
+    return cache ? detail::brickFileName(cache->folder) : std::string();
+}
+
+namespace {
+
+bool sameMapping(const CodeMapping& a, const CodeMapping& b) {
+    return a.offset == b.offset && a.scale == b.scale && a.maxCode == b.maxCode;
+}
+
+}  // namespace
+
+bool RayCaster::openBricks() {
+    const auto& cache = volume_.derivedCache();
+    if (!cache) {
+        return false;
+    }
+    std::unique_ptr<detail::BrickFile> file =
+        detail::openBrickFile(brickCacheFile(), cache->key, volume_.dims());
+    if (!file) {
+        return false;
+    }
+    // The grid the bricks were reduced into, kept beside them (the quantised copy's is the same).
+    std::unique_ptr<detail::MinMaxGrid> fine =
+        detail::readGrid(gridCacheFile(Quantization::Bits16, kFineBlock), cache->key,
+                         Quantization::Bits16, kFineBlock, volume_.dims(), nullptr);
+    if (!fine || !sameMapping(fine->mapping, file->mapping)) {
+        return false;
+    }
+    const CodeMapping mapping = file->mapping;
+    installBricks(mapping, std::move(file), std::move(fine));
+    return true;
+}
+
+void RayCaster::installBricks(const CodeMapping& mapping, std::unique_ptr<detail::BrickFile> file,
+                              std::unique_ptr<detail::MinMaxGrid> fine) {
+    {
+        const std::lock_guard<std::mutex> lock(cacheMutex_);
+        auto& slot = grids_[{static_cast<int>(Quantization::Bits16), kFineBlock}];
+        if (!slot) {
+            slot = std::move(fine);
+        }
+    }
+    auto bricks =
+        std::make_shared<detail::BrickCache>(volume_, mapping, std::move(file), brickCapacity());
+    const std::lock_guard<std::mutex> lock(bricksMutex_);
+    bricks_ = std::move(bricks);
+}
+
+void RayCaster::prepareBricks(const QuantizeProgress& progress) {
+    const std::lock_guard<std::mutex> making(bricksMaking_);
+    {
+        const std::lock_guard<std::mutex> lock(bricksMutex_);
+        if (bricks_ || !detail::brickable(volume_.dims())) {
+            finishStep(progress);
+            return;
+        }
+    }
+    if (openBricks()) {
+        finishStep(progress);
+        return;
+    }
+    const auto& cache = volume_.derivedCache();
+    // A pool of its own: frames may be running on pool_ from another thread meanwhile.
+    ThreadPool pool(threads_);
+    // The range first (a pass over the samples), then the bricks and their grid (another).
+    const CodeMapping mapping =
+        codeMapping(volume_, 16, &pool, progressPart(progress, 0.0, kMappingShare));
+    const QuantizeProgress rest = progressPart(progress, kMappingShare, 1.0 - kMappingShare);
+    auto fine = std::make_unique<detail::MinMaxGrid>(kFineBlock, volume_.dims(), mapping);
+    std::unique_ptr<detail::BrickFile> file;
+    try {
+        file = detail::makeBricks(volume_, mapping, cache ? brickCacheFile() : std::string(),
+                                  cache ? cache->key : std::string(), *fine, pool, rest);
+    } catch (const QuantizationCancelled&) {
+        throw;
+    } catch (const std::exception& e) {
+        if (!cache) {
+            throw;
+        }
+        // The cache only saves time: without its file the bricks are made from the samples
+        // as frames reach them.
+        {
+            const std::lock_guard<std::mutex> problem(problemMutex_);
+            cacheProblem_ = e.what();
+        }
+        fine = std::make_unique<detail::MinMaxGrid>(kFineBlock, volume_.dims(), mapping);
+        (void)detail::makeBricks(volume_, mapping, {}, {}, *fine, pool, {});
+    }
+    if (cache && file) {
+        try {
+            volume_.throwIfDamaged();
+            detail::writeGrid(gridCacheFile(Quantization::Bits16, kFineBlock), cache->key,
+                              Quantization::Bits16, *fine);
+        } catch (const std::exception& e) {
+            const std::lock_guard<std::mutex> problem(problemMutex_);
+            cacheProblem_ = e.what();
+        }
+    }
+    installBricks(mapping, std::move(file), std::move(fine));
+    finishStep(progress);
+}
+
+void RayCaster::openCachedBricks() {
+    if (bricksLooked_.load() || volume_.derivedCache() == std::nullopt ||
+        ownCopyFits(Quantization::Bits16)) {
+        return;
+    }
+    // Never waits for a preparation making them: that one installs them when done.
+    std::unique_lock<std::mutex> making(bricksMaking_, std::try_to_lock);
+    if (!making.owns_lock()) {
+        return;
+    }
+    bricksLooked_.store(true);
+    {
+        const std::lock_guard<std::mutex> lock(bricksMutex_);
+        if (bricks_) {
+            return;
+        }
+    }
+    (void)openBricks();
+}
+
+RayCaster::BrickCounts RayCaster::brickCounts() const {
+    std::shared_ptr<detail::BrickCache> bricks;
+    {
+        const std::lock_guard<std::mutex> lock(bricksMutex_);
+        bricks = bricks_;
+    }
+    BrickCounts counts;
+    if (bricks) {
+        const detail::BrickCache::Counts c = bricks->counts();
+        counts.bricks = static_cast<std::uint64_t>(bricks->layout().count());
+        counts.loads = c.loads;
+        counts.fromFile = c.fromFile;
+        counts.damaged = c.damaged;
+        counts.evictions = c.evictions;
+        counts.heldBytes = c.heldBytes;
+        counts.capacityBytes = c.capacity;
+    }
+    return counts;
+}
+
+int RayCaster::finestCopyInBudget(Quantization quantization) const {
     const int levels = levelCount();
     if (quantization == Quantization::Float) {
         return 0;
@@ -400,8 +597,17 @@ void RayCaster::prepareLevels(int level, Quantization quantization, int blockSiz
 void RayCaster::prepareAll(Quantization quantization, int blockSize,
                            const QuantizeProgress& progress) {
     const int levels = levelCount();
-    if (finestLevelInBudget(quantization) > 0) {
-        prepareLevels(levels, quantization, blockSize, progress);  // the finest in budget first
+    const bool bricked = !ownCopyFits(quantization) && quantization == Quantization::Bits16 &&
+                         detail::brickable(volume_.dims());
+    if (finestCopyInBudget(quantization) > 0 || bricked) {
+        // The levels (one pass over the samples for the first), then the bricked copy (two
+        // more) that level 0's frames read instead of a copy too large for the budget.
+        const double share = bricked ? 1.0 / 3.0 : 1.0;
+        prepareLevels(levels, quantization, blockSize, progressPart(progress, 0.0, share));
+        if (bricked) {
+            prepareBricks(progressPart(progress, share, 1.0 - share));
+        }
+        finishStep(progress);
         return;
     }
     // The volume's own copy reads its samples once; the levels as prepareLevels weighs them.
@@ -491,7 +697,12 @@ std::string RayCaster::gridCacheFile(Quantization quantization, int blockSize) c
 
 void RayCaster::prepare(Quantization quantization, int blockSize,
                         const QuantizeProgress& progress) {
-    const int finest = finestLevelInBudget(quantization);
+    if (frameBricks(quantization)) {
+        (void)grid(quantization, blockSize == 0 ? kFineBlock : blockSize);  // from the bricks'
+        finishStep(progress);
+        return;
+    }
+    const int finest = finestCopyInBudget(quantization);
     if (finest > 0) {
         prepareLevels(finest, quantization, blockSize, progress);
         return;
@@ -504,7 +715,18 @@ void RayCaster::prepare(Quantization quantization, int blockSize,
 
 const detail::MinMaxGrid& RayCaster::grid(Quantization quantization, int blockSize) {
     const int bits = quantization == Quantization::Bits8 ? 8 : 16;
-    const QuantizedVolume* codes = quantization == Quantization::Float ? nullptr : &quantized(bits);
+    {
+        const std::lock_guard<std::mutex> lock(cacheMutex_);
+        const auto made = grids_.find({static_cast<int>(quantization), blockSize});
+        if (made != grids_.end() && made->second) {
+            return *made->second;
+        }
+    }
+    // Where level 0 reads the bricked copy, the fine grid came with it and the others are merged
+    // from that: the copy that does not fit is never made.
+    const bool bricked = frameBricks(quantization) != nullptr;
+    const QuantizedVolume* codes =
+        quantization == Quantization::Float || bricked ? nullptr : &quantized(bits);
     // A multiple of the fine block size is merged from the fine grid: O(blocks), exact (blocks
     // share their borders, so a coarse block's voxels are its fine blocks' voxels).
     const detail::MinMaxGrid* fine = blockSize > kFineBlock && blockSize % kFineBlock == 0
@@ -573,6 +795,9 @@ Image RayCaster::render(const Camera& camera, const TransferFunction& transfer, 
     }
     if (options.blockSize != 0 && options.blockSize < 2) {
         throw std::invalid_argument("min-max blocks need at least 2 voxels");
+    }
+    if (options.quantization == Quantization::Bits16) {
+        openCachedBricks();
     }
     // A level whose copy does not fit the budget is never taken: where even the finest that
     // fits is not made yet, this frame makes it, however long that takes.
@@ -731,10 +956,16 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
         std::min({placement_.spacing.x, placement_.spacing.y, placement_.spacing.z});
     const double dt = options.sampleDistance > 0.0 ? options.sampleDistance : 0.5 * smallest;
     const Quantization q = options.quantization;
-    const QuantizedVolume* codes =
-        q == Quantization::Float ? nullptr : &quantized(q == Quantization::Bits8 ? 8 : 16);
-    const detail::MinMaxGrid& asked =
-        grid(q, options.blockSize == 0 ? kFineBlock : options.blockSize);
+    // Level 0 of a volume whose copy does not fit the budget: the bricks the rays reach.
+    const std::shared_ptr<detail::BrickCache> bricks = frameBricks(q);
+    const QuantizedVolume* codes = q == Quantization::Float || bricks
+                                       ? nullptr
+                                       : &quantized(q == Quantization::Bits8 ? 8 : 16);
+    // A bricked volume's grids are the fine one and those merged from it (block sizes of
+    // multiples of 8); skipping never changes the image, so another size takes the fine one.
+    const bool fixedSize =
+        options.blockSize != 0 && !(bricks && options.blockSize % kFineBlock != 0);
+    const detail::MinMaxGrid& asked = grid(q, fixedSize ? options.blockSize : kFineBlock);
     const detail::Classification table = detail::classify(transfer, asked.mapping, dt);
     const std::shared_ptr<const detail::IntervalContext> frameContext =
         intervalContext(q, asked, options, table, dt / smallest);
@@ -784,14 +1015,16 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
     const float threshold = static_cast<float>(options.terminationOpacity);
 
     // What the batched run needs about the volume; each ray adds its start and step.
-    const bool fastRun =
-        codes != nullptr && detail::fitsFastRun(dims.samples, dims.crosslines, dims.inlines);
+    const bool fastRun = (codes != nullptr || bricks) &&
+                         detail::fitsFastRun(dims.samples, dims.crosslines, dims.inlines);
     detail::RunInputs runTemplate;
     const detail::RunKind runKind = detail::fastestRun();
     if (fastRun) {
-        runTemplate.bits = codes->bits();
-        runTemplate.codes = codes->bits() == 8 ? static_cast<const void*>(codes->codes8())
-                                               : static_cast<const void*>(codes->codes16());
+        runTemplate.bits = codes != nullptr ? codes->bits() : 16;
+        if (codes != nullptr) {  // a bricked run takes each brick's codes as it reaches it
+            runTemplate.codes = codes->bits() == 8 ? static_cast<const void*>(codes->codes8())
+                                                   : static_cast<const void*>(codes->codes16());
+        }
         for (int a = 0; a < 3; ++a) {
             runTemplate.last[a] = static_cast<double>(n[a] - 1);
             runTemplate.maxIndex[a] =
@@ -810,11 +1043,82 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
     }
 
     const IndexBox volumeBox = renderedBox(dims, std::nullopt);
+    // Bricked: a ray's run is split where its samples pass into another brick (as the runs
+    // compute their cells, so each sample reads the same codes as from a whole copy), each
+    // part run on its brick's codes with the brick's voxels as the clamp, so that the lanes
+    // past a part's end stay inside the brick.
+    const detail::BrickLayout* layout = bricks ? &bricks->layout() : nullptr;
+    const std::int64_t brickStride[3] = {1, layout ? layout->stored[0] : 0,
+                                         layout ? layout->stored[0] * layout->stored[1] : 0};
+    const std::uint64_t brickStep[3] = {n[0] > 1 ? 1u : 0u,
+                                        n[1] > 1 ? static_cast<std::uint64_t>(brickStride[1]) : 0u,
+                                        n[2] > 1 ? static_cast<std::uint64_t>(brickStride[2]) : 0u};
+    // The first sample after k, up to end, whose cell along `axis` is at or past `boundary`
+    // (rising) or below it (falling): where the run leaves its brick on that axis.
+    const auto leaves = [](const detail::RunInputs& run, std::int64_t k, std::int64_t end, int axis,
+                           std::int64_t boundary, bool rising) {
+        const auto crossed = [&](std::int64_t s) {
+            const std::int64_t cell = detail::sampleCell(run, s, axis);
+            return rising ? cell >= boundary : cell < boundary;
+        };
+        const double at = run.start[axis] + static_cast<double>(k) * run.step[axis];
+        const double ahead = (static_cast<double>(boundary) - at) / run.step[axis];
+        std::int64_t s = end;
+        if (ahead < static_cast<double>(end - k)) {
+            s = k + std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(ahead)));
+        }
+        while (s > k + 1 && crossed(s - 1)) {
+            --s;
+        }
+        while (s < end && !crossed(s)) {
+            ++s;
+        }
+        return s;
+    };
+    const auto brickRun = [&](const detail::RunInputs& run, std::int64_t k, std::int64_t end,
+                              float* color, detail::BrickHold& hold) {
+        while (k < end && detail::opacityOf(color) < threshold) {
+            std::int64_t b[3];
+            std::int64_t partEnd = end;
+            for (int a = 0; a < 3; ++a) {
+                b[a] = layout->brickOf(a, detail::sampleCell(run, k, a));
+                if (run.step[a] > 0.0 && b[a] + 1 < layout->bricks[a]) {
+                    partEnd = std::min(
+                        partEnd, leaves(run, k, end, a, (b[a] + 1) * detail::kBrickCells, true));
+                } else if (run.step[a] < 0.0 && b[a] > 0) {
+                    partEnd = std::min(partEnd,
+                                       leaves(run, k, end, a, b[a] * detail::kBrickCells, false));
+                }
+            }
+            const std::uint16_t* brick = hold.get(layout->index(b[0], b[1], b[2]));
+            detail::RunInputs part = run;
+            std::int64_t origin = 0;  // of the brick's first voxel, in the brick's strides
+            for (int a = 0; a < 3; ++a) {
+                const std::int64_t lo = b[a] * detail::kBrickCells;
+                origin += lo * brickStride[a];
+                part.first[a] = static_cast<double>(lo);
+                part.last[a] = static_cast<double>(std::min(lo + detail::kBrickCells, n[a] - 1));
+                part.maxIndex[a] = static_cast<std::int32_t>(
+                    std::max<std::int64_t>(std::min(lo + detail::kBrickCells - 1, n[a] - 2), 0));
+            }
+            // Volume indices address the brick: its codes less its first voxel's offset (as an
+            // integer: the pointer itself would lie outside the brick).
+            part.codes = reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(brick) -
+                                                       static_cast<std::uintptr_t>(origin) *
+                                                           sizeof(std::uint16_t));
+            part.strideY = brickStride[1];
+            part.strideZ = brickStride[2];
+            part.cornerY = static_cast<std::int64_t>(brickStep[1]);
+            part.cornerZ = static_cast<std::int64_t>(brickStep[2]);
+            k = detail::compositeRun(runKind, part, k, partEnd, color);
+        }
+        return k;
+    };
     // One kept interval [entry, exit] of a ray, composited into `color`: the runs of samples the
     // interval iterator hands back, batched where the fast run can take them; true where the ray
     // reached the termination opacity in it.
     const auto walk = [&](const detail::IndexRay& ray, double entry, double exit, RenderReport& r,
-                          float* color) {
+                          float* color, detail::BrickHold* hold) {
         const double* o = ray.o;
         const double* d = ray.d;
         detail::IntervalIterator intervals(context, ray, entry, exit, dt);
@@ -830,7 +1134,7 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
             run.step[a] = d[a] * dt;
         }
         std::int64_t k = intervals.position();
-        if (fastRun) {
+        if (fastRun && hold == nullptr) {
             // The first batches' lines, asked for before the walk finds the first run: a run's
             // first batch is not prefetched by the run, and most rays of a seismic view turn
             // opaque within two or three (measured 7-9 % faster frames).
@@ -846,7 +1150,9 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
                 // and blocks touching non-finite samples take the general loop below.
                 const std::int64_t before = k;
                 ++r.runs;
-                k = detail::compositeRun(runKind, run, k, std::min(end, whole), color);
+                k = hold != nullptr
+                        ? brickRun(run, k, std::min(end, whole), color, *hold)
+                        : detail::compositeRun(runKind, run, k, std::min(end, whole), color);
                 r.samples += static_cast<std::uint64_t>(k - before);
             }
             for (; k < end && detail::opacityOf(color) < threshold; ++k) {
@@ -859,12 +1165,32 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
                                            static_cast<std::uint64_t>(px.index);
                 ++r.samples;
                 double code;
-                if (codes != nullptr) {
+                if (codes != nullptr || hold != nullptr) {
                     std::uint32_t v[8];
-                    const std::uint64_t offsets[8] = {
-                        0,       step[0],           step[1],           step[0] + step[1],
-                        step[2], step[0] + step[2], step[1] + step[2], step[0] + step[1] + step[2]};
-                    if (codes->bits() == 8) {
+                    const std::uint64_t* stride = hold != nullptr ? brickStep : step;
+                    const std::uint64_t offsets[8] = {0,
+                                                      stride[0],
+                                                      stride[1],
+                                                      stride[0] + stride[1],
+                                                      stride[2],
+                                                      stride[0] + stride[2],
+                                                      stride[1] + stride[2],
+                                                      stride[0] + stride[1] + stride[2]};
+                    if (hold != nullptr) {
+                        // The brick of the sample's cell holds its eight voxels.
+                        const std::int64_t cell[3] = {px.index, py.index, pz.index};
+                        std::int64_t b[3];
+                        std::uint64_t at = 0;
+                        for (int a = 0; a < 3; ++a) {
+                            b[a] = layout->brickOf(a, cell[a]);
+                            at += static_cast<std::uint64_t>(
+                                (cell[a] - b[a] * detail::kBrickCells) * brickStride[a]);
+                        }
+                        const std::uint16_t* c = hold->get(layout->index(b[0], b[1], b[2])) + at;
+                        for (int i = 0; i < 8; ++i) {
+                            v[i] = c[offsets[i]];
+                        }
+                    } else if (codes->bits() == 8) {
                         const std::uint8_t* c = codes->codes8() + base;
                         for (int i = 0; i < 8; ++i) {
                             v[i] = c[offsets[i]];
@@ -946,7 +1272,8 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
         r.blocksLeapt += intervals.blocksLeapt();
         return detail::opacityOf(color) >= threshold && k < intervals.stop();
     };
-    const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out) {
+    const auto castRay = [&](const Ray& ray, double limit, RenderReport& r, float* out,
+                             detail::BrickHold* hold) {
         ++r.rays;
         // Where the clip keeps the ray: entry and exit distances, no copy of the volume.
         const detail::IndexRay index = detail::indexRay(ray, placement_);
@@ -962,7 +1289,7 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
         for (int i = 0; i < kept.count; ++i) {
             // Front to back; opaque after the first interval, the second one is hidden.
             if ((i > 0 && detail::opacityOf(color) >= threshold) ||
-                walk(index, kept.interval[i].entry, kept.interval[i].exit, r, color)) {
+                walk(index, kept.interval[i].entry, kept.interval[i].exit, r, color, hold)) {
                 ++r.raysEndedEarly;
                 break;
             }
@@ -1009,9 +1336,17 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
         }
     }
 
+    // A worker keeps the brick it read last from one run, ray and tile to the next.
+    std::vector<std::unique_ptr<detail::BrickHold>> holds(pool_.size());
+    if (bricks) {
+        for (auto& hold : holds) {
+            hold = std::make_unique<detail::BrickHold>(bricks.get());
+        }
+    }
     pool_.run(static_cast<std::int64_t>(tilesX) * tilesY, [&](std::int64_t tile, unsigned worker) {
         const auto started = std::chrono::steady_clock::now();
         RenderReport& r = reports[worker].counts;
+        detail::BrickHold* hold = holds[worker].get();
         const int x0 = static_cast<int>(tile % tilesX) * tileWidth;
         const int y0 = static_cast<int>(tile / tilesX) * tileHeight;
         for (int y = y0; y < std::min(y0 + tileHeight, rayHeight); ++y) {
@@ -1031,7 +1366,7 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
                     const int dy = std::clamp(static_cast<int>(std::lround(row)), 0, height - 1);
                     limit = depth->distance[static_cast<std::size_t>(dy) * width + dx];
                 }
-                castRay(rays.ray(column, row), limit, r, coarse.pixel(x, y));
+                castRay(rays.ray(column, row), limit, r, coarse.pixel(x, y), hold);
             }
         }
         r.threadSeconds[0] +=

@@ -102,7 +102,8 @@ SEISVIEW_ALWAYS_INLINE void interpolateBatch(const RunInputs& in, std::int64_t k
     for (int a = 0; a < 3; ++a) {
         for (int i = 0; i < kBatch; ++i) {
             const double p = std::min(
-                std::max(in.start[a] + static_cast<double>(k + i) * in.step[a], 0.0), in.last[a]);
+                std::max(in.start[a] + static_cast<double>(k + i) * in.step[a], in.first[a]),
+                in.last[a]);
             const auto fixed = static_cast<std::int32_t>(p * double{kUnit} + 0.5);
             const std::int32_t below = std::min(fixed >> kFraction, in.maxIndex[a]);
             index[a][i] = below;
@@ -137,8 +138,8 @@ SEISVIEW_ALWAYS_INLINE void prefetchSample(const RunInputs& in, std::int64_t k) 
     std::int64_t offset = 0;
     const std::int64_t stride[3] = {1, in.strideY, in.strideZ};
     for (int a = 0; a < 3; ++a) {
-        const double p =
-            std::min(std::max(in.start[a] + static_cast<double>(k) * in.step[a], 0.0), in.last[a]);
+        const double p = std::min(
+            std::max(in.start[a] + static_cast<double>(k) * in.step[a], in.first[a]), in.last[a]);
         offset += static_cast<std::int64_t>(p) * stride[a];
     }
     // Addresses as integers: at the last voxel the far corners lie past the codes, which a
@@ -261,7 +262,6 @@ SEISVIEW_AVX2 inline void interpolateLanesAvx2(const RunInputs& in, std::int64_t
     const __m256d lanesHigh = _mm256_set_pd(7.0, 6.0, 5.0, 4.0);
     const __m256d unit = _mm256_set1_pd(double{kUnit});
     const __m256d roundHalf = _mm256_set1_pd(0.5);
-    const __m256d zero = _mm256_setzero_pd();
     const __m256i one = _mm256_set1_epi32(static_cast<int>(kUnit));
     const auto cornerY = static_cast<std::int32_t>(in.cornerY);
     const auto cornerZ = static_cast<std::int32_t>(in.cornerZ);
@@ -271,12 +271,13 @@ SEISVIEW_AVX2 inline void interpolateLanesAvx2(const RunInputs& in, std::int64_t
     for (int a = 0; a < 3; ++a) {
         const __m256d start = _mm256_set1_pd(in.start[a]);
         const __m256d step = _mm256_set1_pd(in.step[a]);
+        const __m256d low = _mm256_set1_pd(in.first[a]);
         const __m256d last = _mm256_set1_pd(in.last[a]);
         __m128i fixedHalves[2];
         for (int h = 0; h < 2; ++h) {
             const __m256d s = _mm256_add_pd(first, h == 0 ? lanesLow : lanesHigh);
             __m256d p = _mm256_add_pd(start, _mm256_mul_pd(s, step));
-            p = _mm256_min_pd(_mm256_max_pd(p, zero), last);
+            p = _mm256_min_pd(_mm256_max_pd(p, low), last);
             fixedHalves[h] = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(p, unit), roundHalf));
         }
         const __m256i fixed =
@@ -411,7 +412,6 @@ SEISVIEW_AVX512 inline __m512i interpolateBatchAvx512(const RunInputs& in, std::
     const __m512d lanesHigh = _mm512_set_pd(15.0, 14.0, 13.0, 12.0, 11.0, 10.0, 9.0, 8.0);
     const __m512d unit = _mm512_set1_pd(double{kUnit});
     const __m512d roundHalf = _mm512_set1_pd(0.5);
-    const __m512d zero = _mm512_setzero_pd();
     const __m512i one = _mm512_set1_epi32(static_cast<int>(kUnit));
     const __m512d first = _mm512_set1_pd(static_cast<double>(k));
     __m512i index[3];
@@ -419,12 +419,13 @@ SEISVIEW_AVX512 inline __m512i interpolateBatchAvx512(const RunInputs& in, std::
     for (int a = 0; a < 3; ++a) {
         const __m512d start = _mm512_set1_pd(in.start[a]);
         const __m512d step = _mm512_set1_pd(in.step[a]);
+        const __m512d low = _mm512_set1_pd(in.first[a]);
         const __m512d last = _mm512_set1_pd(in.last[a]);
         __m256i fixedHalves[2];
         for (int h = 0; h < 2; ++h) {
             const __m512d s = _mm512_add_pd(first, h == 0 ? lanesLow : lanesHigh);
             __m512d p = _mm512_add_pd(start, _mm512_mul_pd(s, step));
-            p = _mm512_min_pd(_mm512_max_pd(p, zero), last);
+            p = _mm512_min_pd(_mm512_max_pd(p, low), last);
             fixedHalves[h] = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(p, unit), roundHalf));
         }
         const __m512i fixed =
@@ -512,6 +513,14 @@ SEISVIEW_AVX512 void interpolateAvx512(const RunInputs& in, std::int64_t k, std:
 #endif
 
 }  // namespace
+
+std::int32_t sampleCell(const RunInputs& in, std::int64_t k, int axis) {
+    const double p =
+        std::min(std::max(in.start[axis] + static_cast<double>(k) * in.step[axis], in.first[axis]),
+                 in.last[axis]);
+    const auto fixed = static_cast<std::int32_t>(p * double{kUnit} + 0.5);
+    return std::min(fixed >> kFraction, in.maxIndex[axis]);
+}
 
 bool fitsFastRun(std::int64_t samples, std::int64_t crosslines, std::int64_t inlines) {
     constexpr std::int64_t kLimit = std::int64_t{1} << (31 - kFraction);

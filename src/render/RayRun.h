@@ -16,8 +16,10 @@ struct RunInputs {
     int bits = 16;
     double start[3] = {0.0, 0.0, 0.0};
     double step[3] = {0.0, 0.0, 0.0};
-    double last[3] = {0.0, 0.0, 0.0};             // n - 1 on each axis: positions clamp to it
+    double first[3] = {0.0, 0.0, 0.0};            // positions clamp to [first, last]: the
+    double last[3] = {0.0, 0.0, 0.0};             // volume's 0 and n - 1, or a brick's voxels
     std::int32_t maxIndex[3] = {0, 0, 0};         // max(n - 2, 0): the last cell's lower voxel
+                                                  // (a brick's last cell in a brick)
     std::int64_t strideY = 0;                     // codes between crosslines
     std::int64_t strideZ = 0;                     // codes between inlines
     std::int64_t cornerY = 0;                     // strideY, or 0 for a single crossline
@@ -37,6 +39,10 @@ struct RunInputs {
 /// Codes past the last sample that a quantised copy keeps, zeroed, so that a pair of
 /// neighbouring codes can be read with one load at the volume's last voxel.
 constexpr std::uint64_t kCodePadding = 8;
+
+/// The lower voxel of the cell that sample k interpolates in along `axis`, exactly as the runs
+/// compute it: where a ray's samples pass from one brick to the next.
+std::int32_t sampleCell(const RunInputs& in, std::int64_t k, int axis);
 
 /// Whether the run's 32-bit fixed-point positions hold the volume: fewer than 2^15 voxels on
 /// every axis.

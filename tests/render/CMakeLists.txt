@@ -2,7 +2,7 @@ add_executable(render_tests BigVolumeTest.cpp CameraWindowCenterTest.cpp ClipInt
                             EmptySpaceTest.cpp LevelsTest.cpp QuantizeProgressTest.cpp QuantizedCacheTest.cpp
                             RayCasterTest.cpp RayRunTest.cpp ReferenceTest.cpp
                             TransferFunctionTest.cpp ClassificationTest.cpp IntervalIteratorTest.cpp
-                            UpsampleTest.cpp LevelOfDetailTest.cpp LevelCacheTest.cpp)
+                            UpsampleTest.cpp LevelOfDetailTest.cpp LevelCacheTest.cpp BricksTest.cpp)
 # RayRunTest, ClipIntervalsTest, ClassificationTest, IntervalIteratorTest and UpsampleTest reach
 # the ray caster's internals (src/render/RayRun.h, ClipIntervals.h, Classification.h,
 # IntervalIterator.h, Upsample.h).

@@ -118,7 +118,17 @@ TEST(RayRun, VectorRunsEqualThePortableRun) {
                             start[a] = unit(random) * static_cast<double>(shape[a] - 1);
                             step[a] = (unit(random) - 0.5) * (trial % 3 == 0 ? 4.0 : 0.6);
                         }
-                        const RunInputs in = f.inputs(bits, start, step);
+                        RunInputs in = f.inputs(bits, start, step);
+                        if (trial % 4 == 1) {
+                            // A brick's clamp: positions held to a box inside the volume.
+                            for (int a = 0; a < 3; ++a) {
+                                if (shape[a] > 8) {
+                                    in.first[a] = 2.0;
+                                    in.last[a] = static_cast<double>(shape[a] - 3);
+                                    in.maxIndex[a] = static_cast<std::int32_t>(shape[a] - 4);
+                                }
+                            }
+                        }
                         const std::int64_t first = trial % 5;
                         const std::int64_t end = first + 1 + trial % 70;
                         float portable[4] = {0.0f, 0.0f, 0.0f, 1.0f};  // transmittance 1

@@ -34,14 +34,15 @@ struct CodeMapping {
 
 class ThreadPool;
 
-/// The mapping of a volume's finite range onto codes of `bits` bits (on the pool's threads
-/// where one is given).
-CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool = nullptr);
-
 /// Progress of making a quantised copy: the fraction done, 0..1 (both passes over the volume).
 /// Called after each chunk of 2^20 samples, from the pool's threads but never two at once;
 /// returning false stops the construction with QuantizationCancelled.
 using QuantizeProgress = std::function<bool(double)>;
+
+/// The mapping of a volume's finite range onto codes of `bits` bits (on the pool's threads
+/// where one is given), with progress and cancel (QuantizationCancelled) where given.
+CodeMapping codeMapping(const volume::Volume& volume, int bits, ThreadPool* pool = nullptr,
+                        const QuantizeProgress& progress = {});
 
 /// `progress` mapped onto [start, start + share] of its range: the bar of one step of a larger
 /// piece of work. Empty where `progress` is; holds it by reference (it must outlive the result).

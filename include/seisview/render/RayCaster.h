@@ -24,6 +24,8 @@ namespace detail {
 struct MinMaxGrid;       // src/render/MinMaxGrid.h
 struct Classification;   // src/render/Classification.h
 struct IntervalContext;  // src/render/IntervalIterator.h
+class BrickCache;        // src/render/Bricks.h
+struct BrickFile;
 }  // namespace detail
 
 struct RenderOptions {
@@ -117,8 +119,30 @@ class RayCaster {
     static std::uint64_t defaultMemoryBudget();
     /// The finest level (0 .. levelCount()) whose quantised copy of these bits, with those of
     /// the coarser levels, fits the memory budget; levelCount() where none does, 0 for Float
-    /// (which reads the samples, mapped, without a copy).
+    /// (which reads the samples, mapped, without a copy). 0 too where the volume's own 16-bit
+    /// copy does not fit but its bricked copy is prepared (prepareBricks) and the coarser
+    /// levels' copies leave room for bricks: frames at level 0 then read the bricks their rays
+    /// reach through a cache of what the budget leaves.
     int finestLevelInBudget(Quantization quantization) const;
+    /// Makes the bricked copy of the volume (16-bit codes in bricks of 64^3 cells with a
+    /// one-voxel apron, and the min-max grid from them; docs/formats.md, "The bricked copy"),
+    /// or opens the one its derived cache keeps: two passes over the samples to make, a read of
+    /// its header to open. Progress and cancel as for the quantised copy. Nothing for a volume
+    /// of 2^15 voxels or more along an axis. Safe on another thread than render's.
+    void prepareBricks(const QuantizeProgress& progress = {});
+    /// Where the derived cache keeps the bricked copy; empty without one.
+    std::string brickCacheFile() const;
+    /// What the bricked copy's cache has read and holds (all zero before prepareBricks).
+    struct BrickCounts {
+        std::uint64_t bricks = 0;         // of the volume
+        std::uint64_t loads = 0;          // bricks read or made for frames
+        std::uint64_t fromFile = 0;       // of them read from the bricked copy's file
+        std::uint64_t damaged = 0;        // read, failed their checksum, made from the samples
+        std::uint64_t evictions = 0;      // let go for others
+        std::uint64_t heldBytes = 0;      // now
+        std::uint64_t capacityBytes = 0;  // what the memory budget leaves them
+    };
+    BrickCounts brickCounts() const;
     /// The bytes of the quantised copies held now, this volume's and its levels'.
     std::uint64_t quantizedBytes() const;
     /// How many coarser levels of detail the volume has (each about half the last along every
@@ -191,6 +215,23 @@ class RayCaster {
     /// use; `progress` as for the quantised copy.
     RayCaster& levelCaster(int level, const QuantizeProgress& progress = {});
 
+    /// finestLevelInBudget without the bricked copy: by the quantised copies alone.
+    int finestCopyInBudget(Quantization quantization) const;
+    /// Whether the volume's own copy of this quantisation fits the budget with its levels'.
+    bool ownCopyFits(Quantization quantization) const;
+    /// The budget less the copies of levels 1, 2, ...: what the bricks may take.
+    std::uint64_t brickCapacity() const;
+    /// The bricked copy where it is prepared and level 0's frames read it (the volume's own
+    /// 16-bit copy does not fit the budget, the coarser levels' leave room); else null.
+    std::shared_ptr<detail::BrickCache> frameBricks(Quantization quantization) const;
+    /// Opens the bricked copy a derived cache keeps, once per caster: a frame never makes it.
+    void openCachedBricks();
+    /// The bricked copy and its grid from the derived cache, installed; false where missing,
+    /// stale or damaged.
+    bool openBricks();
+    void installBricks(const CodeMapping& mapping, std::unique_ptr<detail::BrickFile> file,
+                       std::unique_ptr<detail::MinMaxGrid> fine);
+
     volume::Volume volume_;
     Placement placement_;
     unsigned threads_;
@@ -205,6 +246,10 @@ class RayCaster {
     std::string cacheProblem_;
     std::map<int, std::unique_ptr<QuantizedVolume>> quantized_;
     std::map<std::pair<int, int>, std::unique_ptr<detail::MinMaxGrid>> grids_;
+    std::mutex bricksMaking_;  // held while the bricked copy is made or opened
+    mutable std::mutex bricksMutex_;
+    std::shared_ptr<detail::BrickCache> bricks_;
+    std::atomic<bool> bricksLooked_{false};  // openCachedBricks has run
     std::mutex sparesMutex_;
     std::vector<std::vector<float>> spares_;  // recycle()
     // What decides which blocks of a grid are transparent: its codes and the table's
