@@ -413,6 +413,11 @@ void BrickCache::evictOverCapacity() {
     }
 }
 
+std::uint64_t BrickCache::capacity() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return counts_.capacity;
+}
+
 BrickCache::Counts BrickCache::counts() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return counts_;

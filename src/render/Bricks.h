@@ -6,6 +6,7 @@
 // does not fit the memory budget still renders, from the bricks its rays reach. Internal to the
 // render layer.
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -107,6 +108,7 @@ class BrickCache {
     const std::uint16_t* acquire(std::int64_t index);
     void release(std::int64_t index);
     void setCapacity(std::uint64_t bytes);
+    std::uint64_t capacity() const;
 
     struct Counts {
         std::uint64_t loads = 0;      // bricks read or made
@@ -135,33 +137,60 @@ class BrickCache {
     Counts counts_;
 };
 
-/// A worker's hold on the brick it reads: the same brick for the next run costs no lock.
+/// A worker's hold on the bricks it read last: a ray's runs and the next rays of its tile keep
+/// to a few bricks, which it takes again without the cache's lock (a lock at every brick a run
+/// passed into made a frame three times slower). Held bricks stay in memory; the hold lets go
+/// of the least recently used beyond kHeld, and of all when it goes.
 class BrickHold {
   public:
-    explicit BrickHold(BrickCache* cache) : cache_(cache) {}
-    ~BrickHold() { drop(); }
+    static constexpr int kHeld = 8;
+
+    /// Holds at most `most` bricks (1 .. kHeld): a share of the cache's capacity.
+    BrickHold(BrickCache* cache, int most) : cache_(cache), most_(std::clamp(most, 1, kHeld)) {}
+    ~BrickHold() {
+        for (int i = 0; i < count_; ++i) {
+            cache_->release(held_[i].index);
+        }
+    }
     BrickHold(const BrickHold&) = delete;
     BrickHold& operator=(const BrickHold&) = delete;
 
     const std::uint16_t* get(std::int64_t index) {
-        if (index != index_) {
-            drop();
-            codes_ = cache_->acquire(index);
-            index_ = index;
+        ++clock_;
+        int oldest = 0;
+        for (int i = 0; i < count_; ++i) {
+            if (held_[i].index == index) {
+                held_[i].used = clock_;
+                return held_[i].codes;
+            }
+            if (held_[i].used < held_[oldest].used) {
+                oldest = i;
+            }
         }
-        return codes_;
-    }
-    void drop() {
-        if (index_ >= 0) {
-            cache_->release(index_);
-            index_ = -1;
+        int slot = oldest;
+        if (count_ < most_) {
+            slot = count_++;
+        } else {
+            cache_->release(held_[slot].index);
+            held_[slot] = Held{};
         }
+        held_[slot].codes = cache_->acquire(index);
+        held_[slot].index = index;
+        held_[slot].used = clock_;
+        return held_[slot].codes;
     }
 
   private:
+    struct Held {
+        std::int64_t index = -1;
+        const std::uint16_t* codes = nullptr;
+        std::uint64_t used = 0;
+    };
     BrickCache* cache_;
-    std::int64_t index_ = -1;
-    const std::uint16_t* codes_ = nullptr;
+    int most_;
+    Held held_[kHeld];
+    int count_ = 0;
+    std::uint64_t clock_ = 0;
 };
 
 }  // namespace seisview::render::detail

@@ -419,8 +419,14 @@ void RayCaster::prepareBricks(const QuantizeProgress& progress) {
     if (cache && file) {
         try {
             volume_.throwIfDamaged();
-            detail::writeGrid(gridCacheFile(Quantization::Bits16, kFineBlock), cache->key,
-                              Quantization::Bits16, *fine);
+            // The quantised copy's grid, where one is kept, is this one: left as it is.
+            const std::string gridFile = gridCacheFile(Quantization::Bits16, kFineBlock);
+            const std::unique_ptr<detail::MinMaxGrid> kept = detail::readGrid(
+                gridFile, cache->key, Quantization::Bits16, kFineBlock, volume_.dims(), nullptr);
+            if (!kept || !sameMapping(kept->mapping, mapping) || kept->low != fine->low ||
+                kept->high != fine->high || kept->nonFinite != fine->nonFinite) {
+                detail::writeGrid(gridFile, cache->key, Quantization::Bits16, *fine);
+            }
         } catch (const std::exception& e) {
             const std::lock_guard<std::mutex> problem(problemMutex_);
             cacheProblem_ = e.what();
@@ -1339,8 +1345,11 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
     // A worker keeps the brick it read last from one run, ray and tile to the next.
     std::vector<std::unique_ptr<detail::BrickHold>> holds(pool_.size());
     if (bricks) {
+        // The workers' holds together within the capacity where it allows.
+        const auto most = static_cast<int>(std::min<std::uint64_t>(
+            detail::BrickHold::kHeld, bricks->capacity() / (bricks->brickBytes() * holds.size())));
         for (auto& hold : holds) {
-            hold = std::make_unique<detail::BrickHold>(bricks.get());
+            hold = std::make_unique<detail::BrickHold>(bricks.get(), most);
         }
     }
     pool_.run(static_cast<std::int64_t>(tilesX) * tilesY, [&](std::int64_t tile, unsigned worker) {

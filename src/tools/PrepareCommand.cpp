@@ -127,17 +127,16 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
                                        gridBuilt, reasonBuilt(gridBuilt, gridBefore.exists),
                                        gridSeconds});
         } else {
+            // Level 0 reads the bricked copy instead (below), whose making gives the grid.
             const std::string over = "larger than the memory budget (" +
                                      std::to_string(caster.memoryBudget() >> 20) + " MiB)";
             prepared.caches.push_back(
                 {"quantized_copy", "quantised copy (16-bit)", codesFile, false, over, 0.0, true});
-            prepared.caches.push_back(
-                {"min_max_grid", "min-max grid (8^3 blocks)", gridFile, false, over, 0.0, true});
         }
         // The levels of detail, one at a time (each from the one before), with their copies.
         const int levels = caster.levelCount();
-        done = share;
-        share = 0.2 / std::max(levels, 1);
+        done = fits ? share : 0.0;
+        share = (fits ? 0.2 : 0.3) / std::max(levels, 1);
         for (int level = 1; level <= levels; ++level) {
             step = Clock::now();
             const std::string levelFolder = absolute(
@@ -154,6 +153,32 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
                  "level of detail " + std::to_string(level) + (copied ? "" : ", samples only"),
                  levelFolder, built, reasonBuilt(built, !before.empty()), secondsSince(step)});
             done += share;
+        }
+        const std::string bricksFile = absolute(caster.brickCacheFile());
+        // Only where level 0 reads it: the window makes none for a copy that fits.
+        if (!fits) {
+            done = 0.3;
+            share = 0.4;
+            step = Clock::now();
+            const FileStamp bricksBefore = stampOf(bricksFile);
+            caster.prepareBricks(progress);
+            finished();
+            const bool bricksBuilt = !(stampOf(bricksFile) == bricksBefore);
+            const bool gridBuilt = !(stampOf(gridFile) == gridBefore);
+            if (stampOf(bricksFile).exists) {
+                prepared.caches.push_back(
+                    {"bricked_copy", "bricked copy (16-bit, 64^3 bricks)", bricksFile, bricksBuilt,
+                     reasonBuilt(bricksBuilt, bricksBefore.exists), secondsSince(step)});
+                prepared.caches.push_back({"min_max_grid", "min-max grid (8^3 blocks)", gridFile,
+                                           gridBuilt, reasonBuilt(gridBuilt, gridBefore.exists),
+                                           0.0});
+            } else {
+                const std::string why = "not made: an axis of 32768 voxels or more";
+                prepared.caches.push_back({"bricked_copy", "bricked copy (16-bit, 64^3 bricks)",
+                                           bricksFile, false, why, 0.0, true});
+                prepared.caches.push_back(
+                    {"min_max_grid", "min-max grid (8^3 blocks)", gridFile, false, why, 0.0, true});
+            }
         }
         done = 0.7;
         share = 1.0 - done;
@@ -176,7 +201,7 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
 
 void writePrepared(const Prepared& prepared, std::ostream& out) {
     for (const PreparedCache& c : prepared.caches) {
-        out << "  " << std::left << std::setw(34) << c.what << std::setw(26)
+        out << "  " << std::left << std::setw(36) << c.what << std::setw(26)
             << (c.built     ? "built (" + c.reason + ")"
                 : c.skipped ? std::string("skipped")
                             : std::string("current"))

@@ -89,6 +89,7 @@ TEST(PrepareCli, BuildsTheWholeCacheOnceAndSlicesExportTheSameFromIt) {
     EXPECT_EQ(fs::path(first.at("path").get<std::string>()), fs::absolute(wa));
     const auto made = byName(first);
     ASSERT_EQ(made.size(), 4u) << first;  // 57 x 23 x 31 samples: one level, 29 x 12 x 16
+    EXPECT_FALSE(fs::exists(wa / "cache" / "bricks-16.bin")) << "the copy fits: no bricks";
     for (const char* name : {"quantized_copy", "min_max_grid", "level_1", "slice_copy"}) {
         ASSERT_EQ(made.count(name), 1u) << name;
         EXPECT_TRUE(made.at(name).at("built").get<bool>()) << name;
@@ -151,7 +152,7 @@ TEST(PrepareCli, RebuildsWhatIsDamagedAndKeepsWhatIsCurrent) {
     }
 }
 
-TEST(PrepareCli, ACopyLargerThanTheMemoryBudgetIsLeftToTheLevels) {
+TEST(PrepareCli, ACopyLargerThanTheMemoryBudgetIsLeftToTheLevelsAndTheBricks) {
     const TempDir dir;
     // 200 x 60 x 50 samples: a 16-bit copy of 1.1 MiB, level 1's (100 x 30 x 25) 0.14 MiB.
     synth(dir / "s.sgy", {"--inlines", "50", "--crosslines", "60", "--samples", "200"});
@@ -161,16 +162,26 @@ TEST(PrepareCli, ACopyLargerThanTheMemoryBudgetIsLeftToTheLevels) {
     json report;
     ASSERT_TRUE(parseJson(r.out, report)) << r.out;
     const auto caches = byName(report);
-    for (const char* name : {"quantized_copy", "min_max_grid"}) {
-        EXPECT_TRUE(caches.at(name).at("skipped").get<bool>()) << name;
-        EXPECT_FALSE(caches.at(name).at("built").get<bool>()) << name;
-        EXPECT_NE(caches.at(name).at("reason").get<std::string>().find("memory budget (1 MiB)"),
-                  std::string::npos)
-            << report;
-        EXPECT_FALSE(fs::exists(caches.at(name).at("file").get<std::string>())) << name;
-    }
-    for (const char* name : {"level_1", "level_2", "level_3", "slice_copy"}) {
+    const auto& copy = caches.at("quantized_copy");
+    EXPECT_TRUE(copy.at("skipped").get<bool>());
+    EXPECT_FALSE(copy.at("built").get<bool>());
+    EXPECT_NE(copy.at("reason").get<std::string>().find("memory budget (1 MiB)"), std::string::npos)
+        << report;
+    EXPECT_FALSE(fs::exists(copy.at("file").get<std::string>()));
+    // Level 0's frames read the bricked copy instead; the grid is reduced from its bricks.
+    for (const char* name :
+         {"bricked_copy", "min_max_grid", "level_1", "level_2", "level_3", "slice_copy"}) {
         EXPECT_TRUE(caches.at(name).at("built").get<bool>()) << name;
+        EXPECT_FALSE(caches.at(name).at("skipped").get<bool>()) << name;
+    }
+    EXPECT_EQ(fs::path(caches.at("bricked_copy").at("file").get<std::string>()).filename(),
+              "bricks-16.bin");
+    EXPECT_TRUE(fs::is_regular_file(caches.at("bricked_copy").at("file").get<std::string>()));
+    const RunResult again = run({"prepare", (dir / "wa").string(), "--memory", "1", "--json"});
+    json second;
+    ASSERT_TRUE(parseJson(again.out, second)) << again;
+    for (const auto& [name, cache] : byName(second)) {
+        EXPECT_FALSE(cache.at("built").get<bool>()) << name;
     }
     EXPECT_TRUE(fs::is_regular_file(fs::path(caches.at("level_1").at("file").get<std::string>()) /
                                     "quantized-16.bin"));
