@@ -4,9 +4,11 @@
 // cache beside it, as a work area's. The ray caster, under its default memory budget (a quarter
 // of the memory), cannot hold the volume's quantised copy: its first preparation reads the
 // samples once from disk to make level 1 (then the coarser levels from it) and keeps only the
-// levels' copies. Then still and interactive frames at --size, their level and error against the
-// still frame; the process's resident memory; and the same survey opened again, its levels read
-// back from the cache. Everything it wrote is deleted at the end.
+// levels' copies, then makes the bricked copy (two more passes) that level 0's frames read. Then
+// still and interactive frames at --size, their level and error against the still frame; a
+// still frame zoomed in on a corner, at level 0 from the bricks (cold and again); the process's
+// resident memory; and the same survey opened again, its levels and bricks read back from the
+// cache. Everything it wrote is deleted at the end.
 //
 //   large_survey_bench [--ram-factor F] [--samples N] [--size WxH] [--frames N] [--threads N]
 //                      [--budget-gib G] [--dir FOLDER]
@@ -140,6 +142,29 @@ render::Camera threeQuarterView(const volume::Dims& d) {
     return c;
 }
 
+// Close to the corner of the survey nearest threeQuarterView's camera, looking the same way:
+// the survey's own voxels span a pixel or more, so that a still frame takes level 0.
+render::Camera zoomedView(const volume::Dims& d) {
+    const render::Vec3 direction = render::normalized(render::Vec3{-0.5, -1.0, 0.8});
+    const render::Vec3 corner{0.05 * static_cast<double>(d.samples - 1),
+                              0.05 * static_cast<double>(d.crosslines - 1),
+                              0.95 * static_cast<double>(d.inlines - 1)};
+    render::Camera c;
+    c.focalPoint = corner;
+    c.position = corner + direction * (0.1 * static_cast<double>(d.crosslines));
+    c.viewUp = {-1.0, 0.0, 0.0};
+    return c;
+}
+
+void printBricks(const render::RayCaster& caster) {
+    const render::RayCaster::BrickCounts b = caster.brickCounts();
+    std::printf("  bricks: %" PRIu64 " of %" PRIu64 " read (%" PRIu64
+                " from the bricked copy, %" PRIu64 " damaged), %" PRIu64
+                " let go; %.2f GiB held of %.2f GiB\n",
+                b.loads, b.bricks, b.fromFile, b.damaged, b.evictions, gib(b.heldBytes),
+                gib(b.capacityBytes));
+}
+
 struct Frames {
     double ms = 0.0;
     int level = 0;
@@ -220,7 +245,7 @@ int main(int argc, char** argv) {
                     secondsSince(start), static_cast<double>(bytes) / 1e6 / secondsSince(start));
 
         const volume::DerivedCache cache{(dir / "cache").string(), "large survey bench"};
-        const render::RenderOptions still;  // the window's still settings: 16-bit codes
+        const render::RenderOptions stillOptions;  // the window's still settings: 16-bit codes
         const render::TransferFunction transfer = seismicStrong(0.8);
         const render::Camera camera = threeQuarterView(dims);
         for (const bool again : {false, true}) {
@@ -236,9 +261,9 @@ int main(int argc, char** argv) {
                 "  levels %d; budget %.2f GiB: finest level that fits %d (the volume's "
                 "own 16-bit copy would take %.2f GiB)\n",
                 caster.levelCount(), gib(caster.memoryBudget()),
-                caster.finestLevelInBudget(still.quantization), gib(dims.count() * 2));
+                caster.finestLevelInBudget(stillOptions.quantization), gib(dims.count() * 2));
             start = Clock::now();
-            caster.prepareAll(still.quantization, still.blockSize);  // as the window does
+            caster.prepareAll(stillOptions.quantization, stillOptions.blockSize);  // as the window
             caster.finishCacheWrites();
             std::printf(
                 "  prepared in %.1f s, %.2f GiB read from disk%s%s\n", secondsSince(start),
@@ -246,6 +271,10 @@ int main(int argc, char** argv) {
                 caster.cacheProblem().empty() ? "" : "; cache: ", caster.cacheProblem().c_str());
             printMemory("after preparing", caster);
 
+            // The still frame's level as the window's takes it: the coarsest whose voxels span
+            // at most half a pixel at the survey's nearest point.
+            render::RenderOptions still = stillOptions;
+            still.level = caster.levelForScreen(camera, width, height);
             const Frames stillFrames =
                 timeFrames(caster, camera, transfer, width, height, still, frames);
             std::printf("  still frame %dx%d: %.1f ms (level %d)\n", width, height, stillFrames.ms,
@@ -273,6 +302,28 @@ int main(int argc, char** argv) {
                 "distance %.0f), %.1f dB PSNR against the still frame\n",
                 moving.ms, 1e3 / moving.ms, moving.level, fast.imageSampleDistance, error.psnr);
             printMemory("after the frames", caster);
+
+            // Zoomed in on a corner: level 0, read brick by brick from the bricked copy (its
+            // pages dropped first, so that the first frame reads what it needs from disk).
+            const render::Camera close = zoomedView(dims);
+            seisview::bench::dropFromPageCache(caster.brickCacheFile());
+            render::RenderOptions zoomed = stillOptions;
+            zoomed.level = caster.levelForScreen(close, width, height);
+            const std::uint64_t zoomInput = seisview::bench::blockInput();
+            render::RenderReport first;
+            const auto zoomStart = Clock::now();
+            (void)caster.render(close, transfer, width, height, zoomed, nullptr, &first);
+            std::printf(
+                "  zoomed still frame, first: %.1f ms (level %d, the screen's level %d), %.2f GiB "
+                "read from disk\n",
+                secondsSince(zoomStart) * 1e3, first.level, zoomed.level,
+                gib(seisview::bench::blockInput() - zoomInput));
+            const Frames zoomFrames =
+                timeFrames(caster, close, transfer, width, height, zoomed, frames);
+            std::printf("  zoomed still frame, again: %.1f ms (level %d)\n", zoomFrames.ms,
+                        zoomFrames.level);
+            printBricks(caster);
+            printMemory("after the zoomed frames", caster);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "large_survey_bench: %s\n", e.what());

@@ -1,6 +1,7 @@
 #include "Bricks.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <new>
 #include <sstream>
 
 #include "CacheFile.h"
@@ -281,7 +283,7 @@ std::unique_ptr<BrickFile> makeBricks(const volume::Volume& volume, const CodeMa
 }
 
 struct BrickCache::Entry {
-    std::unique_ptr<std::uint16_t[]> codes;
+    std::uint16_t* codes = nullptr;  // a slot of a slab
     int users = 0;
     bool loading = false;
     std::list<std::int64_t>::iterator unusedAt;
@@ -307,6 +309,9 @@ BrickCache::BrickCache(volume::Volume volume, CodeMapping mapping, std::unique_p
 BrickCache::~BrickCache() {
     if (fd_ >= 0) {
         ::close(fd_);
+    }
+    for (const Slab& slab : slabs_) {
+        ::munmap(slab.data, slab.bytes);
     }
 }
 
@@ -353,43 +358,74 @@ const std::uint16_t* BrickCache::acquire(std::int64_t index) {
         unused_.erase(entry.unusedAt);
         entry.inUnused = false;
     }
-    if (entry.codes) {
-        return entry.codes.get();
+    if (entry.codes != nullptr) {
+        return entry.codes;
     }
     if (entry.loading) {
         loaded_.wait(lock, [&] { return !entry.loading; });
-        if (entry.codes) {
-            return entry.codes.get();
+        if (entry.codes != nullptr) {
+            return entry.codes;
         }
     }
     // Loaded outside the lock: another worker goes on with the bricks it holds.
     entry.loading = true;
-    lock.unlock();
-    std::unique_ptr<std::uint16_t[]> codes;
+    std::uint16_t* codes = nullptr;
     try {
-        codes.reset(new std::uint16_t[layout_.codesPerBrick()]);
-        load(index, codes.get());
+        codes = takeSlot();
+        lock.unlock();
+        load(index, codes);
     } catch (...) {
-        lock.lock();
+        if (!lock.owns_lock()) {
+            lock.lock();
+        }
+        if (codes != nullptr) {
+            free_.push_back(codes);
+        }
         entry.loading = false;
         --entry.users;
         loaded_.notify_all();
         throw;
     }
     lock.lock();
-    entry.codes = std::move(codes);
+    entry.codes = codes;
     entry.loading = false;
     ++counts_.loads;
     counts_.heldBytes += brickBytes();
     evictOverCapacity();
     loaded_.notify_all();
-    return entry.codes.get();
+    return entry.codes;
+}
+
+std::uint16_t* BrickCache::takeSlot() {
+    if (free_.empty()) {
+        // A slab of bricks backed by 2 MiB pages where the kernel allows: a ray crosses a
+        // brick's inlines a page or more apart, and 4 KiB pages made a bricked frame wait on the
+        // TLB (the whole copy has huge pages too).
+        const std::uint64_t slot = (brickBytes() + 63) / 64 * 64;
+        const std::uint64_t perSlab = std::max<std::uint64_t>(1, kSlabBytes / slot);
+        const std::uint64_t bytes = perSlab * slot;
+        void* slab =
+            ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (slab == MAP_FAILED) {
+            throw std::bad_alloc();
+        }
+#if defined(MADV_HUGEPAGE)
+        ::madvise(slab, bytes, MADV_HUGEPAGE);  // a hint only
+#endif
+        slabs_.push_back({slab, bytes});
+        for (std::uint64_t i = perSlab; i-- > 0;) {
+            free_.push_back(reinterpret_cast<std::uint16_t*>(static_cast<char*>(slab) + i * slot));
+        }
+    }
+    std::uint16_t* codes = free_.back();
+    free_.pop_back();
+    return codes;
 }
 
 void BrickCache::release(std::int64_t index) {
     const std::lock_guard<std::mutex> lock(mutex_);
     Entry& entry = *entries_[static_cast<std::size_t>(index)];
-    if (--entry.users == 0 && entry.codes) {
+    if (--entry.users == 0 && entry.codes != nullptr) {
         entry.unusedAt = unused_.insert(unused_.end(), index);
         entry.inUnused = true;
         evictOverCapacity();
@@ -407,7 +443,8 @@ void BrickCache::evictOverCapacity() {
         Entry& entry = *entries_[static_cast<std::size_t>(unused_.front())];
         unused_.pop_front();
         entry.inUnused = false;
-        entry.codes.reset();
+        free_.push_back(entry.codes);
+        entry.codes = nullptr;
         counts_.heldBytes -= brickBytes();
         ++counts_.evictions;
     }

@@ -122,8 +122,14 @@ class BrickCache {
 
   private:
     struct Entry;
+    struct Slab {
+        void* data;
+        std::uint64_t bytes;
+    };
+    static constexpr std::uint64_t kSlabBytes = std::uint64_t{64} << 20;
     void load(std::int64_t index, std::uint16_t* out);
-    void evictOverCapacity();  // with mutex_ held
+    void evictOverCapacity();   // with mutex_ held
+    std::uint16_t* takeSlot();  // with mutex_ held
 
     volume::Volume volume_;
     CodeMapping mapping_;
@@ -134,6 +140,8 @@ class BrickCache {
     std::condition_variable loaded_;
     std::vector<std::unique_ptr<Entry>> entries_;  // made on first use
     std::list<std::int64_t> unused_;               // held but not in use, least recent first
+    std::vector<Slab> slabs_;                      // the bricks' memory, never given back
+    std::vector<std::uint16_t*> free_;             // slots of the slabs no brick holds
     Counts counts_;
 };
 
@@ -143,7 +151,7 @@ class BrickCache {
 /// of the least recently used beyond kHeld, and of all when it goes.
 class BrickHold {
   public:
-    static constexpr int kHeld = 8;
+    static constexpr int kHeld = 32;
 
     /// Holds at most `most` bricks (1 .. kHeld): a share of the cache's capacity.
     BrickHold(BrickCache* cache, int most) : cache_(cache), most_(std::clamp(most, 1, kHeld)) {}
