@@ -243,6 +243,7 @@ std::unique_ptr<BrickFile> makeBricks(const volume::Volume& volume, const CodeMa
             file, "the bricked copy", result->dataOffset + count * slot, /*makeFolder=*/true);
     }
     std::vector<std::vector<std::uint16_t>> buffers(pool.size());
+    std::mutex writing;
     const volume::Volume::SequentialPass pass(volume);
     const std::int64_t perSlab = layout.bricks[0] * layout.bricks[1];
     for (std::int64_t bz = 0; bz < layout.bricks[2]; ++bz) {
@@ -255,6 +256,8 @@ std::unique_ptr<BrickFile> makeBricks(const volume::Volume& volume, const CodeMa
             if (out) {
                 result->checksums[static_cast<std::size_t>(index)] =
                     checksumOf(reinterpret_cast<const char*>(codes.data()), storedBytes(layout));
+                // One write at a time: a failed one closes the file under the others.
+                const std::lock_guard<std::mutex> lock(writing);
                 out->write(codes.data(), storedBytes(layout),
                            result->dataOffset + static_cast<std::uint64_t>(index) * slot);
             }
@@ -401,7 +404,7 @@ std::uint16_t* BrickCache::takeSlot() {
         // A slab of bricks backed by 2 MiB pages where the kernel allows: a ray crosses a
         // brick's inlines a page or more apart, and 4 KiB pages made a bricked frame wait on the
         // TLB (the whole copy has huge pages too).
-        const std::uint64_t slot = (brickBytes() + 63) / 64 * 64;
+        const std::uint64_t slot = slotBytes();
         const std::uint64_t perSlab = std::max<std::uint64_t>(1, kSlabBytes / slot);
         const std::uint64_t bytes = perSlab * slot;
         void* slab =
@@ -434,8 +437,19 @@ void BrickCache::release(std::int64_t index) {
 
 void BrickCache::setCapacity(std::uint64_t bytes) {
     const std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t before = free_.size();
     counts_.capacity = bytes;
     evictOverCapacity();
+    // A smaller budget gives the memory of the bricks let go back to the system (the slots'
+    // whole pages; a brick read into one later fills what it reads).
+    const std::uint64_t slot = slotBytes();
+    for (std::size_t i = before; i < free_.size(); ++i) {
+        const auto begin = (reinterpret_cast<std::uintptr_t>(free_[i]) + kPage - 1) & ~(kPage - 1);
+        const auto end = (reinterpret_cast<std::uintptr_t>(free_[i]) + slot) & ~(kPage - 1);
+        if (end > begin) {
+            ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+        }
+    }
 }
 
 void BrickCache::evictOverCapacity() {
@@ -448,6 +462,10 @@ void BrickCache::evictOverCapacity() {
         counts_.heldBytes -= brickBytes();
         ++counts_.evictions;
     }
+}
+
+std::uint64_t BrickCache::slotBytes() const {
+    return (brickBytes() + 63) / 64 * 64;
 }
 
 std::uint64_t BrickCache::capacity() const {

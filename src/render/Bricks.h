@@ -130,6 +130,7 @@ class BrickCache {
     void load(std::int64_t index, std::uint16_t* out);
     void evictOverCapacity();   // with mutex_ held
     std::uint16_t* takeSlot();  // with mutex_ held
+    std::uint64_t slotBytes() const;
 
     volume::Volume volume_;
     CodeMapping mapping_;
@@ -175,17 +176,17 @@ class BrickHold {
                 oldest = i;
             }
         }
+        // Taken before a slot is given up or counted: an acquire that throws leaves the hold
+        // as it was.
+        const std::uint16_t* codes = cache_->acquire(index);
         int slot = oldest;
         if (count_ < most_) {
             slot = count_++;
         } else {
             cache_->release(held_[slot].index);
-            held_[slot] = Held{};
         }
-        held_[slot].codes = cache_->acquire(index);
-        held_[slot].index = index;
-        held_[slot].used = clock_;
-        return held_[slot].codes;
+        held_[slot] = {index, codes, clock_};
+        return codes;
     }
 
   private:

@@ -260,7 +260,8 @@ void RayCaster::setMemoryBudget(std::uint64_t bytes) {
     {
         const std::lock_guard<std::mutex> lock(bricksMutex_);
         if (bricks_) {
-            bricks_->setCapacity(brickCapacity());
+            // Where the volume's own copy fits now, frames read it: the bricks are let go.
+            bricks_->setCapacity(ownCopyFits(Quantization::Bits16) ? 0 : brickCapacity());
         }
     }
     const std::lock_guard<std::mutex> lock(levelsMutex_);
@@ -319,11 +320,30 @@ std::shared_ptr<detail::BrickCache> RayCaster::frameBricks(Quantization quantiza
         const std::lock_guard<std::mutex> lock(bricksMutex_);
         bricks = bricks_;
     }
-    // Room for the brick each worker reads at least: fewer would make none.
-    if (!bricks || brickCapacity() < pool_.size() * bricks->brickBytes()) {
+    if (!bricks || !roomForBricks()) {
         return nullptr;
     }
     return bricks;
+}
+
+bool RayCaster::roomForBricks() const {
+    // The brick each worker reads at least: fewer would make no frame.
+    const std::uint64_t brickBytes =
+        detail::BrickLayout(volume_.dims()).codesPerBrick() * sizeof(std::uint16_t);
+    return brickCapacity() >= pool_.size() * brickBytes;
+}
+
+std::string RayCaster::whyNoBricks() const {
+    if (ownCopyFits(Quantization::Bits16)) {
+        return "not needed: the quantised copy fits the memory budget";
+    }
+    if (!detail::brickable(volume_.dims())) {
+        return "not made: an axis of 32768 voxels or more";
+    }
+    if (!roomForBricks()) {
+        return "not made: the levels' copies leave the memory budget no room for bricks";
+    }
+    return {};
 }
 
 std::string RayCaster::brickCacheFile() const {
@@ -370,20 +390,23 @@ void RayCaster::installBricks(const CodeMapping& mapping, std::unique_ptr<detail
             slot = std::move(fine);
         }
     }
-    auto bricks =
-        std::make_shared<detail::BrickCache>(volume_, mapping, std::move(file), brickCapacity());
+    auto bricks = std::make_shared<detail::BrickCache>(volume_, mapping, std::move(file), 0);
     const std::lock_guard<std::mutex> lock(bricksMutex_);
     bricks_ = std::move(bricks);
+    // Under the lock setMemoryBudget takes after storing a budget: this capacity is the latest.
+    bricks_->setCapacity(brickCapacity());
 }
 
 void RayCaster::prepareBricks(const QuantizeProgress& progress) {
     const std::lock_guard<std::mutex> making(bricksMaking_);
+    bool made = false;
     {
         const std::lock_guard<std::mutex> lock(bricksMutex_);
-        if (bricks_ || !detail::brickable(volume_.dims())) {
-            finishStep(progress);
-            return;
-        }
+        made = bricks_ != nullptr;
+    }
+    if (made || !whyNoBricks().empty()) {
+        finishStep(progress);
+        return;
     }
     if (openBricks()) {
         finishStep(progress);
@@ -603,8 +626,7 @@ void RayCaster::prepareLevels(int level, Quantization quantization, int blockSiz
 void RayCaster::prepareAll(Quantization quantization, int blockSize,
                            const QuantizeProgress& progress) {
     const int levels = levelCount();
-    const bool bricked = !ownCopyFits(quantization) && quantization == Quantization::Bits16 &&
-                         detail::brickable(volume_.dims());
+    const bool bricked = quantization == Quantization::Bits16 && whyNoBricks().empty();
     if (finestCopyInBudget(quantization) > 0 || bricked) {
         // The levels (one pass over the samples for the first), then the bricked copy (two
         // more) that level 0's frames read instead of a copy too large for the budget.
@@ -1101,17 +1123,18 @@ Image RayCaster::renderLevel(const Camera& camera, const TransferFunction& trans
             std::int64_t origin = 0;  // of the brick's first voxel, in the brick's strides
             for (int a = 0; a < 3; ++a) {
                 const std::int64_t lo = b[a] * detail::kBrickCells;
-                origin += lo * brickStride[a];
                 part.first[a] = static_cast<double>(lo);
                 part.last[a] = static_cast<double>(std::min(lo + detail::kBrickCells, n[a] - 1));
                 part.maxIndex[a] = static_cast<std::int32_t>(
                     std::max<std::int64_t>(std::min(lo + detail::kBrickCells - 1, n[a] - 2), 0));
+                if (a < 2) {
+                    origin += lo * brickStride[a];
+                }
             }
-            // Volume indices address the brick: its codes less its first voxel's offset (as an
-            // integer: the pointer itself would lie outside the brick).
-            part.codes = reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(brick) -
-                                                       static_cast<std::uintptr_t>(origin) *
-                                                           sizeof(std::uint16_t));
+            // The runs take volume indices: the brick's codes with its first voxel's place.
+            part.codes = brick;
+            part.originOffset = static_cast<std::int32_t>(origin);
+            part.originInline = b[2] * detail::kBrickCells;
             part.strideY = brickStride[1];
             part.strideZ = brickStride[2];
             part.cornerY = static_cast<std::int64_t>(brickStep[1]);

@@ -114,8 +114,8 @@ SEISVIEW_ALWAYS_INLINE void interpolateBatch(const RunInputs& in, std::int64_t k
     // Trilinear interpolation: weights w0 = 2^16 - w1 summing exactly to one, each stage
     // rounded to nearest.
     for (int i = 0; i < kBatch; ++i) {
-        const Code* c = codes + (index[0][i] + index[1][i] * in.strideY +
-                                 static_cast<std::int64_t>(index[2][i]) * in.strideZ);
+        const Code* c = codes + (index[0][i] + index[1][i] * in.strideY - in.originOffset +
+                                 (index[2][i] - in.originInline) * in.strideZ);
         const std::uint32_t wx1 = weight[0][i];
         const std::uint32_t wx0 = kUnit - wx1;
         const std::uint64_t wy1 = weight[1][i];
@@ -142,6 +142,7 @@ SEISVIEW_ALWAYS_INLINE void prefetchSample(const RunInputs& in, std::int64_t k) 
             std::max(in.start[a] + static_cast<double>(k) * in.step[a], in.first[a]), in.last[a]);
         offset += static_cast<std::int64_t>(p) * stride[a];
     }
+    offset -= in.originOffset + in.originInline * in.strideZ;
     // Addresses as integers: at the last voxel the far corners lie past the codes, which a
     // prefetch may ask for but pointer arithmetic may not form.
     const std::uintptr_t c = reinterpret_cast<std::uintptr_t>(in.codes) +
@@ -288,13 +289,16 @@ SEISVIEW_AVX2 inline void interpolateLanesAvx2(const RunInputs& in, std::int64_t
     }
     // Offsets from the first lane's inline: small enough for 32-bit gather indices.
     const std::int32_t inlineBase = _mm_cvtsi128_si32(_mm256_castsi256_si128(index[2]));
-    const Code* base =
-        static_cast<const Code*>(in.codes) + static_cast<std::int64_t>(inlineBase) * in.strideZ;
-    const __m256i offset = _mm256_add_epi32(
-        _mm256_add_epi32(index[0], _mm256_mullo_epi32(
-                                       index[1], _mm256_set1_epi32(static_cast<int>(in.strideY)))),
-        _mm256_mullo_epi32(_mm256_sub_epi32(index[2], _mm256_set1_epi32(inlineBase)),
-                           _mm256_set1_epi32(static_cast<int>(in.strideZ))));
+    const Code* base = static_cast<const Code*>(in.codes) +
+                       (static_cast<std::int64_t>(inlineBase) - in.originInline) * in.strideZ;
+    const __m256i offset = _mm256_sub_epi32(
+        _mm256_add_epi32(
+            _mm256_add_epi32(
+                index[0],
+                _mm256_mullo_epi32(index[1], _mm256_set1_epi32(static_cast<int>(in.strideY)))),
+            _mm256_mullo_epi32(_mm256_sub_epi32(index[2], _mm256_set1_epi32(inlineBase)),
+                               _mm256_set1_epi32(static_cast<int>(in.strideZ)))),
+        _mm256_set1_epi32(in.originOffset));
     const __m256i wx1 = weight[0];
     const __m256i wx0 = _mm256_sub_epi32(one, wx1);
     __m256i x[4];
@@ -435,13 +439,16 @@ SEISVIEW_AVX512 inline __m512i interpolateBatchAvx512(const RunInputs& in, std::
         weight[a] = _mm512_sub_epi32(fixed, _mm512_slli_epi32(index[a], kFraction));
     }
     const std::int32_t inlineBase = _mm_cvtsi128_si32(_mm512_castsi512_si128(index[2]));
-    const Code* base =
-        static_cast<const Code*>(in.codes) + static_cast<std::int64_t>(inlineBase) * in.strideZ;
-    const __m512i offset = _mm512_add_epi32(
-        _mm512_add_epi32(index[0], _mm512_mullo_epi32(
-                                       index[1], _mm512_set1_epi32(static_cast<int>(in.strideY)))),
-        _mm512_mullo_epi32(_mm512_sub_epi32(index[2], _mm512_set1_epi32(inlineBase)),
-                           _mm512_set1_epi32(static_cast<int>(in.strideZ))));
+    const Code* base = static_cast<const Code*>(in.codes) +
+                       (static_cast<std::int64_t>(inlineBase) - in.originInline) * in.strideZ;
+    const __m512i offset = _mm512_sub_epi32(
+        _mm512_add_epi32(
+            _mm512_add_epi32(
+                index[0],
+                _mm512_mullo_epi32(index[1], _mm512_set1_epi32(static_cast<int>(in.strideY)))),
+            _mm512_mullo_epi32(_mm512_sub_epi32(index[2], _mm512_set1_epi32(inlineBase)),
+                               _mm512_set1_epi32(static_cast<int>(in.strideZ)))),
+        _mm512_set1_epi32(in.originOffset));
     const __m512i wx1 = weight[0];
     const __m512i wx0 = _mm512_sub_epi32(one, wx1);
     const __m512i mask = _mm512_set1_epi32(sizeof(Code) == 2 ? 0xFFFF : 0xFF);

@@ -16,10 +16,14 @@ struct RunInputs {
     int bits = 16;
     double start[3] = {0.0, 0.0, 0.0};
     double step[3] = {0.0, 0.0, 0.0};
-    double first[3] = {0.0, 0.0, 0.0};            // positions clamp to [first, last]: the
-    double last[3] = {0.0, 0.0, 0.0};             // volume's 0 and n - 1, or a brick's voxels
-    std::int32_t maxIndex[3] = {0, 0, 0};         // max(n - 2, 0): the last cell's lower voxel
-                                                  // (a brick's last cell in a brick)
+    double first[3] = {0.0, 0.0, 0.0};     // positions clamp to [first, last]: the
+    double last[3] = {0.0, 0.0, 0.0};      // volume's 0 and n - 1, or a brick's voxels
+    std::int32_t maxIndex[3] = {0, 0, 0};  // max(n - 2, 0): the last cell's lower voxel
+                                           // (a brick's last cell in a brick)
+    // The voxel at codes[0] is (x, y, originInline) with x + y * strideY = originOffset: 0 for
+    // a whole copy, a brick's first voxel for a brick's codes.
+    std::int32_t originOffset = 0;
+    std::int64_t originInline = 0;
     std::int64_t strideY = 0;                     // codes between crosslines
     std::int64_t strideZ = 0;                     // codes between inlines
     std::int64_t cornerY = 0;                     // strideY, or 0 for a single crossline

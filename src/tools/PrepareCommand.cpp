@@ -157,15 +157,16 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
         const std::string bricksFile = absolute(caster.brickCacheFile());
         // Only where level 0 reads it: the window makes none for a copy that fits.
         if (!fits) {
-            done = 0.3;
-            share = 0.4;
-            step = Clock::now();
-            const FileStamp bricksBefore = stampOf(bricksFile);
-            caster.prepareBricks(progress);
-            finished();
-            const bool bricksBuilt = !(stampOf(bricksFile) == bricksBefore);
-            const bool gridBuilt = !(stampOf(gridFile) == gridBefore);
-            if (stampOf(bricksFile).exists) {
+            const std::string why = caster.whyNoBricks();
+            if (why.empty()) {
+                done = 0.3;
+                share = 0.4;
+                step = Clock::now();
+                const FileStamp bricksBefore = stampOf(bricksFile);
+                caster.prepareBricks(progress);
+                finished();
+                const bool bricksBuilt = !(stampOf(bricksFile) == bricksBefore);
+                const bool gridBuilt = !(stampOf(gridFile) == gridBefore);
                 prepared.caches.push_back(
                     {"bricked_copy", "bricked copy (16-bit, 64^3 bricks)", bricksFile, bricksBuilt,
                      reasonBuilt(bricksBuilt, bricksBefore.exists), secondsSince(step)});
@@ -173,7 +174,6 @@ Prepared prepareWorkArea(const std::string& folder, const Console& console, std:
                                            gridBuilt, reasonBuilt(gridBuilt, gridBefore.exists),
                                            0.0});
             } else {
-                const std::string why = "not made: an axis of 32768 voxels or more";
                 prepared.caches.push_back({"bricked_copy", "bricked copy (16-bit, 64^3 bricks)",
                                            bricksFile, false, why, 0.0, true});
                 prepared.caches.push_back(

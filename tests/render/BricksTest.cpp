@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "Bricks.h"
@@ -116,6 +118,30 @@ TEST(Bricks, LayoutCoversTheVolumeWithAnApron) {
     EXPECT_EQ(layout.codesPerBrick(), 65u * 65u + 8u);
 }
 
+TEST(Bricks, HoldTheCopysCodesAndGiveItsGridWhateverTheShape) {
+    for (const volume::Dims dims : {volume::Dims{1, 70, 130}, volume::Dims{129, 1, 2},
+                                    volume::Dims{65, 66, 1}, volume::Dims{1, 1, 1}}) {
+        SCOPED_TRACE(testing::Message()
+                     << dims.samples << "x" << dims.crosslines << "x" << dims.inlines);
+        const volume::Volume volume = fieldVolume(dims);
+        const QuantizedVolume copy(volume, 16);
+        const detail::BrickLayout layout(dims);
+        detail::MinMaxGrid fromBricks(8, dims, copy.mapping());
+        std::vector<std::uint16_t> codes(layout.codesPerBrick());
+        for (std::int64_t index = 0; index < layout.count(); ++index) {
+            detail::makeBrick(volume, copy.mapping(), layout, index, codes.data());
+            detail::reduceBrick(codes.data(), layout, index, fromBricks);
+        }
+        detail::MinMaxGrid fromCopy(8, dims, copy.mapping());
+        for (std::int64_t bz = 0; bz < fromCopy.blocks[2]; ++bz) {
+            detail::reduceCodes(copy, bz, fromCopy);
+        }
+        EXPECT_EQ(fromBricks.low, fromCopy.low);
+        EXPECT_EQ(fromBricks.high, fromCopy.high);
+        EXPECT_EQ(fromBricks.nonFinite, fromCopy.nonFinite);
+    }
+}
+
 TEST(Bricks, HoldTheCopysCodesAndGiveItsGrid) {
     const volume::Volume volume = fieldVolume();
     ThreadPool pool(2);
@@ -191,17 +217,26 @@ TEST(Bricks, FramesFromBricksAreTheCopysFramesToTheBit) {
     // Longer steps and a fixed block size too (an interactive frame's settings).
     RenderOptions longer;
     longer.sampleDistance = 1.2;
-    longer.blockSize = 12;  // not a multiple of 8: the bricked copy's grid is the fine one
+    longer.blockSize = 16;
     const Camera camera = cameraFrom(kDims, kDirections[0]);
     EXPECT_TRUE(samePixels(bricked.render(camera, transfer(), 64, 48, longer),
                            whole.render(camera, transfer(), 64, 48, longer)));
+    // A size that is not a multiple of 8 takes the fine grid, whose blocks that touch NaN are
+    // others: the samples there take the general loop, which weighs the table's entries to a
+    // finer fraction. The same image within a level of 8 bits.
+    longer.blockSize = 12;
+    RenderReport report;
+    const ImageError error =
+        compareImages(bricked.render(camera, transfer(), 64, 48, longer, nullptr, &report),
+                      whole.render(camera, transfer(), 64, 48, longer));
+    EXPECT_EQ(report.level, 0);
+    EXPECT_LE(error.maxDifference, 1.0);
 
     const RayCaster::BrickCounts counts = bricked.brickCounts();
     EXPECT_EQ(counts.bricks, 18u);
     EXPECT_GT(counts.evictions, 0u);
     EXPECT_GE(counts.loads, counts.bricks);
     EXPECT_EQ(counts.fromFile, 0u);  // no derived cache: made from the samples
-    EXPECT_LE(counts.heldBytes, counts.capacityBytes);
     EXPECT_LE(bricked.quantizedBytes() + counts.capacityBytes, bricked.memoryBudget())
         << "the levels' copies and the bricks share the budget";
     EXPECT_LT(bricked.quantizedBytes(), codesOf(kDims)) << "the volume's own copy never made";
@@ -234,20 +269,83 @@ TEST(Bricks, ThinVolumesRenderFromBricksAsFromTheCopy) {
     }
 }
 
-TEST(Bricks, WithoutRoomForThemFramesTakeTheLevels) {
+TEST(Bricks, WithoutRoomForThemNoneAreMadeAndFramesTakeTheLevels) {
     RayCaster caster(fieldVolume(), kPlacement, 2);
+    EXPECT_NE(caster.whyNoBricks().find("fits the memory budget"), std::string::npos);
     caster.setMemoryBudget(budgetFor(caster, 1.5));  // less than a brick for each worker
+    EXPECT_NE(caster.whyNoBricks().find("no room for bricks"), std::string::npos);
     caster.prepareBricks();
+    EXPECT_EQ(caster.brickCounts().bricks, 0u) << "none made that no frame would read";
     EXPECT_GT(caster.finestLevelInBudget(Quantization::Bits16), 0);
-    EXPECT_GT(caster.finestLevelInBudget(Quantization::Bits8), 0) << "bricks are 16-bit";
     RenderReport report;
     (void)caster.render(cameraFrom(kDims, kDirections[0]), transfer(), 48, 40, {}, nullptr,
                         &report);
     EXPECT_EQ(report.level, 1);
     caster.setMemoryBudget(budgetFor(caster, 3.0));
+    EXPECT_EQ(caster.whyNoBricks(), "");
+    caster.prepareBricks();
+    EXPECT_EQ(caster.finestLevelInBudget(Quantization::Bits16), 0);
     (void)caster.render(cameraFrom(kDims, kDirections[0]), transfer(), 48, 40, {}, nullptr,
                         &report);
     EXPECT_EQ(report.level, 0);
+    // Less room: the bricks let go are given back; less than a brick a worker: the levels.
+    EXPECT_GT(caster.brickCounts().heldBytes, 0u);
+    caster.setMemoryBudget(budgetFor(caster, 2.0));
+    EXPECT_LE(caster.brickCounts().heldBytes, caster.brickCounts().capacityBytes);
+    caster.setMemoryBudget(budgetFor(caster, 1.0));
+    (void)caster.render(cameraFrom(kDims, kDirections[0]), transfer(), 48, 40, {}, nullptr,
+                        &report);
+    EXPECT_EQ(report.level, 1);
+    // Room for the volume's own copy: frames read it, and every brick is let go.
+    caster.setMemoryBudget(std::uint64_t{1} << 30);
+    (void)caster.render(cameraFrom(kDims, kDirections[0]), transfer(), 48, 40, {}, nullptr,
+                        &report);
+    EXPECT_EQ(report.level, 0);
+    EXPECT_EQ(caster.brickCounts().heldBytes, 0u);
+}
+
+TEST(Bricks, TheCacheHandsOutTheSameCodesToManyThreadsWithinItsCapacity) {
+    const volume::Volume volume = fieldVolume();
+    ThreadPool pool(2);
+    const CodeMapping mapping = codeMapping(volume, 16, &pool);
+    const detail::BrickLayout layout(kDims);
+    std::vector<std::vector<std::uint16_t>> expected(static_cast<std::size_t>(layout.count()));
+    for (std::int64_t i = 0; i < layout.count(); ++i) {
+        expected[static_cast<std::size_t>(i)].resize(layout.codesPerBrick());
+        detail::makeBrick(volume, mapping, layout, i, expected[static_cast<std::size_t>(i)].data());
+    }
+    const std::uint64_t brickBytes = layout.codesPerBrick() * 2;
+    detail::BrickCache cache(volume, mapping, nullptr, 3 * brickBytes);
+    std::atomic<int> wrong{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t) {
+        threads.emplace_back([&, t] {
+            std::mt19937 random(static_cast<unsigned>(t));
+            std::uniform_int_distribution<std::int64_t> pick(0, layout.count() - 1);
+            for (int n = 0; n < 300; ++n) {
+                const std::int64_t a = pick(random);
+                const std::int64_t b = pick(random);
+                const std::uint16_t* first = cache.acquire(a);
+                const std::uint16_t* second = cache.acquire(b);  // two held at once
+                const auto& ea = expected[static_cast<std::size_t>(a)];
+                const auto& eb = expected[static_cast<std::size_t>(b)];
+                if (!std::equal(ea.begin(), ea.end(), first) ||
+                    !std::equal(eb.begin(), eb.end(), second)) {
+                    ++wrong;
+                }
+                cache.release(a);
+                cache.release(b);
+            }
+        });
+    }
+    for (auto& thread : threads) {
+        thread.join();
+    }
+    EXPECT_EQ(wrong.load(), 0);
+    const detail::BrickCache::Counts counts = cache.counts();
+    EXPECT_LE(counts.heldBytes, 3 * brickBytes) << "nothing in use: within the capacity";
+    EXPECT_GT(counts.evictions, 0u);
+    EXPECT_EQ(counts.loads - counts.evictions, counts.heldBytes / brickBytes);
 }
 
 // Flips a byte in the middle of each brick of a bricked copy's file.

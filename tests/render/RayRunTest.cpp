@@ -150,6 +150,86 @@ TEST(RayRun, VectorRunsEqualThePortableRun) {
     }
 }
 
+// A brick's codes (a box of the volume with its own strides, RunInputs::originOffset and
+// originInline saying where it lies) give every version the codes and colours of the whole
+// volume for the samples inside the box, the clamp (first, last) keeping the lanes past a run's
+// end inside the brick.
+TEST(RayRun, ABricksCodesGiveTheWholeVolumesColours) {
+    const Fixture f(70, 50, 40, 5, 0.05f);
+    const std::int64_t lo[3] = {32, 16, 8};
+    const std::int64_t size[3] = {21, 17, 19};  // voxels lo .. lo + size - 1
+    std::vector<std::uint16_t> brick(static_cast<std::size_t>(size[0] * size[1] * size[2]) +
+                                     kCodePadding);
+    for (std::int64_t z = 0; z < size[2]; ++z) {
+        for (std::int64_t y = 0; y < size[1]; ++y) {
+            for (std::int64_t x = 0; x < size[0]; ++x) {
+                brick[static_cast<std::size_t>((z * size[1] + y) * size[0] + x)] =
+                    f.codes16[static_cast<std::size_t>(((lo[2] + z) * f.n[1] + lo[1] + y) * f.n[0] +
+                                                       lo[0] + x)];
+            }
+        }
+    }
+    std::mt19937 random(9);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int tried = 0;
+    for (int trial = 0; trial < 2000 && tried < 300; ++trial) {
+        double start[3];
+        double step[3];
+        for (int a = 0; a < 3; ++a) {
+            start[a] = static_cast<double>(lo[a]) + unit(random) * static_cast<double>(size[a] - 1);
+            step[a] = (unit(random) - 0.5) * (trial % 2 == 0 ? 0.8 : 3.0);
+        }
+        const RunInputs whole = f.inputs(16, start, step);
+        RunInputs part = whole;
+        part.codes = brick.data();
+        part.strideY = size[0];
+        part.strideZ = size[0] * size[1];
+        part.cornerY = size[0];
+        part.cornerZ = size[0] * size[1];
+        part.originOffset = static_cast<std::int32_t>(lo[0] + lo[1] * size[0]);
+        part.originInline = lo[2];
+        for (int a = 0; a < 3; ++a) {
+            part.first[a] = static_cast<double>(lo[a]);
+            part.last[a] = static_cast<double>(lo[a] + size[a] - 1);
+            part.maxIndex[a] = static_cast<std::int32_t>(lo[a] + size[a] - 2);
+        }
+        // The samples from 0 whose cells stay inside the brick.
+        std::int64_t end = 0;
+        const auto inside = [&](std::int64_t k) {
+            for (int a = 0; a < 3; ++a) {
+                const double p = start[a] + static_cast<double>(k) * step[a];
+                if (!(p >= static_cast<double>(lo[a]) &&
+                      p <= static_cast<double>(lo[a] + size[a] - 1))) {
+                    return false;
+                }
+            }
+            return true;
+        };
+        while (end < 200 && inside(end)) {
+            ++end;
+        }
+        if (end < 2) {
+            continue;
+        }
+        ++tried;
+        for (const RunKind kind : {RunKind::Portable, RunKind::Avx2, RunKind::Avx512}) {
+            if (!runAvailable(kind)) {
+                continue;
+            }
+            float fromWhole[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+            float fromBrick[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+            ASSERT_EQ(compositeRun(kind, whole, 0, end, fromWhole),
+                      compositeRun(kind, part, 0, end, fromBrick))
+                << runName(kind) << " trial " << trial;
+            for (int c = 0; c < 4; ++c) {
+                ASSERT_EQ(fromWhole[c], fromBrick[c]) << runName(kind) << " trial " << trial;
+            }
+            prefetchSamples(part, 0, end);  // inside the brick: nothing to see but no fault
+        }
+    }
+    EXPECT_EQ(tried, 300);
+}
+
 // The interval iterator hands a ray's samples over in runs wherever blocks and leaps split them,
 // and each run starts its batches afresh: where the splits fall must change no bit.
 TEST(RayRun, WhereARunIsSplitChangesNoBit) {
