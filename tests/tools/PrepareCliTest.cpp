@@ -183,6 +183,20 @@ TEST(PrepareCli, ACopyLargerThanTheMemoryBudgetIsLeftToTheLevelsAndTheBricks) {
     for (const auto& [name, cache] : byName(second)) {
         EXPECT_FALSE(cache.at("built").get<bool>()) << name;
     }
+    // A render under the same budget reads the bricks at level 0, the same image as the whole
+    // copy's under a budget that takes it.
+    const RunResult bricked =
+        run({"render", (dir / "wa").string(), "-o", (dir / "bricked.png").string(), "--size",
+             "160x120", "--memory", "1", "--json"});
+    const RunResult whole = run({"render", (dir / "wa").string(), "-o",
+                                 (dir / "whole.png").string(), "--size", "160x120", "--json"});
+    json fromBricks;
+    json fromCopy;
+    ASSERT_TRUE(parseJson(bricked.out, fromBricks)) << bricked;
+    ASSERT_TRUE(parseJson(whole.out, fromCopy)) << whole;
+    EXPECT_EQ(fromBricks.at("level"), 0);
+    EXPECT_EQ(fromCopy.at("level"), 0);
+    EXPECT_EQ(readFile(dir / "bricked.png"), readFile(dir / "whole.png"));
     EXPECT_TRUE(fs::is_regular_file(fs::path(caches.at("level_1").at("file").get<std::string>()) /
                                     "quantized-16.bin"));
     const RunResult text = run({"prepare", (dir / "wa").string(), "--memory", "1"});
