@@ -38,6 +38,8 @@ constexpr int kTileShort = 8;
 constexpr int kFineBlock = 8;
 // Of a bricked copy's making, the pass that finds the range (the other makes the bricks).
 constexpr double kMappingShare = 0.4;
+// The least room for bricks in which level 0's frames read them.
+constexpr std::uint64_t kFewestBricks = 2;
 // The block sizes the renderer chooses from (RenderOptions::blockSize 0), for each frame the one
 // of least expected cost per voxel of a ray's path: the samples it takes in blocks that are not
 // transparent, (1 - transparent share) / step (in voxels), and the steps from block to block,
@@ -327,10 +329,11 @@ std::shared_ptr<detail::BrickCache> RayCaster::frameBricks(Quantization quantiza
 }
 
 bool RayCaster::roomForBricks() const {
-    // The brick each worker reads at least: fewer would make no frame.
+    // Two bricks, whatever the cores: the bricks the workers are reading are held beyond the
+    // capacity where it is smaller, a brick each at most.
     const std::uint64_t brickBytes =
         detail::BrickLayout(volume_.dims()).codesPerBrick() * sizeof(std::uint16_t);
-    return brickCapacity() >= pool_.size() * brickBytes;
+    return brickCapacity() >= kFewestBricks * brickBytes;
 }
 
 std::string RayCaster::whyNoBricks() const {
@@ -341,7 +344,7 @@ std::string RayCaster::whyNoBricks() const {
         return "not made: an axis of 32768 voxels or more";
     }
     if (!roomForBricks()) {
-        return "not made: the levels' copies leave the memory budget no room for bricks";
+        return "not made: the levels' copies leave the memory budget no room for two bricks";
     }
     return {};
 }
@@ -394,7 +397,7 @@ void RayCaster::installBricks(const CodeMapping& mapping, std::unique_ptr<detail
     const std::lock_guard<std::mutex> lock(bricksMutex_);
     bricks_ = std::move(bricks);
     // Under the lock setMemoryBudget takes after storing a budget: this capacity is the latest.
-    bricks_->setCapacity(brickCapacity());
+    bricks_->setCapacity(ownCopyFits(Quantization::Bits16) ? 0 : brickCapacity());
 }
 
 void RayCaster::prepareBricks(const QuantizeProgress& progress) {

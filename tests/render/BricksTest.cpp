@@ -272,8 +272,8 @@ TEST(Bricks, ThinVolumesRenderFromBricksAsFromTheCopy) {
 TEST(Bricks, WithoutRoomForThemNoneAreMadeAndFramesTakeTheLevels) {
     RayCaster caster(fieldVolume(), kPlacement, 2);
     EXPECT_NE(caster.whyNoBricks().find("fits the memory budget"), std::string::npos);
-    caster.setMemoryBudget(budgetFor(caster, 1.5));  // less than a brick for each worker
-    EXPECT_NE(caster.whyNoBricks().find("no room for bricks"), std::string::npos);
+    caster.setMemoryBudget(budgetFor(caster, 1.5));  // less than two bricks
+    EXPECT_NE(caster.whyNoBricks().find("no room for two bricks"), std::string::npos);
     caster.prepareBricks();
     EXPECT_EQ(caster.brickCounts().bricks, 0u) << "none made that no frame would read";
     EXPECT_GT(caster.finestLevelInBudget(Quantization::Bits16), 0);

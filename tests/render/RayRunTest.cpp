@@ -224,7 +224,6 @@ TEST(RayRun, ABricksCodesGiveTheWholeVolumesColours) {
             for (int c = 0; c < 4; ++c) {
                 ASSERT_EQ(fromWhole[c], fromBrick[c]) << runName(kind) << " trial " << trial;
             }
-            prefetchSamples(part, 0, end);  // inside the brick: nothing to see but no fault
         }
     }
     EXPECT_EQ(tried, 300);

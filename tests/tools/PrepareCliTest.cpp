@@ -195,6 +195,7 @@ TEST(PrepareCli, ACopyLargerThanTheMemoryBudgetIsLeftToTheLevelsAndTheBricks) {
     ASSERT_TRUE(parseJson(bricked.out, fromBricks)) << bricked;
     ASSERT_TRUE(parseJson(whole.out, fromCopy)) << whole;
     EXPECT_EQ(fromBricks.at("level"), 0);
+    EXPECT_GT(fromBricks.at("samples_per_frame").get<double>(), 0.0) << "the volume in view";
     EXPECT_EQ(fromCopy.at("level"), 0);
     EXPECT_EQ(readFile(dir / "bricked.png"), readFile(dir / "whole.png"));
     EXPECT_TRUE(fs::is_regular_file(fs::path(caches.at("level_1").at("file").get<std::string>()) /

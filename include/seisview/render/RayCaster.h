@@ -134,7 +134,7 @@ class RayCaster {
     std::string brickCacheFile() const;
     /// Why level 0's frames would not read a bricked copy, empty where they would: the volume's
     /// own copy fits the budget, an axis has 2^15 voxels or more, or the levels' copies leave
-    /// the budget less than a brick for each worker. prepareBricks makes none then.
+    /// the budget less than two bricks. prepareBricks makes none then.
     std::string whyNoBricks() const;
     /// What the bricked copy's cache has read and holds (all zero before prepareBricks).
     struct BrickCounts {
@@ -225,7 +225,7 @@ class RayCaster {
     bool ownCopyFits(Quantization quantization) const;
     /// The budget less the copies of levels 1, 2, ...: what the bricks may take.
     std::uint64_t brickCapacity() const;
-    /// Whether that leaves a brick for each worker.
+    /// Whether that leaves two bricks (the workers hold the bricks they read beyond it).
     bool roomForBricks() const;
     /// The bricked copy where it is prepared and level 0's frames read it (the volume's own
     /// 16-bit copy does not fit the budget, the coarser levels' leave room); else null.
