@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <thread>
@@ -118,6 +119,21 @@ TEST(Bricks, LayoutCoversTheVolumeWithAnApron) {
     EXPECT_EQ(layout.codesPerBrick(), 65u * 65u + 8u);
 }
 
+// The 8-voxel grid reduced from the whole copy, as the ray caster makes it.
+std::unique_ptr<detail::MinMaxGrid> copysGrid(const QuantizedVolume& copy) {
+    auto grid = std::make_unique<detail::MinMaxGrid>(8, copy.dims(), copy.mapping());
+    for (std::int64_t bz = 0; bz < grid->blocks[2]; ++bz) {
+        detail::reduceCodes(copy, bz, *grid);
+    }
+    return grid;
+}
+
+void expectSameRanges(const detail::MinMaxGrid& a, const detail::MinMaxGrid& b) {
+    EXPECT_EQ(a.low, b.low);
+    EXPECT_EQ(a.high, b.high);
+    EXPECT_EQ(a.nonFinite, b.nonFinite);
+}
+
 TEST(Bricks, HoldTheCopysCodesAndGiveItsGridWhateverTheShape) {
     for (const volume::Dims dims : {volume::Dims{1, 70, 130}, volume::Dims{129, 1, 2},
                                     volume::Dims{65, 66, 1}, volume::Dims{1, 1, 1}}) {
@@ -132,13 +148,7 @@ TEST(Bricks, HoldTheCopysCodesAndGiveItsGridWhateverTheShape) {
             detail::makeBrick(volume, copy.mapping(), layout, index, codes.data());
             detail::reduceBrick(codes.data(), layout, index, fromBricks);
         }
-        detail::MinMaxGrid fromCopy(8, dims, copy.mapping());
-        for (std::int64_t bz = 0; bz < fromCopy.blocks[2]; ++bz) {
-            detail::reduceCodes(copy, bz, fromCopy);
-        }
-        EXPECT_EQ(fromBricks.low, fromCopy.low);
-        EXPECT_EQ(fromBricks.high, fromCopy.high);
-        EXPECT_EQ(fromBricks.nonFinite, fromCopy.nonFinite);
+        expectSameRanges(fromBricks, *copysGrid(copy));
     }
 }
 
@@ -170,15 +180,10 @@ TEST(Bricks, HoldTheCopysCodesAndGiveItsGrid) {
             }
         }
     }
-    detail::MinMaxGrid fromCopy(8, kDims, copy.mapping());
-    for (std::int64_t bz = 0; bz < fromCopy.blocks[2]; ++bz) {
-        detail::reduceCodes(copy, bz, fromCopy);
-    }
-    EXPECT_EQ(fromBricks.low, fromCopy.low);
-    EXPECT_EQ(fromBricks.high, fromCopy.high);
-    EXPECT_EQ(fromBricks.nonFinite, fromCopy.nonFinite);
+    const std::unique_ptr<detail::MinMaxGrid> fromCopy = copysGrid(copy);
+    expectSameRanges(fromBricks, *fromCopy);
     // (64, 70, 40) lies on block borders along two axes, (120, 10, 65) along one.
-    EXPECT_EQ(std::count(fromCopy.nonFinite.begin(), fromCopy.nonFinite.end(), 1), 4 + 2)
+    EXPECT_EQ(std::count(fromCopy->nonFinite.begin(), fromCopy->nonFinite.end(), 1), 4 + 2)
         << "each non-finite sample in the blocks that share it";
 }
 
