@@ -289,26 +289,28 @@ int RayCaster::finestLevelInBudget(Quantization quantization) const {
     return frameBricks(quantization) ? 0 : finestCopyInBudget(quantization);
 }
 
+std::vector<std::uint64_t> RayCaster::copyBytes(Quantization quantization) const {
+    const std::uint64_t bytesPerCode = quantization == Quantization::Bits8 ? 1 : 2;
+    std::vector<std::uint64_t> copies;
+    volume::Dims d = volume_.dims();
+    for (int l = 0; l <= levelCount(); ++l, d = detail::coarserDims(d)) {
+        copies.push_back((d.count() + detail::kCodePadding) * bytesPerCode);
+    }
+    return copies;
+}
+
 bool RayCaster::ownCopyFits(Quantization quantization) const {
     if (quantization == Quantization::Float) {
         return true;
     }
-    const std::uint64_t bytesPerCode = quantization == Quantization::Bits8 ? 1 : 2;
-    std::uint64_t copies = 0;
-    volume::Dims d = volume_.dims();
-    for (int l = 0; l <= levelCount(); ++l, d = detail::coarserDims(d)) {
-        copies += (d.count() + detail::kCodePadding) * bytesPerCode;
-    }
-    return copies <= memoryBudget();
+    const std::vector<std::uint64_t> copies = copyBytes(quantization);
+    return std::accumulate(copies.begin(), copies.end(), std::uint64_t{0}) <= memoryBudget();
 }
 
 std::uint64_t RayCaster::brickCapacity() const {
-    std::uint64_t coarser = 0;
-    volume::Dims d = volume_.dims();
-    for (int l = 1; l <= levelCount(); ++l) {
-        d = detail::coarserDims(d);
-        coarser += (d.count() + detail::kCodePadding) * sizeof(std::uint16_t);
-    }
+    const std::vector<std::uint64_t> copies = copyBytes(Quantization::Bits16);
+    const std::uint64_t coarser =
+        std::accumulate(copies.begin() + 1, copies.end(), std::uint64_t{0});
     const std::uint64_t budget = memoryBudget();
     return budget > coarser ? budget - coarser : 0;
 }
@@ -507,15 +509,8 @@ int RayCaster::finestCopyInBudget(Quantization quantization) const {
     if (quantization == Quantization::Float) {
         return 0;
     }
-    const std::uint64_t bytesPerCode = quantization == Quantization::Bits8 ? 1 : 2;
     // The copies of levels l, l + 1, ... (interactive frames take the coarser ones too).
-    std::vector<std::uint64_t> copies;
-    for (volume::Dims d = volume_.dims();; d = detail::coarserDims(d)) {
-        copies.push_back((d.count() + detail::kCodePadding) * bytesPerCode);
-        if (static_cast<int>(copies.size()) > levels) {
-            break;
-        }
-    }
+    const std::vector<std::uint64_t> copies = copyBytes(quantization);
     std::uint64_t fromHere = 0;
     const std::uint64_t budget = memoryBudget();
     int finest = levels;

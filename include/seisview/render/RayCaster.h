@@ -221,6 +221,8 @@ class RayCaster {
 
     /// finestLevelInBudget without the bricked copy: by the quantised copies alone.
     int finestCopyInBudget(Quantization quantization) const;
+    /// The bytes of the quantised copy of each level, 0 .. levelCount(), with their padding.
+    std::vector<std::uint64_t> copyBytes(Quantization quantization) const;
     /// Whether the volume's own copy of this quantisation fits the budget with its levels'.
     bool ownCopyFits(Quantization quantization) const;
     /// The budget less the copies of levels 1, 2, ...: what the bricks may take.
