@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "CacheFile.h"
+#include "HugePages.h"
 #include "Quantize.h"
 #include "RayRun.h"
 #include "seisview/render/ThreadPool.h"
@@ -412,9 +413,7 @@ std::uint16_t* BrickCache::takeSlot() {
         if (slab == MAP_FAILED) {
             throw std::bad_alloc();
         }
-#if defined(MADV_HUGEPAGE)
-        ::madvise(slab, bytes, MADV_HUGEPAGE);  // a hint only
-#endif
+        detail::adviseHugePages(slab, bytes);
         slabs_.push_back({slab, bytes});
         for (std::uint64_t i = perSlab; i-- > 0;) {
             free_.push_back(reinterpret_cast<std::uint16_t*>(static_cast<char*>(slab) + i * slot));

@@ -13,35 +13,13 @@
 #include <string>
 #include <type_traits>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include "CacheFile.h"
+#include "HugePages.h"
 #include "Quantize.h"
 #include "RayRun.h"
 #include "seisview/render/ThreadPool.h"
 
 namespace seisview::render {
-namespace {
-
-// Rays cross inlines (the slowest axis) at a page or more per step: backing the copy with
-// 2 MiB pages, where the kernel allows them on request, saves most of the TLB misses.
-void adviseHugePages(const void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-    if (end > begin) {
-        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint only
-    }
-#else
-    (void)data;
-    (void)bytes;
-#endif
-}
-
-}  // namespace
 
 QuantizeProgress progressPart(const QuantizeProgress& progress, double start, double share) {
     if (!progress) {
@@ -198,7 +176,8 @@ QuantizedVolume::QuantizedVolume(const volume::Volume& volume, int bits, ThreadP
         // end: the ray caster's run reads neighbour pairs in one go.
         storage.reset(new Code[n + detail::kCodePadding]);
         Code* out = storage.get();
-        adviseHugePages(out, (n + detail::kCodePadding) * sizeof(Code));
+        // Rays cross inlines (the slowest axis) at a page or more per step.
+        detail::adviseHugePages(out, (n + detail::kCodePadding) * sizeof(Code));
         std::fill(out + n, out + n + detail::kCodePadding, Code{0});
         forEachChunk(n, pool, &chunks,
                      [&](std::uint64_t first, std::uint64_t end, unsigned worker) {
@@ -305,7 +284,7 @@ std::unique_ptr<QuantizedVolume> QuantizedVolume::readCache(const std::string& f
     const auto read = [&](auto& storage) {
         using Code = std::remove_reference_t<decltype(storage[0])>;
         storage.reset(new Code[n + detail::kCodePadding]);
-        adviseHugePages(storage.get(), codeBytes);
+        detail::adviseHugePages(storage.get(), codeBytes);
         char* out = reinterpret_cast<char*>(storage.get());
         for (std::uint64_t done = 0; done < codeBytes;) {
             const std::uint64_t chunk = std::min(kCacheChunkBytes, codeBytes - done);
